@@ -1,0 +1,159 @@
+package macs.ofai.learning.io;
+
+import java.io.BufferedOutputStream;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.nio.channels.Channels;
+import java.nio.channels.FileChannel;
+import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.DirectoryStream;
+import java.nio.file.FileAlreadyExistsException;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.nio.file.StandardOpenOption;
+import java.nio.file.attribute.BasicFileAttributes;
+import java.util.concurrent.ThreadLocalRandom;
+
+/**
+ * Replacing files so that a crash leaves the old or the new content, never half of one
+ * (DESIGN.md section 3): the new content goes into a temporary file in the same folder (a name
+ * starting with a dot, which no encoded ID has), is flushed and forced to the device, and is then
+ * renamed over the target in one atomic step; the folder is forced too, so that the rename itself
+ * survives a crash.
+ */
+public final class AtomicFiles {
+    /** The size of the output buffer of {@link #write}. */
+    static final int BUFFER = 1 << 16;
+
+    private AtomicFiles() {
+    }
+
+    /** Writes content to a stream; may throw I/O errors. */
+    @FunctionalInterface
+    public interface Content {
+        void writeTo(OutputStream out) throws IOException;
+    }
+
+    /**
+     * Replaces {@code target} atomically by what {@code content} writes. On any failure the
+     * temporary file is removed and {@code target} is as it was.
+     *
+     * @throws IOException what {@code content} or the file system threw; a {@link StorageException}
+     *                     naming the target where the file system failed
+     */
+    public static void write(Path target, Content content) throws IOException {
+        Path tmp = writeTemporary(target, content, true);
+        commit(tmp, target, true);
+    }
+
+    /**
+     * Writes what {@code content} writes into a new temporary file next to {@code target} (the
+     * first step of {@link #write}) and returns its path; {@link #commit} then renames it into
+     * place. On failure nothing is left behind.
+     *
+     * @param force whether to force the content to the device before returning
+     */
+    public static Path writeTemporary(Path target, Content content, boolean force) throws IOException {
+        Path dir = target.toAbsolutePath().getParent();
+        Path tmp = temporarySibling(target, "tmp");
+        boolean done = false;
+        try (FileChannel ch = FileChannel.open(tmp, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE)) {
+            OutputStream out = new BufferedOutputStream(Channels.newOutputStream(ch), BUFFER);
+            content.writeTo(out);
+            out.flush();
+            if (force) {
+                ch.force(true);
+            }
+            done = true;
+        } catch (NoSuchFileException e) {
+            throw new StorageException(dir, "folder does not exist", e);
+        } finally {
+            if (!done) {
+                Files.deleteIfExists(tmp);
+            }
+        }
+        return tmp;
+    }
+
+    /**
+     * Renames {@code tmp} over {@code target} atomically and, where {@code force}, forces the
+     * folder so that the rename is durable.
+     */
+    public static void commit(Path tmp, Path target, boolean force) throws IOException {
+        try {
+            Files.move(tmp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+        } catch (AtomicMoveNotSupportedException e) {
+            Files.deleteIfExists(tmp);
+            throw new StorageException(target, "the file system cannot replace files atomically", e);
+        } catch (IOException e) {
+            Files.deleteIfExists(tmp);
+            throw new StorageException(target, "cannot replace: " + e, e);
+        }
+        if (force) {
+            forceFolder(target.toAbsolutePath().getParent());
+        }
+    }
+
+    /**
+     * Renames the folder (or file) {@code from} to {@code to} atomically; {@code to} must not
+     * exist (or be an empty folder).
+     */
+    public static void moveAtomically(Path from, Path to) throws IOException {
+        try {
+            Files.move(from, to, StandardCopyOption.ATOMIC_MOVE);
+        } catch (FileAlreadyExistsException e) {
+            throw new StorageException(to, "already exists", e);
+        } catch (IOException e) {
+            throw new StorageException(to, "cannot rename " + from + " to it: " + e, e);
+        }
+    }
+
+    /**
+     * Forces a folder's entries to the device (a rename or a new file in it becomes durable).
+     * Where the platform cannot open a folder for that (Windows), this does nothing.
+     */
+    public static void forceFolder(Path folder) throws IOException {
+        try (FileChannel ch = FileChannel.open(folder, StandardOpenOption.READ)) {
+            ch.force(true);
+        } catch (NoSuchFileException e) {
+            throw new StorageException(folder, "folder does not exist", e);
+        } catch (IOException e) {
+            if (System.getProperty("os.name", "").startsWith("Windows")) {
+                return;
+            }
+            throw new StorageException(folder, "cannot force folder to the device: " + e, e);
+        }
+    }
+
+    /**
+     * A fresh name next to {@code target}: {@code .<target name>.<kind>-<random>}, which no
+     * encoded ID can be (see {@link FolderNames}).
+     */
+    public static Path temporarySibling(Path target, String kind) {
+        String name = target.getFileName().toString();
+        if (name.length() > 180) {
+            name = name.substring(0, 180);
+        }
+        String r = Long.toHexString(ThreadLocalRandom.current().nextLong() & Long.MAX_VALUE);
+        return target.resolveSibling("." + name + "." + kind + "-" + r);
+    }
+
+    /** Deletes {@code path} and, where it is a folder, everything below it; nothing where it is absent. */
+    public static void deleteTree(Path path) throws IOException {
+        if (!Files.exists(path, java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
+            return;
+        }
+        BasicFileAttributes a = Files.readAttributes(path, BasicFileAttributes.class,
+                java.nio.file.LinkOption.NOFOLLOW_LINKS);
+        if (a.isDirectory()) {
+            try (DirectoryStream<Path> ds = Files.newDirectoryStream(path)) {
+                for (Path p : ds) {
+                    deleteTree(p);
+                }
+            }
+        }
+        Files.deleteIfExists(path);
+    }
+}

@@ -1,0 +1,33 @@
+package macs.ofai.learning.io.channelExtractor;
+
+import java.io.IOException;
+import java.util.Set;
+
+import macs.ofai.learning.channelExtraction.ChannelExtractor;
+import macs.ofai.learning.io.StoredObjectWriter;
+import macs.ofai.learning.io.xml.XmlOutput;
+
+/**
+ * Stores the state of ChannelExtractors of some classes (spec 2.3). Register an implementation in
+ * {@code META-INF/services/macs.ofai.learning.io.channelExtractor.ChannelExtractorWriter}; it needs a public no-argument
+ * constructor and must be thread-safe.
+ *
+ * <p>The caller writes the document and its root element {@code <ChannelExtractor class="…">} (the class
+ * of the object); {@link #write} writes the root's content with the {@link XmlOutput} helper,
+ * which escapes text and refuses what XML cannot hold. The matching {@link ChannelExtractorReader} reads it
+ * back.
+ */
+public interface ChannelExtractorWriter extends StoredObjectWriter<ChannelExtractor> {
+
+    /** The exact ChannelExtractor classes this writer stores. */
+    @Override
+    Set<Class<? extends ChannelExtractor>> getHandledClasses();
+
+    /**
+     * Writes the state of {@code object} as the content of the open root element.
+     *
+     * @throws IOException where the object cannot be stored (say what and why) or writing fails
+     */
+    @Override
+    void write(ChannelExtractor object, XmlOutput out) throws IOException;
+}
