@@ -1,5 +1,6 @@
 package macs.ofai.learning.comparison;
 
+import java.io.Serializable;
 import java.util.List;
 
 import macs.ofai.learning.data.GenericTrajectory;
@@ -12,13 +13,14 @@ import macs.ofai.learning.data.GenericTrajectory;
  * of the part compared, resampled to a common number of points (DESIGN 4). Both empty: 0; one
  * empty: 1.
  *
- * <p>Implementations are stateless and thread-safe. They are found by {@link ComparatorFactory}
+ * <p>Implementations are stateless, thread-safe and Serializable (a Clusterer carries its comparator
+ * across RMI). They are found by {@link ComparatorFactory}
  * through {@link java.util.ServiceLoader}: list the class in
  * {@code META-INF/services/macs.ofai.learning.comparison.Comparator}.
  *
  * @param <T> the data type compared
  */
-public interface Comparator<T> {
+public interface Comparator<T> extends Serializable {
 
     /** The data type this comparator compares. */
     Class<T> getType();
