@@ -34,6 +34,7 @@ public final class XmlOutput {
     private final List<String> open = new ArrayList<>();
     private final List<Boolean> hasChildren = new ArrayList<>();
     private boolean startTagOpen;
+    private final StringBuilder scratch = new StringBuilder(64);
 
     /**
      * @param w    where the document goes (its encoding must be UTF-8: the declaration says so)
@@ -219,43 +220,53 @@ public final class XmlOutput {
     }
 
     private void escape(String s, boolean attribute) throws IOException {
+        scratch.setLength(0);
+        int bad = escape(s, attribute, scratch);
+        if (bad >= 0) {
+            throw new StorageException(file, -1, "character U+" + String.format("%04X", (int) s.charAt(bad))
+                    + " at position " + bad + " cannot be stored in XML 1.0"
+                    + (open.isEmpty() ? "" : " (in <" + open.get(open.size() - 1) + ">)"));
+        }
+        w.append(scratch);
+    }
+
+    /**
+     * Appends {@code s} to {@code into} escaped for XML text ({@code attribute} false) or a
+     * double-quoted attribute value: {@code & < >} always, {@code "} in attributes, carriage
+     * return as {@code &#13;}, and in attributes tab and line feed as character references (which
+     * attribute normalisation would otherwise turn into spaces).
+     *
+     * @return -1, or the index of the first character XML 1.0 cannot represent (then
+     *         {@code into} holds a partial result)
+     */
+    public static int escape(CharSequence s, boolean attribute, StringBuilder into) {
         int n = s.length();
-        int from = 0;
         for (int i = 0; i < n; i++) {
             char c = s.charAt(i);
-            String rep;
             if (c >= 0x20 && c < 0xD800 && c != '<' && c != '&' && c != '>' && c != '"') {
+                into.append(c);
                 continue;
             }
             switch (c) {
-                case '<' -> rep = "&lt;";
-                case '&' -> rep = "&amp;";
-                case '>' -> rep = "&gt;";
-                case '"' -> rep = attribute ? "&quot;" : null;
-                case '\r' -> rep = "&#13;";
-                case '\n' -> rep = attribute ? "&#10;" : null;
-                case '\t' -> rep = attribute ? "&#9;" : null;
+                case '<' -> into.append("&lt;");
+                case '&' -> into.append("&amp;");
+                case '>' -> into.append("&gt;");
+                case '"' -> into.append(attribute ? "&quot;" : "\"");
+                case '\r' -> into.append("&#13;");
+                case '\n' -> into.append(attribute ? "&#10;" : "\n");
+                case '\t' -> into.append(attribute ? "&#9;" : "\t");
                 default -> {
                     if (Character.isHighSurrogate(c) && i + 1 < n && Character.isLowSurrogate(s.charAt(i + 1))) {
-                        i++;
-                        rep = null;
+                        into.append(c).append(s.charAt(++i));
                     } else if (c >= 0xE000 && c <= 0xFFFD) {
-                        rep = null;
+                        into.append(c);
                     } else {
-                        throw new StorageException(file, -1, "character U+"
-                                + String.format("%04X", (int) c) + " at position " + i
-                                + " cannot be stored in XML 1.0" + (open.isEmpty() ? "" : " (in <"
-                                + open.get(open.size() - 1) + ">)"));
+                        return i;
                     }
                 }
             }
-            if (rep != null) {
-                w.write(s, from, i - from);
-                w.write(rep);
-                from = i + 1;
-            }
         }
-        w.write(s, from, n - from);
+        return -1;
     }
 
     private void checkName(String name) {

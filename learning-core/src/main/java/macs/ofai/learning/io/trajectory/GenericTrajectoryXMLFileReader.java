@@ -1,0 +1,166 @@
+package macs.ofai.learning.io.trajectory;
+
+import java.io.InputStream;
+import java.nio.file.Path;
+import java.util.Objects;
+
+import macs.ofai.learning.data.GenericTrajectory;
+import macs.ofai.learning.data.TrajectoryDataException;
+import macs.ofai.learning.data.types.DataType;
+import macs.ofai.learning.data.types.DataTypeRegistry;
+import macs.ofai.learning.io.MediaType;
+import macs.ofai.learning.io.StorageException;
+import macs.ofai.learning.io.xml.XmlInput;
+
+/**
+ * Reads a {@code trajectory.xml} written by {@link GenericTrajectoryXMLFileWriter} (or by the
+ * original software: the structure is that of annex A.1).
+ *
+ * <p>Streaming over the JDK's StAX parser, no DOM. The structure the DTD prescribes (element
+ * order, no missing or extra element, text-only leaves) is checked here, against the program's
+ * own reading of the DTD; the DOCTYPE of the file is only admitted if it is
+ * {@code <!DOCTYPE GenericTrajectory SYSTEM "…GenericTrajectory.dtd">} without internal subset,
+ * and nothing is ever resolved or fetched (see {@link XmlInput}). {@code Type} is looked up in the
+ * {@link DataTypeRegistry} only. Every fault — malformed XML, refused DOCTYPE, unknown type,
+ * missing element, equal or falling stamps, NaN, a datum that does not parse — is a
+ * {@link StorageException} naming file and line.
+ *
+ * <p>{@code Id} and {@code Data} are taken exactly as written (white space kept: a String datum
+ * may begin or end with spaces); numbers may have white space around them. Double data is parsed
+ * straight into the trajectory's primitive array. A begin (end) of application equal to the first
+ * (last) stamp is the trajectory's default and is left unset, so that a TrajectorySet whose
+ * members carry no markers reads back as it was written.
+ *
+ * <p>Thread-safe.
+ */
+public final class GenericTrajectoryXMLFileReader implements TrajectoryReader {
+    private final DataTypeRegistry registry;
+
+    /** A reader resolving types through {@link DataTypeRegistry#getDefault()}. */
+    public GenericTrajectoryXMLFileReader() {
+        this(DataTypeRegistry.getDefault());
+    }
+
+    /** A reader resolving types through {@code registry}. */
+    public GenericTrajectoryXMLFileReader(DataTypeRegistry registry) {
+        this.registry = Objects.requireNonNull(registry, "registry");
+    }
+
+    @Override
+    public String getMediaType() {
+        return MediaType.FILESYSTEM;
+    }
+
+    /** Reads {@code <location>/trajectory.xml}. */
+    @Override
+    public GenericTrajectory<?> read(String location) throws StorageException {
+        return readFile(Path.of(location).resolve(GenericTrajectoryXMLFileWriter.FILE_NAME));
+    }
+
+    /**
+     * Reads the trajectory in {@code file}.
+     *
+     * @throws StorageException naming file and line for any fault, or the file where it is missing
+     */
+    public GenericTrajectory<?> readFile(Path file) throws StorageException {
+        try (XmlInput in = XmlInput.open(file, GenericTrajectoryXMLFileWriter.ROOT,
+                GenericTrajectoryXMLFileWriter.DTD_SYSTEM_ID)) {
+            return read(in);
+        }
+    }
+
+    /** Reads a trajectory from {@code in} (closed), naming it {@code fileName} in errors. */
+    public GenericTrajectory<?> read(InputStream in, String fileName) throws StorageException {
+        try (XmlInput x = XmlInput.of(in, fileName, GenericTrajectoryXMLFileWriter.ROOT,
+                GenericTrajectoryXMLFileWriter.DTD_SYSTEM_ID)) {
+            return read(x);
+        }
+    }
+
+    private GenericTrajectory<?> read(XmlInput in) throws StorageException {
+        in.enterRoot(GenericTrajectoryXMLFileWriter.ROOT);
+        in.requireChild("Id");
+        String id = in.text();
+        if (id.isBlank()) {
+            throw in.error("<Id> is empty");
+        }
+        in.requireChild("Type");
+        String typeName = in.text().strip();
+        DataType<?> type = registry.forName(typeName).orElseThrow(() -> in.error("unknown <Type> '" + typeName
+                + "': not a data type of the DataTypeRegistry (registered: " + registry.names() + ")"));
+        in.requireChild("BeginOfActionApplication");
+        long begin = in.longText();
+        in.requireChild("EndOfActionApplication");
+        long end = in.longText();
+        in.requireChild("DataSets");
+        GenericTrajectory<?> t = type.type() == Double.class ? readDoubles(in, id) : readObjects(in, id, type);
+        in.requireEnd();
+        in.requireDocumentEnd();
+        if (begin != t.getAbsoluteBegin()) {
+            t.setBeginOfApplication(begin);
+        }
+        if (end != t.getAbsoluteEnd()) {
+            t.setEndOfApplication(end);
+        }
+        t.trimToSize();
+        return t;
+    }
+
+    private static GenericTrajectory<Double> readDoubles(XmlInput in, String id) throws StorageException {
+        GenericTrajectory<Double> t = new GenericTrajectory<>(id, Double.class, 256);
+        StringBuilder buf = new StringBuilder(32);
+        while (in.nextChild()) {
+            long time = time(in);
+            in.requireChild("Data");
+            buf.setLength(0);
+            in.text(buf);
+            double v = in.parseDouble(buf, "Data");
+            try {
+                t.addDouble(time, v);
+            } catch (TrajectoryDataException e) {
+                throw in.error(e.getMessage(), e);
+            }
+            in.requireEnd();
+        }
+        return t;
+    }
+
+    private static <T> GenericTrajectory<T> readObjects(XmlInput in, String id, DataType<T> type)
+            throws StorageException {
+        GenericTrajectory<T> t = new GenericTrajectory<>(id, type.type(), 64);
+        while (in.nextChild()) {
+            long time = time(in);
+            in.requireChild("Data");
+            String s = in.text();
+            T v;
+            try {
+                v = type.parse(s);
+            } catch (RuntimeException e) {
+                throw in.error("<Data> '" + abbreviate(s) + "' is not a " + type.name()
+                        + (e.getMessage() != null ? ": " + e.getMessage() : ""), e);
+            }
+            if (v == null) {
+                throw in.error("<Data> '" + abbreviate(s) + "' reads as null");
+            }
+            try {
+                t.add(time, v);
+            } catch (TrajectoryDataException e) {
+                throw in.error(e.getMessage(), e);
+            }
+            in.requireEnd();
+        }
+        return t;
+    }
+
+    private static long time(XmlInput in) throws StorageException {
+        if (!in.name().equals("Datum")) {
+            throw in.error("expected <Datum> in <DataSets>, found <" + in.name() + ">");
+        }
+        in.requireChild("Time");
+        return in.longText();
+    }
+
+    private static String abbreviate(String s) {
+        return s.length() <= 80 ? s : s.substring(0, 77) + "...";
+    }
+}

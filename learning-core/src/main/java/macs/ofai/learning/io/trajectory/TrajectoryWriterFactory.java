@@ -1,0 +1,43 @@
+package macs.ofai.learning.io.trajectory;
+
+import java.util.List;
+
+import macs.ofai.learning.io.MediaType;
+import macs.ofai.learning.io.StorageException;
+import macs.ofai.learning.io.StorageProviders;
+
+/**
+ * Finds a {@link TrajectoryWriter} for a medium among the implementations registered with
+ * {@link java.util.ServiceLoader} (spec 2.2.2, 2.3). The package {@link MediaType#DEFAULT_PACKAGE}
+ * means the built-ins (this package: {@link GenericTrajectoryXMLFileWriter} for {@code filesystem});
+ * any other package name admits only implementations whose class is in exactly that package.
+ */
+public final class TrajectoryWriterFactory {
+    private TrajectoryWriterFactory() {
+    }
+
+    /**
+     * The built-in writer for {@code mediaType}.
+     *
+     * @throws StorageException naming the medium where there is none
+     */
+    public static TrajectoryWriter getWriter(String mediaType) throws StorageException {
+        return getWriter(mediaType, MediaType.DEFAULT_PACKAGE);
+    }
+
+    /**
+     * The writer for {@code mediaType} whose class is in {@code packageName}
+     * ({@link MediaType#DEFAULT_PACKAGE} for the built-ins).
+     *
+     * @throws StorageException naming medium and package where there is none
+     */
+    public static TrajectoryWriter getWriter(String mediaType, String packageName) throws StorageException {
+        List<TrajectoryWriter> found = StorageProviders.select(TrajectoryWriter.class, mediaType, packageName,
+                TrajectoryWriterFactory.class.getPackageName(), TrajectoryWriter::getMediaType);
+        if (found.isEmpty()) {
+            throw new StorageException((String) null, -1, "no TrajectoryWriter for medium '"
+                    + MediaType.normalize(mediaType) + "' in package '" + packageName + "'");
+        }
+        return found.get(0);
+    }
+}
