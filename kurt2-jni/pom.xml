@@ -12,10 +12,132 @@
   <name>kurt2-jni</name>
   <description>The Kurt2 base over Linux SocketCAN through a C JNI shim; serial devices through jSerialComm.</description>
 
+  <properties>
+    <!-- The JUnit Platform version that goes with junit.version 5.14.5 (the guest runs the console launcher). -->
+    <junit.platform.version>1.14.5</junit.platform.version>
+    <native.dir>${project.build.outputDirectory}/native/linux-x86_64</native.dir>
+    <jni.include>${project.build.directory}/native/include</jni.include>
+    <!-- The qemu guest's kernel cache (ci/setup.sh fills it; the guest test fills it lazily). -->
+    <kurt2.guest.cache>/var/cache/kurt2-jni-guest</kurt2.guest.cache>
+  </properties>
+
   <dependencies>
     <dependency>
       <groupId>macs.ofai</groupId>
       <artifactId>learning-core</artifactId>
     </dependency>
+    <dependency>
+      <groupId>com.fazecast</groupId>
+      <artifactId>jSerialComm</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.junit.platform</groupId>
+      <artifactId>junit-platform-console-standalone</artifactId>
+      <version>${junit.platform.version}</version>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
+
+  <build>
+    <plugins>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-compiler-plugin</artifactId>
+        <configuration>
+          <!-- JNI headers for the C shim, as javac -h writes them. -->
+          <compilerArgs combine.children="append">
+            <arg>-h</arg>
+            <arg>${jni.include}</arg>
+          </compilerArgs>
+        </configuration>
+      </plugin>
+      <plugin>
+        <groupId>org.codehaus.mojo</groupId>
+        <artifactId>exec-maven-plugin</artifactId>
+        <executions>
+          <execution>
+            <!-- The shim, with Debian's gcc, into the jar's resources (NativeLibrary loads it from there). -->
+            <id>build-shim</id>
+            <phase>process-classes</phase>
+            <goals><goal>exec</goal></goals>
+            <configuration>
+              <executable>bash</executable>
+              <arguments>
+                <argument>-euc</argument>
+                <argument>mkdir -p "$0" &amp;&amp; gcc -std=gnu11 -O2 -fPIC -shared -Wall -Wextra -Werror -I"$1" -I"$2/include" -I"$2/include/linux" -o "$0/libkurt2can.so" "$3" -Wl,-z,noexecstack</argument>
+                <argument>${native.dir}</argument>
+                <argument>${jni.include}</argument>
+                <argument>${java.home}</argument>
+                <argument>${project.basedir}/src/main/c/socketcan.c</argument>
+              </arguments>
+            </configuration>
+          </execution>
+          <execution>
+            <!-- The C peer of the throughput benchmark (run in the qemu guest). -->
+            <id>build-c-bench</id>
+            <phase>process-test-classes</phase>
+            <goals><goal>exec</goal></goals>
+            <configuration>
+              <executable>bash</executable>
+              <arguments>
+                <argument>-euc</argument>
+                <argument>mkdir -p "$0" &amp;&amp; gcc -std=gnu11 -O2 -Wall -Wextra -Werror -o "$0/canbench" "$1"</argument>
+                <argument>${project.build.directory}/native-test</argument>
+                <argument>${project.basedir}/src/test/c/canbench.c</argument>
+              </arguments>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-dependency-plugin</artifactId>
+        <executions>
+          <execution>
+            <!-- The guest test runs the test classes with this class path under the console launcher. -->
+            <id>guest-classpath</id>
+            <phase>process-test-classes</phase>
+            <goals><goal>build-classpath</goal></goals>
+            <configuration>
+              <includeScope>test</includeScope>
+              <outputFile>${project.build.directory}/test-classpath.txt</outputFile>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-surefire-plugin</artifactId>
+        <configuration>
+          <excludes>
+            <!-- Guest-side tests need the kernel's CAN: GuestSocketCanIT runs them in qemu. -->
+            <exclude>**/guest/**</exclude>
+          </excludes>
+        </configuration>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-failsafe-plugin</artifactId>
+        <configuration>
+          <excludes>
+            <exclude>**/guest/**</exclude>
+          </excludes>
+          <systemPropertyVariables>
+            <kurt2.guest.cache>${kurt2.guest.cache}</kurt2.guest.cache>
+            <kurt2.basedir>${project.basedir}</kurt2.basedir>
+            <kurt2.build>${project.build.directory}</kurt2.build>
+          </systemPropertyVariables>
+          <trimStackTrace>false</trimStackTrace>
+        </configuration>
+        <executions>
+          <execution>
+            <goals>
+              <goal>integration-test</goal>
+              <goal>verify</goal>
+            </goals>
+          </execution>
+        </executions>
+      </plugin>
+    </plugins>
+  </build>
 </project>

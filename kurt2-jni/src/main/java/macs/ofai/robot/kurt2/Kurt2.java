@@ -1,0 +1,516 @@
+package macs.ofai.robot.kurt2;
+
+import java.util.HashMap;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.Executors;
+import java.util.concurrent.ScheduledExecutorService;
+import java.util.concurrent.TimeUnit;
+import java.util.function.Consumer;
+import java.util.logging.Level;
+import java.util.logging.Logger;
+
+import macs.ofai.learning.data.GenericTrajectory;
+
+/**
+ * The Kurt2 base driver over a {@link CanBus}: sends the speed command and decodes the sensor
+ * frames into odometry, latest readings and GenericTrajectories (IDs in {@link Kurt2Channels}).
+ *
+ * <p>Safety, as the public driver does it (no firmware watchdog is documented):
+ * <ul>
+ * <li>the current speed command is re-sent every {@value #COMMAND_PERIOD_MS} ms as a SPEED_CM frame
+ * (ω = 0, anti-windup bit set);</li>
+ * <li>when no command came from the caller for {@value #COMMAND_TIMEOUT_MS} ms, the command drops
+ * to zero speed;</li>
+ * <li>on bus loss (a send or receive fails, or the base stays silent for {@value #BASE_SILENT_MS} ms)
+ * the command is dropped and the RAW hard stop is sent every period until one send succeeds; the
+ * driver then re-sends zero speed until the caller commands again;</li>
+ * <li>{@link #close()} stops the command and sends the hard stop until a send succeeds (at most
+ * {@value #CLOSE_DEADLINE_MS} ms).</li>
+ * </ul>
+ * The driver owns the bus it is given and closes it on {@link #close()}. Thread-safe.
+ */
+public final class Kurt2 implements AutoCloseable {
+    private static final Logger LOG = Logger.getLogger(Kurt2.class.getName());
+
+    /** How often the command is re-sent. */
+    public static final long COMMAND_PERIOD_MS = 10;
+    /** No command from the caller for this long: zero speed. */
+    public static final long COMMAND_TIMEOUT_MS = 600;
+    /** No frame from the base for this long: the base is off, treated as bus loss. */
+    public static final long BASE_SILENT_MS = 5000;
+    /** How long close() tries to get the hard stop out. */
+    public static final long CLOSE_DEADLINE_MS = 1000;
+
+    /** The driver's state. */
+    public enum State {
+        /** Commands go out every period. */
+        RUNNING,
+        /** The bus was lost: the hard stop is being sent until a send succeeds. */
+        FAULT,
+        /** Closed. */
+        CLOSED
+    }
+
+    /** Why the driver went to {@link State#FAULT}; {@code cause} is null when the base went silent. */
+    public record Fault(long timeMillis, String reason, CanException cause) {
+    }
+
+    private final CanBus bus;
+    private final Kurt2Geometry geometry;
+    private final ScheduledExecutorService sender;
+    private final Thread receiver;
+    private final Odometry odometry;
+    private final Map<String, GenericTrajectory<Double>> trajectories = new LinkedHashMap<>();
+    private final Map<Class<?>, Kurt2Sensor> latest = new HashMap<>();
+    private final List<Consumer<Kurt2Sensor>> listeners = new CopyOnWriteArrayList<>();
+
+    private final Object commandLock = new Object();
+    private Kurt2Command command;
+    private boolean commandIsZero = true;
+    private long lastCommandNanos;
+    private volatile State state = State.RUNNING;
+    private volatile Fault lastFault;
+    private volatile long lastFrameNanos;
+    private volatile long framesReceived;
+    private volatile long malformedFrames;
+    private volatile long commandsSent;
+    private volatile long timeouts;
+    private volatile boolean recording = true;
+
+    /**
+     * Starts the driver on {@code bus}: a sender thread (every 10 ms) and a receiver thread.
+     * Sets the bus's filters to the base's frames (IDs 0x004–0x01E).
+     *
+     * @throws CanException when the filters cannot be set
+     */
+    public Kurt2(CanBus bus, Kurt2Geometry geometry) throws CanException {
+        this.bus = bus;
+        this.geometry = geometry;
+        this.odometry = new Odometry(geometry);
+        // 0x000-0x01F covers every base-to-host frame; the control frames of other hosts are not ours.
+        bus.setFilters(List.of(CanFilter.standardMasked(0x000, 0x7E0)));
+        this.command = zero();
+        this.lastCommandNanos = System.nanoTime();
+        this.lastFrameNanos = System.nanoTime();
+        this.sender = Executors.newSingleThreadScheduledExecutor(r -> {
+            Thread t = new Thread(r, "kurt2-sender-" + bus.name());
+            t.setDaemon(true);
+            t.setPriority(Thread.MAX_PRIORITY);
+            return t;
+        });
+        this.receiver = new Thread(this::receiveLoop, "kurt2-receiver-" + bus.name());
+        this.receiver.setDaemon(true);
+        this.receiver.start();
+        this.sender.scheduleAtFixedRate(this::tick, 0, COMMAND_PERIOD_MS, TimeUnit.MILLISECONDS);
+    }
+
+    private static Kurt2Command zero() {
+        return Kurt2Command.SpeedCm.of(0, 0);
+    }
+
+    // ------------------------------------------------------------------ commands
+
+    /**
+     * Commands body speed {@code v} (m/s) and turn rate {@code omega} (rad/s), mapped to wheel
+     * speeds v ∓ axis·ω as the public driver does. The command holds for {@value #COMMAND_TIMEOUT_MS} ms.
+     *
+     * @throws IllegalStateException when closed
+     */
+    public void setVelocity(double v, double omega) {
+        double[] w = geometry.wheelSpeeds(v, omega);
+        setWheelSpeeds(w[0], w[1]);
+    }
+
+    /**
+     * Commands the wheel speeds in m/s (sent in whole cm/s). Holds for {@value #COMMAND_TIMEOUT_MS} ms.
+     *
+     * @throws IllegalArgumentException when a speed is not finite or exceeds ±327 m/s
+     * @throws IllegalStateException    when closed
+     */
+    public void setWheelSpeeds(double left, double right) {
+        if (!Double.isFinite(left) || !Double.isFinite(right)) {
+            throw new IllegalArgumentException("wheel speeds must be finite: " + left + ", " + right);
+        }
+        int l = (int) Math.round(left * 100);
+        int r = (int) Math.round(right * 100);
+        setCommand(Kurt2Command.SpeedCm.of(l, r), l == 0 && r == 0);
+    }
+
+    /** Commands a RAW (PWM) frame, re-sent like a speed command. */
+    public void setRaw(Kurt2Command.Raw raw) {
+        setCommand(raw, raw.leftPwm() == Kurt2Command.PWM_STOP && raw.rightPwm() == Kurt2Command.PWM_STOP);
+    }
+
+    /** Zero speed now. */
+    public void stop() {
+        setCommand(zero(), true);
+    }
+
+    private void setCommand(Kurt2Command c, boolean isZero) {
+        checkOpen();
+        synchronized (commandLock) {
+            command = c;
+            commandIsZero = isZero;
+            lastCommandNanos = System.nanoTime();
+        }
+    }
+
+    /**
+     * Sends one frame now (reset, gyro commands, float commands, SETROTUNIT), outside the periodic command.
+     *
+     * @throws CanException when the send fails (the driver also goes to FAULT)
+     */
+    public void send(Kurt2Command c) throws CanException {
+        checkOpen();
+        if (c instanceof Kurt2Command.Reset) {
+            synchronized (this) {
+                odometry.reset(0, 0, 0);
+            }
+        }
+        try {
+            bus.send(c.encode());
+        } catch (CanException e) {
+            fault("send of " + c + " failed", e);
+            throw e;
+        }
+    }
+
+    /** Resets the microcontroller. */
+    public void reset() throws CanException {
+        send(new Kurt2Command.Reset());
+    }
+
+    /** Calibrates the gyro. */
+    public void gyroCalibrate() throws CanException {
+        send(new Kurt2Command.GyroCalibrate());
+    }
+
+    /** Resets the gyro angle. */
+    public void gyroReset() throws CanException {
+        send(new Kurt2Command.GyroReset());
+    }
+
+    /** Turns the rotation unit at {@code omega} rad/s. */
+    public void setRotationUnit(double omega) throws CanException {
+        send(Kurt2Command.SetRotationUnit.ofRadPerSecond(omega));
+    }
+
+    private void checkOpen() {
+        if (state == State.CLOSED) {
+            throw new IllegalStateException("the Kurt2 driver on " + bus.name() + " is closed");
+        }
+    }
+
+    private void tick() {
+        try {
+            if (state == State.CLOSED) {
+                return;
+            }
+            long now = System.nanoTime();
+            if (now - lastFrameNanos > TimeUnit.MILLISECONDS.toNanos(BASE_SILENT_MS) && state == State.RUNNING) {
+                fault("no frame from the base for " + BASE_SILENT_MS + " ms (is it switched on?)", null);
+                lastFrameNanos = now; // one fault per silent period
+            }
+            if (state == State.FAULT) {
+                try {
+                    bus.send(Kurt2Command.Raw.hardStop().encode());
+                    commandsSent++;
+                    synchronized (commandLock) {
+                        command = zero();
+                        commandIsZero = true;
+                    }
+                    state = State.RUNNING;
+                    LOG.info("Kurt2 on " + bus.name() + ": hard stop sent after the fault; re-sending zero speed");
+                } catch (CanException e) {
+                    // the bus is still gone: try again next period
+                }
+                return;
+            }
+            Kurt2Command c;
+            synchronized (commandLock) {
+                if (!commandIsZero && now - lastCommandNanos > TimeUnit.MILLISECONDS.toNanos(COMMAND_TIMEOUT_MS)) {
+                    command = zero();
+                    commandIsZero = true;
+                    timeouts++;
+                    LOG.warning("Kurt2 on " + bus.name() + ": no command for " + COMMAND_TIMEOUT_MS + " ms, zero speed");
+                }
+                c = command;
+            }
+            try {
+                bus.send(c.encode());
+                commandsSent++;
+            } catch (CanException e) {
+                fault("command send failed", e);
+            }
+        } catch (RuntimeException e) {
+            LOG.log(Level.SEVERE, "Kurt2 sender on " + bus.name() + " failed", e);
+        }
+    }
+
+    private void fault(String reason, CanException cause) {
+        if (state == State.CLOSED) {
+            return;
+        }
+        synchronized (commandLock) {
+            command = zero();
+            commandIsZero = true;
+        }
+        lastFault = new Fault(System.currentTimeMillis(), reason, cause);
+        if (state != State.FAULT) {
+            LOG.warning("Kurt2 on " + bus.name() + ": " + reason + (cause == null ? "" : ": " + cause.getMessage())
+                    + "; sending the hard stop");
+        }
+        state = State.FAULT;
+    }
+
+    // ------------------------------------------------------------------ receiving
+
+    private void receiveLoop() {
+        while (state != State.CLOSED) {
+            CanFrame f;
+            try {
+                f = bus.receive(50);
+            } catch (CanException e) {
+                if (state == State.CLOSED) {
+                    return;
+                }
+                fault("receive failed", e);
+                sleepQuietly(COMMAND_PERIOD_MS);
+                continue;
+            }
+            if (f == null) {
+                continue;
+            }
+            lastFrameNanos = System.nanoTime();
+            framesReceived++;
+            Kurt2Sensor s;
+            try {
+                s = Kurt2Protocol.decodeSensor(f);
+            } catch (Kurt2ProtocolException e) {
+                malformedFrames++;
+                LOG.warning("Kurt2 on " + bus.name() + ": " + e.getMessage());
+                continue;
+            }
+            if (s != null) {
+                accept(s, System.currentTimeMillis());
+            }
+        }
+    }
+
+    private static void sleepQuietly(long ms) {
+        try {
+            Thread.sleep(ms);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    /** Integrates and records one decoded reading stamped {@code t} (ms). */
+    private void accept(Kurt2Sensor s, long t) {
+        synchronized (this) {
+            latest.put(s.getClass(), s);
+            switch (s) {
+                case Kurt2Sensor.Encoder e -> {
+                    odometry.update(e.left(), e.right());
+                    record(Kurt2Channels.ENCODER_LEFT, t, e.left());
+                    record(Kurt2Channels.ENCODER_RIGHT, t, e.right());
+                    record(Kurt2Channels.ODOMETRY_X, t, odometry.x());
+                    record(Kurt2Channels.ODOMETRY_Y, t, odometry.y());
+                    record(Kurt2Channels.ODOMETRY_THETA, t, odometry.theta());
+                }
+                case Kurt2Sensor.Adc a -> {
+                    for (int i = 0; i < 4; i++) {
+                        int ch = a.bank() * 4 + i;
+                        record(Kurt2Channels.adc(ch), t, a.value(i));
+                        recordNamedAdc(ch, a.value(i), t);
+                    }
+                }
+                case Kurt2Sensor.Bumpers b -> {
+                    record(Kurt2Channels.BUMPERS, t, b.bumpers());
+                    record(Kurt2Channels.REMOTE_CONTROL, t, b.remoteControl());
+                }
+                case Kurt2Sensor.DeadReckoning d -> {
+                    record(Kurt2Channels.DEADRECK_X, t, d.x());
+                    record(Kurt2Channels.DEADRECK_Y, t, d.y());
+                    record(Kurt2Channels.DEADRECK_ORIENTATION, t, d.orientation());
+                }
+                case Kurt2Sensor.AccumulatedEncoders a -> {
+                    record(Kurt2Channels.ACCUMULATED_LEFT, t, a.left());
+                    record(Kurt2Channels.ACCUMULATED_RIGHT, t, a.right());
+                }
+                case Kurt2Sensor.Tilt tl -> {
+                    record(Kurt2Channels.TILT_ROLL, t, tl.roll());
+                    record(Kurt2Channels.TILT_PITCH, t, tl.pitch());
+                    record(Kurt2Channels.COMPASS, t, tl.compass());
+                }
+                case Kurt2Sensor.Gyro g -> {
+                    record(g.board() == 1 ? Kurt2Channels.GYRO_ANGLE : Kurt2Channels.GYRO2_ANGLE, t, g.angleDegrees());
+                    record(g.board() == 1 ? Kurt2Channels.GYRO_SIGMA : Kurt2Channels.GYRO2_SIGMA, t, g.sigmaDegrees());
+                }
+                case Kurt2Sensor.RotationUnit r -> record(Kurt2Channels.ROTATION_UNIT, t, r.angle());
+                case Kurt2Sensor.Info i -> record(Kurt2Channels.LOOP_COUNT, t, i.loopCount());
+            }
+        }
+        for (Consumer<Kurt2Sensor> l : listeners) {
+            try {
+                l.accept(s);
+            } catch (RuntimeException e) {
+                LOG.log(Level.WARNING, "Kurt2 sensor listener failed", e);
+            }
+        }
+    }
+
+    private void recordNamedAdc(int ch, int raw, long t) {
+        for (int k = 0; k < Kurt2Channels.INFRARED_CHANNELS.length; k++) {
+            if (Kurt2Channels.INFRARED_CHANNELS[k] == ch) {
+                String pos = Kurt2Channels.INFRARED_POSITIONS.get(k);
+                record(Kurt2Channels.infraredRaw(pos), t, raw);
+                double cm = Kurt2Protocol.infraredCm(raw);
+                if (!Double.isNaN(cm)) {
+                    record(Kurt2Channels.infrared(pos), t, cm);
+                }
+                return;
+            }
+        }
+        switch (ch) {
+            case Kurt2Channels.ULTRASOUND_CHANNEL -> {
+                record(Kurt2Channels.ULTRASOUND_FRONT_RAW, t, raw);
+                double cm = Kurt2Protocol.ultrasoundCm(raw);
+                if (!Double.isNaN(cm)) {
+                    record(Kurt2Channels.ULTRASOUND_FRONT, t, cm);
+                }
+            }
+            case 10 -> record(Kurt2Channels.TILT1_RAW, t, raw);
+            case 11 -> record(Kurt2Channels.TILT2_RAW, t, raw);
+            case 12 -> record(Kurt2Channels.CURRENT_LEFT, t, raw);
+            case 13 -> record(Kurt2Channels.CURRENT_RIGHT, t, raw);
+            case 15 -> record(Kurt2Channels.TEMPERATURE, t, raw);
+            default -> {
+            }
+        }
+    }
+
+    /** Appends to a channel; a second sample in the same millisecond is stamped one ms later. */
+    private void record(String id, long t, double value) {
+        if (!recording) {
+            return;
+        }
+        GenericTrajectory<Double> g = trajectories.computeIfAbsent(id, k -> new GenericTrajectory<>(k, Double.class, 256));
+        long stamp = g.isEmpty() ? t : Math.max(t, g.getAbsoluteEnd() + 1);
+        g.addDouble(stamp, value);
+    }
+
+    // ------------------------------------------------------------------ state
+
+    /**
+     * The trajectories recorded since the last drain, by channel ID (see {@link Kurt2Channels}); the
+     * driver starts new ones. The returned trajectories are no longer touched by the driver.
+     */
+    public synchronized Map<String, GenericTrajectory<Double>> drainTrajectories() {
+        Map<String, GenericTrajectory<Double>> out = new LinkedHashMap<>(trajectories);
+        trajectories.clear();
+        return out;
+    }
+
+    /** Whether sensor readings are recorded into trajectories (default on). */
+    public void setRecording(boolean on) {
+        recording = on;
+    }
+
+    /** The latest reading of the given kind, or null when none came yet. */
+    public synchronized <S extends Kurt2Sensor> S latest(Class<S> kind) {
+        return kind.cast(latest.get(kind));
+    }
+
+    /** Calls {@code listener} on the receiver thread for every decoded reading. */
+    public void addSensorListener(Consumer<Kurt2Sensor> listener) {
+        listeners.add(listener);
+    }
+
+    /** The odometry pose (x, y in m, θ in rad counter-clockwise). */
+    public synchronized Odometry.Pose pose() {
+        return odometry.pose();
+    }
+
+    /** Sets the odometry pose. */
+    public synchronized void setPose(double x, double y, double theta) {
+        odometry.reset(x, y, theta);
+    }
+
+    public Kurt2Geometry geometry() {
+        return geometry;
+    }
+
+    public State state() {
+        return state;
+    }
+
+    /** The last fault, or null. */
+    public Fault lastFault() {
+        return lastFault;
+    }
+
+    public long framesReceived() {
+        return framesReceived;
+    }
+
+    public long malformedFrames() {
+        return malformedFrames;
+    }
+
+    public long commandsSent() {
+        return commandsSent;
+    }
+
+    /** How often the 0.6 s command timeout dropped the speed to zero. */
+    public long commandTimeouts() {
+        return timeouts;
+    }
+
+    /**
+     * Stops the periodic command, sends the hard stop until a send succeeds (at most
+     * {@value #CLOSE_DEADLINE_MS} ms) and closes the bus. Idempotent.
+     *
+     * @throws CanException when no hard stop could be sent before the deadline (the bus is closed anyway)
+     */
+    @Override
+    public void close() throws CanException {
+        if (state == State.CLOSED) {
+            return;
+        }
+        state = State.CLOSED;
+        sender.shutdown();
+        try {
+            sender.awaitTermination(1, TimeUnit.SECONDS);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+        CanException last = null;
+        long deadline = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(CLOSE_DEADLINE_MS);
+        boolean sent = false;
+        while (!sent && System.nanoTime() < deadline) {
+            try {
+                bus.send(Kurt2Command.Raw.hardStop().encode());
+                sent = true;
+            } catch (CanException e) {
+                last = e;
+                sleepQuietly(COMMAND_PERIOD_MS);
+            }
+        }
+        try {
+            receiver.join(500);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+        bus.close();
+        if (!sent) {
+            throw new CanException("hard stop on close (no send succeeded in " + CLOSE_DEADLINE_MS + " ms: "
+                    + (last == null ? "?" : last.getMessage()) + ")", bus.name(),
+                    last == null ? CanException.ENETDOWN : last.errno(),
+                    last == null ? "ENETDOWN" : last.errnoName(), "the base may still be moving");
+        }
+    }
+}

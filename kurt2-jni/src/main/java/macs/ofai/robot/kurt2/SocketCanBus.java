@@ -1,0 +1,102 @@
+package macs.ofai.robot.kurt2;
+
+import java.util.List;
+
+/**
+ * A Linux SocketCAN raw socket bound to one interface ({@code can0}, {@code vcan0}), through the
+ * JNI shim. Opening fails with {@link CanException} naming errno: EAFNOSUPPORT where the kernel has
+ * no CAN, ENODEV for no such interface, ENETDOWN for an interface that is down.
+ */
+public final class SocketCanBus implements CanBus {
+    private final String name;
+    private final byte[] receiveBuffer = new byte[8];
+    private volatile int fd;
+
+    private SocketCanBus(String name, int fd) {
+        this.name = name;
+        this.fd = fd;
+    }
+
+    /**
+     * Opens a raw CAN socket bound to {@code interfaceName}.
+     *
+     * @throws CanException          with errno when the socket cannot be made or bound
+     * @throws UnsatisfiedLinkError  when the shim cannot be loaded on this platform
+     */
+    public static SocketCanBus open(String interfaceName) throws CanException {
+        if (interfaceName == null || interfaceName.isBlank()) {
+            throw new IllegalArgumentException("a CAN interface name is required (e.g. can0)");
+        }
+        return new SocketCanBus(interfaceName, SocketCanNative.open(interfaceName));
+    }
+
+    @Override
+    public String name() {
+        return name;
+    }
+
+    private int fd(String operation) throws CanException {
+        int f = fd;
+        if (f < 0) {
+            throw new CanException(operation + " (socket closed)", name, CanException.EBADF, "EBADF",
+                    "Bad file descriptor");
+        }
+        return f;
+    }
+
+    @Override
+    public void send(CanFrame frame) throws CanException {
+        SocketCanNative.send(fd("write"), frame.kernelId(), frame.data(), frame.length());
+    }
+
+    @Override
+    public CanFrame receive(int timeoutMillis) throws CanException {
+        synchronized (receiveBuffer) {
+            long r = SocketCanNative.receive(fd("read"), receiveBuffer, timeoutMillis);
+            if (r == -1) {
+                return null;
+            }
+            return CanFrame.fromKernel((int) r, receiveBuffer, (int) (r >>> 32));
+        }
+    }
+
+    @Override
+    public void setFilters(List<CanFilter> filters) throws CanException {
+        int[] ids = new int[filters.size()];
+        int[] masks = new int[filters.size()];
+        for (int i = 0; i < ids.length; i++) {
+            ids[i] = filters.get(i).kernelId();
+            masks[i] = filters.get(i).mask();
+        }
+        SocketCanNative.setFilters(fd("setsockopt(CAN_RAW_FILTER)"), ids, masks);
+    }
+
+    @Override
+    public void setErrorFilter(int errorClassMask) throws CanException {
+        SocketCanNative.setErrorFilter(fd("setsockopt(CAN_RAW_ERR_FILTER)"), errorClassMask);
+    }
+
+    @Override
+    public void setLoopback(boolean on) throws CanException {
+        SocketCanNative.setLoopback(fd("setsockopt(CAN_RAW_LOOPBACK)"), on);
+    }
+
+    @Override
+    public void setReceiveOwnMessages(boolean on) throws CanException {
+        SocketCanNative.setReceiveOwnMessages(fd("setsockopt(CAN_RAW_RECV_OWN_MSGS)"), on);
+    }
+
+    @Override
+    public synchronized void close() throws CanException {
+        int f = fd;
+        if (f >= 0) {
+            fd = -1;
+            SocketCanNative.close(f);
+        }
+    }
+
+    @Override
+    public String toString() {
+        return "SocketCAN " + name;
+    }
+}

@@ -1,0 +1,36 @@
+package macs.ofai.robot.kurt2;
+
+/**
+ * The JNI shim's entry points ({@code src/main/c/socketcan.c}) over raw file descriptors. Every
+ * method throws {@link CanException} with errno when the system call fails; identifiers are in the
+ * kernel's encoding ({@link CanFrame#kernelId()}).
+ */
+final class SocketCanNative {
+    static {
+        NativeLibrary.load();
+    }
+
+    private SocketCanNative() {
+    }
+
+    /** socket(PF_CAN, SOCK_RAW, CAN_RAW) bound to {@code interfaceName}; the descriptor. */
+    static native int open(String interfaceName) throws CanException;
+
+    static native void setLoopback(int fd, boolean on) throws CanException;
+
+    static native void setReceiveOwnMessages(int fd, boolean on) throws CanException;
+
+    static native void setErrorFilter(int fd, int mask) throws CanException;
+
+    static native void setFilters(int fd, int[] ids, int[] masks) throws CanException;
+
+    static native void send(int fd, int kernelId, byte[] data, int length) throws CanException;
+
+    /** -1 on timeout, else (length &lt;&lt; 32) | (kernel id as unsigned); data into {@code data}. */
+    static native long receive(int fd, byte[] data, int timeoutMillis) throws CanException;
+
+    static native void close(int fd) throws CanException;
+
+    /** errno's number for a symbolic name, -1 when unknown. */
+    static native long errnoOf(String name);
+}
