@@ -12,6 +12,10 @@
   <name>esgm-bridge</name>
   <description>JacORB client of the perception system's ESGM: DataStructureConverter, BehaviourMonitoringModuleESGM, an ESGM simulator.</description>
 
+  <properties>
+    <jboss-rmi-api.version>1.0.6.Final</jboss-rmi-api.version>
+  </properties>
+
   <dependencies>
     <dependency>
       <groupId>macs.ofai</groupId>
@@ -21,5 +25,71 @@
       <groupId>macs.ofai</groupId>
       <artifactId>learning-modules</artifactId>
     </dependency>
+    <dependency>
+      <groupId>org.jacorb</groupId>
+      <artifactId>jacorb</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.jacorb</groupId>
+      <artifactId>jacorb-omgapi</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.slf4j</groupId>
+      <artifactId>slf4j-api</artifactId>
+    </dependency>
+    <!-- JacORB 3.9 needs javax.rmi.CORBA, which Java 11 removed (recipes/jacorb.md). -->
+    <dependency>
+      <groupId>org.jboss.spec.javax.rmi</groupId>
+      <artifactId>jboss-rmi-api_1.0_spec</artifactId>
+      <version>${jboss-rmi-api.version}</version>
+      <scope>runtime</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.slf4j</groupId>
+      <artifactId>slf4j-simple</artifactId>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
+
+  <build>
+    <plugins>
+      <!-- idl/ (the repository's) compiled by JacORB's IDL compiler; nothing generated is committed. -->
+      <plugin>
+        <groupId>org.codehaus.mojo</groupId>
+        <artifactId>idlj-maven-plugin</artifactId>
+        <executions>
+          <execution>
+            <goals><goal>generate</goal></goals>
+          </execution>
+        </executions>
+        <configuration>
+          <compiler>jacorb</compiler>
+          <sourceDirectory>${project.basedir}/../idl</sourceDirectory>
+          <includeDirs>
+            <includeDir>${project.basedir}/../idl</includeDir>
+          </includeDirs>
+          <sources>
+            <source>
+              <includes>
+                <include>esgm.idl</include>
+              </includes>
+              <packagePrefix>macs.ofai</packagePrefix>
+              <additionalArguments>
+                <additionalArgument>-notimestamps</additionalArgument>
+                <!-- also generate what esgm.idl includes (value.idl), as spec annex A.2.1 does -->
+                <additionalArgument>-all</additionalArgument>
+              </additionalArguments>
+            </source>
+          </sources>
+        </configuration>
+        <dependencies>
+          <dependency>
+            <groupId>org.jacorb</groupId>
+            <artifactId>jacorb-idl-compiler</artifactId>
+            <version>${jacorb.version}</version>
+          </dependency>
+        </dependencies>
+      </plugin>
+    </plugins>
+  </build>
 </project>

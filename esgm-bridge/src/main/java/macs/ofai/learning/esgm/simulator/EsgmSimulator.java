@@ -1,0 +1,260 @@
+package macs.ofai.learning.esgm.simulator;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import java.util.concurrent.CountDownLatch;
+import java.util.function.LongSupplier;
+
+import org.omg.CORBA.ORB;
+import org.omg.CORBA.Policy;
+import org.omg.CosNaming.NameComponent;
+import org.omg.CosNaming.NamingContextExt;
+import org.omg.CosNaming.NamingContextExtHelper;
+import org.omg.PortableServer.IdAssignmentPolicyValue;
+import org.omg.PortableServer.LifespanPolicyValue;
+import org.omg.PortableServer.POA;
+import org.omg.PortableServer.POAHelper;
+
+import macs.ofai.learning.esgm.EsgmOrbs;
+
+/**
+ * Serves a {@link SimulationScript} as an ESGM over IIOP: a JacORB ORB on {@code host:port}
+ * (loopback by default) whose servant is reachable as {@code corbaloc::host:port/ESGM}, and
+ * optionally bound under a name in a naming service.
+ *
+ * <p>The object key is stable (a persistent POA under the implementation name
+ * {@value #IMPL_NAME}), so a simulator restarted on the same port is the same object to its
+ * clients. As a command:
+ * <pre>
+ * java macs.ofai.learning.esgm.simulator.EsgmSimulator [--port P] [--host H] [--speed S]
+ *     [--outcomes 10110010] [--seed N] [--script FILE] [--write-script FILE]
+ *     [--naming-service corbaloc::127.0.0.1:P/NameService] [--name ESGM] [--history N] [--loop]
+ * </pre>
+ * It prints the corbaloc URL, serves until the script is over (or for ever with --loop, or until
+ * ENTER or SIGTERM), then exits.
+ */
+public final class EsgmSimulator implements AutoCloseable {
+
+    /** The object key of the servant in corbaloc URLs. */
+    public static final String OBJECT_KEY = "ESGM";
+    /** The JacORB implementation name of the persistent POA. */
+    public static final String IMPL_NAME = "ESGMSimulator";
+    /** The default port. */
+    public static final int DEFAULT_PORT = 20570;
+
+    private final ORB orb;
+    private final String host;
+    private final int port;
+    private final Thread runner;
+
+    private EsgmSimulator(ORB orb, String host, int port, Thread runner) {
+        this.orb = orb;
+        this.host = host;
+        this.port = port;
+        this.runner = runner;
+    }
+
+    /**
+     * A script clock that starts at {@code origin} now and runs {@code speed} times as fast as
+     * the wall clock; speed 0 or less means "everything at once".
+     */
+    public static LongSupplier clock(long origin, double speed) {
+        if (speed <= 0) {
+            return () -> Long.MAX_VALUE;
+        }
+        long t0 = System.nanoTime();
+        return () -> origin + (long) ((System.nanoTime() - t0) / 1e6 * speed);
+    }
+
+    /**
+     * Starts serving.
+     *
+     * @param script        what to serve
+     * @param host          the address to listen on (127.0.0.1 by default)
+     * @param port          the port (0 = an ephemeral one)
+     * @param clock         the script clock (see {@link #clock})
+     * @param history       frames held per stream (0 = all)
+     * @param namingService corbaloc URL of a naming service to bind into, or null
+     * @param name          the name to bind under
+     */
+    public static EsgmSimulator start(SimulationScript script, String host, int port, LongSupplier clock,
+            int history, String namingService, String name) {
+        int actualPort = port != 0 ? port : freePort(host);
+        java.util.Properties props = EsgmOrbs.serverProperties(host, actualPort, IMPL_NAME);
+        // corbaloc::host:port/ESGM maps to the persistent object's full key.
+        props.setProperty("jacorb.orb.objectKeyMap." + OBJECT_KEY, IMPL_NAME + "/ESGMPOA/" + OBJECT_KEY);
+        ORB orb = ORB.init(new String[0], props);
+        try {
+            POA root = POAHelper.narrow(orb.resolve_initial_references("RootPOA"));
+            Policy[] policies = {
+                root.create_lifespan_policy(LifespanPolicyValue.PERSISTENT),
+                root.create_id_assignment_policy(IdAssignmentPolicyValue.USER_ID),
+            };
+            POA poa = root.create_POA("ESGMPOA", root.the_POAManager(), policies);
+            ScriptedEsgm servant = new ScriptedEsgm(script, clock, history);
+            poa.activate_object_with_id(OBJECT_KEY.getBytes(java.nio.charset.StandardCharsets.US_ASCII), servant);
+            root.the_POAManager().activate();
+            org.omg.CORBA.Object ref = poa.id_to_reference(OBJECT_KEY.getBytes(java.nio.charset.StandardCharsets.US_ASCII));
+            if (namingService != null) {
+                NamingContextExt nc = NamingContextExtHelper.narrow(orb.string_to_object(namingService));
+                nc.rebind(new NameComponent[] {new NameComponent(name, "")}, ref);
+            }
+            Thread t = new Thread(orb::run, "ESGM simulator ORB :" + actualPort);
+            t.setDaemon(true);
+            t.start();
+            return new EsgmSimulator(orb, host, actualPort, t);
+        } catch (Exception e) {
+            orb.shutdown(false);
+            orb.destroy();
+            throw new IllegalStateException("ESGM simulator could not start on " + host + ":" + port + ": " + e, e);
+        }
+    }
+
+    /** A port free on {@code host} now (there is a small race with other processes; tests accept it). */
+    public static int freePort(String host) {
+        try (java.net.ServerSocket ss = new java.net.ServerSocket(0, 1, java.net.InetAddress.getByName(host))) {
+            return ss.getLocalPort();
+        } catch (IOException e) {
+            throw new IllegalStateException("no free port on " + host + ": " + e.getMessage(), e);
+        }
+    }
+
+    /** The port the simulator listens on. */
+    public int port() {
+        return port;
+    }
+
+    /** Its corbaloc URL. */
+    public String corbaloc() {
+        return "corbaloc::" + host + ":" + port + "/" + OBJECT_KEY;
+    }
+
+    /** Stops serving: the port is closed and open connections are dropped. */
+    @Override
+    public void close() {
+        // orb.shutdown(true) from inside a request can deadlock (recipes/jacorb.md): never called from one.
+        orb.shutdown(true);
+        orb.destroy();
+        try {
+            runner.join(5000);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    // ------------------------------------------------------------------ command
+
+    /** Runs the simulator as a command; see the class comment. */
+    public static void main(String[] args) throws Exception {
+        String host = "127.0.0.1";
+        int port = DEFAULT_PORT;
+        double speed = 1.0;
+        String outcomes = "10110010";
+        long seed = 1;
+        Path script = null;
+        Path writeScript = null;
+        String naming = null;
+        String name = OBJECT_KEY;
+        int history = 0;
+        boolean loop = false;
+        for (int i = 0; i < args.length; i++) {
+            String a = args[i];
+            switch (a) {
+                case "--host" -> host = value(args, ++i, a);
+                case "--port" -> port = Integer.parseInt(value(args, ++i, a));
+                case "--speed" -> speed = Double.parseDouble(value(args, ++i, a));
+                case "--outcomes" -> outcomes = value(args, ++i, a);
+                case "--seed" -> seed = Long.parseLong(value(args, ++i, a));
+                case "--script" -> script = Path.of(value(args, ++i, a));
+                case "--write-script" -> writeScript = Path.of(value(args, ++i, a));
+                case "--naming-service" -> naming = value(args, ++i, a);
+                case "--name" -> name = value(args, ++i, a);
+                case "--history" -> history = Integer.parseInt(value(args, ++i, a));
+                case "--loop" -> loop = true;
+                case "-h", "--help" -> {
+                    System.out.println(usage());
+                    return;
+                }
+                default -> fail("unknown option '" + a + "'\n" + usage());
+            }
+        }
+        SimulationScript s = script != null ? SimulationScript.read(script) : new LiftingSession().seed(seed)
+                .script(parseOutcomes(outcomes));
+        if (writeScript != null) {
+            s.write(writeScript);
+        }
+        LongSupplier clock = clock(s.firstStamp(), speed);
+        try (EsgmSimulator sim = start(s, host, port, clock, history, naming, name)) {
+            System.out.println(sim.corbaloc());
+            System.out.println("serving " + s.streams().size() + " streams, " + s.applications().size()
+                    + " behaviour applications, script time " + s.firstStamp() + ".." + s.lastStamp()
+                    + " ms at speed " + speed + (loop ? "; until ENTER" : "; until the script ends or ENTER"));
+            System.out.flush();
+            waitForEnd(s, clock, loop);
+        }
+    }
+
+    private static void waitForEnd(SimulationScript s, LongSupplier clock, boolean loop) throws InterruptedException {
+        CountDownLatch done = new CountDownLatch(1);
+        Thread stdin = new Thread(() -> {
+            try {
+                int c;
+                while ((c = System.in.read()) >= 0) {
+                    if (c == '\n') {
+                        done.countDown();
+                        return;
+                    }
+                }
+                // End of input (started without a terminal): serve on until the script ends or a signal.
+            } catch (IOException ignored) {
+                // no usable input: the same
+            }
+        }, "stdin");
+        stdin.setDaemon(true);
+        stdin.start();
+        long last = s.lastStamp();
+        while (!done.await(100, java.util.concurrent.TimeUnit.MILLISECONDS)) {
+            // Once the script is over, two more seconds of script time for late pullers.
+            if (!loop && clock.getAsLong() >= last + 2000) {
+                return;
+            }
+        }
+    }
+
+    static boolean[] parseOutcomes(String s) {
+        List<Boolean> l = new ArrayList<>();
+        for (char c : s.toCharArray()) {
+            switch (c) {
+                case '1' -> l.add(true);
+                case '0' -> l.add(false);
+                default -> fail("--outcomes takes 0 and 1 (1 = liftable), not '" + c + "'");
+            }
+        }
+        boolean[] out = new boolean[l.size()];
+        for (int i = 0; i < out.length; i++) {
+            out[i] = l.get(i);
+        }
+        return out;
+    }
+
+    private static String value(String[] args, int i, String option) {
+        if (i >= args.length) {
+            fail(option + " needs a value\n" + usage());
+        }
+        return Objects.requireNonNull(args[i]);
+    }
+
+    private static void fail(String message) {
+        System.err.println("EsgmSimulator: " + message);
+        System.exit(2);
+    }
+
+    private static String usage() {
+        return "usage: EsgmSimulator [--host 127.0.0.1] [--port " + DEFAULT_PORT + "] [--speed 1.0 (0 = all at once)]\n"
+                + "       [--outcomes 10110010 (1 = liftable object)] [--seed 1] [--script FILE] [--write-script FILE]\n"
+                + "       [--naming-service corbaloc::127.0.0.1:2809/NameService] [--name ESGM] [--history N] [--loop]";
+    }
+}
