@@ -1,0 +1,102 @@
+package macs.ofai.learning.clustering;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.HashMap;
+import java.util.HashSet;
+import java.util.IdentityHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Random;
+import java.util.Set;
+
+import org.junit.jupiter.api.Test;
+
+import macs.ofai.learning.comparison.ComparatorDoubleArea;
+import macs.ofai.learning.comparison.ComparatorDoubleCorrelation;
+import macs.ofai.learning.data.GenericTrajectory;
+import macs.ofai.learning.data.Part;
+
+/** Single linkage: chains, numbering by first member, order independence, new trajectories. */
+class ThresholdClustererTest {
+
+    static GenericTrajectory<Double> constant(double v) {
+        return GenericTrajectory.ofDoubles("c", new long[] {0, 10, 20}, new double[] {v, v, v});
+    }
+
+    @Test
+    void chainsLinkAndNumberingFollowsFirstMember() {
+        // area distance of constants a, b: |a-b|/max(a,b). 1.0–1.1–1.21 chain at 0.095 < t=0.1;
+        // 1.0 vs 1.21 is 0.17 > t, linked only through 1.1. 5 is alone.
+        List<GenericTrajectory<Double>> ts = List.of(constant(5), constant(1.0), constant(1.21), constant(1.1));
+        ThresholdClusterer c = ThresholdClusterer.cluster("c", new ComparatorDoubleArea(), Part.COMPLETE, 0.1,
+                List.of("a", "b", "c", "d"), ts);
+        assertArrayEquals(new int[] {0, 1, 1, 1}, c.getLabels());
+        assertEquals(2, c.getNumberOfClusters());
+        assertEquals(1, c.cluster(constant(1.15)));
+        assertEquals(0, c.cluster(constant(5.2)));
+        assertEquals(Clusterer.UNKNOWN, c.cluster(constant(3)));
+        assertEquals(Clusterer.UNKNOWN, c.clusterOf("zz"));
+    }
+
+    /** The partition as sets of trajectory identities, whatever the numbering. */
+    static Set<Set<Object>> partition(List<GenericTrajectory<Double>> ts, int[] labels) {
+        Map<Integer, Set<Object>> m = new HashMap<>();
+        for (int i = 0; i < ts.size(); i++) {
+            m.computeIfAbsent(labels[i], k -> Collections.newSetFromMap(new IdentityHashMap<>())).add(ts.get(i));
+        }
+        return new HashSet<>(m.values());
+    }
+
+    @Test
+    void clusteringDoesNotDependOnInputOrder() {
+        Random r = new Random(7);
+        for (int trial = 0; trial < 40; trial++) {
+            List<GenericTrajectory<Double>> ts = new ArrayList<>();
+            for (int i = 0; i < 25; i++) {
+                double[] v = new double[32];
+                int kind = r.nextInt(4);
+                for (int k = 0; k < 32; k++) {
+                    v[k] = (1 + kind) * Math.sin(k * (0.2 + 0.05 * kind)) + 2 + 0.1 * r.nextGaussian();
+                }
+                long[] t = new long[32];
+                for (int k = 0; k < 32; k++) {
+                    t[k] = 5L * k;
+                }
+                ts.add(GenericTrajectory.ofDoubles("x", t, v));
+            }
+            for (var cmp : List.of(new ComparatorDoubleArea(), new ComparatorDoubleCorrelation())) {
+                int[] labels = ThresholdClusterer.singleLinkage(cmp.prepare(ts), 0.15);
+                Set<Set<Object>> expected = partition(ts, labels);
+                List<GenericTrajectory<Double>> shuffled = new ArrayList<>(ts);
+                Collections.shuffle(shuffled, r);
+                int[] again = ThresholdClusterer.singleLinkage(cmp.prepare(shuffled), 0.15);
+                assertEquals(expected, partition(shuffled, again), cmp.getName() + " trial " + trial);
+                // numbering by first member
+                int next = 0;
+                for (int l : again) {
+                    if (l == next) {
+                        next++;
+                    }
+                    org.junit.jupiter.api.Assertions.assertTrue(l < next);
+                }
+            }
+        }
+    }
+
+    @Test
+    void partSelectsThePhaseCompared() {
+        // pre phases differ, post phases are equal
+        GenericTrajectory<Double> a = GenericTrajectory.ofDoubles("x", new long[] {0, 10, 20, 30}, new double[] {9, 9, 1, 1});
+        GenericTrajectory<Double> b = GenericTrajectory.ofDoubles("x", new long[] {0, 10, 20, 30}, new double[] {0, 0, 1, 1});
+        a.setBeginOfApplication(20);
+        b.setBeginOfApplication(20);
+        var post = ThresholdClusterer.cluster("x", new ComparatorDoubleArea(), Part.POST, 0.1, List.of("a", "b"), List.of(a, b));
+        var pre = ThresholdClusterer.cluster("x", new ComparatorDoubleArea(), Part.PRE, 0.1, List.of("a", "b"), List.of(a, b));
+        assertEquals(1, post.getNumberOfClusters());
+        assertEquals(2, pre.getNumberOfClusters());
+    }
+}
