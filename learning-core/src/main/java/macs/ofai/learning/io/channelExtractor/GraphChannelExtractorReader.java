@@ -1,0 +1,73 @@
+package macs.ofai.learning.io.channelExtractor;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Set;
+import java.util.TreeSet;
+
+import macs.ofai.learning.channelExtraction.ChannelExtractor;
+import macs.ofai.learning.channelExtraction.GraphChannelExtractor;
+import macs.ofai.learning.clustering.ClusteringThresholds;
+import macs.ofai.learning.data.ApplicationSpace;
+import macs.ofai.learning.io.StorageException;
+import macs.ofai.learning.io.xml.XmlInput;
+
+/** Restores a {@link GraphChannelExtractor} written by {@link GraphChannelExtractorWriter}. */
+public final class GraphChannelExtractorReader implements ChannelExtractorReader {
+
+    @Override
+    public Set<Class<? extends ChannelExtractor>> getHandledClasses() {
+        return Set.of(GraphChannelExtractor.class);
+    }
+
+    @Override
+    public ChannelExtractor read(String className, XmlInput in, ApplicationSpace space) throws StorageException {
+        try {
+            in.requireChild("Type");
+            ChannelExtractor.Type type = ChannelExtractor.Type.parse(in.text(), "Type");
+            in.requireChild("CueMethod");
+            GraphChannelExtractor.CueMethod method = GraphChannelExtractor.CueMethod.parse(in.text(), "CueMethod");
+            in.requireChild("MinimumSupport");
+            int minimumSupport = in.intText();
+            in.requireChild("Thresholds");
+            ClusteringThresholds thresholds = ClusteringThresholds.defaults();
+            while (in.nextChild()) {
+                switch (in.name()) {
+                    case "Comparator" -> {
+                        String name = in.attribute("name");
+                        thresholds.forComparator(name, in.doubleText());
+                    }
+                    case "Channel" -> {
+                        String id = in.attribute("id");
+                        String comparator = in.attribute("comparator");
+                        thresholds.forChannel(id, comparator, in.doubleText());
+                    }
+                    default -> throw in.error("unexpected <" + in.name() + "> in <Thresholds>");
+                }
+            }
+            GraphChannelExtractor g = new GraphChannelExtractor(type, method, thresholds, minimumSupport);
+            List<Set<String>> channels = new ArrayList<>();
+            while (in.nextChild()) {
+                if (!in.name().equals("Partition")) {
+                    throw in.error("expected <Partition>, found <" + in.name() + ">");
+                }
+                int number = Integer.parseInt(in.attribute("number").strip());
+                if (number != channels.size()) {
+                    throw in.error("Partition number " + number + " where " + channels.size() + " was expected");
+                }
+                TreeSet<String> cs = new TreeSet<>();
+                while (in.nextChild()) {
+                    if (!in.name().equals("Channel")) {
+                        throw in.error("expected <Channel>, found <" + in.name() + ">");
+                    }
+                    cs.add(in.text());
+                }
+                channels.add(cs);
+            }
+            g.restore(channels);
+            return g;
+        } catch (IllegalArgumentException e) {
+            throw in.error(e.getMessage());
+        }
+    }
+}

@@ -1,0 +1,54 @@
+package macs.ofai.learning.io.channelExtractor;
+
+import java.io.IOException;
+import java.util.Map;
+import java.util.Set;
+
+import macs.ofai.learning.channelExtraction.ChannelExtractor;
+import macs.ofai.learning.channelExtraction.GraphChannelExtractor;
+import macs.ofai.learning.io.xml.XmlOutput;
+
+/**
+ * Stores a {@link GraphChannelExtractor}: its options and the relevant channels of each partition.
+ *
+ * <pre>{@code
+ * <ChannelExtractor class="macs.ofai.learning.channelExtraction.GraphChannelExtractor">
+ *   <Type>OUTCOME</Type> <CueMethod>PREDICTIVE</CueMethod> <MinimumSupport>2</MinimumSupport>
+ *   <Thresholds>…as for the GraphPartitioner…</Thresholds>
+ *   <Partition number="0"><Channel>Channel A</Channel><Channel>Index Channel</Channel></Partition>
+ * </ChannelExtractor>
+ * }</pre>
+ */
+public final class GraphChannelExtractorWriter implements ChannelExtractorWriter {
+
+    @Override
+    public Set<Class<? extends ChannelExtractor>> getHandledClasses() {
+        return Set.of(GraphChannelExtractor.class);
+    }
+
+    @Override
+    public void write(ChannelExtractor object, XmlOutput out) throws IOException {
+        GraphChannelExtractor g = (GraphChannelExtractor) object;
+        out.element("Type", g.getType().name());
+        out.element("CueMethod", g.getCueMethod().name());
+        out.element("MinimumSupport", g.getMinimumSupport());
+        out.start("Thresholds");
+        for (Map.Entry<String, Double> e : g.getThresholds().comparatorOverrides().entrySet()) {
+            out.start("Comparator").attribute("name", e.getKey()).text(Double.toString(e.getValue())).end();
+        }
+        for (Map.Entry<String, Map<String, Double>> ch : g.getThresholds().channelOverrides().entrySet()) {
+            for (Map.Entry<String, Double> e : ch.getValue().entrySet()) {
+                out.start("Channel").attribute("id", ch.getKey()).attribute("comparator", e.getKey())
+                        .text(Double.toString(e.getValue())).end();
+            }
+        }
+        out.end();
+        for (int p = 0; p < g.getNumberOfPartitions(); p++) {
+            out.start("Partition").attribute("number", Integer.toString(p));
+            for (String c : g.getRelevantChannels(p)) {
+                out.element("Channel", c);
+            }
+            out.end();
+        }
+    }
+}
