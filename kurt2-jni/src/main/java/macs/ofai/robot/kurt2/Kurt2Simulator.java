@@ -217,10 +217,11 @@ public final class Kurt2Simulator implements AutoCloseable {
         int[] adc = new int[16];
         for (int k = 0; k < IR_DIRECTIONS.length; k++) {
             double cm = (wallDistance(theta + IR_DIRECTIONS[k]) - HULL) * 100;
-            adc[Kurt2Channels.INFRARED_CHANNELS[k]] = cm >= 10 && cm <= 80 ? Kurt2Protocol.infraredRaw(cm) : 50;
+            // The conversion formula covers 3.4 cm (raw 800) to 53.4 cm (raw 100); beyond it the raw value is invalid.
+            adc[Kurt2Channels.INFRARED_CHANNELS[k]] = cm >= 3.5 && cm <= 53 ? Kurt2Protocol.infraredRaw(cm) : 50;
         }
         double usCm = (wallDistance(theta) - HULL) * 100;
-        adc[Kurt2Channels.ULTRASOUND_CHANNEL] = usCm >= 10 && usCm <= 100 ? Kurt2Protocol.ultrasoundRaw(usCm) : 0;
+        adc[Kurt2Channels.ULTRASOUND_CHANNEL] = usCm >= 23 && usCm <= 122 ? Kurt2Protocol.ultrasoundRaw(usCm) : 0;
         adc[10] = 32768 >> 4;
         adc[11] = 32768 >> 4;
         adc[12] = (int) Math.round(150 + 900 * Math.abs(left));
