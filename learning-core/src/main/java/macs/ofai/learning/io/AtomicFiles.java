@@ -128,15 +128,12 @@ public final class AtomicFiles {
     }
 
     /**
-     * A fresh name next to {@code target}: {@code .<target name>.<kind>-<random>}, which no
-     * encoded ID can be (see {@link FolderNames}).
+     * A fresh name next to {@code target}: {@code .<target name>.<kind>-<16 hex digits>}, which
+     * no encoded ID can be (see {@link FolderNames}).
      */
     public static Path temporarySibling(Path target, String kind) {
         String name = target.getFileName().toString();
-        if (name.length() > 180) {
-            name = name.substring(0, 180);
-        }
-        String r = Long.toHexString(ThreadLocalRandom.current().nextLong() & Long.MAX_VALUE);
+        String r = String.format("%016x", ThreadLocalRandom.current().nextLong());
         return target.resolveSibling("." + name + "." + kind + "-" + r);
     }
 

@@ -24,8 +24,12 @@ import java.util.Set;
  * two hex digits or bytes that are not UTF-8.
  */
 public final class FolderNames {
-    /** The longest name, in UTF-8 bytes, that common file systems (ext4, XFS, NTFS) accept. */
-    public static final int MAX_NAME_BYTES = 255;
+    /**
+     * The longest encoded name, in UTF-8 bytes. File systems (ext4, XFS, NTFS) accept 255; the
+     * rest is kept free for the writers' temporary names ({@code .<name>.new-<16 hex digits>},
+     * {@code .<name>.xml.tmp-…}), which must hold the whole name to allow recovery after a crash.
+     */
+    public static final int MAX_NAME_BYTES = 200;
 
     private static final char[] HEX = "0123456789ABCDEF".toCharArray();
 

@@ -1,0 +1,98 @@
+package macs.ofai.learning.io;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.concurrent.atomic.AtomicInteger;
+
+/**
+ * Runs storage work on many items with a few threads: the reading of thousands of TrajectorySets is
+ * CPU-bound parsing, their writing waits on the device (forcing files), so both gain from threads.
+ * Results keep the items' order; of several failures the one of the first item is thrown, so
+ * errors are deterministic.
+ */
+public final class ParallelIO {
+    private ParallelIO() {
+    }
+
+    /** Work on one item that may fail with an I/O error. */
+    @FunctionalInterface
+    public interface Task<A, B> {
+        B apply(A item) throws IOException;
+    }
+
+    /** The number of threads for CPU-bound reading: the available processors. */
+    public static int readThreads() {
+        return Math.max(1, Runtime.getRuntime().availableProcessors());
+    }
+
+    /** The number of threads for writing that forces files: twice the processors, at least 4. */
+    public static int writeThreads() {
+        return Math.max(4, 2 * Runtime.getRuntime().availableProcessors());
+    }
+
+    /**
+     * {@code task} applied to every item, in the items' order, with up to {@code threads} threads.
+     *
+     * @throws IOException the failure of the first failing item (the others are cancelled)
+     */
+    public static <A, B> List<B> map(List<A> items, Task<A, B> task, int threads) throws IOException {
+        int n = items.size();
+        List<B> out = new ArrayList<>(n);
+        if (n <= 1 || threads <= 1) {
+            for (A a : items) {
+                out.add(task.apply(a));
+            }
+            return out;
+        }
+        AtomicInteger counter = new AtomicInteger();
+        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, n), r -> {
+            Thread t = new Thread(r, "macs-storage-" + counter.incrementAndGet());
+            t.setDaemon(true);
+            return t;
+        });
+        try {
+            List<Future<B>> futures = new ArrayList<>(n);
+            for (A a : items) {
+                futures.add(pool.submit(() -> {
+                    try {
+                        return task.apply(a);
+                    } catch (IOException e) {
+                        throw new UncheckedIOException(e);
+                    }
+                }));
+            }
+            for (Future<B> f : futures) {
+                try {
+                    out.add(f.get());
+                } catch (ExecutionException e) {
+                    futures.forEach(x -> x.cancel(false));
+                    Throwable c = e.getCause();
+                    if (c instanceof UncheckedIOException u) {
+                        throw u.getCause();
+                    }
+                    if (c instanceof RuntimeException r) {
+                        throw r;
+                    }
+                    if (c instanceof Error err) {
+                        throw err;
+                    }
+                    throw new IOException(c);
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                    futures.forEach(x -> x.cancel(true));
+                    throw new java.io.InterruptedIOException("interrupted while storing");
+                }
+            }
+            return out;
+        } finally {
+            // Waits for tasks still running, so a caller cleaning up after a failure races no one.
+            pool.close();
+        }
+    }
+}

@@ -1,0 +1,214 @@
+package macs.ofai.learning.io.applicationSpace;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.LinkOption;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.TreeMap;
+
+import macs.ofai.learning.data.ApplicationSpace;
+import macs.ofai.learning.data.GenericTrajectory;
+import macs.ofai.learning.data.TrajectoryDataException;
+import macs.ofai.learning.data.TrajectorySet;
+import macs.ofai.learning.io.FolderNames;
+import macs.ofai.learning.io.MediaType;
+import macs.ofai.learning.io.ParallelIO;
+import macs.ofai.learning.io.StorageException;
+import macs.ofai.learning.io.channelExtractor.ChannelExtractorStorage;
+import macs.ofai.learning.io.eventCharacteriser.EventCharacteriserStorage;
+import macs.ofai.learning.io.partitioner.PartitionerStorage;
+import macs.ofai.learning.io.trajectory.GenericTrajectoryXMLFileReader;
+
+/**
+ * Reads an ApplicationSpace folder written by {@link ApplicationSpaceFileWriter} (layout in the
+ * {@linkplain macs.ofai.learning.io.applicationSpace package description}): first every
+ * TrajectorySet (several threads), then the Partitioners, ChannelExtractors and
+ * EventCharacterisers with the space as context.
+ *
+ * <p>The space's ID is the decoded folder name, a set's ID its decoded folder name, a trajectory's
+ * ID the {@code Id} in its file. Hidden names (a leading dot) are the writers' working folders and
+ * are skipped — except a set renamed aside by a writer that died while replacing it, which is read
+ * in place of the missing set; plain files beside the set folders are ignored. Every fault is a
+ * {@link StorageException} naming the folder or file (and line): a missing folder, a trajectory
+ * folder without {@code trajectory.xml}, a name that is not a valid encoding, trajectories of a set
+ * that disagree on the application, and whatever the trajectory and object readers refuse.
+ *
+ * <p>Thread-safe.
+ */
+public final class ApplicationSpaceFileReader implements ApplicationSpaceReader {
+    private final GenericTrajectoryXMLFileReader trajectories;
+
+    public ApplicationSpaceFileReader() {
+        this(new GenericTrajectoryXMLFileReader());
+    }
+
+    /** A reader using {@code trajectories} (e.g. one over a custom DataTypeRegistry). */
+    public ApplicationSpaceFileReader(GenericTrajectoryXMLFileReader trajectories) {
+        this.trajectories = Objects.requireNonNull(trajectories, "trajectories");
+    }
+
+    @Override
+    public String getMediaType() {
+        return MediaType.FILESYSTEM;
+    }
+
+    @Override
+    public ApplicationSpace read(String location) throws StorageException {
+        return read(Path.of(location));
+    }
+
+    /**
+     * Reads the space in {@code folder}, whose decoded name is its ID.
+     *
+     * @throws StorageException where the folder is missing, or anything in it is malformed
+     */
+    public ApplicationSpace read(Path folder) throws StorageException {
+        Path name = folder.toAbsolutePath().normalize().getFileName();
+        if (name == null) {
+            throw new StorageException(folder, "is not an ApplicationSpace folder");
+        }
+        return read(folder, decode(name.toString(), folder));
+    }
+
+    /**
+     * Reads the space in {@code folder} under the ID {@code spaceID}.
+     *
+     * @throws StorageException where the folder is missing, or anything in it is malformed
+     */
+    public ApplicationSpace read(Path folder, String spaceID) throws StorageException {
+        requireFolder(folder, "ApplicationSpace '" + spaceID + "'");
+        Map<String, Path> setFolders = new TreeMap<>();
+        Map<String, Path> aside = new TreeMap<>();
+        for (Path p : list(folder)) {
+            String name = p.getFileName().toString();
+            if (!Files.isDirectory(p) || SpaceLayout.isReserved(name)) {
+                continue;
+            }
+            if (FolderNames.isInternal(name)) {
+                String target = SpaceLayout.asideTarget(name);
+                if (target != null) {
+                    aside.putIfAbsent(target, p);
+                }
+                continue;
+            }
+            setFolders.put(name, p);
+        }
+        aside.forEach((target, p) -> {
+            if (!Files.exists(folder.resolve(target), LinkOption.NOFOLLOW_LINKS)) {
+                setFolders.put(target, p);
+            }
+        });
+        List<Map.Entry<String, Path>> entries = new ArrayList<>(setFolders.entrySet());
+        List<TrajectorySet> sets;
+        try {
+            sets = ParallelIO.map(entries, e -> readTrajectorySet(e.getValue(), decode(e.getKey(), e.getValue())),
+                    ParallelIO.readThreads());
+        } catch (StorageException e) {
+            throw e;
+        } catch (IOException e) {
+            throw new StorageException(folder, e.toString(), e);
+        }
+        ApplicationSpace space = new ApplicationSpace(spaceID);
+        for (TrajectorySet s : sets) {
+            if (space.getTrajectorySet(s.getID()) != null) {
+                throw new StorageException(folder, "TrajectorySet '" + s.getID() + "' is stored twice");
+            }
+            space.addTrajectorySet(s);
+        }
+        readObjects(folder.resolve(SpaceLayout.PARTITIONERS), space, Kind.PARTITIONER);
+        readObjects(folder.resolve(SpaceLayout.CHANNEL_EXTRACTORS), space, Kind.CHANNEL_EXTRACTOR);
+        readObjects(folder.resolve(SpaceLayout.EVENT_CHARACTERISERS), space, Kind.EVENT_CHARACTERISER);
+        return space;
+    }
+
+    private enum Kind { PARTITIONER, CHANNEL_EXTRACTOR, EVENT_CHARACTERISER }
+
+    private static void readObjects(Path dir, ApplicationSpace space, Kind kind) throws StorageException {
+        if (!Files.isDirectory(dir)) {
+            return;
+        }
+        for (Path p : list(dir)) {
+            String fileName = p.getFileName().toString();
+            if (!Files.isRegularFile(p)) {
+                continue;
+            }
+            String name;
+            try {
+                name = SpaceLayout.objectName(fileName);
+            } catch (IllegalArgumentException e) {
+                throw new StorageException(p, e.getMessage(), e);
+            }
+            if (name == null) {
+                continue;
+            }
+            switch (kind) {
+                case PARTITIONER -> space.addPartitioner(name, PartitionerStorage.FORMAT.read(p, space));
+                case CHANNEL_EXTRACTOR -> space.addChannelExtractor(name, ChannelExtractorStorage.FORMAT.read(p, space));
+                case EVENT_CHARACTERISER -> space.addEventCharacteriser(name,
+                        EventCharacteriserStorage.FORMAT.read(p, space));
+            }
+        }
+    }
+
+    /**
+     * Reads the TrajectorySet in {@code folder}: one trajectory per (non-hidden) sub-folder.
+     *
+     * @throws StorageException where a trajectory folder lacks its file, a file is malformed, two
+     *                          files hold the same ID, or the trajectories disagree on the application
+     */
+    public TrajectorySet readTrajectorySet(Path folder, String setID) throws StorageException {
+        requireFolder(folder, "TrajectorySet '" + setID + "'");
+        TrajectorySet set = new TrajectorySet(setID);
+        for (Path p : list(folder)) {
+            String name = p.getFileName().toString();
+            if (FolderNames.isInternal(name) || !Files.isDirectory(p)) {
+                continue;
+            }
+            Path file = p.resolve(SpaceLayout.TRAJECTORY_FILE);
+            if (!Files.isRegularFile(file)) {
+                throw new StorageException(file, "missing: trajectory folder '" + name + "' of TrajectorySet '"
+                        + setID + "' holds no " + SpaceLayout.TRAJECTORY_FILE);
+            }
+            GenericTrajectory<?> t = trajectories.readFile(file);
+            if (set.getTrajectory(t.getID()) != null) {
+                throw new StorageException(file, "trajectory '" + t.getID() + "' is stored twice in TrajectorySet '"
+                        + setID + "'");
+            }
+            try {
+                set.add(t);
+            } catch (TrajectoryDataException e) {
+                throw new StorageException(file, e.getMessage(), e);
+            }
+        }
+        return set;
+    }
+
+    private static void requireFolder(Path folder, String what) throws StorageException {
+        if (!Files.isDirectory(folder)) {
+            throw new StorageException(folder, Files.exists(folder) ? "is not a folder (" + what + ")"
+                    : "folder of " + what + " does not exist");
+        }
+    }
+
+    static String decode(String name, Path where) throws StorageException {
+        try {
+            return FolderNames.decode(name);
+        } catch (IllegalArgumentException e) {
+            throw new StorageException(where, e.getMessage(), e);
+        }
+    }
+
+    private static List<Path> list(Path dir) throws StorageException {
+        try {
+            return ApplicationSpaceFileWriter.list(dir);
+        } catch (StorageException e) {
+            throw e;
+        } catch (IOException e) {
+            throw new StorageException(dir, "cannot list folder: " + e, e);
+        }
+    }
+}

@@ -1,0 +1,35 @@
+/**
+ * Storing and reading ApplicationSpaces (spec 2.2.4, 2.3; DESIGN.md section 3): the interfaces
+ * {@link macs.ofai.learning.io.applicationSpace.ApplicationSpaceWriter} and
+ * {@link macs.ofai.learning.io.applicationSpace.ApplicationSpaceReader}, their factories, and the
+ * file-system implementations {@code ApplicationSpaceFileWriter} / {@code ApplicationSpaceFileReader}.
+ *
+ * <p><b>Layout</b> ({@link macs.ofai.learning.io.applicationSpace.SpaceLayout}):
+ * <pre>
+ * &lt;ApplicationSpace folder&gt;/&lt;TrajectorySet ID&gt;/&lt;GenericTrajectory ID&gt;/trajectory.xml
+ * &lt;ApplicationSpace folder&gt;/partitioners/&lt;name&gt;.xml
+ * &lt;ApplicationSpace folder&gt;/channelExtractors/&lt;name&gt;.xml
+ * &lt;ApplicationSpace folder&gt;/eventCharacterisers/&lt;name&gt;.xml
+ * </pre>
+ * Every ID and name is a folder or file name through {@link macs.ofai.learning.io.FolderNames}
+ * (unsafe characters percent-encoded, nothing can escape its folder). The reserved folders cannot
+ * collide with a TrajectorySet: a set whose ID equals {@code partitioners},
+ * {@code channelExtractors} or {@code eventCharacterisers} (ignoring case) is stored with its first
+ * letter encoded ({@code %70artitioners}) and reads back under its own ID. Names starting with a
+ * dot are the writers' own and never an ID. A TrajectorySet's begin and end of application are
+ * those of its trajectories. Derived objects are read after the TrajectorySets, with the
+ * ApplicationSpace as context.
+ *
+ * <p><b>Crash safety.</b> A TrajectorySet is written complete into a hidden folder
+ * {@code .<set>.new-<random>} beside its final place (each file and folder forced to the device),
+ * then renamed into place in one atomic step; so a set folder is either absent or complete.
+ * Replacing a stored set renames the old folder aside to {@code .<set>.old-<random>} first, renames
+ * the new one in, then deletes the old; should the process die between the two renames, readers
+ * read the aside folder in its place (the previous complete version) and the next writer puts it
+ * back. Sets to be removed are renamed to {@code .<set>.del-<random>} before being deleted, so a
+ * half-deleted set is never visible. Derived-object files are replaced atomically. Writing a whole
+ * space first stages every new set and file, and only when all are written renames them in; a
+ * failure while staging removes the staged files and leaves what was stored untouched. One process
+ * at a time may write a given folder.
+ */
+package macs.ofai.learning.io.applicationSpace;

@@ -1,0 +1,114 @@
+package macs.ofai.learning.io.applicationSpacesModule;
+
+import java.io.IOException;
+import java.nio.file.DirectoryStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+
+import macs.ofai.learning.data.ApplicationSpace;
+import macs.ofai.learning.data.ApplicationSpacesModule;
+import macs.ofai.learning.io.FolderNames;
+import macs.ofai.learning.io.MediaType;
+import macs.ofai.learning.io.StorageException;
+import macs.ofai.learning.io.applicationSpace.ApplicationSpaceFileReader;
+import macs.ofai.learning.io.applicationSpace.SpaceLayout;
+import macs.ofai.learning.io.trajectory.GenericTrajectoryXMLFileReader;
+
+/**
+ * Reads a module folder written by {@link ApplicationSpacesModuleFileWriter} — whole or
+ * incrementally, also after a crash of the writer (see the
+ * {@linkplain macs.ofai.learning.io.applicationSpacesModule package description}) — or laid out
+ * by hand in the same way (the demo module). Every non-hidden sub-folder is an ApplicationSpace
+ * whose ID is the decoded folder name; the module's ID is the folder's name.
+ *
+ * <p>Thread-safe.
+ */
+public final class ApplicationSpacesModuleFileReader implements ApplicationSpacesModuleReader {
+    private final ApplicationSpaceFileReader spaces;
+
+    public ApplicationSpacesModuleFileReader() {
+        this(new GenericTrajectoryXMLFileReader());
+    }
+
+    /** A reader using {@code trajectories} (e.g. over a custom DataTypeRegistry). */
+    public ApplicationSpacesModuleFileReader(GenericTrajectoryXMLFileReader trajectories) {
+        this.spaces = new ApplicationSpaceFileReader(Objects.requireNonNull(trajectories));
+    }
+
+    @Override
+    public String getMediaType() {
+        return MediaType.FILESYSTEM;
+    }
+
+    @Override
+    public ApplicationSpacesModule read(String location) throws StorageException {
+        return read(Path.of(location));
+    }
+
+    /**
+     * Reads the module in {@code folder}.
+     *
+     * @throws StorageException where the folder is missing, or anything in it is malformed
+     */
+    public ApplicationSpacesModule read(Path folder) throws StorageException {
+        requireFolder(folder);
+        Path n = folder.toAbsolutePath().normalize().getFileName();
+        ApplicationSpacesModule module = new ApplicationSpacesModule(n == null ? folder.toString() : n.toString());
+        List<Path> entries = new ArrayList<>();
+        try (DirectoryStream<Path> ds = Files.newDirectoryStream(folder)) {
+            ds.forEach(entries::add);
+        } catch (IOException e) {
+            throw new StorageException(folder, "cannot list folder: " + e, e);
+        }
+        entries.sort(null);
+        for (Path p : entries) {
+            String name = p.getFileName().toString();
+            if (FolderNames.isInternal(name) || !Files.isDirectory(p)) {
+                continue;
+            }
+            String id;
+            try {
+                id = FolderNames.decode(name);
+            } catch (IllegalArgumentException e) {
+                throw new StorageException(p, e.getMessage(), e);
+            }
+            module.addApplicationSpace(spaces.read(p, id));
+        }
+        return module;
+    }
+
+    @Override
+    public ApplicationSpace readApplicationSpace(String spaceID, String location) throws StorageException {
+        return readApplicationSpace(spaceID, Path.of(location));
+    }
+
+    /**
+     * Reads ApplicationSpace {@code spaceID} of the module in {@code folder}.
+     *
+     * @throws StorageException where the module folder or the space is missing, or anything is malformed
+     */
+    public ApplicationSpace readApplicationSpace(String spaceID, Path folder) throws StorageException {
+        requireFolder(folder);
+        String name;
+        try {
+            name = SpaceLayout.spaceFolder(spaceID);
+        } catch (IllegalArgumentException e) {
+            throw new StorageException(folder, "ApplicationSpace: " + e.getMessage(), e);
+        }
+        Path p = folder.resolve(name);
+        if (!Files.isDirectory(p)) {
+            throw new StorageException(p, "ApplicationSpace '" + spaceID + "' does not exist in module folder " + folder);
+        }
+        return spaces.read(p, spaceID);
+    }
+
+    private static void requireFolder(Path folder) throws StorageException {
+        if (!Files.isDirectory(folder)) {
+            throw new StorageException(folder, Files.exists(folder) ? "is not a folder (ApplicationSpacesModule)"
+                    : "ApplicationSpacesModule folder does not exist");
+        }
+    }
+}
