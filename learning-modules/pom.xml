@@ -27,6 +27,19 @@
   </dependencies>
 
   <build>
+    <resources>
+      <resource>
+        <directory>src/main/resources</directory>
+      </resource>
+      <!-- the LAModule DTD (annex A.2) is packaged beside the reader so that it never has to be fetched -->
+      <resource>
+        <directory>${project.basedir}/../dtd</directory>
+        <targetPath>macs/ofai/learning/modules/management</targetPath>
+        <includes>
+          <include>moduleConfig.dtd</include>
+        </includes>
+      </resource>
+    </resources>
     <plugins>
       <!-- Copies the runtime class path to target/lib so that bin/ launchers need no hand-typed
            class path. -->

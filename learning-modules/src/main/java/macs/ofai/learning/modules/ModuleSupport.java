@@ -1,0 +1,64 @@
+package macs.ofai.learning.modules;
+
+import java.rmi.RemoteException;
+
+import macs.ofai.learning.data.ApplicationSpace;
+import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
+import macs.ofai.tools.ParameterProvider;
+
+/** What the learning modules share: their ID and fetching a space. */
+final class ModuleSupport {
+
+    private ModuleSupport() {
+    }
+
+    /** The module's ID: the LAModule ID, or parameter ID where the provider has no LAModule. */
+    static String moduleID(ParameterProvider p, String fallback) {
+        String id = p.getModuleID();
+        if (id == null || id.isBlank()) {
+            id = p.getOptionalString("ModuleID").orElse(fallback);
+        }
+        return id;
+    }
+
+    /**
+     * The space {@code spaceID} from {@code appModule}.
+     *
+     * @throws IllegalArgumentException if there is none
+     */
+    static ApplicationSpace space(ApplicationSpacesModuleInterface appModule, String spaceID) throws RemoteException {
+        if (appModule == null) {
+            throw new IllegalArgumentException("no ApplicationSpacesModuleInterface given");
+        }
+        ApplicationSpace s = appModule.getApplicationSpace(spaceID);
+        if (s == null) {
+            throw new IllegalArgumentException("ApplicationSpacesModule '" + appModule.getID()
+                    + "' has no ApplicationSpace '" + spaceID + "'");
+        }
+        return s;
+    }
+
+    /**
+     * The name of the Partitioner of {@code space} to use: {@code configured} where given, else the
+     * only one the space holds.
+     *
+     * @throws IllegalArgumentException if there is none, or several and none configured, or the
+     *         configured one is missing
+     */
+    static String partitionerName(ApplicationSpace space, String configured) {
+        if (configured != null) {
+            if (space.getPartitioner(configured) == null) {
+                throw new IllegalArgumentException("ApplicationSpace '" + space.getID() + "' has no Partitioner '"
+                        + configured + "' (it has " + space.getPartitioners().keySet() + ")");
+            }
+            return configured;
+        }
+        var names = space.getPartitioners().keySet();
+        if (names.size() != 1) {
+            throw new IllegalArgumentException("ApplicationSpace '" + space.getID() + "' has "
+                    + (names.isEmpty() ? "no Partitioner: partition it first"
+                            : "several Partitioners " + names + ": say which with parameter Partitioner"));
+        }
+        return names.iterator().next();
+    }
+}

@@ -1,0 +1,108 @@
+package macs.ofai.learning.modules;
+
+import java.rmi.RemoteException;
+
+import macs.ofai.learning.data.ApplicationSpace;
+import macs.ofai.learning.data.Part;
+import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
+import macs.ofai.learning.modules.rmi.PartitioningModuleInterface;
+import macs.ofai.learning.partitioning.Partitioner;
+import macs.ofai.tools.AdmittedClasses;
+import macs.ofai.tools.ParameterProvider;
+import macs.ofai.tools.ParameterSchema;
+import macs.ofai.tools.ParameterSchema.Kind;
+
+/**
+ * The Partitioning Module (spec 3.3.2): learns a Partitioner of the configured class on an
+ * ApplicationSpace it requests from an ApplicationSpacesModule, and stores it back there under
+ * this module's ID.
+ *
+ * <p>Parameters: {@code Part} (PRE, POST, DURING or COMPLETE) and {@code Partitioner} (the class,
+ * e.g. {@code macs.ofai.learning.partitioning.GraphPartitioner}; it is created through its
+ * {@code (Part)} constructor, or its no-argument one whose {@code getPart()} must then agree).
+ *
+ * <p>{@link #main} is the spec 5.4 command {@code java macs.ofai.learning.modules.PartitioningModule
+ * <ApplicationSpacesModule location> <ApplicationSpace ID>}; it runs
+ * {@code macs.ofai.learning.partitioning.PartitioningJob}.
+ */
+public class PartitioningModule implements PartitioningModuleInterface {
+
+    /** The accepted parameters. */
+    public static final ParameterSchema PARAMETERS = new ParameterSchema()
+            .choice("Part", true, "the phase of the trajectories used", "PRE", "POST", "DURING", "COMPLETE")
+            .required("Partitioner", Kind.CLASS_NAME, "the Partitioner class");
+
+    private final String id;
+    private final Part part;
+    private final Class<? extends Partitioner> partitionerClass;
+    private final ParameterProvider parameters;
+
+    /** @throws macs.ofai.tools.ParameterException naming the parameter at fault */
+    public PartitioningModule(ParameterProvider p) {
+        PARAMETERS.check(p);
+        this.parameters = p;
+        this.id = ModuleSupport.moduleID(p, "PartitioningModule");
+        this.part = Part.parse(p.getString("Part"), "Part");
+        this.partitionerClass = AdmittedClasses.load(p.getString("Partitioner"), Partitioner.class, p, "Partitioner");
+        Partitioner probe = newPartitioner(); // fails now, not at the first partitioning
+        if (probe.getPart() != part) {
+            throw p.error("Partitioner", partitionerClass.getName() + " works on part " + probe.getPart()
+                    + " and has no (Part) constructor to make it work on " + part);
+        }
+    }
+
+    private Partitioner newPartitioner() {
+        return AdmittedClasses.instantiate(partitionerClass, Part.class, part, parameters, "Partitioner");
+    }
+
+    @Override
+    public String getID() {
+        return id;
+    }
+
+    @Override
+    public Part getPart() {
+        return part;
+    }
+
+    /** The Partitioner class this module makes. */
+    public Class<? extends Partitioner> getPartitionerClass() {
+        return partitionerClass;
+    }
+
+    @Override
+    public Partitioner partition(ApplicationSpacesModuleInterface appModule, String applicationSpaceID)
+            throws RemoteException {
+        ApplicationSpace space = ModuleSupport.space(appModule, applicationSpaceID);
+        Partitioner p = newPartitioner();
+        p.partition(space);
+        appModule.addPartitioner(applicationSpaceID, id, p);
+        return p;
+    }
+
+    /**
+     * The spec 5.4 command: partitions ApplicationSpace {@code args[1]} of the ApplicationSpacesModule
+     * stored at {@code args[0]}, writing the result files into the working directory and the module
+     * with the new Partitioner to {@code <location>_new}.
+     */
+    public static void main(String[] args) throws Exception {
+        macs.ofai.tools.SerialFilter.install();
+        Class<?> job;
+        try {
+            job = Class.forName("macs.ofai.learning.partitioning.PartitioningJob");
+        } catch (ClassNotFoundException e) {
+            System.err.println("PartitioningModule: macs.ofai.learning.partitioning.PartitioningJob is not on the"
+                    + " class path");
+            System.exit(3);
+            return;
+        }
+        try {
+            job.getMethod("main", String[].class).invoke(null, (Object) args);
+        } catch (java.lang.reflect.InvocationTargetException e) {
+            if (e.getCause() instanceof Exception x) {
+                throw x;
+            }
+            throw e;
+        }
+    }
+}

@@ -1,0 +1,163 @@
+package macs.ofai.learning.modules.learningcontrol;
+
+import java.rmi.NotBoundException;
+import java.rmi.RemoteException;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeMap;
+import java.util.TreeSet;
+import java.util.concurrent.ConcurrentHashMap;
+
+import macs.ofai.learning.channelExtraction.ChannelExtractor;
+import macs.ofai.learning.characterisation.EventCharacteriser;
+import macs.ofai.learning.data.ApplicationSpace;
+import macs.ofai.learning.modules.management.RmiEndpoints;
+import macs.ofai.learning.modules.repository.AffordanceEvent;
+import macs.ofai.learning.modules.repository.AffordanceRelation;
+import macs.ofai.learning.modules.repository.BehaviourAffordances;
+import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterface;
+import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
+import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
+import macs.ofai.learning.modules.rmi.DataSupplyControlModule;
+import macs.ofai.learning.partitioning.Partitioner;
+import macs.ofai.tools.ParameterProvider;
+import macs.ofai.tools.ParameterSchema;
+
+/**
+ * Pushes what was learned into the Affordance Representation Repository (spec 3.1, 4.2): every
+ * {@code UpdateInterval} seconds it compares, per space, the revisions of the followed Partitioner
+ * ({@code Partitioner}, default the only one), the ChannelExtractors and the EventCharacterisers
+ * with those last transferred, and where any changed it transfers the space's affordances to the
+ * repository at {@code AffordanceRepresentationRepositoryInterface}, replacing the behaviour's
+ * entry there.
+ *
+ * <p>The affordances of behaviour B with Partitioner P of n partitions ({@link #affordancesOf}):
+ * for each partition k an OUTCOME event on the channels the OUTCOME ChannelExtractors found
+ * relevant for k (P's own relevant channels where there is no OUTCOME extractor), a CUE event on
+ * the channels the CUE ChannelExtractors found for k (none where they found none), and the
+ * relation (cue, B, outcome) with the partition's number of TrajectorySets as support. An event
+ * names the EventCharacterisers made from the extractors of its kind (the EventCharacterisation
+ * module names them {@code <module>-<extractor>}), or every characteriser of the space where that
+ * naming is not followed.
+ */
+public class DataSupplyControl extends PollingControlModule implements DataSupplyControlModule {
+
+    /** The accepted parameters. */
+    public static final ParameterSchema PARAMETERS = baseSchema()
+            .required("AffordanceRepresentationRepositoryInterface", ParameterSchema.Kind.MODULE_URL,
+                    "the repository to write to")
+            .optional("Partitioner", ParameterSchema.Kind.STRING, "the name of the Partitioner to follow");
+
+    private final RmiEndpoints.ModuleURL repositoryURL;
+    private final String partitioner;
+    private final Map<String, String> transferred = new ConcurrentHashMap<>();
+
+    public DataSupplyControl(ParameterProvider p) {
+        super(p, PARAMETERS, "DataSupplyControlModule");
+        this.repositoryURL = url(p, "AffordanceRepresentationRepositoryInterface");
+        this.partitioner = p.getOptionalString("Partitioner").orElse(null);
+        startChecking();
+    }
+
+    @Override
+    protected Set<String> check() throws RemoteException, NotBoundException {
+        ApplicationSpacesModuleInterface asm = appModule();
+        Set<String> acted = new TreeSet<>();
+        for (String spaceID : asm.getApplicationSpaceIDs()) {
+            ApplicationSpaceStatus status = asm.getStatus(spaceID);
+            if (status == null) {
+                continue;
+            }
+            String name = partitionerToFollow(status.partitioners(), partitioner);
+            if (name == null) {
+                continue;
+            }
+            String fingerprint = name + "#" + status.partitioners().get(name) + new TreeMap<>(status.channelExtractors())
+                    + new TreeMap<>(status.eventCharacterisers());
+            if (fingerprint.equals(transferred.get(spaceID))) {
+                continue;
+            }
+            try {
+                ApplicationSpace space = asm.getApplicationSpace(spaceID);
+                if (space == null || space.getPartitioner(name) == null) {
+                    continue;
+                }
+                BehaviourAffordances a = affordancesOf(space, name, asm.getID());
+                lookup(repositoryURL, AffordanceRepresentationRepositoryInterface.class).putBehaviourAffordances(a);
+                transferred.put(spaceID, fingerprint);
+                invoked();
+                acted.add(spaceID);
+            } catch (RemoteException | NotBoundException | RuntimeException e) {
+                failed("transferring '" + spaceID + "'", e);
+            }
+        }
+        return acted;
+    }
+
+    @Override
+    public Set<String> checkNow() {
+        return checkNowInternal();
+    }
+
+    /** The affordances of {@code space} as learned by its Partitioner {@code partitionerName}. */
+    public static BehaviourAffordances affordancesOf(ApplicationSpace space, String partitionerName,
+            String appModuleID) {
+        String b = space.getID();
+        Partitioner p = space.getPartitioner(partitionerName);
+        Map<String, ChannelExtractor> outcome = new TreeMap<>();
+        Map<String, ChannelExtractor> cue = new TreeMap<>();
+        space.getChannelExtractors().forEach((n, e) -> (e.getType() == ChannelExtractor.Type.CUE ? cue : outcome).put(n, e));
+        Map<String, EventCharacteriser> characterisers = new TreeMap<>(space.getEventCharacterisers());
+        List<String> outcomeChars = characterisersOf(characterisers, outcome.keySet());
+        List<String> cueChars = characterisersOf(characterisers, cue.keySet());
+        List<AffordanceEvent> events = new ArrayList<>();
+        List<AffordanceRelation> relations = new ArrayList<>();
+        for (int k = 0; k < p.getNumberOfPartitions(); k++) {
+            int support = p.getMembers(k).size();
+            Set<String> outChannels = outcome.isEmpty() ? new TreeSet<>(p.getRelevantChannels(k)) : channels(outcome, k);
+            AffordanceEvent o = new AffordanceEvent(AffordanceEvent.idOf(b, partitionerName, k, AffordanceEvent.Kind.OUTCOME),
+                    AffordanceEvent.Kind.OUTCOME, b, partitionerName, k, AffordanceEvent.sorted(outChannels), support,
+                    outcomeChars);
+            events.add(o);
+            Set<String> cueChannels = channels(cue, k);
+            String cueID = null;
+            if (!cueChannels.isEmpty()) {
+                AffordanceEvent c = new AffordanceEvent(AffordanceEvent.idOf(b, partitionerName, k, AffordanceEvent.Kind.CUE),
+                        AffordanceEvent.Kind.CUE, b, partitionerName, k, AffordanceEvent.sorted(cueChannels), support,
+                        cueChars);
+                events.add(c);
+                cueID = c.id();
+            }
+            relations.add(new AffordanceRelation(cueID, b, o.id(), support));
+        }
+        return new BehaviourAffordances(b, appModuleID, partitionerName, System.currentTimeMillis(), space.size(),
+                events, relations, characterisers);
+    }
+
+    private static Set<String> channels(Map<String, ChannelExtractor> extractors, int k) {
+        Set<String> out = new TreeSet<>();
+        for (ChannelExtractor e : extractors.values()) {
+            if (k < e.getNumberOfPartitions()) {
+                out.addAll(e.getRelevantChannels(k));
+            }
+        }
+        return out;
+    }
+
+    /** The characterisers named {@code <module>-<extractor>} for these extractors; all where none is. */
+    private static List<String> characterisersOf(Map<String, EventCharacteriser> all, Set<String> extractors) {
+        List<String> out = new ArrayList<>();
+        for (String n : all.keySet()) {
+            for (String e : extractors) {
+                if (n.endsWith("-" + e)) {
+                    out.add(n);
+                    break;
+                }
+            }
+        }
+        boolean anyNamed = all.keySet().stream().anyMatch(n -> n.contains("-"));
+        return out.isEmpty() && !anyNamed ? new ArrayList<>(all.keySet()) : out;
+    }
+}

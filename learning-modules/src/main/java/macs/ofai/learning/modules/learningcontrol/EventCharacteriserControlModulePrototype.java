@@ -1,0 +1,82 @@
+package macs.ofai.learning.modules.learningcontrol;
+
+import java.rmi.NotBoundException;
+import java.rmi.RemoteException;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeSet;
+import java.util.concurrent.ConcurrentHashMap;
+
+import macs.ofai.learning.modules.management.RmiEndpoints;
+import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
+import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
+import macs.ofai.learning.modules.rmi.EventCharacterisationModuleInterface;
+import macs.ofai.learning.modules.rmi.EventCharacteriserControlModule;
+import macs.ofai.tools.ParameterProvider;
+import macs.ofai.tools.ParameterSchema;
+
+/**
+ * Characterises the events of a space whenever one of its ChannelExtractors changed (spec 3.1):
+ * every {@code UpdateInterval} seconds it compares each ChannelExtractor's revision with the one
+ * last characterised and where it grew invokes
+ * {@link EventCharacterisationModuleInterface#characteriseEvents} of the module at
+ * {@code EventCharacterisationModuleInterface}, with the Partitioner named by {@code Partitioner}
+ * (default: the space's only one).
+ */
+public class EventCharacteriserControlModulePrototype extends PollingControlModule
+        implements EventCharacteriserControlModule {
+
+    /** The accepted parameters. */
+    public static final ParameterSchema PARAMETERS = baseSchema()
+            .required("EventCharacterisationModuleInterface", ParameterSchema.Kind.MODULE_URL,
+                    "the characterisation module to invoke")
+            .optional("Partitioner", ParameterSchema.Kind.STRING, "the name of the Partitioner to follow");
+
+    private final RmiEndpoints.ModuleURL characterisation;
+    private final String partitioner;
+    private final Map<String, Long> done = new ConcurrentHashMap<>();
+
+    public EventCharacteriserControlModulePrototype(ParameterProvider p) {
+        super(p, PARAMETERS, "EventCharacteriserControlModule");
+        this.characterisation = url(p, "EventCharacterisationModuleInterface");
+        this.partitioner = p.getOptionalString("Partitioner").orElse(null);
+        startChecking();
+    }
+
+    @Override
+    protected Set<String> check() throws RemoteException, NotBoundException {
+        ApplicationSpacesModuleInterface asm = appModule();
+        Set<String> acted = new TreeSet<>();
+        for (String spaceID : asm.getApplicationSpaceIDs()) {
+            ApplicationSpaceStatus status = asm.getStatus(spaceID);
+            if (status == null) {
+                continue;
+            }
+            String name = partitionerToFollow(status.partitioners(), partitioner);
+            if (name == null) {
+                continue;
+            }
+            for (Map.Entry<String, Long> e : status.channelExtractors().entrySet()) {
+                String key = spaceID + "\u0000" + e.getKey();
+                if (done.getOrDefault(key, 0L).equals(e.getValue())) {
+                    continue;
+                }
+                try {
+                    lookup(characterisation, EventCharacterisationModuleInterface.class)
+                            .characteriseEvents(asm, spaceID, name, e.getKey());
+                    done.put(key, e.getValue());
+                    invoked();
+                    acted.add(spaceID);
+                } catch (RemoteException | NotBoundException | RuntimeException x) {
+                    failed("characterising '" + spaceID + "' on " + e.getKey(), x);
+                }
+            }
+        }
+        return acted;
+    }
+
+    @Override
+    public Set<String> checkNow() {
+        return checkNowInternal();
+    }
+}

@@ -1,0 +1,96 @@
+package macs.ofai.learning.modules.learningcontrol;
+
+import java.rmi.NotBoundException;
+import java.rmi.RemoteException;
+import java.util.HashSet;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeSet;
+import java.util.concurrent.ConcurrentHashMap;
+
+import macs.ofai.learning.modules.management.RmiEndpoints;
+import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
+import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
+import macs.ofai.learning.modules.rmi.PartitioningControlModule;
+import macs.ofai.learning.modules.rmi.PartitioningModuleInterface;
+import macs.ofai.tools.ParameterProvider;
+import macs.ofai.tools.ParameterSchema;
+
+/**
+ * Partitions an ApplicationSpace when enough new TrajectorySets arrived (spec 3.3.3): every
+ * {@code UpdateInterval} seconds it counts, per space of the observed ApplicationSpacesModule,
+ * the TrajectorySets not included in the last partitioning, and when they number
+ * {@code Threshold} or more it invokes {@link PartitioningModuleInterface#partition} of the module
+ * at {@code PartitioningModuleInterface}.
+ *
+ * <p>"New" is by TrajectorySet ID: a set replaced under the same ID is not new. A space that
+ * already holds a Partitioner of the partitioning module's ID when first seen counts its
+ * present sets as included; one without starts from none, so its first {@code Threshold} sets
+ * trigger the first partitioning. (The spec says "exceeds"; we partition when the count reaches
+ * the Threshold, so that Threshold 4 partitions at the 4th new set.)
+ */
+public class PartitioningControlModuleCounterBased extends PollingControlModule implements PartitioningControlModule {
+
+    /** The accepted parameters. */
+    public static final ParameterSchema PARAMETERS = baseSchema()
+            .required("Threshold", ParameterSchema.Kind.POSITIVE_INT, "new TrajectorySets that trigger a partitioning")
+            .required("PartitioningModuleInterface", ParameterSchema.Kind.MODULE_URL, "the PartitioningModule to invoke");
+
+    private final int threshold;
+    private final RmiEndpoints.ModuleURL partitioningURL;
+    private final Map<String, Set<String>> included = new ConcurrentHashMap<>();
+    private final Map<String, Long> partitionings = new ConcurrentHashMap<>();
+
+    /** @throws macs.ofai.tools.ParameterException naming the parameter at fault */
+    public PartitioningControlModuleCounterBased(ParameterProvider p) {
+        super(p, PARAMETERS, "PartitioningControlModule");
+        this.threshold = p.getInt("Threshold");
+        this.partitioningURL = url(p, "PartitioningModuleInterface");
+        startChecking();
+    }
+
+    public int getThreshold() {
+        return threshold;
+    }
+
+    @Override
+    protected Set<String> check() throws RemoteException, NotBoundException {
+        ApplicationSpacesModuleInterface asm = appModule();
+        PartitioningModuleInterface pm = lookup(partitioningURL, PartitioningModuleInterface.class);
+        String partitionerName = pm.getID();
+        Set<String> acted = new TreeSet<>();
+        for (String spaceID : asm.getApplicationSpaceIDs()) {
+            ApplicationSpaceStatus status = asm.getStatus(spaceID);
+            if (status == null) {
+                continue;
+            }
+            Set<String> before = included.computeIfAbsent(spaceID, k ->
+                    status.partitioners().containsKey(partitionerName) ? new HashSet<>(status.trajectorySetIDs())
+                            : new HashSet<>());
+            long fresh = status.trajectorySetIDs().stream().filter(id -> !before.contains(id)).count();
+            if (fresh < threshold) {
+                continue;
+            }
+            try {
+                pm.partition(asm, spaceID);
+                included.put(spaceID, new HashSet<>(status.trajectorySetIDs()));
+                partitionings.merge(spaceID, 1L, Long::sum);
+                invoked();
+                acted.add(spaceID);
+            } catch (RemoteException | RuntimeException e) {
+                failed("partitioning '" + spaceID + "'", e);
+            }
+        }
+        return acted;
+    }
+
+    @Override
+    public Set<String> checkNow() {
+        return checkNowInternal();
+    }
+
+    @Override
+    public long getNumberOfPartitionings(String applicationSpaceID) {
+        return partitionings.getOrDefault(applicationSpaceID, 0L);
+    }
+}

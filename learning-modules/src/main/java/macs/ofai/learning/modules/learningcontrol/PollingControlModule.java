@@ -1,0 +1,210 @@
+package macs.ofai.learning.modules.learningcontrol;
+
+import java.rmi.NotBoundException;
+import java.rmi.Remote;
+import java.rmi.RemoteException;
+import java.util.Map;
+import java.util.Set;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.Executors;
+import java.util.concurrent.ScheduledExecutorService;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicLong;
+import java.util.concurrent.locks.ReentrantLock;
+
+import macs.ofai.learning.modules.management.RmiEndpoints;
+import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
+import macs.ofai.learning.modules.rmi.ControlModule;
+import macs.ofai.tools.ParameterProvider;
+import macs.ofai.tools.ParameterSchema;
+
+/**
+ * The common machinery of the Learning Control's sub-modules (spec 3.1, 3.3.3): every
+ * {@code UpdateInterval} seconds (a decimal fraction is allowed) it runs {@link #check()}, which
+ * looks at the ApplicationSpacesModule named by parameter {@code ApplicationSpacesModuleInterface}
+ * and invokes the module it controls where needed. Remote modules are looked up when first needed
+ * and again after a failure, so the modules can be started in any order and restarted; a failing
+ * check is recorded ({@link #getLastError()}) and retried at the next interval. A check never
+ * runs twice at once ({@link #checkNow()} waits for a running periodic one).
+ */
+public abstract class PollingControlModule implements ControlModule, AutoCloseable {
+
+    /** Parameter: seconds between two checks. */
+    public static final String UPDATE_INTERVAL = "UpdateInterval";
+    /** Parameter: {@code //host[:port]/ID} of the observed ApplicationSpacesModule. */
+    public static final String APPLICATION_SPACES_MODULE = "ApplicationSpacesModuleInterface";
+
+    /** The schema every control module starts from. */
+    protected static ParameterSchema baseSchema() {
+        return new ParameterSchema()
+                .required(UPDATE_INTERVAL, ParameterSchema.Kind.POSITIVE_DOUBLE, "seconds between two checks")
+                .required(APPLICATION_SPACES_MODULE, ParameterSchema.Kind.MODULE_URL,
+                        "the observed ApplicationSpacesModule");
+    }
+
+    private final String id;
+    private final long intervalMillis;
+    private final RmiEndpoints.ModuleURL appModuleURL;
+    private final Map<RmiEndpoints.ModuleURL, Remote> stubs = new ConcurrentHashMap<>();
+    private final ScheduledExecutorService timer;
+    private final ReentrantLock checking = new ReentrantLock();
+    private final AtomicLong invocations = new AtomicLong();
+    private volatile String lastError;
+    private volatile boolean running = true;
+
+    protected PollingControlModule(ParameterProvider p, ParameterSchema schema, String defaultID) {
+        schema.check(p);
+        String mid = p.getModuleID();
+        this.id = mid == null || mid.isBlank() ? defaultID : mid;
+        double seconds = p.getDouble(UPDATE_INTERVAL);
+        this.intervalMillis = Math.max(1L, Math.round(seconds * 1000.0));
+        this.appModuleURL = url(p, APPLICATION_SPACES_MODULE);
+        this.timer = Executors.newSingleThreadScheduledExecutor(r -> {
+            Thread t = new Thread(r, id + "-check");
+            t.setDaemon(true);
+            return t;
+        });
+    }
+
+    /** Starts the periodic checks; subclasses call it last in their constructor. */
+    protected final void startChecking() {
+        timer.scheduleWithFixedDelay(this::periodicCheck, intervalMillis, intervalMillis, TimeUnit.MILLISECONDS);
+    }
+
+    /** The URL of parameter {@code name} (the first where it lists several). */
+    protected static RmiEndpoints.ModuleURL url(ParameterProvider p, String name) {
+        return urls(p, name).iterator().next();
+    }
+
+    /** The URLs of parameter {@code name}. */
+    protected static java.util.List<RmiEndpoints.ModuleURL> urls(ParameterProvider p, String name) {
+        try {
+            return ParameterSchema.moduleURLs(p, name).stream().map(RmiEndpoints.ModuleURL::parse).toList();
+        } catch (IllegalArgumentException e) {
+            if (e instanceof macs.ofai.tools.ParameterException pe) {
+                throw pe;
+            }
+            throw p.error(name, e.getMessage());
+        }
+    }
+
+    private void periodicCheck() {
+        if (!running) {
+            return;
+        }
+        try {
+            checkNowInternal();
+        } catch (RuntimeException e) {
+            // recorded by checkNowInternal; the next interval retries
+        }
+    }
+
+    /** Runs one check now. @return the spaces acted on */
+    protected final Set<String> checkNowInternal() {
+        checking.lock();
+        try {
+            Set<String> acted = check();
+            return acted;
+        } catch (RemoteException | NotBoundException e) {
+            stubs.clear(); // look everything up again next time: a module may have been restarted
+            lastError = e.toString();
+            return Set.of();
+        } catch (RuntimeException e) {
+            lastError = e.toString();
+            throw e;
+        } finally {
+            checking.unlock();
+        }
+    }
+
+    /**
+     * One check: look at the ApplicationSpacesModule and invoke where needed.
+     *
+     * @return the IDs of the spaces acted on
+     */
+    protected abstract Set<String> check() throws RemoteException, NotBoundException;
+
+    /** The observed ApplicationSpacesModule. */
+    protected final ApplicationSpacesModuleInterface appModule() throws RemoteException, NotBoundException {
+        return lookup(appModuleURL, ApplicationSpacesModuleInterface.class);
+    }
+
+    /** The module at {@code url}, looked up once and kept until a check fails. */
+    protected final <T extends Remote> T lookup(RmiEndpoints.ModuleURL url, Class<T> type)
+            throws RemoteException, NotBoundException {
+        Remote r = stubs.get(url);
+        if (r == null) {
+            r = url.lookup(type);
+            stubs.put(url, r);
+        }
+        return type.cast(r);
+    }
+
+    /** Counts one invocation of the controlled module. */
+    protected final void invoked() {
+        invocations.incrementAndGet();
+    }
+
+    /** Records a failure of one space's invocation without stopping the others. */
+    protected final void failed(String what, Exception e) {
+        lastError = what + ": " + e;
+        if (e instanceof RemoteException) {
+            stubs.clear();
+        }
+    }
+
+    @Override
+    public String getID() {
+        return id;
+    }
+
+    @Override
+    public boolean isRunning() {
+        return running;
+    }
+
+    @Override
+    public long getNumberOfInvocations() {
+        return invocations.get();
+    }
+
+    @Override
+    public String getLastError() {
+        return lastError;
+    }
+
+    /** The check interval in milliseconds. */
+    public long getUpdateIntervalMillis() {
+        return intervalMillis;
+    }
+
+    /** Stops the periodic checks and waits for a running one to end (at most 30 s). */
+    public void stopModule() {
+        close();
+    }
+
+    @Override
+    public void close() {
+        running = false;
+        timer.shutdown();
+        try {
+            if (!timer.awaitTermination(30, TimeUnit.SECONDS)) {
+                timer.shutdownNow();
+            }
+        } catch (InterruptedException e) {
+            timer.shutdownNow();
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    /**
+     * The Partitioner name to follow in {@code partitioners}: {@code configured} where given,
+     * else the only one; null where there is none (or several and none configured).
+     */
+    protected static String partitionerToFollow(Map<String, Long> partitioners, String configured) {
+        if (configured != null) {
+            return partitioners.containsKey(configured) ? configured : null;
+        }
+        return partitioners.size() == 1 ? partitioners.keySet().iterator().next() : null;
+    }
+}

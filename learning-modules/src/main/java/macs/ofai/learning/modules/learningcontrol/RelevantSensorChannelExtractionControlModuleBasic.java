@@ -1,0 +1,85 @@
+package macs.ofai.learning.modules.learningcontrol;
+
+import java.rmi.NotBoundException;
+import java.rmi.RemoteException;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeSet;
+import java.util.concurrent.ConcurrentHashMap;
+
+import macs.ofai.learning.modules.management.RmiEndpoints;
+import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
+import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
+import macs.ofai.learning.modules.rmi.RelevantSensorChannelExtractionControlModule;
+import macs.ofai.learning.modules.rmi.RelevantSensorChannelExtractionModuleInterface;
+import macs.ofai.tools.ParameterProvider;
+import macs.ofai.tools.ParameterSchema;
+
+/**
+ * Extracts the relevant channels of a space whenever its Partitioner changed (spec 3.1): every
+ * {@code UpdateInterval} seconds it compares the revision of each space's Partitioner with the
+ * one last extracted for, and where it grew invokes every module listed in
+ * {@code RelevantSensorChannelExtractionModuleInterface} (one or more URLs, e.g. an OUTCOME and a
+ * CUE extractor). {@code Partitioner} optionally names the Partitioner to follow (default: the
+ * space's only one).
+ */
+public class RelevantSensorChannelExtractionControlModuleBasic extends PollingControlModule
+        implements RelevantSensorChannelExtractionControlModule {
+
+    /** The accepted parameters. */
+    public static final ParameterSchema PARAMETERS = baseSchema()
+            .required("RelevantSensorChannelExtractionModuleInterface", ParameterSchema.Kind.MODULE_URL,
+                    "the extraction module(s) to invoke")
+            .optional("Partitioner", ParameterSchema.Kind.STRING, "the name of the Partitioner to follow");
+
+    private final List<RmiEndpoints.ModuleURL> extractors;
+    private final String partitioner;
+    /** (space, extractor URL) to the Partitioner revision extracted for. */
+    private final Map<String, Long> done = new ConcurrentHashMap<>();
+
+    public RelevantSensorChannelExtractionControlModuleBasic(ParameterProvider p) {
+        super(p, PARAMETERS, "RelevantSensorExtractionControlModule");
+        this.extractors = urls(p, "RelevantSensorChannelExtractionModuleInterface");
+        this.partitioner = p.getOptionalString("Partitioner").orElse(null);
+        startChecking();
+    }
+
+    @Override
+    protected Set<String> check() throws RemoteException, NotBoundException {
+        ApplicationSpacesModuleInterface asm = appModule();
+        Set<String> acted = new TreeSet<>();
+        for (String spaceID : asm.getApplicationSpaceIDs()) {
+            ApplicationSpaceStatus status = asm.getStatus(spaceID);
+            if (status == null) {
+                continue;
+            }
+            String name = partitionerToFollow(status.partitioners(), partitioner);
+            if (name == null) {
+                continue;
+            }
+            long revision = status.partitioners().get(name);
+            for (RmiEndpoints.ModuleURL url : extractors) {
+                String key = spaceID + "\u0000" + url;
+                if (done.getOrDefault(key, 0L) == revision) {
+                    continue;
+                }
+                try {
+                    lookup(url, RelevantSensorChannelExtractionModuleInterface.class)
+                            .extractRelevantSensorChannels(asm, spaceID, name);
+                    done.put(key, revision);
+                    invoked();
+                    acted.add(spaceID);
+                } catch (RemoteException | NotBoundException | RuntimeException e) {
+                    failed("extracting channels of '" + spaceID + "' with " + url, e);
+                }
+            }
+        }
+        return acted;
+    }
+
+    @Override
+    public Set<String> checkNow() {
+        return checkNowInternal();
+    }
+}

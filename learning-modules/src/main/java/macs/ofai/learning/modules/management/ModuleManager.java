@@ -1,0 +1,387 @@
+package macs.ofai.learning.modules.management;
+
+import java.io.BufferedReader;
+import java.io.InputStream;
+import java.io.InputStreamReader;
+import java.io.PrintStream;
+import java.lang.reflect.Constructor;
+import java.lang.reflect.InvocationTargetException;
+import java.lang.reflect.Method;
+import java.lang.reflect.Modifier;
+import java.net.InetAddress;
+import java.net.UnknownHostException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.rmi.NoSuchObjectException;
+import java.rmi.NotBoundException;
+import java.rmi.Remote;
+import java.rmi.RemoteException;
+import java.rmi.registry.Registry;
+import java.rmi.server.UnicastRemoteObject;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.atomic.AtomicBoolean;
+
+import macs.ofai.tools.AdmittedClasses;
+import macs.ofai.tools.ModuleParameters;
+import macs.ofai.tools.ParameterException;
+import macs.ofai.tools.ParameterProvider;
+import macs.ofai.tools.ParameterSchema;
+import macs.ofai.tools.SerialFilter;
+
+/**
+ * Creates, registers and stops one module of the learning architecture from its LAModule config
+ * file (spec 3.2):
+ *
+ * <pre>
+ * ModuleManager [-r|-c] &lt;config.xml&gt;
+ * ModuleManager --registry &lt;host[:port]&gt;
+ * </pre>
+ *
+ * <ul>
+ * <li>{@code -r} (read test) reads the file, validates it against {@code dtd/moduleConfig.dtd},
+ * checks that Type is an admitted module class (a {@link Remote} with a public
+ * {@code (ParameterProvider)} constructor), that the parameters fit the class's
+ * {@code PARAMETERS} schema where it declares one, and that RegistryHost is a known host; then exits.</li>
+ * <li>{@code -c} (create test) does the same, checks that a registry answers at RegistryHost or
+ * can be started there, creates the module, releases it without saving, and exits.</li>
+ * <li>Without an option it creates the module, starts an RMI registry where none runs at a local
+ * RegistryHost, exports the module bound to RegistryHost's address, binds it under its ID, and
+ * on ENTER or SIGTERM unbinds it, unexports it and calls its {@code stopModule()}.</li>
+ * <li>{@code --registry} only runs a registry (bound to that host) until ENTER or SIGTERM.</li>
+ * </ul>
+ *
+ * <p>Exit status: 0 success, 1 a config error (the message names file, line and parameter),
+ * 2 wrong usage, 3 a failure at run time (registry unreachable, bind refused).
+ * Every JVM it runs in deserialises through {@link SerialFilter}.
+ */
+public final class ModuleManager {
+
+    public static final int OK = 0;
+    public static final int CONFIG_ERROR = 1;
+    public static final int USAGE = 2;
+    public static final int RUNTIME_ERROR = 3;
+
+    private static final String USAGE_TEXT = "usage: ModuleManager [-r|-c] <config.xml>\n"
+            + "       ModuleManager --registry <host[:port]>";
+
+    private ModuleManager() {
+    }
+
+    public static void main(String[] args) {
+        SerialFilter.install();
+        int status = run(args, System.in, System.out, System.err);
+        System.exit(status);
+    }
+
+    /**
+     * Runs as {@link #main} does and returns the exit status (for a running module: once it has
+     * been stopped).
+     */
+    public static int run(String[] args, InputStream in, PrintStream out, PrintStream err) {
+        if (args.length == 2 && args[0].equals("--registry")) {
+            return runRegistry(args[1], in, out, err);
+        }
+        String mode = null;
+        String file;
+        if (args.length == 1 && !args[0].startsWith("-")) {
+            file = args[0];
+        } else if (args.length == 2 && (args[0].equals("-r") || args[0].equals("-c"))) {
+            mode = args[0];
+            file = args[1];
+        } else {
+            err.println(USAGE_TEXT);
+            return USAGE;
+        }
+        Path path = Path.of(file);
+        ModuleConfig config;
+        Class<? extends Remote> type;
+        try {
+            config = ModuleConfigReader.read(path);
+            type = checkType(config);
+            checkParameters(config, type);
+            checkHost(config);
+        } catch (ModuleConfigException e) {
+            err.println(e.getMessage());
+            return CONFIG_ERROR;
+        } catch (ParameterException e) {
+            err.println(e.getMessage());
+            return CONFIG_ERROR;
+        }
+        if ("-r".equals(mode)) {
+            out.println(path + ": OK (read test): " + config.type() + " '" + config.id() + "' at "
+                    + config.registryHost());
+            return OK;
+        }
+        RmiEndpoints.RegistryAddress address = RmiEndpoints.RegistryAddress.parse(config.registryHost());
+        try {
+            if (!RmiEndpoints.registryAnswers(address, 2000) && !RmiEndpoints.isLocal(address.host())) {
+                err.println(config.at(config.registryHostLine()) + "RegistryHost " + config.registryHost()
+                        + ": no RMI registry answers at " + address
+                        + " and that host is not this machine, so none can be started there");
+                return CONFIG_ERROR;
+            }
+        } catch (UnknownHostException e) {
+            err.println(config.at(config.registryHostLine()) + "RegistryHost " + config.registryHost()
+                    + " is unknown");
+            return CONFIG_ERROR;
+        }
+        if (System.getProperty("java.rmi.server.hostname") == null) {
+            System.setProperty("java.rmi.server.hostname", address.host());
+        }
+        admitPackages(config);
+        Remote module;
+        try {
+            module = create(config, type);
+        } catch (ModuleConfigException e) {
+            err.println(e.getMessage());
+            return CONFIG_ERROR;
+        }
+        if ("-c".equals(mode)) {
+            release(module, err);
+            out.println(path + ": OK (create test): created " + config.type() + " '" + config.id() + "'");
+            return OK;
+        }
+        return serve(config, address, module, in, out, err);
+    }
+
+    private static void admitPackages(ModuleConfig config) {
+        for (String prefix : AdmittedClasses.admittedPrefixes(config.parameters())) {
+            if (!prefix.equals("macs.ofai.")) {
+                SerialFilter.INSTANCE.admitPackage(prefix.substring(0, prefix.length() - 1));
+            }
+        }
+    }
+
+    /** The module class named by Type: admitted, a Remote, with a (ParameterProvider) constructor. */
+    static Class<? extends Remote> checkType(ModuleConfig config) throws ModuleConfigException {
+        String where = config.at(config.typeLine()) + "Type " + config.type() + ": ";
+        String name = config.type();
+        if (!name.matches("[A-Za-z_$][\\w$]*(\\.[A-Za-z_$][\\w$]*)*")) {
+            throw new ModuleConfigException(where + "not a class name");
+        }
+        boolean admitted;
+        try {
+            admitted = AdmittedClasses.isAdmitted(name, config.parameters());
+        } catch (ParameterException e) {
+            throw new ModuleConfigException(e.getMessage(), e);
+        }
+        if (!admitted) {
+            throw new ModuleConfigException(where + "outside the project's packages (macs.ofai) and those the"
+                    + " config admits with parameter " + ModuleParameters.ADMITTED_PACKAGES);
+        }
+        Class<?> c;
+        try {
+            c = Class.forName(name, false, ModuleManager.class.getClassLoader());
+        } catch (ClassNotFoundException | LinkageError e) {
+            throw new ModuleConfigException(where + "unknown class", e);
+        }
+        if (!Remote.class.isAssignableFrom(c)) {
+            throw new ModuleConfigException(where + "does not implement java.rmi.Remote");
+        }
+        if (c.isInterface() || Modifier.isAbstract(c.getModifiers()) || !Modifier.isPublic(c.getModifiers())) {
+            throw new ModuleConfigException(where + "is not a public concrete class");
+        }
+        try {
+            c.getConstructor(ParameterProvider.class);
+        } catch (NoSuchMethodException e) {
+            throw new ModuleConfigException(where + "has no public constructor (macs.ofai.tools.ParameterProvider)");
+        }
+        return c.asSubclass(Remote.class);
+    }
+
+    /** Checks the parameters against the class's PARAMETERS schema, where it declares one. */
+    static void checkParameters(ModuleConfig config, Class<?> type) throws ModuleConfigException {
+        ParameterSchema schema;
+        try {
+            var f = type.getField("PARAMETERS");
+            if (!Modifier.isStatic(f.getModifiers()) || f.getType() != ParameterSchema.class) {
+                return;
+            }
+            schema = (ParameterSchema) f.get(null);
+        } catch (NoSuchFieldException e) {
+            return; // a module without a declared schema checks its parameters when created
+        } catch (IllegalAccessException | ExceptionInInitializerError e) {
+            throw new ModuleConfigException(config.at(config.typeLine()) + "Type " + config.type()
+                    + ": its PARAMETERS cannot be read: " + e, e);
+        }
+        schema.check(config.parameters());
+    }
+
+    /** RegistryHost must be host[:port] of a known host. */
+    static void checkHost(ModuleConfig config) throws ModuleConfigException {
+        String where = config.at(config.registryHostLine()) + "RegistryHost " + config.registryHost() + ": ";
+        RmiEndpoints.RegistryAddress a;
+        try {
+            a = RmiEndpoints.RegistryAddress.parse(config.registryHost());
+        } catch (IllegalArgumentException e) {
+            throw new ModuleConfigException(where + e.getMessage(), e);
+        }
+        try {
+            InetAddress.getByName(a.host());
+        } catch (UnknownHostException e) {
+            throw new ModuleConfigException(where + "unknown host (unreachable)", e);
+        }
+    }
+
+    static Remote create(ModuleConfig config, Class<? extends Remote> type) throws ModuleConfigException {
+        try {
+            Constructor<? extends Remote> c = type.getConstructor(ParameterProvider.class);
+            return c.newInstance(config.parameters());
+        } catch (InvocationTargetException e) {
+            Throwable cause = e.getCause();
+            if (cause instanceof ParameterException) {
+                throw new ModuleConfigException(cause.getMessage(), cause);
+            }
+            throw new ModuleConfigException(config.at(config.typeLine()) + "creating " + config.type() + " '"
+                    + config.id() + "' failed: " + cause, cause);
+        } catch (ReflectiveOperationException | RuntimeException e) {
+            throw new ModuleConfigException(config.at(config.typeLine()) + "creating " + config.type()
+                    + " failed: " + e, e);
+        }
+    }
+
+    /** Releases a module made for a create test: close() if it has one (no saving). */
+    private static void release(Remote module, PrintStream err) {
+        if (module instanceof AutoCloseable c) {
+            try {
+                c.close();
+            } catch (Exception e) {
+                err.println("releasing the module failed: " + e);
+            }
+        }
+    }
+
+    /** Calls the module's optional public void stopModule(). */
+    static void stopModule(Remote module) throws Exception {
+        Method m;
+        try {
+            m = module.getClass().getMethod("stopModule");
+        } catch (NoSuchMethodException e) {
+            if (module instanceof AutoCloseable c) {
+                c.close();
+            }
+            return;
+        }
+        try {
+            m.invoke(module);
+        } catch (InvocationTargetException e) {
+            if (e.getCause() instanceof Exception x) {
+                throw x;
+            }
+            throw e;
+        }
+    }
+
+    private static int serve(ModuleConfig config, RmiEndpoints.RegistryAddress address, Remote module,
+            InputStream in, PrintStream out, PrintStream err) {
+        Registry registry;
+        try {
+            registry = RmiEndpoints.ensureRegistry(address);
+            RmiEndpoints.export(module, address.host());
+        } catch (RemoteException e) {
+            err.println(config.at(config.registryHostLine()) + "RegistryHost " + config.registryHost() + ": "
+                    + e.getMessage());
+            release(module, err);
+            return RUNTIME_ERROR;
+        }
+        try {
+            registry.rebind(config.id(), module);
+        } catch (RemoteException e) {
+            err.println(config.at(config.idLine()) + "cannot bind '" + config.id() + "' at " + address + ": " + e);
+            unexport(module);
+            release(module, err);
+            return RUNTIME_ERROR;
+        }
+        AtomicBoolean stopped = new AtomicBoolean();
+        CountDownLatch done = new CountDownLatch(1);
+        int[] status = {OK};
+        Runnable stop = () -> {
+            if (!stopped.compareAndSet(false, true)) {
+                return;
+            }
+            try {
+                registry.unbind(config.id());
+            } catch (NotBoundException | RemoteException e) {
+                err.println("unbinding '" + config.id() + "' failed: " + e);
+            }
+            unexport(module);
+            try {
+                stopModule(module);
+                out.println("stopped //" + address + "/" + config.id());
+            } catch (Exception e) {
+                err.println(config.file() + ": stopModule of '" + config.id() + "' failed: " + e);
+                status[0] = RUNTIME_ERROR;
+            }
+            out.flush();
+            done.countDown();
+        };
+        Thread hook = new Thread(stop, "ModuleManager-stop");
+        Runtime.getRuntime().addShutdownHook(hook);
+        out.println("bound //" + address + "/" + config.id() + " (" + config.type() + "); press ENTER to stop");
+        out.flush();
+        waitForEnter(in);
+        stop.run();
+        try {
+            Runtime.getRuntime().removeShutdownHook(hook);
+        } catch (IllegalStateException e) {
+            // already shutting down: the hook runs (and returns at once)
+        }
+        return status[0];
+    }
+
+    /** Blocks until a line is read; where input ends (no console), until the JVM is told to stop. */
+    private static void waitForEnter(InputStream in) {
+        try {
+            BufferedReader r = new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8));
+            if (r.readLine() != null) {
+                return;
+            }
+        } catch (java.io.IOException e) {
+            // no usable console: wait for SIGTERM
+        }
+        try {
+            new CountDownLatch(1).await();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    private static void unexport(Remote module) {
+        try {
+            UnicastRemoteObject.unexportObject(module, true);
+        } catch (NoSuchObjectException e) {
+            // not exported
+        }
+    }
+
+    private static int runRegistry(String hostPort, InputStream in, PrintStream out, PrintStream err) {
+        RmiEndpoints.RegistryAddress address;
+        try {
+            address = RmiEndpoints.RegistryAddress.parse(hostPort);
+            if (!RmiEndpoints.isLocal(address.host())) {
+                err.println(hostPort + ": not a host of this machine; a registry can only run here");
+                return USAGE;
+            }
+        } catch (IllegalArgumentException | UnknownHostException e) {
+            err.println(hostPort + ": " + e.getMessage());
+            return USAGE;
+        }
+        if (System.getProperty("java.rmi.server.hostname") == null) {
+            System.setProperty("java.rmi.server.hostname", address.host());
+        }
+        Registry registry;
+        try {
+            registry = RmiEndpoints.createRegistry(address);
+        } catch (RemoteException e) {
+            err.println("cannot start a registry at " + address + ": " + e.getMessage());
+            return RUNTIME_ERROR;
+        }
+        out.println("registry running at " + address + "; press ENTER to stop");
+        out.flush();
+        Runtime.getRuntime().addShutdownHook(new Thread(() -> unexport(registry)));
+        waitForEnter(in);
+        unexport(registry);
+        out.println("registry at " + address + " stopped");
+        return OK;
+    }
+}

@@ -1,0 +1,246 @@
+package macs.ofai.learning.modules.management;
+
+import java.io.IOException;
+import java.net.InetAddress;
+import java.net.InetSocketAddress;
+import java.net.NetworkInterface;
+import java.net.ServerSocket;
+import java.net.Socket;
+import java.net.SocketException;
+import java.net.UnknownHostException;
+import java.rmi.NotBoundException;
+import java.rmi.Remote;
+import java.rmi.RemoteException;
+import java.rmi.registry.LocateRegistry;
+import java.rmi.registry.Registry;
+import java.rmi.server.RMIClientSocketFactory;
+import java.rmi.server.RMIServerSocketFactory;
+import java.rmi.server.UnicastRemoteObject;
+
+/**
+ * Where the modules meet (spec 3.2, DESIGN.md section 9): registry addresses ({@code host} or
+ * {@code host:port}), module URLs ({@code //host[:port]/ID} as in the spec's configs), starting a
+ * registry bound to its host, exporting a module bound to its host, and lookups.
+ *
+ * <p>A host without a port means the port of system property {@code macs.rmi.registryPort}, or
+ * 1099 where it is not set; the property lets tests and several installations run side by side
+ * with unchanged config files.
+ */
+public final class RmiEndpoints {
+
+    /** The system property giving the registry port of addresses without one. */
+    public static final String PORT_PROPERTY = "macs.rmi.registryPort";
+
+    private RmiEndpoints() {
+    }
+
+    /** The registry port of addresses that name none. */
+    public static int defaultRegistryPort() {
+        String p = System.getProperty(PORT_PROPERTY);
+        if (p == null || p.isBlank()) {
+            return Registry.REGISTRY_PORT;
+        }
+        try {
+            int port = Integer.parseInt(p.strip());
+            if (port < 1 || port > 65535) {
+                throw new NumberFormatException();
+            }
+            return port;
+        } catch (NumberFormatException e) {
+            throw new IllegalArgumentException("system property " + PORT_PROPERTY + ": '" + p
+                    + "' is not a port number");
+        }
+    }
+
+    /** A registry's host and port. */
+    public record RegistryAddress(String host, int port) {
+        /**
+         * Parses {@code host}, {@code host:port} or {@code [v6 address]:port}.
+         *
+         * @throws IllegalArgumentException for an empty host or a bad port
+         */
+        public static RegistryAddress parse(String text) {
+            String s = text == null ? "" : text.strip();
+            String host = s;
+            int port = -1;
+            if (s.startsWith("[")) {
+                int close = s.indexOf(']');
+                if (close < 0) {
+                    throw new IllegalArgumentException("'" + s + "' is not a host: unclosed [");
+                }
+                host = s.substring(1, close);
+                String rest = s.substring(close + 1);
+                if (rest.startsWith(":")) {
+                    port = parsePort(rest.substring(1), s);
+                } else if (!rest.isEmpty()) {
+                    throw new IllegalArgumentException("'" + s + "' is not a host[:port]");
+                }
+            } else if (s.indexOf(':') >= 0 && s.indexOf(':') == s.lastIndexOf(':')) {
+                host = s.substring(0, s.indexOf(':'));
+                port = parsePort(s.substring(s.indexOf(':') + 1), s);
+            }
+            if (host.isEmpty() || host.chars().anyMatch(Character::isWhitespace) || host.contains("/")) {
+                throw new IllegalArgumentException("'" + s + "' is not a host[:port]");
+            }
+            return new RegistryAddress(host, port < 0 ? defaultRegistryPort() : port);
+        }
+
+        @Override
+        public String toString() {
+            return (host.contains(":") ? "[" + host + "]" : host) + ":" + port;
+        }
+    }
+
+    private static int parsePort(String p, String whole) {
+        try {
+            int port = Integer.parseInt(p);
+            if (port >= 1 && port <= 65535) {
+                return port;
+            }
+        } catch (NumberFormatException e) {
+            // reported below
+        }
+        throw new IllegalArgumentException("'" + whole + "': '" + p + "' is not a port number");
+    }
+
+    /** A module's address: the registry it is bound at and its ID there. */
+    public record ModuleURL(RegistryAddress registry, String id) {
+        /**
+         * Parses {@code //host[:port]/ID} (also with a leading {@code rmi:}); the ID may contain
+         * spaces but no '/'.
+         *
+         * @throws IllegalArgumentException for anything else
+         */
+        public static ModuleURL parse(String text) {
+            String s = text == null ? "" : text.strip();
+            if (s.startsWith("rmi:")) {
+                s = s.substring(4);
+            }
+            if (!s.startsWith("//")) {
+                throw new IllegalArgumentException("'" + text + "' is not a module URL //host[:port]/ID");
+            }
+            int slash = s.indexOf('/', 2);
+            if (slash < 0 || slash == s.length() - 1 || s.indexOf('/', slash + 1) >= 0) {
+                throw new IllegalArgumentException("'" + text + "' is not a module URL //host[:port]/ID");
+            }
+            return new ModuleURL(RegistryAddress.parse(s.substring(2, slash)), s.substring(slash + 1));
+        }
+
+        /** Looks the module up. @throws RemoteException if the registry cannot be reached */
+        public Remote lookup() throws RemoteException, NotBoundException {
+            return registryAt(registry).lookup(id);
+        }
+
+        /** Looks the module up as {@code type}. */
+        public <T extends Remote> T lookup(Class<T> type) throws RemoteException, NotBoundException {
+            Remote r = lookup();
+            if (!type.isInstance(r)) {
+                throw new RemoteException("//" + registry + "/" + id + " is not a " + type.getSimpleName()
+                        + " (its interfaces: " + java.util.Arrays.toString(r.getClass().getInterfaces()) + ")");
+            }
+            return type.cast(r);
+        }
+
+        @Override
+        public String toString() {
+            return "//" + registry + "/" + id;
+        }
+    }
+
+    /** A server socket factory that binds to one address (loopback by default). */
+    public record BoundServerSocketFactory(String bindAddress) implements RMIServerSocketFactory {
+        @Override
+        public ServerSocket createServerSocket(int port) throws IOException {
+            ServerSocket s = new ServerSocket();
+            s.setReuseAddress(true);
+            s.bind(bindAddress == null ? new InetSocketAddress(port)
+                    : new InetSocketAddress(InetAddress.getByName(bindAddress), port), 128);
+            return s;
+        }
+    }
+
+    /** A client socket factory with a connect timeout, for probing a registry that may not answer. */
+    private record TimeoutClientSocketFactory(int timeoutMillis) implements RMIClientSocketFactory {
+        @Override
+        public Socket createSocket(String host, int port) throws IOException {
+            Socket s = new Socket();
+            s.connect(new InetSocketAddress(host, port), timeoutMillis);
+            s.setSoTimeout(timeoutMillis);
+            return s;
+        }
+    }
+
+    /** Whether {@code host} names this machine (loopback or one of its interfaces). */
+    public static boolean isLocal(String host) throws UnknownHostException {
+        InetAddress a = InetAddress.getByName(host);
+        if (a.isLoopbackAddress() || a.isAnyLocalAddress()) {
+            return true;
+        }
+        try {
+            return NetworkInterface.getByInetAddress(a) != null;
+        } catch (SocketException e) {
+            return false;
+        }
+    }
+
+    /** The registry at {@code address} (a stub; nothing is contacted yet). */
+    public static Registry registryAt(RegistryAddress address) throws RemoteException {
+        return LocateRegistry.getRegistry(address.host(), address.port());
+    }
+
+    /**
+     * Whether a registry answers at {@code address} within {@code timeoutMillis}.
+     */
+    public static boolean registryAnswers(RegistryAddress address, int timeoutMillis) {
+        try {
+            LocateRegistry.getRegistry(address.host(), address.port(),
+                    new TimeoutClientSocketFactory(timeoutMillis)).list();
+            return true;
+        } catch (RemoteException e) {
+            return false;
+        }
+    }
+
+    /**
+     * The registry at {@code address}: the one running there, or, where none runs and the host is
+     * local, a new one in this JVM bound to that host's address only.
+     *
+     * @throws RemoteException if none runs and the host is not local, or it cannot be started
+     */
+    public static Registry ensureRegistry(RegistryAddress address) throws RemoteException {
+        if (registryAnswers(address, 3000)) {
+            return registryAt(address);
+        }
+        boolean local;
+        try {
+            local = isLocal(address.host());
+        } catch (UnknownHostException e) {
+            throw new RemoteException("RegistryHost " + address.host() + " is unknown", e);
+        }
+        if (!local) {
+            throw new RemoteException("no RMI registry answers at " + address
+                    + " and that host is not this machine, so none can be started there");
+        }
+        return createRegistry(address);
+    }
+
+    /** Starts a registry in this JVM at {@code address}, bound to that address only. */
+    public static Registry createRegistry(RegistryAddress address) throws RemoteException {
+        return LocateRegistry.createRegistry(address.port(), null, new BoundServerSocketFactory(address.host()));
+    }
+
+    /**
+     * Exports {@code module} on an anonymous port bound to the address of {@code registryHost}
+     * where that is this machine (to every address otherwise, as a module bound at another
+     * host's registry must be reachable from there).
+     */
+    public static Remote export(Remote module, String registryHost) throws RemoteException {
+        String bind;
+        try {
+            bind = isLocal(registryHost) ? registryHost : null;
+        } catch (UnknownHostException e) {
+            throw new RemoteException("RegistryHost " + registryHost + " is unknown", e);
+        }
+        return UnicastRemoteObject.exportObject(module, 0, null, new BoundServerSocketFactory(bind));
+    }
+}
