@@ -28,6 +28,8 @@ import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.BehaviourMonitoringModule;
 import macs.ofai.tools.ParameterException;
 import macs.ofai.tools.ParameterProvider;
+import macs.ofai.tools.ParameterSchema;
+import macs.ofai.tools.ParameterSchema.Kind;
 
 /**
  * The BehaviourMonitoringModule of spec 3.1/4.1 for an ESGM: it pulls the ESGM's streams at a fixed
@@ -56,7 +58,7 @@ import macs.ofai.tools.ParameterProvider;
  *     back-off after a failure, for the ESGM and the ApplicationSpacesModule alike;</li>
  * <li>{@code StartMonitoring} (true).</li>
  * </ul>
- * An unknown parameter is an error that names it.
+ * An unknown parameter is an error that names it ({@link #PARAMETERS}).
  *
  * <p>Bad input never stops the module: a frame that cannot be converted, of another entity than
  * its stream carries, or stamped out of order is skipped with a warning naming the stream, the
@@ -73,12 +75,37 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule 
     private static final long STREAM_REFRESH_MILLIS = 1000;
     private static final int CATCH_UP_PULLS = 20;
 
-    /** The parameters this module knows. */
-    public static final Set<String> PARAMETERS = Set.of("ESGM", "NamingService", "ESGMName",
-            "ApplicationSpacesModuleInterface", "BehaviourStateStream", "Streams", "StartAt", "PullInterval",
-            "PreApplicationLength", "PostApplicationLength", "MaximumApplicationLength", "ChannelGrace",
-            "MaximumFramesPerPull", "ConnectTimeout", "ReplyTimeout", "ReconnectDelay", "MaximumReconnectDelay",
-            "StartMonitoring");
+    /** The parameters this module accepts (ModuleManager -r checks config files against it). */
+    public static final ParameterSchema PARAMETERS = new ParameterSchema()
+            .optional("ESGM", Kind.STRING, "corbaloc:, corbaname: or IOR: URL of the ESGM "
+                    + "(default corbaloc::127.0.0.1:20570/ESGM)")
+            .optional("NamingService", Kind.STRING, "corbaloc URL of a naming service holding the ESGM, instead of ESGM")
+            .optional("ESGMName", Kind.STRING, "the ESGM's name in NamingService (default ESGM)")
+            .optional("ApplicationSpacesModuleInterface", Kind.MODULE_URL,
+                    "//host[:port]/ID of the ApplicationSpacesModule (default //127.0.0.1/ApplicationSpacesModule)")
+            .optional("BehaviourStateStream", Kind.STRING, "the stream of BehaviourState frames (default behaviour state)")
+            .optional("Streams", Kind.STRING, "comma-separated streams to record, or ALL (default)")
+            .choice("StartAt", false, "LATEST (default): frames from now on; OLDEST: all the ESGM holds",
+                    "LATEST", "OLDEST")
+            .optional("PullInterval", Kind.POSITIVE_INT, "ms between pulls (default 50)")
+            .optional("PreApplicationLength", Kind.LONG, "ms recorded before each application (default 1000)")
+            .optional("PostApplicationLength", Kind.LONG, "ms recorded after each application (default 1000)")
+            .optional("MaximumApplicationLength", Kind.POSITIVE_INT, "longest application kept, ms (default 60000)")
+            .optional("ChannelGrace", Kind.LONG, "ms to wait for lagging streams (default 2000)")
+            .optional("MaximumFramesPerPull", Kind.POSITIVE_INT, "frames asked for per pull (default 1000)")
+            .optional("ConnectTimeout", Kind.POSITIVE_INT, "ms a CORBA connect may take (default 2000)")
+            .optional("ReplyTimeout", Kind.POSITIVE_INT, "ms a CORBA reply may take (default 2000)")
+            .optional("ReconnectDelay", Kind.POSITIVE_INT, "first back-off after a failure, ms (default 100)")
+            .optional("MaximumReconnectDelay", Kind.POSITIVE_INT, "longest back-off, ms (default 5000)")
+            .optional("StartMonitoring", Kind.BOOLEAN, "whether to monitor from the start (default true)")
+            .rule(p -> {
+                if (p.has("ESGM") && p.has("NamingService")) {
+                    throw p.error("NamingService", "give either ESGM (a URL) or NamingService (with ESGMName), not both");
+                }
+                if (p.has("ESGMName") && !p.has("NamingService")) {
+                    throw p.error("ESGMName", "needs NamingService");
+                }
+            });
 
     private final String id;
     private final String asmUrl;
@@ -123,12 +150,7 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule 
      * @throws ParameterException for an unknown, malformed or contradictory parameter
      */
     public BehaviourMonitoringModuleESGM(ParameterProvider p) {
-        for (String name : p.names()) {
-            if (!PARAMETERS.contains(name)) {
-                throw p.error(name, "unknown parameter of BehaviourMonitoringModuleESGM (known: "
-                        + String.join(", ", new java.util.TreeSet<>(PARAMETERS)) + ")");
-            }
-        }
+        PARAMETERS.check(p);
         id = p.getModuleID() != null ? p.getModuleID() : "BehaviourMonitoringModule";
         asmUrl = p.getString("ApplicationSpacesModuleInterface", "//127.0.0.1/ApplicationSpacesModule");
         try {
@@ -166,12 +188,6 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule 
         maxReconnectDelay = Math.max(reconnectDelay, positive(p, "MaximumReconnectDelay", 5000));
         boolean start = p.getBoolean("StartMonitoring", true);
 
-        if (p.has("ESGM") && p.has("NamingService")) {
-            throw p.error("NamingService", "give either ESGM (a URL) or NamingService (with ESGMName), not both");
-        }
-        if (p.has("ESGMName") && !p.has("NamingService")) {
-            throw p.error("ESGMName", "needs NamingService");
-        }
         String esgmUrl = p.getString("ESGM", "corbaloc::127.0.0.1:20570/ESGM");
         if (!p.has("NamingService") && !(esgmUrl.startsWith("corbaloc:") || esgmUrl.startsWith("corbaname:")
                 || esgmUrl.startsWith("IOR:"))) {

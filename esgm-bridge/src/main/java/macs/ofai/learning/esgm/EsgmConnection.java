@@ -69,6 +69,7 @@ public final class EsgmConnection {
         return esgm;
     }
 
+    /** Resolves the location; a CORBA failure is left to the caller, which knows what it was doing. */
     private EntityStructureGenerationModule resolve() throws EsgmUnavailableException {
         try {
             org.omg.CORBA.Object o;
@@ -85,8 +86,6 @@ public final class EsgmConnection {
         } catch (NotFound | CannotProceed | InvalidName e) {
             throw new EsgmUnavailableException("ESGM " + location() + ": not bound in the naming service ("
                     + e.getClass().getSimpleName() + ")", e);
-        } catch (SystemException e) {
-            throw unavailable("resolving", e);
         }
     }
 

@@ -40,7 +40,7 @@ public final class LiftingSession {
 
     private long start = 1000;
     private long period = 20;
-    private long idle = 400;
+    private long idle = 800;
     private long length = 600;
     private long seed = 1;
 

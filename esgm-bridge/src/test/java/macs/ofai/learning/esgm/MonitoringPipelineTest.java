@@ -1,0 +1,73 @@
+package macs.ofai.learning.esgm;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+
+import macs.ofai.learning.esgm.simulator.EsgmSimulator;
+import macs.ofai.learning.esgm.simulator.LiftingSession;
+import macs.ofai.learning.esgm.simulator.SimulationScript;
+import macs.ofai.tools.ParameterProvider;
+
+/**
+ * The whole pipeline in one JVM but over the real wire: the simulator's ORB serves a scripted
+ * session in real time over IIOP on loopback, the bridge's own ORB pulls it, and the TrajectorySets
+ * go over real RMI into an ApplicationSpacesModule; partitioning them recovers the outcomes.
+ */
+class MonitoringPipelineTest {
+
+    static final boolean[] OUTCOMES = {true, false, true, true, false, false, true, false};
+    static final long PRE = 200;
+    static final long POST = 300;
+
+    static Map<String, String> parameters(String esgm, String asm) {
+        Map<String, String> m = new HashMap<>();
+        m.put("ESGM", esgm);
+        m.put("ApplicationSpacesModuleInterface", asm);
+        m.put("PreApplicationLength", Long.toString(PRE));
+        m.put("PostApplicationLength", Long.toString(POST));
+        m.put("PullInterval", "20");
+        m.put("StartAt", "OLDEST");
+        m.put("ReplyTimeout", "1000");
+        m.put("ConnectTimeout", "1000");
+        m.put("MaximumReconnectDelay", "400");
+        return m;
+    }
+
+    static void awaitStored(BehaviourMonitoringModuleESGM m, int n, long millis) throws InterruptedException {
+        long deadline = System.currentTimeMillis() + millis;
+        while (m.getNumberOfInvocations() < n && System.currentTimeMillis() < deadline) {
+            Thread.sleep(50);
+        }
+        assertEquals(n, m.getNumberOfInvocations(), "TrajectorySets stored; warnings: " + m.getWarnings());
+    }
+
+    @Test
+    @Timeout(120)
+    void scriptedSessionArrivesAsTrajectorySetsAndPartitionsByOutcome() throws Exception {
+        SimulationScript script = new LiftingSession().seed(11).script(OUTCOMES);
+        InProcessApplicationSpacesModule asm = new InProcessApplicationSpacesModule();
+        try (RmiFixture rmi = new RmiFixture(asm, "ApplicationSpacesModule");
+                EsgmSimulator sim = EsgmSimulator.start(script, "127.0.0.1", 0,
+                        EsgmSimulator.clock(script.firstStamp(), 4.0), 0, null, null)) {
+            BehaviourMonitoringModuleESGM m = new BehaviourMonitoringModuleESGM(
+                    ParameterProvider.of(parameters(sim.corbaloc(), rmi.url()), "BehaviourMonitoringModule"));
+            try {
+                awaitStored(m, OUTCOMES.length, 60_000);
+                assertEquals(List.of(), m.getWarnings());
+                assertEquals(0, m.getFramesRejected());
+            } finally {
+                m.stopModule();
+            }
+            SessionAssertions.assertRecorded(script, asm.getApplicationSpace(LiftingSession.BEHAVIOUR), PRE, POST);
+            SessionAssertions.assertPartitionsRecoverOutcomes(script, asm.getApplicationSpace(LiftingSession.BEHAVIOUR));
+            assertTrue(asm.getApplicationSpaceIDs().equals(java.util.Set.of(LiftingSession.BEHAVIOUR)));
+        }
+    }
+}
