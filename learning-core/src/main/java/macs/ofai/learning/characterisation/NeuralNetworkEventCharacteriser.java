@@ -507,12 +507,12 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
                 continue;
             }
             if (!missing.isEmpty()) {
-                skipped.add("cue channel '" + id + "' missing in TrajectorySets " + abbreviate(missing) + ": not used");
+                skipped.add("cue channel '" + id + "' missing in TrajectorySets " + IdLists.abbreviate(missing) + ": not used");
                 continue;
             }
             if (!empty.isEmpty()) {
                 skipped.add("cue channel '" + id + "' has no pre-application sample in TrajectorySets "
-                        + abbreviate(empty) + ": not used");
+                        + IdLists.abbreviate(empty) + ": not used");
                 continue;
             }
             inputs.add(id);
@@ -522,10 +522,6 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
             throw new EventCharacterisationException(where + ": no usable cue channel among " + candidates
                     + (skipped.isEmpty() ? "" : " (" + String.join("; ", skipped) + ")"));
         }
-    }
-
-    private static String abbreviate(List<String> ids) {
-        return ids.size() <= 10 ? ids.toString() : ids.subList(0, 10) + " and " + (ids.size() - 10) + " more";
     }
 
     /** The held-out flags of the stratified split (class comment), in the order of {@code labelled}. */

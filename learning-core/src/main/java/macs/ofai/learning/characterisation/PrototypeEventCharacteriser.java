@@ -205,10 +205,10 @@ public final class PrototypeEventCharacteriser implements EventCharacteriser {
         }
         String where = "partition " + p + ", channel '" + id + "'";
         if (!missing.isEmpty() && part == PARTS[0]) {
-            skipped.add(where + ": missing in TrajectorySets " + missing);
+            skipped.add(where + ": missing in TrajectorySets " + IdLists.abbreviate(missing));
         }
         if (!empty.isEmpty()) {
-            skipped.add(where + ", " + part + ": no samples in TrajectorySets " + empty);
+            skipped.add(where + ", " + part + ": no samples in TrajectorySets " + IdLists.abbreviate(empty));
         }
         if (parts.isEmpty()) {
             skipped.add(where + ", " + part + ": no member has data, no prototype");
