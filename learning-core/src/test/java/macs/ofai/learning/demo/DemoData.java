@@ -77,6 +77,19 @@ public final class DemoData {
         return space;
     }
 
+    /**
+     * Writes the demo module into the folder given (the repository keeps it at
+     * demo/applicationSpacesModules/demo).
+     */
+    public static void main(String[] args) throws java.io.IOException {
+        if (args.length != 1) {
+            System.err.println("usage: DemoData <folder>");
+            System.exit(2);
+        }
+        macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleWriterFactory
+                .getWriter(macs.ofai.learning.io.MediaType.FILESYSTEM).write(module(), args[0]);
+    }
+
     /** Four decimals, so that the stored files stay readable. */
     private static double round(double v) {
         return Math.round(v * 10000.0) / 10000.0;
