@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.HashSet;
+import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
@@ -29,6 +30,12 @@ final class SessionAssertions {
      * [begin - pre, end + post].
      */
     static void assertRecorded(SimulationScript script, ApplicationSpace space, long pre, long post) throws Exception {
+        assertRecorded(script, space, pre, post, Set.of());
+    }
+
+    /** As above, where the frames in {@code bad} (by identity of their EntityFrame) must have been skipped. */
+    static void assertRecorded(SimulationScript script, ApplicationSpace space, long pre, long post,
+            Set<macs.ofai.esgm.EntityFrame> bad) throws Exception {
         DataStructureConverter c = new DataStructureConverter();
         assertNotNull(space, "no ApplicationSpace");
         assertEquals(script.applications().size(), space.size(), "TrajectorySets in " + space);
@@ -45,7 +52,7 @@ final class SessionAssertions {
                 assertEquals(a.end(), t.getEndOfApplication());
                 List<SimulationScript.Frame> expected = new ArrayList<>();
                 for (SimulationScript.Frame f : s.frames()) {
-                    if (f.stamp() >= a.begin() - pre && f.stamp() <= a.end() + post) {
+                    if (!bad.contains(f.frame()) && f.stamp() >= a.begin() - pre && f.stamp() <= a.end() + post) {
                         expected.add(f);
                     }
                 }
