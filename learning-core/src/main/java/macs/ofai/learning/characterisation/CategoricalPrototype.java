@@ -39,6 +39,9 @@ public record CategoricalPrototype(int partition, String channel, Part part, Str
         mode = mode.clone();
         frequency = frequency.clone();
         String what = "prototype of '" + channel + "'";
+        if (partition < 0) {
+            throw new IllegalArgumentException(what + ": partition " + partition + " < 0");
+        }
         if (n < 1) {
             throw new IllegalArgumentException(what + ": n = " + n + ", at least one member needed");
         }

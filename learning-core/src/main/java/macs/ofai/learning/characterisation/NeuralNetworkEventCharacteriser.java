@@ -54,6 +54,9 @@ import macs.ofai.learning.partitioning.Partitioner;
  * {@code Momentum}, {@code WeightDecay}) for at most {@code Epochs} passes or until the training
  * cross-entropy is below {@code TargetLoss}. Everything is deterministic: the same space, partitioner
  * and settings give the same network bit for bit. Cost: O(epochs · sets · hidden · inputs).
+ *
+ * <p>Config parameters: see {@link Settings#parse}. Not thread-safe while {@link #characterise}
+ * runs; a trained instance may be queried ({@link #predict}) from many threads.
  */
 public final class NeuralNetworkEventCharacteriser implements EventCharacteriser {
     @Serial

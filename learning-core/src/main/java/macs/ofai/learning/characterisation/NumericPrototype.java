@@ -21,7 +21,7 @@ import macs.ofai.learning.data.Part;
  * zero or tiny, s is a floor instead: 10⁻³ times the component's mean spread over the points, or,
  * where every spread is 0, 10⁻³ times its largest |mean| (10⁻³ where that is 0 too). The floor
  * keeps a prototype of identical members from giving infinite distances; deviations from it are
- * then large, as they should be.
+ * then large, as they should be (and capped at {@link Double#MAX_VALUE}).
  *
  * <p>Deserialisation goes through the canonical constructor (it is a record), so a stream is
  * checked as strictly as a caller.
@@ -48,11 +48,14 @@ public record NumericPrototype(int partition, String channel, Part part, String 
         components = List.copyOf(components);
         mean = deepCopy(mean);
         spread = deepCopy(spread);
-        check(components, mean, spread, n, channel);
+        check(partition, components, mean, spread, n, channel);
     }
 
-    private static void check(List<String> components, double[][] mean, double[][] spread, int n, String channel) {
+    private static void check(int partition, List<String> components, double[][] mean, double[][] spread, int n, String channel) {
         String what = "prototype of '" + channel + "'";
+        if (partition < 0) {
+            throw new IllegalArgumentException(what + ": partition " + partition + " < 0");
+        }
         if (n < 1) {
             throw new IllegalArgumentException(what + ": n = " + n + ", at least one member needed");
         }

@@ -41,6 +41,9 @@ import macs.ofai.learning.partitioning.Partitioner;
  * usable member at all (no prototype). A Partitioner that names a TrajectorySet the space does
  * not hold, a channel whose data type changes between sets, and a value that is not finite are
  * errors. Cost: O(members · samples + members · resolution) per (partition, channel, part).
+ *
+ * <p>Config parameter ({@link #fromParameters}): {@code Resolution}. Not thread-safe while
+ * {@link #characterise} runs; a characterised instance may be queried from many threads.
  */
 public final class PrototypeEventCharacteriser implements EventCharacteriser {
     @Serial
@@ -72,6 +75,24 @@ public final class PrototypeEventCharacteriser implements EventCharacteriser {
         this.resolution = resolution;
     }
 
+    /**
+     * A characteriser configured by named parameters ({@code parameter.apply("Resolution")}, null
+     * where not given, which keeps {@link #DEFAULT_RESOLUTION}).
+     *
+     * @throws IllegalArgumentException naming the parameter that is malformed or out of range
+     */
+    public static PrototypeEventCharacteriser fromParameters(java.util.function.Function<String, String> parameter) {
+        String v = parameter.apply("Resolution");
+        if (v == null) {
+            return new PrototypeEventCharacteriser();
+        }
+        try {
+            return new PrototypeEventCharacteriser(Integer.parseInt(v.strip()));
+        } catch (NumberFormatException e) {
+            throw new IllegalArgumentException("parameter Resolution: '" + v + "' is not an integer");
+        }
+    }
+
     private static void checkResolution(int resolution) {
         if (resolution < 2 || resolution > RelativeTimeResampler.MAX_POINTS) {
             throw new IllegalArgumentException("parameter Resolution: " + resolution + " outside 2.."
@@ -90,6 +111,12 @@ public final class PrototypeEventCharacteriser implements EventCharacteriser {
         PrototypeEventCharacteriser c = new PrototypeEventCharacteriser(resolution);
         c.provenance = Objects.requireNonNull(provenance, "provenance");
         c.prototypes = sorted(prototypes, resolution);
+        for (TrajectoryPrototype p : c.prototypes) {
+            if (p.partition() >= provenance.numberOfPartitions()) {
+                throw new IllegalArgumentException(p + " is of partition " + p.partition() + " but the provenance has "
+                        + provenance.numberOfPartitions() + " partitions");
+            }
+        }
         c.notes = new ArrayList<>(notes);
         return c;
     }

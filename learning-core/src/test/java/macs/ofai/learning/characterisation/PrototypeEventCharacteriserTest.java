@@ -216,6 +216,18 @@ class PrototypeEventCharacteriserTest {
     }
 
     @Test
+    void resolutionIsAParameter() {
+        assertEquals(8, PrototypeEventCharacteriser.fromParameters(Map.of("Resolution", " 8")::get).getResolution());
+        assertEquals(PrototypeEventCharacteriser.DEFAULT_RESOLUTION,
+                PrototypeEventCharacteriser.fromParameters(name -> null).getResolution());
+        assertEquals("parameter Resolution: 'x' is not an integer", assertThrows(IllegalArgumentException.class,
+                () -> PrototypeEventCharacteriser.fromParameters(Map.of("Resolution", "x")::get)).getMessage());
+        assertTrue(assertThrows(IllegalArgumentException.class,
+                () -> PrototypeEventCharacteriser.fromParameters(Map.of("Resolution", "1")::get)).getMessage()
+                .startsWith("parameter Resolution: 1 outside"));
+    }
+
+    @Test
     void crossesRmiByValue() throws Exception {
         PrototypeEventCharacteriser c = characterised();
         ByteArrayOutputStream bytes = new ByteArrayOutputStream();
