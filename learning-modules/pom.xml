@@ -58,6 +58,27 @@
           </execution>
         </executions>
       </plugin>
+      <!-- *IT: tests that start modules as separate JVMs (after package, so target/lib exists
+           for the bin/ launchers) -->
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-failsafe-plugin</artifactId>
+        <configuration>
+          <systemPropertyVariables>
+            <macs.root>${macs.root}</macs.root>
+            <java.rmi.server.hostname>127.0.0.1</java.rmi.server.hostname>
+          </systemPropertyVariables>
+          <trimStackTrace>false</trimStackTrace>
+        </configuration>
+        <executions>
+          <execution>
+            <goals>
+              <goal>integration-test</goal>
+              <goal>verify</goal>
+            </goals>
+          </execution>
+        </executions>
+      </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-jar-plugin</artifactId>

@@ -111,6 +111,7 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
     private final Map<String, Map<String, Long>> extractorRevisions = new HashMap<>();
     private final Map<String, Map<String, Long>> characteriserRevisions = new HashMap<>();
     private boolean closed;
+    private boolean writerInitialised;
 
     /**
      * Creates the module: empty, or read from ModuleLocationReader (or, after an unclean stop,
@@ -147,19 +148,12 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         } else {
             this.data = read(p, READER[0], READER[1], READER[2]);
         }
-        if (writer != null && persistEach && !recovering) {
-            boolean same = p.has("ModuleLocationReader")
-                    && p.getPath("ModuleLocationReader").equals(p.getPath("ModuleLocationWriter"));
-            if (!same) {
-                try {
-                    writer.write(data, writerLocation);
-                    createMarker();
-                } catch (IOException e) {
-                    throw p.error("ModuleLocationWriter", "cannot write the module to " + writerLocation + ": "
-                            + e.getMessage(), e);
-                }
-            }
-        }
+        // where the writer location is not the reader location, it must hold the whole module before
+        // the first set is written there incrementally; done at the first add, so that a create
+        // test (ModuleManager -c) writes nothing
+        this.writerInitialised = writer == null || !persistEach || recovering
+                || p.has("ModuleLocationReader")
+                        && p.getPath("ModuleLocationReader").equals(p.getPath("ModuleLocationWriter"));
         for (ApplicationSpace s : data.getApplicationSpaces()) {
             adds.put(s.getID(), 0L);
             s.getPartitioners().keySet().forEach(n -> revisions(partitionerRevisions, s.getID()).put(n, 1L));
@@ -182,6 +176,15 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
             return reader.read(where.toString());
         } catch (IOException e) {
             throw p.error(location, "cannot read the ApplicationSpacesModule at " + where + ": " + e.getMessage(), e);
+        }
+    }
+
+    /** Copies the module whole to the writer location and marks it newer (once, under the write lock). */
+    private void initialiseWriter() throws IOException {
+        if (!writerInitialised) {
+            writer.write(data, writerLocation);
+            createMarker();
+            writerInitialised = true;
         }
     }
 
@@ -232,6 +235,7 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
             requireOpen();
             if (writer != null && persistEach) {
                 try {
+                    initialiseWriter();
                     writer.writeTrajectorySet(applicationSpaceID, set, writerLocation);
                 } catch (IOException e) {
                     throw new RemoteException("ApplicationSpacesModule " + data.getID() + ": TrajectorySet '"
@@ -335,6 +339,7 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
             store.into(updated);
             if (writer != null && persistEach) {
                 try {
+                    initialiseWriter();
                     writer.writeApplicationSpace(updated, writerLocation);
                 } catch (IOException e) {
                     throw new RemoteException("ApplicationSpacesModule " + data.getID() + ": " + kind + " '" + name
@@ -426,9 +431,7 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         lock.writeLock().lock();
         try {
             writer.write(data, writerLocation);
-            if (marker != null) {
-                Files.deleteIfExists(marker);
-            }
+            writerInitialised = true;
         } catch (IOException e) {
             throw new RemoteException("ApplicationSpacesModule " + data.getID() + ": saving to " + writerLocation
                     + " failed: " + e.getMessage(), e);
@@ -449,7 +452,15 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
      */
     public void stopModule() throws IOException {
         if (writer != null) {
-            save();
+            lock.writeLock().lock();
+            try {
+                save();
+                closed = true;
+                // the writer location now holds exactly the module: no longer newer than the reader's
+                Files.deleteIfExists(marker);
+            } finally {
+                lock.writeLock().unlock();
+            }
         }
         close();
     }

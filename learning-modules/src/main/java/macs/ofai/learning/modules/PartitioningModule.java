@@ -85,24 +85,8 @@ public class PartitioningModule implements PartitioningModuleInterface {
      * stored at {@code args[0]}, writing the result files into the working directory and the module
      * with the new Partitioner to {@code <location>_new}.
      */
-    public static void main(String[] args) throws Exception {
+    public static void main(String[] args) {
         macs.ofai.tools.SerialFilter.install();
-        Class<?> job;
-        try {
-            job = Class.forName("macs.ofai.learning.partitioning.PartitioningJob");
-        } catch (ClassNotFoundException e) {
-            System.err.println("PartitioningModule: macs.ofai.learning.partitioning.PartitioningJob is not on the"
-                    + " class path");
-            System.exit(3);
-            return;
-        }
-        try {
-            job.getMethod("main", String[].class).invoke(null, (Object) args);
-        } catch (java.lang.reflect.InvocationTargetException e) {
-            if (e.getCause() instanceof Exception x) {
-                throw x;
-            }
-            throw e;
-        }
+        macs.ofai.learning.partitioning.PartitioningJob.main(args);
     }
 }

@@ -1,0 +1,12 @@
+<?xml version="1.0"?>
+<!DOCTYPE LAModule SYSTEM "../dtd/moduleConfig.dtd">
+<!-- Spec 3.3.2 (corrected: Parameter, not Partameter): a GraphPartitioner on the post-application phase, stored in the space as 'GraphPartitioner'. -->
+<LAModule>
+  <Type>macs.ofai.learning.modules.PartitioningModule</Type>
+  <RegistryHost>127.0.0.1</RegistryHost>
+  <ID>GraphPartitioner</ID>
+  <Parameters>
+    <Parameter name="Part">POST</Parameter>
+    <Parameter name="Partitioner">macs.ofai.learning.partitioning.GraphPartitioner</Parameter>
+  </Parameters>
+</LAModule>

@@ -1,0 +1,78 @@
+package macs.ofai.learning.modules.it;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.stream.Stream;
+
+import macs.ofai.learning.data.ApplicationSpacesModule;
+import macs.ofai.learning.demo.DemoData;
+import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleFileWriter;
+
+/**
+ * A copy of the repository's layout in a temporary folder: {@code config/} with the project's
+ * config files unchanged, {@code dtd/}, and {@code demo/applicationSpacesModules/demo} (the
+ * project's demo where it exists, else written from {@link DemoData}), so that the config files'
+ * relative paths resolve inside the temporary folder and a test never writes into the checkout.
+ */
+public final class Workspace {
+
+    private Workspace() {
+    }
+
+    /** The repository root: system property macs.root, else the first parent of user.dir with config/. */
+    public static Path root() {
+        String r = System.getProperty("macs.root");
+        if (r != null && Files.isDirectory(Path.of(r, "config"))) {
+            return Path.of(r).toAbsolutePath();
+        }
+        Path p = Path.of(System.getProperty("user.dir")).toAbsolutePath();
+        while (p != null && !Files.isDirectory(p.resolve("config"))) {
+            p = p.getParent();
+        }
+        if (p == null) {
+            throw new IllegalStateException("cannot find the repository root (no config/ above " + System.getProperty("user.dir") + ")");
+        }
+        return p;
+    }
+
+    /** Copies config/ and dtd/ and provides the demo module under {@code dir}. */
+    public static Path create(Path dir) throws IOException {
+        Path root = root();
+        copyTree(root.resolve("config"), dir.resolve("config"));
+        copyTree(root.resolve("dtd"), dir.resolve("dtd"));
+        Path demo = root.resolve("demo/applicationSpacesModules/demo");
+        Path target = dir.resolve("demo/applicationSpacesModules/demo");
+        if (Files.isDirectory(demo)) {
+            copyTree(demo, target);
+        } else {
+            ApplicationSpacesModule m = DemoData.module();
+            new ApplicationSpacesModuleFileWriter().write(m, target);
+        }
+        return dir;
+    }
+
+    /** config/&lt;name&gt; inside {@code dir}. */
+    public static Path config(Path dir, String name) {
+        return dir.resolve("config").resolve(name);
+    }
+
+    static void copyTree(Path from, Path to) throws IOException {
+        try (Stream<Path> s = Files.walk(from)) {
+            s.forEach(p -> {
+                try {
+                    Path t = to.resolve(from.relativize(p).toString());
+                    if (Files.isDirectory(p)) {
+                        Files.createDirectories(t);
+                    } else {
+                        Files.createDirectories(t.getParent());
+                        Files.copy(p, t);
+                    }
+                } catch (IOException e) {
+                    throw new UncheckedIOException(e);
+                }
+            });
+        }
+    }
+}
