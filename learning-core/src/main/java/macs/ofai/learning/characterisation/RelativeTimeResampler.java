@@ -89,9 +89,17 @@ public final class RelativeTimeResampler {
                     + t.getType().getName() + ", which is not numeric");
         }
         int c = components(t.getType()).size();
-        double[][] v = new double[c][size];
-        for (int i = 0; i < size; i++) {
-            fill(v, i, t.isNumeric() ? t.getDouble(i) : t.getData(i), t);
+        double[][] v;
+        if (t.isNumeric()) { // Double: the primitive array itself, no boxing
+            v = new double[][] {t.doubleValuesUnsafe()};
+            for (int i = 0; i < size; i++) {
+                finite(v[0][i], t, i);
+            }
+        } else {
+            v = new double[c][size];
+            for (int i = 0; i < size; i++) {
+                fill(v, i, t.getData(i), t);
+            }
         }
         double[][] out = new double[c][m];
         long[] times = t.timesUnsafe();
@@ -164,7 +172,6 @@ public final class RelativeTimeResampler {
 
     private static void fill(double[][] v, int i, Object datum, GenericTrajectory<?> t) {
         switch (datum) {
-            case Double d -> v[0][i] = finite(d, t, i);
             case Number n -> v[0][i] = finite(n.doubleValue(), t, i);
             case ColorBlob b -> {
                 v[0][i] = b.x();
