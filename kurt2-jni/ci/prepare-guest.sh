@@ -6,7 +6,8 @@
 # Usage: prepare-guest.sh [CACHE_DIR]   (default /var/cache/kurt2-jni-guest)
 set -euo pipefail
 cache="${1:-${KURT2_GUEST_CACHE:-/var/cache/kurt2-jni-guest}}"
-if [ -f "$cache/ready" ]; then
+format=2   # bump when the set of modules or the layout changes
+if [ "$(cat "$cache/ready" 2>/dev/null)" = "$format" ]; then
   exit 0
 fi
 mkdir -p "$cache"
@@ -59,7 +60,7 @@ add_module() {
   done
   order+=("$m")
 }
-for m in virtio_pci virtio_mmio 9pnet_virtio 9p overlay can can_raw can_bcm vcan vxcan; do
+for m in virtio_pci virtio_mmio 9pnet_virtio 9p overlay can can_raw can_bcm vcan vxcan sch_netem; do
   add_module "$m"
 done
 printf '%s\n' "${order[@]}" > modules/order
@@ -67,5 +68,5 @@ printf '%s\n' "${order[@]}" > modules/order
 rm -rf "$cache/vmlinux" "$cache/modules"
 mv vmlinux modules "$cache/"
 echo "$pkg $version" > "$cache/kernel"
-touch "$cache/ready"
+echo "$format" > "$cache/ready"
 echo "prepare-guest: $pkg ($version) in $cache"

@@ -19,6 +19,7 @@
 #include <string.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
+#include <sys/uio.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -110,8 +111,38 @@ JNIEXPORT jint JNICALL Java_macs_ofai_robot_kurt2_SocketCanNative_open(JNIEnv *e
         (*env)->ReleaseStringUTFChars(env, jifname, ifname);
         return -1;
     }
+    /* The kernel's count of frames dropped on a full receive queue comes with each frame. */
+    int one = 1;
+    if (setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &one, sizeof one) < 0) {
+        err = errno;
+        close(fd);
+        throw_errno(env, "setsockopt(SO_RXQ_OVFL)", ifname, err);
+        (*env)->ReleaseStringUTFChars(env, jifname, ifname);
+        return -1;
+    }
     (*env)->ReleaseStringUTFChars(env, jifname, ifname);
     return fd;
+}
+
+/* SO_RCVBUFFORCE where permitted (root, CAP_NET_ADMIN), else SO_RCVBUF (capped by rmem_max); the size granted. */
+JNIEXPORT jint JNICALL Java_macs_ofai_robot_kurt2_SocketCanNative_setReceiveBufferSize(JNIEnv *env, jclass cls,
+        jint fd, jint bytes) {
+    (void) cls;
+    int value = bytes;
+    if (setsockopt(fd, SOL_SOCKET, SO_RCVBUFFORCE, &value, sizeof value) < 0
+            && setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &value, sizeof value) < 0) {
+        int err = errno;
+        throw_errno(env, "setsockopt(SO_RCVBUF)", NULL, err);
+        return -1;
+    }
+    int granted = 0;
+    socklen_t len = sizeof granted;
+    if (getsockopt(fd, SOL_SOCKET, SO_RCVBUF, &granted, &len) < 0) {
+        int err = errno;
+        throw_errno(env, "getsockopt(SO_RCVBUF)", NULL, err);
+        return -1;
+    }
+    return granted;
 }
 
 static void set_int_option(JNIEnv *env, jint fd, int option, int value, const char *what) {
@@ -208,9 +239,12 @@ JNIEXPORT void JNICALL Java_macs_ofai_robot_kurt2_SocketCanNative_send(JNIEnv *e
     }
 }
 
-/* Returns -1 on timeout, else (length << 32) | (id as unsigned 32 bits); the data go to jdata. */
+/*
+ * Returns -1 on timeout, else (length << 32) | (id as unsigned 32 bits); the data go to jdata and
+ * the kernel's cumulative count of frames dropped on this socket (SO_RXQ_OVFL) to jdropped[0].
+ */
 JNIEXPORT jlong JNICALL Java_macs_ofai_robot_kurt2_SocketCanNative_receive(JNIEnv *env, jclass cls,
-        jint fd, jbyteArray jdata, jint timeoutMillis) {
+        jint fd, jbyteArray jdata, jintArray jdropped, jint timeoutMillis) {
     (void) cls;
     struct pollfd p = { .fd = fd, .events = POLLIN };
     struct timespec start;
@@ -247,7 +281,11 @@ JNIEXPORT jlong JNICALL Java_macs_ofai_robot_kurt2_SocketCanNative_receive(JNIEn
             return -1;
         }
         struct can_frame frame;
-        ssize_t n = read(fd, &frame, sizeof frame);
+        struct iovec iov = { .iov_base = &frame, .iov_len = sizeof frame };
+        char control[CMSG_SPACE(sizeof(__u32))];
+        struct msghdr msg = { .msg_iov = &iov, .msg_iovlen = 1, .msg_control = control,
+                .msg_controllen = sizeof control };
+        ssize_t n = recvmsg(fd, &msg, 0);
         if (n < 0) {
             int err = errno;
             if (err == EINTR || err == EAGAIN) {
@@ -259,6 +297,14 @@ JNIEXPORT jlong JNICALL Java_macs_ofai_robot_kurt2_SocketCanNative_receive(JNIEn
         if (n != (ssize_t) sizeof frame) {
             throw_errno(env, "read (short CAN frame)", NULL, EIO);
             return -1;
+        }
+        for (struct cmsghdr *c = CMSG_FIRSTHDR(&msg); c != NULL; c = CMSG_NXTHDR(&msg, c)) {
+            if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
+                __u32 dropped;
+                memcpy(&dropped, CMSG_DATA(c), sizeof dropped);
+                jint d = (jint) dropped;
+                (*env)->SetIntArrayRegion(env, jdropped, 0, 1, &d);
+            }
         }
         int len = frame.can_dlc > CAN_MAX_DLEN ? CAN_MAX_DLEN : frame.can_dlc;
         if (len > 0) {

@@ -34,6 +34,20 @@ public interface CanBus extends AutoCloseable {
      */
     CanFrame receive(int timeoutMillis) throws CanException;
 
+    /**
+     * How many frames for this socket were dropped because its receive queue was full (SocketCAN:
+     * the kernel's SO_RXQ_OVFL count as of the last frame received).
+     */
+    long droppedFrames();
+
+    /**
+     * Asks for a receive queue of {@code bytes} (SocketCAN: SO_RCVBUFFORCE where permitted, else
+     * SO_RCVBUF, capped by net.core.rmem_max).
+     *
+     * @return the size granted
+     */
+    int setReceiveBufferSize(int bytes) throws CanException;
+
     /** Replaces the receive filters; an empty list receives no data frames at all. */
     void setFilters(List<CanFilter> filters) throws CanException;
 

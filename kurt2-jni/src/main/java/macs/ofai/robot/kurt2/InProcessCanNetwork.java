@@ -13,8 +13,9 @@ import java.util.concurrent.locks.ReentrantLock;
  * kernel. {@link #setDown(boolean)} takes the bus down as an unplugged adapter would: every send and
  * receive then fails with ENETDOWN, as on a real interface that went down.
  *
- * <p>Each endpoint's receive queue holds {@link #QUEUE_CAPACITY} frames; further frames are dropped
- * for that endpoint, as the kernel drops on a full socket buffer.
+ * <p>Each endpoint's receive queue holds {@link #QUEUE_CAPACITY} frames (or what
+ * {@link CanBus#setReceiveBufferSize} asks); further frames are dropped and counted for that
+ * endpoint, as the kernel drops on a full socket buffer.
  */
 public final class InProcessCanNetwork {
     /** Frames a receiving endpoint holds before it drops. */
@@ -62,6 +63,8 @@ public final class InProcessCanNetwork {
         private volatile boolean loopback = true;
         private volatile boolean ownMessages;
         private volatile boolean closed;
+        private volatile int capacity = QUEUE_CAPACITY;
+        private long dropped;
 
         @Override
         public String name() {
@@ -113,9 +116,11 @@ public final class InProcessCanNetwork {
             }
             lock.lock();
             try {
-                if (queue.size() < QUEUE_CAPACITY) {
+                if (queue.size() < capacity) {
                     queue.add(f);
                     arrived.signal();
+                } else {
+                    dropped++;
                 }
             } finally {
                 lock.unlock();
@@ -161,6 +166,24 @@ public final class InProcessCanNetwork {
             } finally {
                 lock.unlock();
             }
+        }
+
+        @Override
+        public long droppedFrames() {
+            lock.lock();
+            try {
+                return dropped;
+            } finally {
+                lock.unlock();
+            }
+        }
+
+        /** The queue holds bytes / 16 frames (at least 16): a can_frame is 16 bytes. */
+        @Override
+        public int setReceiveBufferSize(int bytes) throws CanException {
+            checkOpen("setsockopt(SO_RCVBUF)");
+            capacity = Math.max(16, bytes / 16);
+            return capacity * 16;
         }
 
         @Override

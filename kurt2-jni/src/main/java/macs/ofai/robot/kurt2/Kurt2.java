@@ -41,6 +41,8 @@ public final class Kurt2 implements AutoCloseable {
     public static final long COMMAND_TIMEOUT_MS = 600;
     /** No frame from the base for this long: the base is off, treated as bus loss. */
     public static final long BASE_SILENT_MS = 5000;
+    /** The receive buffer the driver asks for. */
+    public static final int RECEIVE_BUFFER_BYTES = 4 << 20;
     /** How long close() tries to get the hard stop out. */
     public static final long CLOSE_DEADLINE_MS = 1000;
 
@@ -92,6 +94,12 @@ public final class Kurt2 implements AutoCloseable {
         this.odometry = new Odometry(geometry);
         // 0x000-0x01F covers every base-to-host frame; the control frames of other hosts are not ours.
         bus.setFilters(List.of(CanFilter.standardMasked(0x000, 0x7E0)));
+        // Room for a pause of the JVM: the base sends about 1100 frames a second.
+        try {
+            bus.setReceiveBufferSize(RECEIVE_BUFFER_BYTES);
+        } catch (CanException e) {
+            LOG.warning("Kurt2 on " + bus.name() + ": cannot enlarge the receive buffer: " + e.getMessage());
+        }
         this.command = zero();
         this.lastCommandNanos = System.nanoTime();
         this.lastFrameNanos = System.nanoTime();
@@ -455,6 +463,11 @@ public final class Kurt2 implements AutoCloseable {
 
     public long framesReceived() {
         return framesReceived;
+    }
+
+    /** Frames of the base lost on a full receive queue (the odometry misses their ticks). */
+    public long droppedFrames() {
+        return bus.droppedFrames();
     }
 
     public long malformedFrames() {

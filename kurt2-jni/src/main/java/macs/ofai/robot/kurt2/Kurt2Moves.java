@@ -3,15 +3,23 @@ package macs.ofai.robot.kurt2;
 import java.util.Locale;
 
 /**
- * Closed-loop moves on the driver's odometry: straight lines and turns on the spot, each commanded
- * every 20 ms (well inside the 0.6 s command timeout) with a slow-down near the goal, then a stop.
+ * Closed-loop moves on the driver's odometry: straight lines to a goal point and turns on the spot
+ * to a goal heading, each commanded every 20 ms (well inside the 0.6 s command timeout) with a
+ * slow-down near the goal. A move ends when the base has come to rest within tolerance of its goal;
+ * an overshoot (a late stop on a slow host) is driven back. Goals are absolute, so errors of one
+ * move do not carry into the next: {@link #square(double)} closes on its start.
  */
 public final class Kurt2Moves {
+    /** Distance tolerance, metres. */
+    public static final double DISTANCE_TOLERANCE = 0.004;
+    /** Heading tolerance, radians. */
+    public static final double ANGLE_TOLERANCE = 0.004;
+
     private final Kurt2 base;
     private final double speed;
     private final double turnRate;
 
-    /** Moves at {@code speed} m/s and wheel speeds of {@code turnRate}·axis for turns. */
+    /** Moves at {@code speed} m/s and turns with ω up to {@code turnRate} rad/s (wheels at ∓axis·ω). */
     public Kurt2Moves(Kurt2 base, double speed, double turnRate) {
         if (!(speed > 0) || !(turnRate > 0)) {
             throw new IllegalArgumentException("speed and turn rate must be positive: " + speed + ", " + turnRate);
@@ -22,61 +30,89 @@ public final class Kurt2Moves {
     }
 
     /**
-     * Drives {@code metres} forward (negative: backward) by odometry.
+     * Drives {@code metres} forward (negative: backward) along the current heading.
      *
      * @throws IllegalStateException when the driver faults or the move does not finish in time
      */
     public void straight(double metres) throws InterruptedException {
-        Odometry.Pose start = base.pose();
-        double sign = Math.signum(metres);
-        long deadline = deadline(Math.abs(metres) / speed);
+        Odometry.Pose p = base.pose();
+        driveTo(p.x() + metres * Math.cos(p.theta()), p.y() + metres * Math.sin(p.theta()), p.theta());
+    }
+
+    /** Turns by {@code radians} on the spot (positive: counter-clockwise). */
+    public void turn(double radians) throws InterruptedException {
+        turnTo(base.pose().theta() + radians);
+    }
+
+    /** A square of side {@code side} metres from the current pose, turning left at each corner. */
+    public void square(double side) throws InterruptedException {
+        Odometry.Pose s = base.pose();
+        double x = s.x();
+        double y = s.y();
+        double h = s.theta();
+        for (int i = 0; i < 4; i++) {
+            x += side * Math.cos(h);
+            y += side * Math.sin(h);
+            driveTo(x, y, h);
+            h += Math.PI / 2;
+            turnTo(h);
+        }
+    }
+
+    /** Drives along heading {@code heading} until the point (gx, gy) is reached and the base is at rest. */
+    private void driveTo(double gx, double gy, double heading) throws InterruptedException {
+        double cos = Math.cos(heading);
+        double sin = Math.sin(heading);
+        Odometry.Pose p0 = base.pose();
+        long deadline = deadline(Math.hypot(gx - p0.x(), gy - p0.y()) / speed);
         while (true) {
             Odometry.Pose p = base.pose();
-            double done = Math.hypot(p.x() - start.x(), p.y() - start.y());
-            double left = Math.abs(metres) - done;
-            if (left <= 0.002) {
+            double along = (gx - p.x()) * cos + (gy - p.y()) * sin;
+            if (Math.abs(along) <= DISTANCE_TOLERANCE && atRest()) {
                 break;
             }
-            check(deadline, "straight " + metres + " m");
-            double v = Math.max(0.03, Math.min(speed, 1.5 * left));
-            // Keep the heading of the start: a small correction of ω.
-            double err = Math.IEEEremainder(start.theta() - p.theta(), 2 * Math.PI);
-            base.setVelocity(sign * v, 0.5 * err);
+            check(deadline, "drive to " + gx + ", " + gy);
+            if (Math.abs(along) <= DISTANCE_TOLERANCE) {
+                base.stop();
+            } else {
+                double v = Math.signum(along) * Math.max(0.02, Math.min(speed, 1.2 * Math.abs(along)));
+                double err = Math.IEEEremainder(heading - p.theta(), 2 * Math.PI);
+                base.setVelocity(v, 0.5 * err);
+            }
             Thread.sleep(20);
         }
         base.stop();
-        Thread.sleep(100);
     }
 
-    /** Turns by {@code radians} on the spot (positive: counter-clockwise) by odometry. */
-    public void turn(double radians) throws InterruptedException {
-        double goal = base.pose().theta() + radians;
-        // setVelocity(0, ω) turns the base at 2 · adaptation · ω (wheels at ∓axis·ω).
-        long deadline = deadline(Math.abs(radians) / (2 * base.geometry().turningAdaptation() * turnRate));
+    private void turnTo(double goal) throws InterruptedException {
+        double rate = 2 * base.geometry().turningAdaptation() * turnRate; // setVelocity(0, ω) turns at 2·adaptation·ω
+        long deadline = deadline(Math.abs(goal - base.pose().theta()) / rate);
         while (true) {
             double err = goal - base.pose().theta();
-            if (Math.abs(err) <= 0.003) {
+            if (Math.abs(err) <= ANGLE_TOLERANCE && atRest()) {
                 break;
             }
-            check(deadline, "turn " + radians + " rad");
-            double w = Math.signum(err) * Math.max(0.05, Math.min(turnRate, 2.0 * Math.abs(err)));
-            base.setVelocity(0, w);
+            check(deadline, "turn to " + goal);
+            if (Math.abs(err) <= ANGLE_TOLERANCE) {
+                base.stop();
+            } else {
+                base.setVelocity(0, Math.signum(err) * Math.max(0.03, Math.min(turnRate, 1.5 * Math.abs(err))));
+            }
             Thread.sleep(20);
         }
         base.stop();
-        Thread.sleep(100);
     }
 
-    /** A square of side {@code side} metres, turning left at each corner. */
-    public void square(double side) throws InterruptedException {
-        for (int i = 0; i < 4; i++) {
-            straight(side);
-            turn(Math.PI / 2);
-        }
+    /** The pose did not change over 60 ms. */
+    private boolean atRest() throws InterruptedException {
+        Odometry.Pose a = base.pose();
+        Thread.sleep(60);
+        Odometry.Pose b = base.pose();
+        return Math.hypot(b.x() - a.x(), b.y() - a.y()) < 1e-4 && Math.abs(b.theta() - a.theta()) < 1e-4;
     }
 
     private long deadline(double expectedSeconds) {
-        return System.nanoTime() + (long) ((expectedSeconds * 4 + 5) * 1e9);
+        return System.nanoTime() + (long) ((expectedSeconds * 5 + 10) * 1e9);
     }
 
     private void check(long deadline, String what) {

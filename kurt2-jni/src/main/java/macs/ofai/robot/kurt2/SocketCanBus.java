@@ -10,6 +10,7 @@ import java.util.List;
 public final class SocketCanBus implements CanBus {
     private final String name;
     private final byte[] receiveBuffer = new byte[8];
+    private final int[] dropped = new int[1];
     private volatile int fd;
 
     private SocketCanBus(String name, int fd) {
@@ -52,12 +53,24 @@ public final class SocketCanBus implements CanBus {
     @Override
     public CanFrame receive(int timeoutMillis) throws CanException {
         synchronized (receiveBuffer) {
-            long r = SocketCanNative.receive(fd("read"), receiveBuffer, timeoutMillis);
+            long r = SocketCanNative.receive(fd("recvmsg"), receiveBuffer, dropped, timeoutMillis);
             if (r == -1) {
                 return null;
             }
             return CanFrame.fromKernel((int) r, receiveBuffer, (int) (r >>> 32));
         }
+    }
+
+    @Override
+    public long droppedFrames() {
+        synchronized (receiveBuffer) {
+            return dropped[0] & 0xFFFFFFFFL;
+        }
+    }
+
+    @Override
+    public int setReceiveBufferSize(int bytes) throws CanException {
+        return SocketCanNative.setReceiveBufferSize(fd("setsockopt(SO_RCVBUF)"), bytes);
     }
 
     @Override

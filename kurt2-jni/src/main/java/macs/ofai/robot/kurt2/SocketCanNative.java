@@ -26,8 +26,14 @@ final class SocketCanNative {
 
     static native void send(int fd, int kernelId, byte[] data, int length) throws CanException;
 
-    /** -1 on timeout, else (length &lt;&lt; 32) | (kernel id as unsigned); data into {@code data}. */
-    static native long receive(int fd, byte[] data, int timeoutMillis) throws CanException;
+    /**
+     * -1 on timeout, else (length &lt;&lt; 32) | (kernel id as unsigned); data into {@code data}, the
+     * kernel's cumulative count of dropped frames into {@code dropped[0]}.
+     */
+    static native long receive(int fd, byte[] data, int[] dropped, int timeoutMillis) throws CanException;
+
+    /** Asks for a receive buffer of {@code bytes}; the size the kernel granted. */
+    static native int setReceiveBufferSize(int fd, int bytes) throws CanException;
 
     static native void close(int fd) throws CanException;
 

@@ -1,0 +1,129 @@
+package macs.ofai.robot.kurt2.guest;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import java.util.Locale;
+
+import macs.ofai.robot.kurt2.Kurt2;
+import macs.ofai.robot.kurt2.Kurt2Geometry;
+import macs.ofai.robot.kurt2.Kurt2Moves;
+import macs.ofai.robot.kurt2.Kurt2Sensor;
+import macs.ofai.robot.kurt2.Odometry;
+import macs.ofai.robot.kurt2.SocketCanBus;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+
+/**
+ * The driver on vcan0 with can-utils as the independent peer: candump sees its frames byte-exact,
+ * frames sent with cansend arrive decoded; and the driver against the simulator in another process.
+ */
+class Kurt2CanUtilsGuestTest {
+
+    @BeforeEach
+    void guestOnly() {
+        GuestSupport.requireGuest();
+    }
+
+    /** candump -L lines: "(timestamp) vcan0 001#..."; the frame texts. */
+    private static List<String> frames(GuestSupport.Child dump) {
+        return dump.lines().stream().filter(l -> l.contains(" vcan0 ")).map(l -> l.substring(l.lastIndexOf(' ') + 1)).toList();
+    }
+
+    @Test
+    void candumpSeesTheDriversFramesByteExact() throws Exception {
+        try (GuestSupport.Child dump = new GuestSupport.Child(List.of("candump", "-L", "vcan0,001:7FF"))) {
+            Thread.sleep(300);
+            Kurt2 base = new Kurt2(SocketCanBus.open(GuestSupport.IFACE), Kurt2Geometry.INDOOR);
+            Thread.sleep(100);
+            base.setWheelSpeeds(0.25, -0.10);
+            Thread.sleep(200);
+            base.gyroCalibrate();
+            base.setRotationUnit(Math.PI);
+            Thread.sleep(100);
+            base.close();
+            Thread.sleep(300);
+            List<String> seen = frames(dump);
+            assertTrue(seen.contains("001#0002000000000001"), "zero speed before the first command: " + seen);
+            // 25 cm/s = 0019, -10 cm/s = FFF6, omega 0 with the anti-windup bit
+            long speedFrames = seen.stream().filter("001#00020019FFF60001"::equals).count();
+            assertTrue(speedFrames >= 10, speedFrames + " SPEED_CM frames in 300 ms: " + seen);
+            assertTrue(seen.contains("001#FF02000000000000"), "gyro calibrate: " + seen);
+            assertEquals("001#00000103FF0103FF", seen.get(seen.size() - 1), "the last frame is the hard stop");
+        }
+        try (GuestSupport.Child dump = new GuestSupport.Child(List.of("candump", "-L", "vcan0,080:7FF"))) {
+            Thread.sleep(300);
+            try (Kurt2 base = new Kurt2(SocketCanBus.open(GuestSupport.IFACE), Kurt2Geometry.INDOOR)) {
+                base.setRotationUnit(Math.PI);
+                Thread.sleep(200);
+            }
+            Thread.sleep(200);
+            assertEquals(List.of("080#0100000000000000"), frames(dump));
+        }
+    }
+
+    @Test
+    void cansendFramesArriveDecoded() throws Exception {
+        try (Kurt2 base = new Kurt2(SocketCanBus.open(GuestSupport.IFACE), Kurt2Geometry.INDOOR)) {
+            send("009#0064FF9C00000000"); // left +100, right -100 ticks
+            send("00E#1AC82BA6000061A8"); // 90 degrees, sigma 2.5
+            send("00D#87AE70A401020304"); // roll asin(0.5), pitch -90 degrees
+            send("00A#0580000000000000");
+            send("006#025801F41234FFFF");
+            Thread.sleep(300);
+            assertEquals(new Kurt2Sensor.Encoder(100, -100), base.latest(Kurt2Sensor.Encoder.class));
+            assertEquals(90.0, base.latest(Kurt2Sensor.Gyro.class).angleDegrees(), 1e-9);
+            assertEquals(Math.PI / 6, base.latest(Kurt2Sensor.Tilt.class).roll(), 1e-12);
+            assertEquals(new Kurt2Sensor.Bumpers(5, 0x80), base.latest(Kurt2Sensor.Bumpers.class));
+            assertEquals(new Kurt2Sensor.Adc(1, 600, 500, 0x1234, 0xFFFF), base.latest(Kurt2Sensor.Adc.class));
+            // One encoder frame of -100/+100 ticks turns the base clockwise by 2 * 0.379 * 100 / 21950 / 0.28 * 0.69.
+            assertEquals(-2 * 0.379 * 100 / 21950 / 0.28 * 0.69, base.pose().theta(), 1e-12);
+            send("009#0102"); // too short for an ENCODER frame: counted and skipped, not fatal
+            Thread.sleep(200);
+            assertEquals(1, base.malformedFrames());
+            assertEquals(Kurt2.State.RUNNING, base.state());
+        }
+    }
+
+    private static void send(String frame) throws Exception {
+        Process p = new ProcessBuilder("cansend", "vcan0", frame).inheritIO().start();
+        assertEquals(0, p.waitFor(), "cansend " + frame);
+    }
+
+    @Test
+    void driverAndSimulatorInSeparateProcessesDriveASquare() throws Exception {
+        String java = System.getProperty("kurt2.java");
+        String cp = System.getProperty("kurt2.classpath");
+        assertNotNull(java, "kurt2.java is not set");
+        try (GuestSupport.Child sim = new GuestSupport.Child(List.of(java, "-XX:TieredStopAtLevel=1", "-cp", cp,
+                "macs.ofai.robot.kurt2.Kurt2Simulator", "--interface", "vcan0"))) {
+            assertNotNull(sim.await("ready", 30_000), "the simulator did not start: " + sim.lines());
+            Odometry.Pose odo;
+            try (Kurt2 base = new Kurt2(SocketCanBus.open(GuestSupport.IFACE), Kurt2Geometry.INDOOR)) {
+                new Kurt2Moves(base, 0.4, 1.0).square(0.6);
+                Thread.sleep(200);
+                odo = base.pose();
+                assertEquals(0, base.droppedFrames(), "frames of the base dropped on the driver's receive queue");
+            }
+            Thread.sleep(200);
+            sim.send("pose");
+            String line = sim.await("pose ", 10_000);
+            assertNotNull(line, "no pose from the simulator: " + sim.lines());
+            String[] p = line.split(" ");
+            double x = Double.parseDouble(p[1]);
+            double y = Double.parseDouble(p[2]);
+            double th = Double.parseDouble(p[3]);
+            String msg = String.format(Locale.ROOT, "odometry %s, model %.4f %.4f %.4f", odo, x, y, th);
+            System.out.println("square over vcan0: " + msg);
+            assertEquals(0, odo.x(), 0.05, msg);
+            assertEquals(0, odo.y(), 0.05, msg);
+            assertEquals(2 * Math.PI, odo.theta(), 0.05, msg);
+            assertEquals(x, odo.x(), 0.02, msg);
+            assertEquals(y, odo.y(), 0.02, msg);
+            assertEquals(th, odo.theta(), 0.02, msg);
+            sim.send("quit");
+        }
+    }
+}
