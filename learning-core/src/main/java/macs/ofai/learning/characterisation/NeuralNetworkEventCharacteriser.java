@@ -231,6 +231,7 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
             featureScale = featureScale.clone();
             testSetIDs = List.copyOf(testSetIDs);
             Objects.requireNonNull(network, "network");
+            network = copy(network); // the model is immutable: training the caller's network must not change it
             if (inputChannels.isEmpty() || inputChannels.size() != inputTypes.size()) {
                 throw new IllegalArgumentException("model: " + inputChannels.size() + " input channels, "
                         + inputTypes.size() + " types");
@@ -252,6 +253,16 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
                         + ", " + testCorrect + "/" + testSetIDs.size() + " (majority " + testMajority + "), loss "
                         + trainingLoss);
             }
+        }
+
+        private static MultilayerPerceptron copy(MultilayerPerceptron n) {
+            return MultilayerPerceptron.of(n.getInputs(), n.getHidden(), n.getOutputs(), n.getParameters());
+        }
+
+        /** The trained network (a copy). */
+        @Override
+        public MultilayerPerceptron network() {
+            return copy(network);
         }
 
         @Override
@@ -322,12 +333,12 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
             }
             features += RelativeTimeResampler.components(type).size() * settings.resolution();
         }
-        if (features != model.network().getInputs()) {
+        if (features != model.network.getInputs()) {
             throw new IllegalArgumentException("model: its channels give " + features + " features at resolution "
-                    + settings.resolution() + " but the network has " + model.network().getInputs() + " inputs");
+                    + settings.resolution() + " but the network has " + model.network.getInputs() + " inputs");
         }
-        if (model.network().getOutputs() != partitions) {
-            throw new IllegalArgumentException("model: " + model.network().getOutputs() + " outputs for "
+        if (model.network.getOutputs() != partitions) {
+            throw new IllegalArgumentException("model: " + model.network.getOutputs() + " outputs for "
                     + partitions + " partitions");
         }
     }
@@ -605,7 +616,7 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
         Model m = requireModel();
         double[] z = standardise(rawFeatures(set, m.inputChannels(), m.inputTypes(), settings.resolution()),
                 m.featureMean, m.featureScale);
-        double[] p = m.network().probabilities(z);
+        double[] p = m.network.probabilities(z);
         return new Prediction(MultilayerPerceptron.argmax(p), p);
     }
 
