@@ -9,6 +9,7 @@ import java.io.IOException;
 import java.net.InetAddress;
 import java.net.ServerSocket;
 import java.net.Socket;
+import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.Collections;
@@ -20,6 +21,7 @@ import java.util.function.LongSupplier;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
 import org.omg.CORBA.ORB;
 
 import macs.ofai.esgm.AttributeValuePair;
@@ -83,13 +85,12 @@ class FaultToleranceTest {
 
     @Test
     @Timeout(120)
-    void badFramesAreSkippedWithWarningsNamingThemAndTheRestIsRecorded() throws Exception {
+    void badFramesAreSkippedWithWarningsNamingThemAndTheRestIsRecorded(@TempDir Path dir) throws Exception {
         Set<EntityFrame> bad = Collections.newSetFromMap(new IdentityHashMap<>());
         SimulationScript base = new LiftingSession().seed(2).script(OUTCOMES);
         // Frame 80 lies inside the second application's window (begin 2800 - pre 200 .. end + 300).
         SimulationScript script = withBadFrames(base, bad, 85);
-        InProcessApplicationSpacesModule asm = new InProcessApplicationSpacesModule();
-        try (RmiFixture rmi = new RmiFixture(asm, "ApplicationSpacesModule");
+        try (RmiFixture rmi = new RmiFixture(dir.resolve("asm"));
                 EsgmSimulator sim = EsgmSimulator.start(script, "127.0.0.1", 0, () -> Long.MAX_VALUE, 0, null, null)) {
             BehaviourMonitoringModuleESGM m = new BehaviourMonitoringModuleESGM(ParameterProvider.of(
                     MonitoringPipelineTest.parameters(sim.corbaloc(), rmi.url()), "BehaviourMonitoringModule"));
@@ -110,26 +111,25 @@ class FaultToleranceTest {
             assertTrue(anyWarning(m, "stream 'gripper height' position 86", "falls behind", "out of order"),
                     m.getWarnings().toString());
             assertEquals(5, m.getWarnings().size(), m.getWarnings().toString());
-            SessionAssertions.assertRecorded(script, asm.getApplicationSpace(LiftingSession.BEHAVIOUR),
+            SessionAssertions.assertRecorded(script, rmi.space(LiftingSession.BEHAVIOUR),
                     MonitoringPipelineTest.PRE, MonitoringPipelineTest.POST, bad);
         }
     }
 
     @Test
     @Timeout(120)
-    void esgmThatDisappearsAndComesBackAndRefusingStoreLoseNothing() throws Exception {
+    void esgmAndApplicationSpacesModuleThatDisappearAndComeBackLoseNothing(@TempDir Path dir) throws Exception {
         SimulationScript script = new LiftingSession().seed(4).script(OUTCOMES);
         int port = EsgmSimulator.freePort("127.0.0.1");
         // One script clock across both lives of the server: the robot goes on while the ESGM is away.
         LongSupplier clock = EsgmSimulator.clock(script.firstStamp(), 2.0);
-        InProcessApplicationSpacesModule asm = new InProcessApplicationSpacesModule();
-        try (RmiFixture rmi = new RmiFixture(asm, "ApplicationSpacesModule")) {
+        try (RmiFixture rmi = new RmiFixture(dir.resolve("asm"))) {
             EsgmSimulator sim = EsgmSimulator.start(script, "127.0.0.1", port, clock, 0, null, null);
             BehaviourMonitoringModuleESGM m = new BehaviourMonitoringModuleESGM(ParameterProvider.of(
                     MonitoringPipelineTest.parameters(sim.corbaloc(), rmi.url()), "BehaviourMonitoringModule"));
             try {
                 MonitoringPipelineTest.awaitStored(m, 1, 60_000);
-                asm.refuse = true;
+                rmi.takeDown();
                 sim.close(); // mid-stream: the second application is under way or about to begin
                 long down = System.currentTimeMillis();
                 while (!anyWarning(m, "ESGM corbaloc::127.0.0.1:" + port + "/ESGM")
@@ -139,7 +139,7 @@ class FaultToleranceTest {
                 Thread.sleep(1500);
                 sim = EsgmSimulator.start(script, "127.0.0.1", port, clock, 0, null, null);
                 Thread.sleep(2000);
-                asm.refuse = false;
+                rmi.bringUp();
                 MonitoringPipelineTest.awaitStored(m, OUTCOMES.length, 60_000);
             } finally {
                 m.stopModule();
@@ -147,11 +147,9 @@ class FaultToleranceTest {
             }
             assertTrue(anyWarning(m, "ESGM corbaloc::127.0.0.1:" + port + "/ESGM", "retrying in"),
                     m.getWarnings().toString());
-            assertTrue(anyWarning(m, "could not be stored into " + rmi.url(), "refused by the test"),
-                    m.getWarnings().toString());
+            assertTrue(anyWarning(m, "could not be stored into " + rmi.url(), "retrying in"), m.getWarnings().toString());
             assertEquals(0, m.getFramesRejected());
-            assertTrue(asm.calls > OUTCOMES.length, "the refused calls were retried");
-            SessionAssertions.assertRecorded(script, asm.getApplicationSpace(LiftingSession.BEHAVIOUR),
+            SessionAssertions.assertRecorded(script, rmi.space(LiftingSession.BEHAVIOUR),
                     MonitoringPipelineTest.PRE, MonitoringPipelineTest.POST);
         }
     }

@@ -1,14 +1,15 @@
 package macs.ofai.learning.esgm;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Path;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
 
 import macs.ofai.learning.esgm.simulator.EsgmSimulator;
 import macs.ofai.learning.esgm.simulator.LiftingSession;
@@ -50,10 +51,9 @@ class MonitoringPipelineTest {
 
     @Test
     @Timeout(120)
-    void scriptedSessionArrivesAsTrajectorySetsAndPartitionsByOutcome() throws Exception {
+    void scriptedSessionArrivesAsTrajectorySetsAndPartitionsByOutcome(@TempDir Path dir) throws Exception {
         SimulationScript script = new LiftingSession().seed(11).script(OUTCOMES);
-        InProcessApplicationSpacesModule asm = new InProcessApplicationSpacesModule();
-        try (RmiFixture rmi = new RmiFixture(asm, "ApplicationSpacesModule");
+        try (RmiFixture rmi = new RmiFixture(dir.resolve("asm"));
                 EsgmSimulator sim = EsgmSimulator.start(script, "127.0.0.1", 0,
                         EsgmSimulator.clock(script.firstStamp(), 4.0), 0, null, null)) {
             BehaviourMonitoringModuleESGM m = new BehaviourMonitoringModuleESGM(
@@ -65,9 +65,11 @@ class MonitoringPipelineTest {
             } finally {
                 m.stopModule();
             }
-            SessionAssertions.assertRecorded(script, asm.getApplicationSpace(LiftingSession.BEHAVIOUR), PRE, POST);
-            SessionAssertions.assertPartitionsRecoverOutcomes(script, asm.getApplicationSpace(LiftingSession.BEHAVIOUR));
-            assertTrue(asm.getApplicationSpaceIDs().equals(java.util.Set.of(LiftingSession.BEHAVIOUR)));
+            SessionAssertions.assertRecorded(script, rmi.space(LiftingSession.BEHAVIOUR), PRE, POST);
+            SessionAssertions.assertPartitionsRecoverOutcomes(script, rmi.space(LiftingSession.BEHAVIOUR));
+            assertEquals(java.util.Set.of(LiftingSession.BEHAVIOUR), rmi.asm.getApplicationSpaceIDs());
+            // Acknowledged = persisted: what the module wrote reads back the same.
+            SessionAssertions.assertRecorded(script, rmi.persistedSpace(LiftingSession.BEHAVIOUR), PRE, POST);
         }
     }
 }

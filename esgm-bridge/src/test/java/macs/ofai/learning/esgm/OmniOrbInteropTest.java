@@ -4,10 +4,12 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Path;
 import java.util.List;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
 import org.omg.CORBA.ORB;
 
 import macs.ofai.esgm.PullResult;
@@ -60,10 +62,9 @@ class OmniOrbInteropTest {
 
     @Test
     @Timeout(300)
-    void theMonitoringModuleRecordsASessionServedByOmniOrb() throws Exception {
+    void theMonitoringModuleRecordsASessionServedByOmniOrb(@TempDir Path dir) throws Exception {
         SimulationScript script = new LiftingSession().seed(9).script(MonitoringPipelineTest.OUTCOMES);
-        InProcessApplicationSpacesModule asm = new InProcessApplicationSpacesModule();
-        try (OmniOrbPeer peer = new OmniOrbPeer(script); RmiFixture rmi = new RmiFixture(asm, "ApplicationSpacesModule")) {
+        try (OmniOrbPeer peer = new OmniOrbPeer(script); RmiFixture rmi = new RmiFixture(dir.resolve("asm"))) {
             BehaviourMonitoringModuleESGM m = new BehaviourMonitoringModuleESGM(ParameterProvider.of(
                     MonitoringPipelineTest.parameters(peer.corbaloc(), rmi.url()), "BehaviourMonitoringModule"));
             try {
@@ -73,9 +74,9 @@ class OmniOrbInteropTest {
                 m.stopModule();
             }
             assertTrue(peer.isAlive());
-            SessionAssertions.assertRecorded(script, asm.getApplicationSpace(LiftingSession.BEHAVIOUR),
+            SessionAssertions.assertRecorded(script, rmi.space(LiftingSession.BEHAVIOUR),
                     MonitoringPipelineTest.PRE, MonitoringPipelineTest.POST);
-            SessionAssertions.assertPartitionsRecoverOutcomes(script, asm.getApplicationSpace(LiftingSession.BEHAVIOUR));
+            SessionAssertions.assertPartitionsRecoverOutcomes(script, rmi.space(LiftingSession.BEHAVIOUR));
         }
     }
 }

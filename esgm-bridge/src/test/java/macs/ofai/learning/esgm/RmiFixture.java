@@ -1,45 +1,90 @@
 package macs.ofai.learning.esgm;
 
+import java.nio.file.Path;
 import java.rmi.NoSuchObjectException;
 import java.rmi.Remote;
 import java.rmi.registry.Registry;
 import java.rmi.server.UnicastRemoteObject;
+import java.util.Map;
 
+import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.esgm.simulator.EsgmSimulator;
+import macs.ofai.learning.modules.ApplicationSpacesModule;
 import macs.ofai.learning.modules.management.RmiEndpoints;
+import macs.ofai.tools.ParameterProvider;
 
-/** A loopback RMI registry on a free port with one module bound in it. */
+/**
+ * The real ApplicationSpacesModule (learning-modules), new and empty, persisting every
+ * TrajectorySet into a folder, exported over RMI on loopback and bound in a registry of its own
+ * on a free port; it can be taken down and brought up again.
+ */
 final class RmiFixture implements AutoCloseable {
+    static final String ID = "ApplicationSpacesModule";
+
     final int port;
     final Registry registry;
-    final Remote module;
-    final String id;
+    final ApplicationSpacesModule asm;
+    final Path location;
+    private boolean exported;
 
-    RmiFixture(Remote module, String id) throws Exception {
+    RmiFixture(Path location) throws Exception {
+        this.location = location;
+        this.asm = new ApplicationSpacesModule(ParameterProvider.of(Map.of("ID", "esgm-test",
+                "ModuleLocationWriter", location.toString(), "MediatypeWriter", "filesystem",
+                "ApplicationSpacesModuleWriterPackage", "DEFAULT"), ID));
         this.port = EsgmSimulator.freePort("127.0.0.1");
         this.registry = RmiEndpoints.createRegistry(new RmiEndpoints.RegistryAddress("127.0.0.1", port));
-        this.module = module;
-        this.id = id;
-        registry.rebind(id, RmiEndpoints.export(module, "127.0.0.1"));
+        bringUp();
     }
 
-    /** The module's URL, //127.0.0.1:port/ID. */
+    /** The module's URL, //127.0.0.1:port/ApplicationSpacesModule. */
     String url() {
-        return "//127.0.0.1:" + port + "/" + id;
+        return "//127.0.0.1:" + port + "/" + ID;
+    }
+
+    /** Exports and binds the module. */
+    synchronized void bringUp() throws Exception {
+        Remote stub = RmiEndpoints.export(asm, "127.0.0.1");
+        exported = true;
+        registry.rebind(ID, stub);
+    }
+
+    /** Unbinds and unexports the module: calls on old stubs fail, lookups find nothing. */
+    synchronized void takeDown() throws Exception {
+        registry.unbind(ID);
+        UnicastRemoteObject.unexportObject(asm, true);
+        exported = false;
+    }
+
+    /** The space as the module holds it now. */
+    ApplicationSpace space(String id) {
+        return asm.getApplicationSpace(id);
+    }
+
+    /** The space as read back from what the module persisted. */
+    ApplicationSpace persistedSpace(String id) {
+        try (ApplicationSpacesModule reread = new ApplicationSpacesModule(ParameterProvider.of(Map.of(
+                "ModuleLocationReader", location.toString(), "MediatypeReader", "filesystem",
+                "ApplicationSpacesModuleReaderPackage", "DEFAULT"), "reread"))) {
+            return reread.getApplicationSpace(id);
+        }
     }
 
     @Override
-    public void close() throws Exception {
+    public synchronized void close() throws Exception {
         try {
-            registry.unbind(id);
+            registry.unbind(ID);
         } catch (Exception ignored) {
             // already gone
         }
-        try {
-            UnicastRemoteObject.unexportObject(module, true);
-        } catch (NoSuchObjectException ignored) {
-            // not exported
+        if (exported) {
+            try {
+                UnicastRemoteObject.unexportObject(asm, true);
+            } catch (NoSuchObjectException ignored) {
+                // not exported
+            }
         }
+        asm.close();
         UnicastRemoteObject.unexportObject(registry, true);
     }
 }
