@@ -176,7 +176,7 @@ public final class ApplicationSpaceFileWriter implements ApplicationSpaceWriter 
                 String enc = names.sets.get(set.getID());
                 Path tmp = AtomicFiles.temporarySibling(folder.resolve(enc), "new");
                 st.sets.put(enc, tmp);
-                writeSet(set, tmp, durable);
+                writeSet(set, tmp, folder.resolve(enc), durable);
                 return null;
             }, ParallelIO.writeThreads());
             for (Kind<?> k : kinds(space)) {
@@ -280,7 +280,8 @@ public final class ApplicationSpaceFileWriter implements ApplicationSpaceWriter 
     private void writeInto(ApplicationSpace space, Names names, Path folder, boolean force) throws IOException {
         createFolder(folder);
         ParallelIO.map(space.getTrajectorySetList(), set -> {
-            writeSet(set, folder.resolve(names.sets.get(set.getID())), force);
+            Path dir = folder.resolve(names.sets.get(set.getID()));
+            writeSet(set, dir, dir, force);
             return null;
         }, ParallelIO.writeThreads());
         for (Kind<?> k : kinds(space)) {
@@ -325,7 +326,7 @@ public final class ApplicationSpaceFileWriter implements ApplicationSpaceWriter 
             Path target = spaceFolder.resolve(enc);
             Path tmp = AtomicFiles.temporarySibling(target, "new");
             try {
-                writeSet(set, tmp, true);
+                writeSet(set, tmp, target, true);
             } catch (IOException | RuntimeException e) {
                 deleteQuietly(tmp);
                 throw e;
@@ -409,14 +410,20 @@ public final class ApplicationSpaceFileWriter implements ApplicationSpaceWriter 
         AtomicFiles.deleteTree(del);
     }
 
-    private void writeSet(TrajectorySet set, Path dir, boolean force) throws IOException {
+    /**
+     * Writes {@code set} into the new folder {@code dir}; errors name the files under
+     * {@code shownDir}, the set's final place.
+     */
+    private void writeSet(TrajectorySet set, Path dir, Path shownDir, boolean force) throws IOException {
         createFolder(dir);
         for (GenericTrajectory<?> t : set.getTrajectories()) {
-            Path td = dir.resolve(SpaceLayout.trajectoryFolder(t.getID()));
+            String name = SpaceLayout.trajectoryFolder(t.getID());
+            Path td = dir.resolve(name);
             createFolder(td);
             Path file = td.resolve(SpaceLayout.TRAJECTORY_FILE);
-            trajectories.check(t, file.toString());
-            writeNewFile(file, out -> trajectories.write(t, out, file.toString()), force);
+            String shown = shownDir.resolve(name).resolve(SpaceLayout.TRAJECTORY_FILE).toString();
+            trajectories.check(t, shown);
+            writeNewFile(file, out -> trajectories.write(t, out, shown), force);
             if (force) {
                 AtomicFiles.forceFolder(td);
             }
