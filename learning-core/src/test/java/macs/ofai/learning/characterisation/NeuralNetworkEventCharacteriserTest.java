@@ -197,6 +197,37 @@ class NeuralNetworkEventCharacteriserTest {
     }
 
     @Test
+    void anEmptyPartitionAndAConstantChannelGiveNoNaN() {
+        ApplicationSpace space = SyntheticBehaviour.generate(42, 120, true);
+        for (TrajectorySet s : space.getTrajectorySets()) {
+            s.add(GenericTrajectory.ofDoubles("Constant", new long[] {0, 100, 199}, new double[] {1, 1, 1}));
+        }
+        // three partitions, the third without a member: the network still has an output for it
+        LabelPartitioner p = new LabelPartitioner(SyntheticBehaviour.LABEL, 3, RELEVANT);
+        p.partition(space);
+        NeuralNetworkEventCharacteriser c = new NeuralNetworkEventCharacteriser(NeuralNetworkEventCharacteriser.Settings
+                .DEFAULT.withCueChannels(List.of(SyntheticBehaviour.CUE, "Constant")));
+        c.characterise(space, p, null);
+        assertEquals(3, c.getModel().network().getOutputs());
+        double[] scale = c.getModel().featureScale();
+        assertEquals(List.of("Constant", SyntheticBehaviour.CUE), c.getInputChannels());
+        for (int i = 0; i < 16; i++) { // the constant channel's features (it sorts first): left unscaled
+            assertEquals(1.0, scale[i], "feature " + i);
+        }
+        for (TrajectorySet s : space.getTrajectorySets()) {
+            Prediction pr = c.predict(s);
+            double sum = 0;
+            for (double q : pr.probabilities()) {
+                assertTrue(Double.isFinite(q) && q >= 0, pr.toString());
+                sum += q;
+            }
+            assertEquals(1.0, sum, 1e-12);
+            assertTrue(pr.partition() < 2, "the empty partition is never the most probable: " + pr);
+        }
+        assertTrue(c.getTestAccuracy().orElseThrow() >= 0.9, c.getTestAccuracy().toString());
+    }
+
+    @Test
     void setsInNoPartitionTakeNoPart() {
         ApplicationSpace space = SyntheticBehaviour.generate(42, 100, true);
         Map<String, Integer> fixed = new HashMap<>();
