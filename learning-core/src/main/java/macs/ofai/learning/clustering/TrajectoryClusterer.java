@@ -96,10 +96,12 @@ public final class TrajectoryClusterer {
         }
         AtomicInteger done = new AtomicInteger();
         return jobs.parallelStream().map(j -> {
+            long t0 = System.nanoTime();
             ThresholdClusterer c = ThresholdClusterer.cluster(j.id(), j.comparator(), part,
                     thresholds.get(j.id(), j.comparator()), ids.get(j.id()), members.get(j.id()));
             progress.accept("clustered " + j.id() + " (" + j.comparator().getName() + "): "
-                    + c.getNumberOfClusters() + " clusters [" + done.incrementAndGet() + "/" + jobs.size() + "]");
+                    + c.getNumberOfClusters() + " clusters in " + String.format(java.util.Locale.ROOT, "%.2f s",
+                    (System.nanoTime() - t0) / 1e9) + " [" + done.incrementAndGet() + "/" + jobs.size() + "]");
             return c;
         }).toList();
     }

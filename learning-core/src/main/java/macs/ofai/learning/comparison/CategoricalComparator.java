@@ -1,13 +1,20 @@
 package macs.ofai.learning.comparison;
 
+import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Objects;
+import java.util.concurrent.ConcurrentHashMap;
 
 import macs.ofai.learning.data.GenericTrajectory;
 
 /**
  * Base of comparators for categorical data (Index, Action): the fraction of the positions of the
  * common time axis at which the two trajectories differ (nearest-sample alignment, DESIGN 4).
+ *
+ * <p>The batch form codes every value as an integer once and counts differing codes, stopping as
+ * soon as the count proves the distance above the threshold.
  *
  * @param <T> the data type, compared with {@link Object#equals}
  */
@@ -32,6 +39,80 @@ public abstract class CategoricalComparator<T> implements Comparator<T> {
 
     @Override
     public DistanceBatch prepare(List<GenericTrajectory<T>> trajectories) {
-        return Comparator.super.prepare(trajectories);
+        return new CodedBatch<>(trajectories);
+    }
+
+    /** Trajectories coded as integers per value, aligned once per common length. */
+    private static final class CodedBatch<T> implements DistanceBatch {
+        private final List<GenericTrajectory<T>> ts;
+        private final int[][] codes; // per trajectory, per sample
+        private final boolean[] uniform;
+        private final ConcurrentHashMap<Long, int[]> aligned = new ConcurrentHashMap<>();
+
+        CodedBatch(List<GenericTrajectory<T>> trajectories) {
+            ts = new ArrayList<>(trajectories);
+            Map<Object, Integer> dictionary = new HashMap<>();
+            codes = new int[ts.size()][];
+            uniform = new boolean[ts.size()];
+            for (int i = 0; i < ts.size(); i++) {
+                GenericTrajectory<T> t = ts.get(i);
+                int[] c = new int[t.size()];
+                for (int k = 0; k < c.length; k++) {
+                    c[k] = dictionary.computeIfAbsent(t.getData(k), x -> dictionary.size());
+                }
+                codes[i] = c;
+                uniform[i] = TimeAxis.isUniform(t.timesUnsafe(), t.size());
+            }
+        }
+
+        @Override
+        public int size() {
+            return ts.size();
+        }
+
+        private int[] at(int i, int n) {
+            if (codes[i].length == n && uniform[i]) {
+                return codes[i];
+            }
+            return aligned.computeIfAbsent(((long) i << 32) | n, key -> {
+                int[] idx = TimeAxis.nearest(ts.get(i), n);
+                int[] out = new int[n];
+                for (int k = 0; k < n; k++) {
+                    out[k] = codes[i][idx[k]];
+                }
+                return out;
+            });
+        }
+
+        private double count(int i, int j, int limit) {
+            int ni = codes[i].length;
+            int nj = codes[j].length;
+            if (ni == 0 || nj == 0) {
+                return ni == 0 && nj == 0 ? 0.0 : 1.0;
+            }
+            int n = TimeAxis.commonLength(ni, nj);
+            int[] a = at(i, n);
+            int[] b = at(j, n);
+            int differing = 0;
+            for (int k = 0; k < n; k++) {
+                if (a[k] != b[k] && ++differing > limit) {
+                    return Double.POSITIVE_INFINITY;
+                }
+            }
+            return (double) differing / n;
+        }
+
+        @Override
+        public double distance(int i, int j) {
+            return count(i, j, Integer.MAX_VALUE);
+        }
+
+        @Override
+        public boolean within(int i, int j, double threshold) {
+            int n = TimeAxis.commonLength(codes[i].length, codes[j].length);
+            // differing / n <= t needs differing <= t·n; one more than that proves it false
+            long limit = (long) Math.floor(threshold * n) + 1;
+            return count(i, j, (int) Math.min(Integer.MAX_VALUE, limit)) <= threshold;
+        }
     }
 }

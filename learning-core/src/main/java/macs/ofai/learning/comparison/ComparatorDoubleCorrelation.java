@@ -12,8 +12,7 @@ import macs.ofai.learning.data.GenericTrajectory;
  * other; so scale and offset never matter, shape does.
  *
  * <p>Per lag, the overlap's sums and sums of squares come from prefix sums computed once per
- * trajectory; only the cross sum is computed per pair and lag: O(n · lags) a pair. The batch's
- * {@code within} stops at the first lag that brings the distance under the threshold.
+ * trajectory; only the cross sums are computed per pair, all lags in one pass: O(n · lags) a pair.
  */
 public final class ComparatorDoubleCorrelation implements Comparator<Double> {
 
@@ -49,7 +48,7 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
         int n = TimeAxis.commonLength(a.size(), b.size());
         Series x = new Series(TimeAxis.resample(a, n));
         Series y = new Series(TimeAxis.resample(b, n));
-        return distance(x, y, -1.0);
+        return distance(x, y);
     }
 
     /** Largest lag for common length n. */
@@ -58,20 +57,35 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
     }
 
     /**
-     * The distance of two series of one length; with {@code threshold >= 0} it may return early
-     * with the first lag's distance that is {@code <= threshold} (so "within" is exact), else the
-     * minimum over all lags (the exact distance).
+     * The distance of two series of one length: the minimum over lags of
+     * {@code 1 − max(0, r(lag))}. All lags' cross sums are computed in one pass (the inner loop
+     * runs over lags, which the JIT vectorises), so {@link #compare} and the batch give the same
+     * value to the bit.
      */
-    static double distance(Series x, Series y, double threshold) {
+    static double distance(Series x, Series y) {
         int n = x.v.length;
         if (x.constant || y.constant) {
             return x.constant && y.constant ? 0.0 : 1.0;
         }
         int maxLag = maxLag(n);
+        int lags = 2 * maxLag + 1;
+        double[] cross = new double[lags];
+        // cross[maxLag + L] = Σ_i x.c[i] · y.c[i + L] over the overlap of lag L
+        double[] xc = x.c;
+        double[] yc = y.c;
+        for (int i = 0; i < n; i++) {
+            double xi = xc[i];
+            int lo = Math.max(-maxLag, -i);
+            int hi = Math.min(maxLag, n - 1 - i);
+            int base = i + lo;
+            int off = maxLag + lo;
+            int len = hi - lo + 1;
+            for (int k = 0; k < len; k++) {
+                cross[off + k] += xi * yc[base + k];
+            }
+        }
         double best = 1.0;
-        for (int s = 0; s <= 2 * maxLag; s++) {
-            // lags in the order 0, 1, -1, 2, -2, …: the likely best first
-            int lag = (s & 1) == 1 ? (s + 1) / 2 : -(s / 2);
+        for (int lag = -maxLag; lag <= maxLag; lag++) {
             int m = n - Math.abs(lag);
             if (m < 2) {
                 continue;
@@ -80,41 +94,24 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
             int yo = Math.max(0, lag);
             double sx = x.sum(xo, m);
             double sy = y.sum(yo, m);
-            double vx = m * x.sumSq(xo, m) - sx * sx;
-            double vy = m * y.sumSq(yo, m) - sy * sy;
-            boolean cx = vx <= CONSTANT * m * x.sumSq(xo, m) + Double.MIN_NORMAL;
-            boolean cy = vy <= CONSTANT * m * y.sumSq(yo, m) + Double.MIN_NORMAL;
+            double qx = x.sumSq(xo, m);
+            double qy = y.sumSq(yo, m);
+            double vx = m * qx - sx * sx;
+            double vy = m * qy - sy * sy;
+            boolean cx = vx <= CONSTANT * m * qx + Double.MIN_NORMAL;
+            boolean cy = vy <= CONSTANT * m * qy + Double.MIN_NORMAL;
             double r;
             if (cx || cy) {
                 r = cx && cy ? 1.0 : 0.0;
             } else {
-                double sxy = cross(x.c, xo, y.c, yo, m);
-                r = (m * sxy - sx * sy) / Math.sqrt(vx * vy);
+                r = (m * cross[maxLag + lag] - sx * sy) / Math.sqrt(vx * vy);
             }
             double d = 1.0 - Math.max(0.0, Math.min(1.0, r));
             if (d < best) {
                 best = d;
             }
-            if (threshold >= 0 && d <= threshold) {
-                return d;
-            }
         }
         return best;
-    }
-
-    private static double cross(double[] x, int xo, double[] y, int yo, int m) {
-        double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-        int k = 0;
-        for (; k + 4 <= m; k += 4) {
-            s0 += x[xo + k] * y[yo + k];
-            s1 += x[xo + k + 1] * y[yo + k + 1];
-            s2 += x[xo + k + 2] * y[yo + k + 2];
-            s3 += x[xo + k + 3] * y[yo + k + 3];
-        }
-        for (; k < m; k++) {
-            s0 += x[xo + k] * y[yo + k];
-        }
-        return (s0 + s1) + (s2 + s3);
     }
 
     /** A series centred on its mean, with prefix sums of values and squares. */
@@ -162,21 +159,62 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
         return new CorrelationBatch(trajectories);
     }
 
+    /** Blocks of the piecewise-aggregate bound of the batch's {@code within}. */
+    static final int BOUND_BLOCKS = 16;
+
     private static final class CorrelationBatch extends NumericBatch {
         private final Series[] series;
         private final java.util.concurrent.ConcurrentHashMap<Long, Series> other = new java.util.concurrent.ConcurrentHashMap<>();
+        /**
+         * bound[i][w]: for series i and window w (head windows [0, n−a) at w = a, tail windows
+         * [a, n) at w = maxLag + a), the sums of the window's z-normalised values over each block
+         * divided by √(block width); NaN where the window is constant.
+         */
+        private final double[][] bound;
+        private final int maxLag;
 
         CorrelationBatch(List<GenericTrajectory<Double>> ts) {
             super(ts);
             series = new Series[ts.size()];
+            int n = length();
+            maxLag = maxLag(n);
+            bound = new double[ts.size()][];
             if (uniformLength()) {
-                int n = length();
                 for (int i = 0; i < ts.size(); i++) {
                     if (sizeOf(i) > 0) {
                         series[i] = new Series(java.util.Arrays.copyOfRange(matrix, i * n, (i + 1) * n));
+                        bound[i] = boundOf(series[i], n, maxLag);
                     }
                 }
             }
+        }
+
+        /** The block sums of every head and tail window of one series (see {@link #bound}). */
+        private static double[] boundOf(Series x, int n, int maxLag) {
+            double[] out = new double[(2 * maxLag + 1) * BOUND_BLOCKS];
+            for (int w = 0; w <= 2 * maxLag; w++) {
+                int a = w <= maxLag ? w : w - maxLag;
+                int start = w <= maxLag ? 0 : a;
+                int m = n - a;
+                double s = x.sum(start, m);
+                double q = x.sumSq(start, m);
+                double v = m * q - s * s;
+                int base = w * BOUND_BLOCKS;
+                if (m < BOUND_BLOCKS || v <= CONSTANT * m * q + Double.MIN_NORMAL) {
+                    java.util.Arrays.fill(out, base, base + BOUND_BLOCKS, Double.NaN);
+                    continue;
+                }
+                double mean = s / m;
+                double sd = Math.sqrt(v) / m;
+                for (int b = 0; b < BOUND_BLOCKS; b++) {
+                    int from = start + (int) ((long) b * m / BOUND_BLOCKS);
+                    int to = start + (int) ((long) (b + 1) * m / BOUND_BLOCKS);
+                    int width = to - from;
+                    double blockSum = (x.sum(from, width) - width * mean) / sd;
+                    out[base + b] = blockSum / Math.sqrt(width);
+                }
+            }
+            return out;
         }
 
         private Series series(int i, int n) {
@@ -188,22 +226,59 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
 
         @Override
         public double distance(int i, int j) {
-            return compute(i, j, -1.0);
-        }
-
-        @Override
-        public boolean within(int i, int j, double threshold) {
-            return compute(i, j, Math.max(0.0, threshold)) <= threshold;
-        }
-
-        private double compute(int i, int j, double threshold) {
             int ni = sizeOf(i);
             int nj = sizeOf(j);
             if (ni == 0 || nj == 0) {
                 return ni == 0 && nj == 0 ? 0.0 : 1.0;
             }
             int n = uniformLength() ? length() : TimeAxis.commonLength(ni, nj);
-            return ComparatorDoubleCorrelation.distance(series(i, n), series(j, n), threshold);
+            return ComparatorDoubleCorrelation.distance(series(i, n), series(j, n));
+        }
+
+        /**
+         * Exact: a lag can bring the distance to {@code t} only if its correlation reaches 1 − t;
+         * the correlation of z-normalised windows is {@code 1 − ‖x̂ − ŷ‖² / 2m}, and the block
+         * sums bound {@code ‖x̂ − ŷ‖²} from below (piecewise aggregate approximation), so a lag whose
+         * bound stays under 1 − t is passed over; where every lag is, the pair is not within t.
+         * Otherwise the exact distance decides.
+         */
+        @Override
+        public boolean within(int i, int j, double threshold) {
+            if (uniformLength() && bound[i] != null && bound[j] != null && threshold < 1.0
+                    && !series[i].constant && !series[j].constant) {
+                int n = length();
+                double need = 1.0 - threshold;
+                double[] bx = bound[i];
+                double[] by = bound[j];
+                boolean possible = false;
+                for (int lag = -maxLag; lag <= maxLag && !possible; lag++) {
+                    int a = Math.abs(lag);
+                    int m = n - a;
+                    // x's window: head for lag >= 0, tail for lag < 0; y's the other way round
+                    int wx = lag >= 0 ? a : maxLag + a;
+                    int wy = lag >= 0 ? maxLag + a : a;
+                    if (a == 0) {
+                        wy = 0;
+                    }
+                    int ox = wx * BOUND_BLOCKS;
+                    int oy = wy * BOUND_BLOCKS;
+                    if (Double.isNaN(bx[ox]) || Double.isNaN(by[oy])) {
+                        possible = true;
+                        break;
+                    }
+                    double lb = 0;
+                    for (int b = 0; b < BOUND_BLOCKS; b++) {
+                        double d = bx[ox + b] - by[oy + b];
+                        lb += d * d;
+                    }
+                    double upper = 1.0 - lb / (2.0 * m);
+                    possible = upper >= need - 1e-9;
+                }
+                if (!possible) {
+                    return false;
+                }
+            }
+            return distance(i, j) <= threshold;
         }
     }
 }
