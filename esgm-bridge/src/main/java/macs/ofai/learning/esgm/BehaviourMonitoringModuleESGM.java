@@ -48,8 +48,9 @@ import macs.ofai.tools.ParameterSchema.Kind;
  * <li>{@code ApplicationSpacesModuleInterface}: {@code //host[:port]/ID} of the
  *     ApplicationSpacesModule (default //127.0.0.1/ApplicationSpacesModule);</li>
  * <li>{@code BehaviourStateStream} (default "behaviour state"), {@code Streams} (comma-separated
- *     stream names to record, or ALL, the default), {@code StartAt} (LATEST, the default: what
- *     arrives from now on; OLDEST: everything the ESGM still holds);</li>
+ *     stream names to record, or ALL, the default), {@code StartAt} (OLDEST, the default:
+ *     everything the ESGM still holds, so that nothing is missed when the module starts late or
+ *     again; LATEST: what arrives from now on);</li>
  * <li>{@code PullInterval} (50), {@code PreApplicationLength} (1000), {@code PostApplicationLength}
  *     (1000), {@code MaximumApplicationLength} (60000), {@code ChannelGrace} (2000),
  *     {@code MaximumFramesPerPull} (1000);</li>
@@ -63,7 +64,9 @@ import macs.ofai.tools.ParameterSchema.Kind;
  * <p>Bad input never stops the module: a frame that cannot be converted, of another entity than
  * its stream carries, or stamped out of order is skipped with a warning naming the stream, the
  * position and the frame; an ESGM that is gone or does not answer is retried with back-off and
- * pulling resumes at the position where it stopped, so no frame the ESGM still holds is missed; a
+ * pulling resumes at the position where it stopped, so no frame the ESGM still holds is missed
+ * (TrajectorySet IDs come from the begin stamp, so recording the same application again, after a
+ * restart with StartAt OLDEST, replaces the set instead of doubling it); a
  * TrajectorySet is retried until the ApplicationSpacesModule acknowledges it (and counted in
  * {@link #getNumberOfInvocations()} only then). Warnings go to the SLF4J logger of this class and
  * to {@link #getWarnings()}.
@@ -85,8 +88,8 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule 
                     "//host[:port]/ID of the ApplicationSpacesModule (default //127.0.0.1/ApplicationSpacesModule)")
             .optional("BehaviourStateStream", Kind.STRING, "the stream of BehaviourState frames (default behaviour state)")
             .optional("Streams", Kind.STRING, "comma-separated streams to record, or ALL (default)")
-            .choice("StartAt", false, "LATEST (default): frames from now on; OLDEST: all the ESGM holds",
-                    "LATEST", "OLDEST")
+            .choice("StartAt", false, "OLDEST (default): all the ESGM holds; LATEST: frames from now on",
+                    "OLDEST", "LATEST")
             .optional("PullInterval", Kind.POSITIVE_INT, "ms between pulls (default 50)")
             .optional("PreApplicationLength", Kind.LONG, "ms recorded before each application (default 1000)")
             .optional("PostApplicationLength", Kind.LONG, "ms recorded after each application (default 1000)")
@@ -175,7 +178,7 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule 
             s.add(stateStream);
             wantedStreams = s;
         }
-        startAtOldest = p.has("StartAt") && p.getChoice("StartAt", "LATEST", "OLDEST").equals("OLDEST");
+        startAtOldest = !p.has("StartAt") || p.getChoice("StartAt", "OLDEST", "LATEST").equals("OLDEST");
         pullInterval = positive(p, "PullInterval", 50);
         long pre = nonNegative(p, "PreApplicationLength", 1000);
         long post = nonNegative(p, "PostApplicationLength", 1000);

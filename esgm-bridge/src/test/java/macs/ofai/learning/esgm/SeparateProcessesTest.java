@@ -1,0 +1,108 @@
+package macs.ofai.learning.esgm;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
+
+import macs.ofai.learning.data.ApplicationSpace;
+import macs.ofai.learning.esgm.simulator.EsgmSimulator;
+import macs.ofai.learning.esgm.simulator.LiftingSession;
+import macs.ofai.learning.esgm.simulator.SimulationScript;
+import macs.ofai.learning.modules.management.ModuleManager;
+import macs.ofai.learning.modules.management.RmiEndpoints;
+import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
+import macs.ofai.learning.modules.rmi.BehaviourMonitoringModule;
+
+/**
+ * The README's demo as separate processes: the ESGM simulator command, the ApplicationSpacesModule
+ * and the BehaviourMonitoringModuleESGM each under its own ModuleManager; the test only watches
+ * over RMI, then partitions what arrived.
+ */
+class SeparateProcessesTest {
+
+    private static String config(String type, String id, String... parameters) {
+        StringBuilder b = new StringBuilder("<?xml version=\"1.0\"?>\n<LAModule>\n  <Type>" + type
+                + "</Type>\n  <RegistryHost>127.0.0.1</RegistryHost>\n  <ID>" + id + "</ID>\n  <Parameters>\n");
+        for (int i = 0; i < parameters.length; i += 2) {
+            b.append("    <Parameter name=\"").append(parameters[i]).append("\">").append(parameters[i + 1])
+                    .append("</Parameter>\n");
+        }
+        return b.append("  </Parameters>\n</LAModule>\n").toString();
+    }
+
+    @Test
+    @Timeout(240)
+    void simulatorModulesAndMonitoringInThreeProcesses(@TempDir Path dir) throws Exception {
+        int registryPort = EsgmSimulator.freePort("127.0.0.1");
+        int esgmPort = EsgmSimulator.freePort("127.0.0.1");
+        String outcomes = "10110010";
+        List<String> rmiPort = List.of("-D" + RmiEndpoints.PORT_PROPERTY + "=" + registryPort);
+        Path asmConfig = dir.resolve("asm.xml");
+        Files.writeString(asmConfig, config("macs.ofai.learning.modules.ApplicationSpacesModule", "ApplicationSpacesModule",
+                "ID", "demo-esgm", "ModuleLocationWriter", "store", "MediatypeWriter", "filesystem",
+                "ApplicationSpacesModuleWriterPackage", "DEFAULT"));
+        Path bmmConfig = dir.resolve("bmm.xml");
+        Files.writeString(bmmConfig, config("macs.ofai.learning.esgm.BehaviourMonitoringModuleESGM",
+                "BehaviourMonitoringModule", "ESGM", "corbaloc::127.0.0.1:" + esgmPort + "/ESGM",
+                "ApplicationSpacesModuleInterface", "//127.0.0.1/ApplicationSpacesModule",
+                "PreApplicationLength", "200", "PostApplicationLength", "300", "PullInterval", "20",
+                "MaximumReconnectDelay", "500"));
+        try (JavaProcess asm = new JavaProcess("ApplicationSpacesModule", dir, rmiPort, ModuleManager.class.getName(),
+                asmConfig.toString());
+                JavaProcess bmm = new JavaProcess("BehaviourMonitoringModule", dir, rmiPort,
+                        ModuleManager.class.getName(), bmmConfig.toString())) {
+            RmiEndpoints.RegistryAddress registry = new RmiEndpoints.RegistryAddress("127.0.0.1", registryPort);
+            ApplicationSpacesModuleInterface store = await(registry, "ApplicationSpacesModule",
+                    ApplicationSpacesModuleInterface.class, asm);
+            BehaviourMonitoringModule monitor = await(registry, "BehaviourMonitoringModule",
+                    BehaviourMonitoringModule.class, bmm);
+            // The ESGM comes last: the monitoring module waits for it with back-off.
+            Path scriptFile = dir.resolve("script.txt");
+            SimulationScript script;
+            try (JavaProcess sim = new JavaProcess("EsgmSimulator", dir, List.of(), EsgmSimulator.class.getName(),
+                    "--port", Integer.toString(esgmPort), "--speed", "4", "--outcomes", outcomes, "--seed", "11",
+                    "--write-script", scriptFile.toString())) {
+                sim.awaitLine(l -> l.startsWith("corbaloc::127.0.0.1:" + esgmPort + "/ESGM"), 30_000);
+                script = SimulationScript.read(scriptFile);
+                long deadline = System.currentTimeMillis() + 90_000;
+                while (store.getNumberOfTrajectorySets(LiftingSession.BEHAVIOUR) < outcomes.length()
+                        && System.currentTimeMillis() < deadline) {
+                    Thread.sleep(100);
+                }
+                assertEquals(0, sim.awaitExit(30_000), "the simulator ends with its script:\n" + sim.output());
+            }
+            assertEquals(outcomes.length(), store.getNumberOfTrajectorySets(LiftingSession.BEHAVIOUR), bmm.output());
+            assertEquals(outcomes.length(), monitor.getNumberOfInvocations());
+            ApplicationSpace space = store.getApplicationSpace(LiftingSession.BEHAVIOUR);
+            SessionAssertions.assertRecorded(script, space, 200, 300);
+            SessionAssertions.assertPartitionsRecoverOutcomes(script, space);
+            for (JavaProcess p : List.of(bmm, asm)) {
+                p.pressEnter();
+                assertEquals(0, p.awaitExit(20_000), p.name + " stops on ENTER:\n" + p.output());
+            }
+        }
+        assertTrue(Files.isDirectory(dir.resolve("store")), "the ApplicationSpacesModule persisted");
+    }
+
+    private static <T extends java.rmi.Remote> T await(RmiEndpoints.RegistryAddress registry, String id, Class<T> type,
+            JavaProcess p) throws Exception {
+        long deadline = System.currentTimeMillis() + 60_000;
+        while (true) {
+            try {
+                return new RmiEndpoints.ModuleURL(registry, id).lookup(type);
+            } catch (java.rmi.RemoteException | java.rmi.NotBoundException e) {
+                if (!p.isAlive() || System.currentTimeMillis() > deadline) {
+                    throw new IllegalStateException(id + " did not appear: " + e + "\n" + p.output(), e);
+                }
+                Thread.sleep(200);
+            }
+        }
+    }
+}
