@@ -33,6 +33,7 @@ public final class ParameterProvider {
     private final String moduleID;
     private final String registryHost;
     private final String type;
+    private final int parametersLine;
 
     /**
      * @param values       parameter name to value, in file order
@@ -43,6 +44,16 @@ public final class ParameterProvider {
      */
     public ParameterProvider(Map<String, Value> values, Path source, String type, String moduleID,
             String registryHost) {
+        this(values, source, type, moduleID, registryHost, 0);
+    }
+
+    /**
+     * As above, with the line of the file's {@code Parameters} element, named in the error about a
+     * missing parameter.
+     */
+    public ParameterProvider(Map<String, Value> values, Path source, String type, String moduleID,
+            String registryHost, int parametersLine) {
+        this.parametersLine = parametersLine;
         this.values = Collections.unmodifiableMap(new LinkedHashMap<>(values));
         this.source = source;
         this.type = type;
@@ -106,7 +117,8 @@ public final class ParameterProvider {
     public String getString(String name) {
         Value v = values.get(name);
         if (v == null) {
-            throw new ParameterException(name, where(0) + "parameter " + name + " is missing");
+            throw new ParameterException(name, where(parametersLine) + "parameter " + name + " is missing"
+                    + (parametersLine > 0 ? " from Parameters" : ""));
         }
         return v.text().strip();
     }

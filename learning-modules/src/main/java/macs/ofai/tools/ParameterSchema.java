@@ -106,6 +106,8 @@ public final class ParameterSchema {
                     if (!c.matches("[A-Za-z_$][\\w$]*(\\.[A-Za-z_$][\\w$]*)*")) {
                         throw p.error(s.name(), "'" + c + "' is not a class name");
                     }
+                    // a read test already refuses a class outside the admitted packages, or none at all
+                    AdmittedClasses.load(c, Object.class, p, s.name());
                 }
                 case MODULE_URL -> moduleURLs(p, s.name());
             }

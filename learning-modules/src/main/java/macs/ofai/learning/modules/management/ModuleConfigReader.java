@@ -144,6 +144,7 @@ public final class ModuleConfigReader {
         private int hostLine;
         private int idLine;
         private int elementLine;
+        private int parametersLine;
         private String currentParameter;
         private int parameterLine;
         private boolean inExternalSubset;
@@ -236,6 +237,9 @@ public final class ModuleConfigReader {
             if (name != null) {
                 lastParameterName = name;
             }
+            if (qName.equals("Parameters")) {
+                parametersLine = elementLine;
+            }
             if (qName.equals("Parameter")) {
                 currentParameter = name;
                 parameterLine = elementLine;
@@ -319,7 +323,7 @@ public final class ModuleConfigReader {
                         + "' is empty or contains '/'");
             }
             return new ModuleConfig(file, type, typeLine, host, hostLine, id, idLine,
-                    new ParameterProvider(params, file, type, id, host));
+                    new ParameterProvider(params, file, type, id, host, parametersLine));
         }
     }
 }
