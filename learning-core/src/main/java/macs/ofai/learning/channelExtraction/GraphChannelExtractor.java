@@ -35,7 +35,8 @@ import macs.ofai.learning.partitioning.Partitioner;
  *     phase varies coherently inside the partition);</li>
  * <li>{@link CueMethod#PREDICTIVE} (the default): the pre-application phase of every TrajectorySet
  *     is clustered, and a channel is a cue of partition p iff some union of its pre-application
- *     clusters contains exactly p's TrajectorySets — the node it would add to p's DSG, had the
+ *     clusters, each of at least MinimumSupport sets, contains exactly p's TrajectorySets — the node
+ *     it would add to p's DSG, had the
  *     clustering been on the pre-application part. These channels tell p's sets from all others
  *     before the behaviour is applied: they predict the outcome. The spec's literal reading cannot
  *     find a channel that is the same in every set of a partition (one cluster takes no part), which
@@ -124,7 +125,7 @@ public final class GraphChannelExtractor implements ChannelExtractor {
                 Set<String> members = partitioner.getMembers(p);
                 TreeSet<String> cues = new TreeSet<>();
                 for (ThresholdClusterer c : pre) {
-                    if (c.getNumberOfClusters() > 1 && singlesOut(c, members)) {
+                    if (c.getNumberOfClusters() > 1 && singlesOut(c, members, minimumSupport)) {
                         cues.add(c.getTrajectoryID());
                     }
                 }
@@ -151,8 +152,12 @@ public final class GraphChannelExtractor implements ChannelExtractor {
         channels = List.copyOf(out);
     }
 
-    /** Whether some union of {@code c}'s clusters holds exactly the sets {@code members}. */
-    private static boolean singlesOut(ThresholdClusterer c, Set<String> members) {
+    /**
+     * Whether some union of {@code c}'s clusters, each of at least {@code support} sets, holds
+     * exactly the sets {@code members}. (Without the support, a channel of pure noise — every set
+     * a cluster of its own — would single out any partition.)
+     */
+    private static boolean singlesOut(ThresholdClusterer c, Set<String> members, int support) {
         if (members.isEmpty()) {
             return false;
         }
@@ -164,11 +169,16 @@ public final class GraphChannelExtractor implements ChannelExtractor {
             }
             inside.add(l);
         }
-        int covered = 0;
+        int[] size = new int[c.getNumberOfClusters()];
         for (int l : c.getAssignments().values()) {
-            if (inside.contains(l)) {
-                covered++;
+            size[l]++;
+        }
+        int covered = 0;
+        for (int l : inside) {
+            if (size[l] < support) {
+                return false;
             }
+            covered += size[l];
         }
         return covered == members.size();
     }
