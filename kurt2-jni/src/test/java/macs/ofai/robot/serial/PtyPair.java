@@ -1,0 +1,68 @@
+package macs.ofai.robot.serial;
+
+import static org.junit.jupiter.api.Assertions.fail;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+import java.io.File;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.concurrent.TimeUnit;
+
+/**
+ * A pty pair made by socat ({@code socat pty,raw,echo=0,link=A pty,raw,echo=0,link=B}): bytes
+ * written on one end arrive on the other. Without socat the test is skipped, or fails under CI=true.
+ */
+final class PtyPair implements AutoCloseable {
+    final Path a;
+    final Path b;
+    private final Process socat;
+    private final Path dir;
+
+    private PtyPair(Path dir, Process socat) {
+        this.dir = dir;
+        this.a = dir.resolve("a");
+        this.b = dir.resolve("b");
+        this.socat = socat;
+    }
+
+    static PtyPair open() throws IOException, InterruptedException {
+        boolean found = false;
+        for (String d : System.getenv().getOrDefault("PATH", "/usr/bin:/bin").split(File.pathSeparator)) {
+            found |= Files.isExecutable(Path.of(d, "socat"));
+        }
+        if (!found) {
+            if ("true".equals(System.getenv("CI"))) {
+                fail("the serial tests need socat (Debian package socat)");
+            }
+            assumeTrue(false, "the serial tests need socat: apt-get install socat");
+        }
+        Path dir = Files.createTempDirectory("ptypair");
+        Process p = new ProcessBuilder("socat", "pty,raw,echo=0,link=" + dir.resolve("a") + ",mode=600",
+                "pty,raw,echo=0,link=" + dir.resolve("b") + ",mode=600")
+                .redirectErrorStream(true).redirectOutput(ProcessBuilder.Redirect.DISCARD).start();
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(5);
+        while (!(Files.exists(dir.resolve("a")) && Files.exists(dir.resolve("b")))) {
+            if (System.nanoTime() > end || !p.isAlive()) {
+                p.destroyForcibly();
+                fail("socat did not make the pty pair in " + dir);
+            }
+            Thread.sleep(10);
+        }
+        return new PtyPair(dir, p);
+    }
+
+    /** Ends socat: both ends of the pair go away. */
+    void kill() throws InterruptedException {
+        socat.destroy();
+        socat.waitFor(5, TimeUnit.SECONDS);
+    }
+
+    @Override
+    public void close() throws Exception {
+        kill();
+        Files.deleteIfExists(a);
+        Files.deleteIfExists(b);
+        Files.deleteIfExists(dir);
+    }
+}
