@@ -71,7 +71,7 @@ import macs.ofai.tools.ParameterSchema.Kind;
  * {@link #getNumberOfInvocations()} only then). Warnings go to the SLF4J logger of this class and
  * to {@link #getWarnings()}.
  */
-public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule {
+public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule, AutoCloseable {
 
     private static final Logger LOG = LoggerFactory.getLogger(BehaviourMonitoringModuleESGM.class);
     private static final int WARNINGS_KEPT = 1000;
@@ -405,10 +405,8 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule 
             try {
                 r = toStore.poll(100, TimeUnit.MILLISECONDS);
             } catch (InterruptedException e) {
-                if (!running) {
-                    return;
-                }
-                continue;
+                // close(), or stopModule() after its grace: what is left stays in toStore
+                return;
             }
             if (r == null) {
                 continue;
@@ -480,19 +478,37 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule 
     /**
      * Stops pulling, gives the TrajectorySets already recorded a bounded time to be stored
      * ({@code 2 x ReplyTimeout} plus a second), and closes the CORBA client. Sets still not
-     * acknowledged then are named in an error.
+     * acknowledged then are named in an error. Returns within about {@code 3 x ReplyTimeout + 3} s.
      */
     public void stopModule() {
+        shutdown(true);
+    }
+
+    /**
+     * Releases the module without storing what is still waiting (ModuleManager's create test):
+     * threads and CORBA client stop at once.
+     */
+    @Override
+    public void close() {
+        shutdown(false);
+    }
+
+    private synchronized void shutdown(boolean flush) {
+        if (!running && !poller.isAlive() && !storer.isAlive()) {
+            return;
+        }
         monitoring = false;
         running = false;
         poller.interrupt();
         join(poller, replyTimeout + 1000);
-        join(storer, 2 * replyTimeout + 1000);
+        if (flush) {
+            join(storer, 2 * replyTimeout + 1000);
+        }
         if (storer.isAlive()) {
             storer.interrupt();
-            join(storer, 1000);
+            join(storer, replyTimeout + 1000);
         }
-        if (!toStore.isEmpty()) {
+        if (flush && !toStore.isEmpty()) {
             List<String> ids = new ArrayList<>();
             toStore.forEach(r -> ids.add(r.behaviour() + "/" + r.set().getID()));
             String m = id + ": stopped with " + ids.size() + " TrajectorySets not acknowledged by " + asmUrl

@@ -89,6 +89,28 @@ class SeparateProcessesTest {
             }
         }
         assertTrue(Files.isDirectory(dir.resolve("store")), "the ApplicationSpacesModule persisted");
+        // The demo's last step: the partitioning command on what was persisted (spec 5.4).
+        Path out = Files.createDirectories(dir.resolve("partitioning"));
+        java.io.ByteArrayOutputStream log = new java.io.ByteArrayOutputStream();
+        java.io.PrintStream ps = new java.io.PrintStream(log, true, java.nio.charset.StandardCharsets.UTF_8);
+        int status = macs.ofai.learning.partitioning.PartitioningJob.run(new String[] {"--output", out.toString(),
+            "--no-png", dir.resolve("store").toString(), LiftingSession.BEHAVIOUR}, ps, ps);
+        assertEquals(0, status, log.toString(java.nio.charset.StandardCharsets.UTF_8));
+        java.util.Map<String, java.util.Set<String>> outcomesByPartition = new java.util.HashMap<>();
+        java.util.Map<String, java.util.Set<String>> partitionsByOutcome = new java.util.HashMap<>();
+        java.util.Map<String, String> outcomeOf = new java.util.HashMap<>();
+        script.applications().forEach(a -> outcomeOf.put(ApplicationRecorder.setID(a.begin()), a.outcome()));
+        List<String> lines = Files.readAllLines(out.resolve("SetPartitions.txt"));
+        assertEquals(outcomes.length(), lines.size(), String.join("\n", lines));
+        for (String line : lines) {
+            String[] f = line.split("\t");
+            String outcome = outcomeOf.get(f[0]);
+            assertTrue(outcome != null && !f[1].equals("-1"), line);
+            outcomesByPartition.computeIfAbsent(f[1], k -> new java.util.HashSet<>()).add(outcome);
+            partitionsByOutcome.computeIfAbsent(outcome, k -> new java.util.HashSet<>()).add(f[1]);
+        }
+        outcomesByPartition.values().forEach(v -> assertEquals(1, v.size(), "SetPartitions.txt: " + lines));
+        partitionsByOutcome.values().forEach(v -> assertEquals(1, v.size(), "SetPartitions.txt: " + lines));
     }
 
     private static <T extends java.rmi.Remote> T await(RmiEndpoints.RegistryAddress registry, String id, Class<T> type,
