@@ -19,12 +19,12 @@ import java.util.TreeSet;
  * @param behaviour      the ApplicationSpace ID (the behaviour)
  * @param partitioner    the name of the Partitioner in that space
  * @param partition      the partition number
- * @param channels       the relevant channels (trajectory IDs), sorted
+ * @param channels       the relevant channels (trajectory IDs), kept sorted
  * @param support        the number of TrajectorySets in the partition
  * @param characterisers the names of the EventCharacterisers (in the behaviour's entry) that describe it
  */
 public record AffordanceEvent(String id, Kind kind, String behaviour, String partitioner, int partition,
-        SortedSet<String> channels, int support, List<String> characterisers) implements Serializable {
+        Set<String> channels, int support, List<String> characterisers) implements Serializable {
     @Serial
     private static final long serialVersionUID = 1L;
 
