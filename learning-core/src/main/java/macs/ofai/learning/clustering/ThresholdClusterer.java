@@ -92,10 +92,10 @@ public final class ThresholdClusterer implements Clusterer {
             parts.add((GenericTrajectory<Object>) part.select(t));
         }
         int[] labels = singleLinkage(c.prepare(parts), threshold);
-        ThresholdClusterer tc = new ThresholdClusterer(trajectoryID, c, part, threshold, ids,
+        // the selected parts are not kept: they would double the memory of the space; a query
+        // selects them again, once
+        return new ThresholdClusterer(trajectoryID, c, part, threshold, ids,
                 members.toArray(GenericTrajectory<?>[]::new), labels);
-        tc.selected = parts.toArray(GenericTrajectory[]::new);
-        return tc;
     }
 
     /**
@@ -134,17 +134,13 @@ public final class ThresholdClusterer implements Clusterer {
         for (int i = 0; i < n; i++) {
             parent[i] = i;
         }
-        for (int i = 0; i < n; i++) {
-            for (int j = i + 1; j < n; j++) {
-                int ri = find(parent, i);
-                int rj = find(parent, j);
-                if (ri != rj && batch.within(i, j, threshold)) {
-                    // the smaller root wins, so roots are first members
-                    if (ri < rj) {
-                        parent[rj] = ri;
-                    } else {
-                        parent[ri] = rj;
-                    }
+        DistanceBatch.Pruning pruning = batch.pruning();
+        if (pruning != null) {
+            prunedPairs(batch, threshold, parent, pruning);
+        } else {
+            for (int i = 0; i < n; i++) {
+                for (int j = i + 1; j < n; j++) {
+                    link(batch, threshold, parent, i, j);
                 }
             }
         }
@@ -160,6 +156,66 @@ public final class ThresholdClusterer implements Clusterer {
             labels[i] = labelOfRoot[r];
         }
         return labels;
+    }
+
+    private static void link(DistanceBatch batch, double threshold, int[] parent, int i, int j) {
+        int ri = find(parent, i);
+        int rj = find(parent, j);
+        if (ri != rj && batch.within(i, j, threshold)) {
+            // the smaller root wins, so roots are first members
+            if (ri < rj) {
+                parent[rj] = ri;
+            } else {
+                parent[ri] = rj;
+            }
+        }
+    }
+
+    /**
+     * The same components as all pairs, visiting only the pairs the pruning keys allow: sorted by
+     * the first key, a sweep stops once the key difference exceeds what the largest scale allows;
+     * the other keys filter the rest. A margin keeps rounding from ever dropping a pair.
+     */
+    private static void prunedPairs(DistanceBatch batch, double threshold, int[] parent, DistanceBatch.Pruning pr) {
+        int n = batch.size();
+        double[][] keys = pr.keys();
+        double[] scales = pr.scales();
+        double maxScale = 0;
+        for (double s : scales) {
+            maxScale = Math.max(maxScale, s);
+        }
+        double[] k0 = keys[0];
+        Integer[] boxed = new Integer[n];
+        for (int i = 0; i < n; i++) {
+            boxed[i] = i;
+        }
+        java.util.Arrays.sort(boxed, (x, y) -> Double.compare(k0[x], k0[y]));
+        int[] order = new int[n];
+        for (int i = 0; i < n; i++) {
+            order[i] = boxed[i];
+        }
+        final double slack = 1 + 1e-9;
+        for (int a = 0; a < n; a++) {
+            int i = order[a];
+            double reach = threshold * (scales[i] + maxScale) * slack + 1e-12;
+            for (int b = a + 1; b < n; b++) {
+                int j = order[b];
+                if (k0[j] - k0[i] > reach) {
+                    break;
+                }
+                double allowed = threshold * (scales[i] + scales[j]) * slack + 1e-12;
+                boolean possible = true;
+                for (double[] key : keys) {
+                    if (Math.abs(key[i] - key[j]) > allowed) {
+                        possible = false;
+                        break;
+                    }
+                }
+                if (possible) {
+                    link(batch, threshold, parent, Math.min(i, j), Math.max(i, j));
+                }
+            }
+        }
     }
 
     private static int find(int[] parent, int i) {

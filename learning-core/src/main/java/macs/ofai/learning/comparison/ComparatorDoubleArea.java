@@ -117,6 +117,48 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
             return compute(i, j, Double.POSITIVE_INFINITY);
         }
 
+        /**
+         * L1 distances to a few pivots (farthest-first). L1 is a metric, so
+         * {@code |L1(i,p) − L1(j,p)| ≤ L1(i,j)}, and {@code d ≤ t} needs
+         * {@code L1(i,j) ≤ t·Σmax ≤ t·(Σ|a|+Σ|b|)}.
+         */
+        @Override
+        public Pruning pruning() {
+            int count = size();
+            if (!uniformLength() || count < 64) {
+                return null;
+            }
+            for (int i = 0; i < count; i++) {
+                if (sizeOf(i) == 0) {
+                    return null;
+                }
+            }
+            int n = length();
+            int pivots = 4;
+            double[][] keys = new double[pivots][count];
+            double[] nearest = new double[count];
+            java.util.Arrays.fill(nearest, Double.POSITIVE_INFINITY);
+            int pivot = 0;
+            for (int p = 0; p < pivots; p++) {
+                int far = 0;
+                for (int i = 0; i < count; i++) {
+                    double l1 = 0;
+                    int a = i * n;
+                    int b = pivot * n;
+                    for (int k = 0; k < n; k++) {
+                        l1 += Math.abs(matrix[a + k] - matrix[b + k]);
+                    }
+                    keys[p][i] = l1;
+                    nearest[i] = Math.min(nearest[i], l1);
+                    if (nearest[i] > nearest[far]) {
+                        far = i;
+                    }
+                }
+                pivot = far;
+            }
+            return new Pruning(keys, absSums.clone());
+        }
+
         @Override
         public boolean within(int i, int j, double threshold) {
             if (threshold >= 1.0) {
