@@ -88,6 +88,44 @@ class ThresholdClustererTest {
     }
 
     @Test
+    void pivotPruningGivesTheSameClustersAsAllPairs() {
+        Random r = new Random(11);
+        for (int trial = 0; trial < 6; trial++) {
+            List<GenericTrajectory<Double>> ts = new ArrayList<>();
+            for (int i = 0; i < 300; i++) {
+                double[] v = new double[48];
+                int kind = r.nextInt(5);
+                double noise = trial % 2 == 0 ? 0.02 : 0.3;
+                for (int k = 0; k < 48; k++) {
+                    v[k] = (1 + kind * 0.15) * (2 + Math.sin(k * 0.1 * (1 + kind % 2))) * (1 + noise * r.nextGaussian());
+                }
+                long[] t = new long[48];
+                for (int k = 0; k < 48; k++) {
+                    t[k] = 10L * k;
+                }
+                ts.add(GenericTrajectory.ofDoubles("x", t, v));
+            }
+            var batch = new ComparatorDoubleArea().prepare(ts);
+            org.junit.jupiter.api.Assertions.assertNotNull(batch.pruning());
+            macs.ofai.learning.comparison.DistanceBatch allPairs = new macs.ofai.learning.comparison.DistanceBatch() {
+                @Override
+                public int size() {
+                    return batch.size();
+                }
+
+                @Override
+                public double distance(int i, int j) {
+                    return batch.distance(i, j);
+                }
+            };
+            for (double th : new double[] {0.05, 0.1, 0.15, 0.3}) {
+                assertArrayEquals(ThresholdClusterer.singleLinkage(allPairs, th), ThresholdClusterer.singleLinkage(batch, th),
+                        "trial " + trial + " threshold " + th);
+            }
+        }
+    }
+
+    @Test
     void partSelectsThePhaseCompared() {
         // pre phases differ, post phases are equal
         GenericTrajectory<Double> a = GenericTrajectory.ofDoubles("x", new long[] {0, 10, 20, 30}, new double[] {9, 9, 1, 1});
