@@ -80,7 +80,7 @@ public class TrajectoryXmlBenchmark {
         public double cpuSeconds;
 
         /** MB per CPU second so far (printed per iteration, for reading off). */
-        public double megabytesPerCpuSecond() {
+        double megabytesPerCpuSecond() {
             return cpuSeconds == 0 ? 0 : totalMegabytes / cpuSeconds;
         }
 
