@@ -10,6 +10,7 @@ import macs.ofai.learning.channelExtraction.GraphChannelExtractor;
 import macs.ofai.learning.clustering.ClusteringThresholds;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.io.StorageException;
+import macs.ofai.learning.io.partitioner.ThresholdsXml;
 import macs.ofai.learning.io.xml.XmlInput;
 
 /** Restores a {@link GraphChannelExtractor} written by {@link GraphChannelExtractorWriter}. */
@@ -29,22 +30,7 @@ public final class GraphChannelExtractorReader implements ChannelExtractorReader
             GraphChannelExtractor.CueMethod method = GraphChannelExtractor.CueMethod.parse(in.text(), "CueMethod");
             in.requireChild("MinimumSupport");
             int minimumSupport = in.intText();
-            in.requireChild("Thresholds");
-            ClusteringThresholds thresholds = ClusteringThresholds.defaults();
-            while (in.nextChild()) {
-                switch (in.name()) {
-                    case "Comparator" -> {
-                        String name = in.attribute("name");
-                        thresholds.forComparator(name, in.doubleText());
-                    }
-                    case "Channel" -> {
-                        String id = in.attribute("id");
-                        String comparator = in.attribute("comparator");
-                        thresholds.forChannel(id, comparator, in.doubleText());
-                    }
-                    default -> throw in.error("unexpected <" + in.name() + "> in <Thresholds>");
-                }
-            }
+            ClusteringThresholds thresholds = ThresholdsXml.read(in);
             GraphChannelExtractor g = new GraphChannelExtractor(type, method, thresholds, minimumSupport);
             List<Set<String>> channels = new ArrayList<>();
             while (in.nextChild()) {

@@ -1,11 +1,11 @@
 package macs.ofai.learning.io.channelExtractor;
 
 import java.io.IOException;
-import java.util.Map;
 import java.util.Set;
 
 import macs.ofai.learning.channelExtraction.ChannelExtractor;
 import macs.ofai.learning.channelExtraction.GraphChannelExtractor;
+import macs.ofai.learning.io.partitioner.ThresholdsXml;
 import macs.ofai.learning.io.xml.XmlOutput;
 
 /**
@@ -32,17 +32,7 @@ public final class GraphChannelExtractorWriter implements ChannelExtractorWriter
         out.element("Type", g.getType().name());
         out.element("CueMethod", g.getCueMethod().name());
         out.element("MinimumSupport", g.getMinimumSupport());
-        out.start("Thresholds");
-        for (Map.Entry<String, Double> e : g.getThresholds().comparatorOverrides().entrySet()) {
-            out.start("Comparator").attribute("name", e.getKey()).text(Double.toString(e.getValue())).end();
-        }
-        for (Map.Entry<String, Map<String, Double>> ch : g.getThresholds().channelOverrides().entrySet()) {
-            for (Map.Entry<String, Double> e : ch.getValue().entrySet()) {
-                out.start("Channel").attribute("id", ch.getKey()).attribute("comparator", e.getKey())
-                        .text(Double.toString(e.getValue())).end();
-            }
-        }
-        out.end();
+        ThresholdsXml.write(g.getThresholds(), out);
         for (int p = 0; p < g.getNumberOfPartitions(); p++) {
             out.start("Partition").attribute("number", Integer.toString(p));
             for (String c : g.getRelevantChannels(p)) {

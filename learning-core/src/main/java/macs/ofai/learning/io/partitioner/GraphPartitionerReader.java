@@ -59,26 +59,7 @@ public final class GraphPartitionerReader implements PartitionerReader {
             expect(in, "Package");
             packages.add(in.text().strip());
         }
-        in.requireChild("Thresholds");
-        ClusteringThresholds thresholds = ClusteringThresholds.defaults();
-        while (in.nextChild()) {
-            try {
-                switch (in.name()) {
-                    case "Comparator" -> {
-                        String name = in.attribute("name");
-                        thresholds.forComparator(name, in.doubleText());
-                    }
-                    case "Channel" -> {
-                        String id = in.attribute("id");
-                        String comparator = in.attribute("comparator");
-                        thresholds.forChannel(id, comparator, in.doubleText());
-                    }
-                    default -> throw in.error("unexpected <" + in.name() + "> in <Thresholds>");
-                }
-            } catch (IllegalArgumentException e) {
-                throw in.error(e.getMessage());
-            }
-        }
+        ClusteringThresholds thresholds = ThresholdsXml.read(in);
         if (!in.nextChild()) {
             throw in.error("missing <Sets>");
         }

@@ -2,7 +2,6 @@ package macs.ofai.learning.io.partitioner;
 
 import java.io.IOException;
 import java.util.List;
-import java.util.Map;
 import java.util.Set;
 import java.util.TreeSet;
 
@@ -59,17 +58,7 @@ public final class GraphPartitionerWriter implements PartitionerWriter {
             out.element("Package", p);
         }
         out.end();
-        out.start("Thresholds");
-        for (Map.Entry<String, Double> e : g.getThresholds().comparatorOverrides().entrySet()) {
-            out.start("Comparator").attribute("name", e.getKey()).text(Double.toString(e.getValue())).end();
-        }
-        for (Map.Entry<String, Map<String, Double>> ch : g.getThresholds().channelOverrides().entrySet()) {
-            for (Map.Entry<String, Double> e : ch.getValue().entrySet()) {
-                out.start("Channel").attribute("id", ch.getKey()).attribute("comparator", e.getKey())
-                        .text(Double.toString(e.getValue())).end();
-            }
-        }
-        out.end();
+        ThresholdsXml.write(g.getThresholds(), out);
         GraphPartitioner.Provenance p = g.getProvenance();
         if (p != null) {
             out.start("Provenance").attribute("space", p.applicationSpaceID())
