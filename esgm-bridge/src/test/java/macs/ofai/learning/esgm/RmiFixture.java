@@ -71,7 +71,7 @@ final class RmiFixture implements AutoCloseable {
     }
 
     @Override
-    public synchronized void close() throws Exception {
+    public synchronized void close() throws java.rmi.RemoteException {
         try {
             registry.unbind(ID);
         } catch (Exception ignored) {

@@ -54,6 +54,7 @@ class SeparateProcessesTest {
                 "ApplicationSpacesModuleInterface", "//127.0.0.1/ApplicationSpacesModule",
                 "PreApplicationLength", "200", "PostApplicationLength", "300", "PullInterval", "20",
                 "MaximumReconnectDelay", "500"));
+        SimulationScript script;
         try (JavaProcess asm = new JavaProcess("ApplicationSpacesModule", dir, rmiPort, ModuleManager.class.getName(),
                 asmConfig.toString());
                 JavaProcess bmm = new JavaProcess("BehaviourMonitoringModule", dir, rmiPort,
@@ -65,7 +66,6 @@ class SeparateProcessesTest {
                     BehaviourMonitoringModule.class, bmm);
             // The ESGM comes last: the monitoring module waits for it with back-off.
             Path scriptFile = dir.resolve("script.txt");
-            SimulationScript script;
             try (JavaProcess sim = new JavaProcess("EsgmSimulator", dir, List.of(), EsgmSimulator.class.getName(),
                     "--port", Integer.toString(esgmPort), "--speed", "4", "--outcomes", outcomes, "--seed", "11",
                     "--write-script", scriptFile.toString())) {
