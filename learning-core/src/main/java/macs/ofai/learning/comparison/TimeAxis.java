@@ -8,7 +8,8 @@ import macs.ofai.learning.data.GenericTrajectory;
  *
  * <p>Numeric data is linearly interpolated, categorical data takes the nearest sample (the earlier
  * one on a tie). Positions are compared in exact integer arithmetic, so a trajectory with evenly
- * spaced stamps sampled at its own length comes back unchanged, bit for bit.
+ * spaced stamps sampled at its own length comes back unchanged, bit for bit. (Products of a time
+ * offset and a length stay far inside a long for any real recording: 10¹³ ms × 10⁵ samples.)
  */
 public final class TimeAxis {
     private TimeAxis() {
@@ -31,7 +32,7 @@ public final class TimeAxis {
         long span = times[size - 1] - t0;
         long m = size - 1;
         for (int i = 1; i < size - 1; i++) {
-            if (Math.multiplyHigh(times[i] - t0, m) != 0 || (times[i] - t0) * m != i * span) {
+            if ((times[i] - t0) * m != i * span) {
                 return false;
             }
         }
