@@ -110,6 +110,37 @@ class SerialFilterIT {
         assertEquals(1, module.getNumberOfTrajectorySets("space"), "the module still answers, unchanged");
     }
 
+    @Test
+    void registryAndModuleListenOnLoopbackOnly() throws Exception {
+        procs.startRegistry();
+        procs.startModule(Workspace.config(dir, "ApplicationSpacesModuleEmpty.xml"));
+        ApplicationSpacesModuleInterface module = RmiEndpoints.ModuleURL.parse("//127.0.0.1:" + procs.port()
+                + "/ApplicationSpacesModule").lookup(ApplicationSpacesModuleInterface.class);
+        String ref = module.toString(); // Proxy[..., RemoteObjectInvocationHandler[UnicastRef2 [liveRef: [endpoint:[host:port]...
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("127\\.0\\.0\\.1:(\\d+)").matcher(ref);
+        assertTrue(m.find(), ref);
+        int modulePort = Integer.parseInt(m.group(1));
+        java.net.InetAddress other = null;
+        for (var nif : java.util.Collections.list(java.net.NetworkInterface.getNetworkInterfaces())) {
+            for (var a : java.util.Collections.list(nif.getInetAddresses())) {
+                if (!a.isLoopbackAddress() && a instanceof java.net.Inet4Address) {
+                    other = a;
+                }
+            }
+        }
+        org.junit.jupiter.api.Assumptions.assumeTrue(other != null, "this machine has no address but loopback");
+        for (int port : new int[] {procs.port(), modulePort}) {
+            try (java.net.Socket s = new java.net.Socket()) {
+                java.net.InetAddress a = other;
+                assertThrows(java.net.ConnectException.class, () -> s.connect(new java.net.InetSocketAddress(a, port), 2000),
+                        "port " + port + " answers on " + a);
+            }
+            try (java.net.Socket s = new java.net.Socket()) {
+                s.connect(new java.net.InetSocketAddress("127.0.0.1", port), 2000); // and it does listen on loopback
+            }
+        }
+    }
+
     /** Calls {@code m} on {@code stub} with arguments of any class, as a hostile client can. */
     static Object rawCall(Remote stub, Method m, Object... args) throws Exception {
         RemoteRef ref = ((RemoteObjectInvocationHandler) Proxy.getInvocationHandler(stub)).getRef();

@@ -219,6 +219,22 @@ class ModuleManagerCheckTest {
     }
 
     @Test
+    void theSpecsCounterBasedExampleReadsWithItsTypeBrokenOverLines() throws IOException {
+        // spec 3.3.3's example as the spec means it (its note: the line break in Type is layout only)
+        Path f = dir.resolve("spec-3.3.3.xml");
+        Files.writeString(f, "<?xml version=\"1.0\"?>\n<LAModule>\n  <Type>\n    macs.ofai.learning.modules.learningcontrol.\n"
+                + "    PartitioningControlModuleCounterBased\n  </Type>\n  <RegistryHost>127.0.0.1</RegistryHost>\n"
+                + "  <ID>PartitioningControlModule</ID>\n  <Parameters>\n    <Parameter name=\"Threshold\">4</Parameter>\n"
+                + "    <Parameter name=\"UpdateInterval\">10</Parameter>\n"
+                + "    <Parameter name=\"ApplicationSpacesModuleInterface\">\n      //127.0.0.1/ApplicationSpacesModule\n"
+                + "    </Parameter>\n    <Parameter name=\"PartitioningModuleInterface\">\n        //127.0.0.1/GraphPartitioner\n"
+                + "    </Parameter>\n</Parameters>\n</LAModule>\n");
+        Run r = run("-r", f.toString());
+        assertEquals(0, r.status(), r.err());
+        assertTrue(r.out().contains("PartitioningControlModuleCounterBased 'PartitioningControlModule'"), r.out());
+    }
+
+    @Test
     void createTestFailsWhereNoRegistryCanBeReached() throws IOException {
         Path f = dir.resolve("broken/remote-host.xml");
         Files.createDirectories(f.getParent());
