@@ -250,7 +250,7 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
                 try {
                     pullOnce();
                     if (disconnected) {
-                        LOG.warn("{}: ESGM {} answers again; pulling resumes where it stopped", id, esgm.location());
+                        LOG.info("{}: ESGM {} answers again; pulling resumes where it stopped", id, esgm.location());
                         disconnected = false;
                     }
                     backoff = reconnectDelay;
