@@ -126,6 +126,7 @@
             <kurt2.guest.cache>${kurt2.guest.cache}</kurt2.guest.cache>
             <kurt2.basedir>${project.basedir}</kurt2.basedir>
             <kurt2.build>${project.build.directory}</kurt2.build>
+            <kurt2.jar>${project.build.directory}/${project.build.finalName}.jar</kurt2.jar>
           </systemPropertyVariables>
           <trimStackTrace>false</trimStackTrace>
         </configuration>

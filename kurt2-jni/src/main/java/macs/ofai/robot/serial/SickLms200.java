@@ -225,19 +225,30 @@ public final class SickLms200 implements AutoCloseable {
     }
 
     /**
-     * Decodes a measured-values reply (0xB0): u16 count word (bits 0–9 count, 14–15 units), count
-     * values u16 little-endian, the status byte.
+     * Decodes a measured-values reply (0xB0) for the current variant: u16 count word (bits 0–9
+     * count, 14–15 units), count values u16 little-endian, the status byte.
      *
      * @throws SickException BAD_REPLY when the telegram's length does not match its count
      */
     public SickScan decodeScan(SickTelegram t) throws SickException {
+        return decodeMeasuredValues(t, angularRange, resolution, link.name());
+    }
+
+    /**
+     * Decodes a measured-values telegram (0xB0) for a scanner set to {@code angularRange} /
+     * {@code resolution}; where the count does not fit that variant, the variant is inferred from it.
+     *
+     * @throws SickException BAD_REPLY naming {@code port} when the telegram is not measured values or its length does not match its count
+     */
+    public static SickScan decodeMeasuredValues(SickTelegram t, int angularRange, int resolution, String port)
+            throws SickException {
         if (t.command() != REPLY_MEASURED_VALUES) {
             throw new SickException(SickException.Kind.BAD_REPLY, String.format("LMS 200 on %s: telegram 0x%02X is not measured values",
-                    link.name(), t.command()));
+                    port, t.command()));
         }
         byte[] d = t.data();
         if (d.length < 3) {
-            throw new SickException(SickException.Kind.BAD_REPLY, "LMS 200 on " + link.name() + ": measured values of "
+            throw new SickException(SickException.Kind.BAD_REPLY, "LMS 200 on " + port + ": measured values of "
                     + d.length + " bytes");
         }
         int word = t.u16(0);
@@ -245,7 +256,7 @@ public final class SickLms200 implements AutoCloseable {
         int units = word >> 14 & 3;
         if (d.length != 2 + 2 * count + 1) {
             throw new SickException(SickException.Kind.BAD_REPLY, String.format(
-                    "LMS 200 on %s: measured values say %d values but carry %d data bytes", link.name(), count, d.length));
+                    "LMS 200 on %s: measured values say %d values but carry %d data bytes", port, count, d.length));
         }
         int[] raw = new int[count];
         int[] flags = new int[count];

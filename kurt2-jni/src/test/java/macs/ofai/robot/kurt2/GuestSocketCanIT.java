@@ -107,7 +107,7 @@ class GuestSocketCanIT {
                 "set -u",
                 "cd " + q(basedir.toString()),
                 "echo \"guest kernel $(uname -r)\"",
-                q(java) + " -XX:TieredStopAtLevel=1 -Dkurt2.java=" + q(java) + " -Dkurt2.classpath=" + q(classPath)
+                q(java) + " -XX:TieredStopAtLevel=1 --enable-native-access=ALL-UNNAMED -Dkurt2.java=" + q(java) + " -Dkurt2.classpath=" + q(classPath)
                         + " -jar " + q(standalone) + " execute --disable-banner --details=tree"
                         + " --class-path " + q(classPath)
                         + " --select-package macs.ofai.robot.kurt2.guest --reports-dir " + q(reports.toString()),

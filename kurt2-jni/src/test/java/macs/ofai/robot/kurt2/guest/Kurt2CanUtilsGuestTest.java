@@ -97,7 +97,7 @@ class Kurt2CanUtilsGuestTest {
         String java = System.getProperty("kurt2.java");
         String cp = System.getProperty("kurt2.classpath");
         assertNotNull(java, "kurt2.java is not set");
-        try (GuestSupport.Child sim = new GuestSupport.Child(List.of(java, "-XX:TieredStopAtLevel=1", "-cp", cp,
+        try (GuestSupport.Child sim = new GuestSupport.Child(List.of(java, "-XX:TieredStopAtLevel=1", "--enable-native-access=ALL-UNNAMED", "-cp", cp,
                 "macs.ofai.robot.kurt2.Kurt2Simulator", "--interface", "vcan0"))) {
             assertNotNull(sim.await("ready", 30_000), "the simulator did not start: " + sim.lines());
             Odometry.Pose odo;
