@@ -80,6 +80,24 @@ class LauncherIT {
     }
 
     @Test
+    void theSpecsPartitioningCommandRuns() throws Exception {
+        // spec 5.4: java macs.ofai.learning.modules.PartitioningModule <location> <ID>, in the output folder
+        Workspace.create(dir.resolve("ws"));
+        Path out = Files.createDirectories(dir.resolve("run"));
+        ProcessBuilder pb = new ProcessBuilder(ProcessHandle.current().info().command().orElseThrow(), "-cp",
+                System.getProperty("java.class.path"), "macs.ofai.learning.modules.PartitioningModule",
+                dir.resolve("ws/demo/applicationSpacesModules/demo").toString(), "Action A");
+        pb.directory(out.toFile());
+        pb.redirectErrorStream(true);
+        pb.redirectOutput(dir.resolve("out-0.txt").toFile());
+        Process p = pb.start();
+        started.add(p);
+        assertEquals(0, runToEnd(0, p), output(0));
+        assertTrue(Files.exists(out.resolve("SetPartitions.txt")), output(0));
+        assertTrue(Files.isDirectory(dir.resolve("ws/demo/applicationSpacesModules/demo_new")), output(0));
+    }
+
+    @Test
     void runsAModuleUntilEnter() throws Exception {
         Path bin = Workspace.root().resolve("bin");
         int port = ModuleProcesses.freePort();
