@@ -154,6 +154,30 @@ class FaultToleranceTest {
         }
     }
 
+    @Test
+    @Timeout(60)
+    void framesTheEsgmNoLongerHoldsAreNamedAsLost(@TempDir Path dir) throws Exception {
+        SimulationScript script = new LiftingSession().seed(3).script(OUTCOMES);
+        int n = script.stream("contact").frames().size();
+        try (RmiFixture rmi = new RmiFixture(dir.resolve("asm"));
+                EsgmSimulator sim = EsgmSimulator.start(script, "127.0.0.1", 0, () -> Long.MAX_VALUE, 50, null, null)) {
+            BehaviourMonitoringModuleESGM m = new BehaviourMonitoringModuleESGM(ParameterProvider.of(
+                    MonitoringPipelineTest.parameters(sim.corbaloc(), rmi.url()), "BehaviourMonitoringModule"));
+            try {
+                long t0 = System.currentTimeMillis();
+                while (m.getWarnings().size() < script.streams().size() && System.currentTimeMillis() - t0 < 20_000) {
+                    Thread.sleep(20);
+                }
+            } finally {
+                m.stopModule();
+            }
+            for (SimulationScript.Stream s : script.streams()) {
+                assertTrue(anyWarning(m, "stream '" + s.name() + "': positions 0.." + (n - 51),
+                        "no longer held by ESGM " + sim.corbaloc()), m.getWarnings().toString());
+            }
+        }
+    }
+
     /** Accepts connections and never answers. */
     private static final class SilentServer implements AutoCloseable {
         final ServerSocket ss;

@@ -33,8 +33,8 @@ import macs.ofai.learning.esgm.EsgmOrbs;
  *     [--outcomes 10110010] [--seed N] [--script FILE] [--write-script FILE]
  *     [--naming-service corbaloc::127.0.0.1:P/NameService] [--name ESGM] [--history N] [--loop]
  * </pre>
- * It prints the corbaloc URL, serves until the script is over (or for ever with --loop, or until
- * ENTER or SIGTERM), then exits.
+ * It prints the corbaloc URL and serves until two seconds (script time) after the script's last frame,
+ * or, with --loop or --speed 0 (everything at once), until ENTER or SIGTERM; then it exits.
  */
 public final class EsgmSimulator implements AutoCloseable {
 
@@ -191,9 +191,9 @@ public final class EsgmSimulator implements AutoCloseable {
             System.out.println(sim.corbaloc());
             System.out.println("serving " + s.streams().size() + " streams, " + s.applications().size()
                     + " behaviour applications, script time " + s.firstStamp() + ".." + s.lastStamp()
-                    + " ms at speed " + speed + (loop ? "; until ENTER" : "; until the script ends or ENTER"));
+                    + " ms at speed " + speed + (loop || speed <= 0 ? "; until ENTER" : "; until the script ends or ENTER"));
             System.out.flush();
-            waitForEnd(s, clock, loop);
+            waitForEnd(s, clock, loop || speed <= 0);
         }
     }
 
