@@ -94,6 +94,16 @@
         <artifactId>maven-dependency-plugin</artifactId>
         <executions>
           <execution>
+            <!-- For the commands (README): java -cp target/kurt2-jni-*.jar:$(cat target/runtime-classpath.txt) ... -->
+            <id>runtime-classpath</id>
+            <phase>process-classes</phase>
+            <goals><goal>build-classpath</goal></goals>
+            <configuration>
+              <includeScope>runtime</includeScope>
+              <outputFile>${project.build.directory}/runtime-classpath.txt</outputFile>
+            </configuration>
+          </execution>
+          <execution>
             <!-- The guest test runs the test classes with this class path under the console launcher. -->
             <id>guest-classpath</id>
             <phase>process-test-classes</phase>
