@@ -221,7 +221,15 @@ public final class RmiEndpoints {
             throw new RemoteException("no RMI registry answers at " + address
                     + " and that host is not this machine, so none can be started there");
         }
-        return createRegistry(address);
+        try {
+            return createRegistry(address);
+        } catch (RemoteException e) {
+            // another module may have started one at the same moment: use it if it answers now
+            if (registryAnswers(address, 3000)) {
+                return registryAt(address);
+            }
+            throw e;
+        }
     }
 
     /** Starts a registry in this JVM at {@code address}, bound to that address only. */

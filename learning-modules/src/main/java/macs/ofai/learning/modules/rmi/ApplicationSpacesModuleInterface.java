@@ -28,8 +28,8 @@ public interface ApplicationSpacesModuleInterface extends Remote {
      * Adds {@code set} to the ApplicationSpace {@code applicationSpaceID}, creating the space where
      * there is none; a set of the same ID is replaced. Durable when it returns.
      *
-     * @throws IllegalArgumentException (inside the RemoteException's chain it is thrown as itself
-     *         by RMI) if the ID is blank or the set is null
+     * @throws IllegalArgumentException if the ID is blank or the set is null (RMI hands a module's
+     *         unchecked exceptions to the caller as themselves)
      * @throws RemoteException if the call failed or the set could not be persisted (then it is not
      *         added either)
      */
