@@ -1,6 +1,7 @@
 package macs.ofai.learning.esgm;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Path;
 import java.util.HashMap;
@@ -70,6 +71,31 @@ class MonitoringPipelineTest {
             assertEquals(java.util.Set.of(LiftingSession.BEHAVIOUR), rmi.asm.getApplicationSpaceIDs());
             // Acknowledged = persisted: what the module wrote reads back the same.
             SessionAssertions.assertRecorded(script, rmi.persistedSpace(LiftingSession.BEHAVIOUR), PRE, POST);
+        }
+    }
+
+    @Test
+    @Timeout(60)
+    void onlyTheConfiguredStreamsAreRecordedAndAMissingOneIsNamed(@TempDir Path dir) throws Exception {
+        SimulationScript script = new LiftingSession().seed(12).script(true, false);
+        try (RmiFixture rmi = new RmiFixture(dir.resolve("asm"));
+                EsgmSimulator sim = EsgmSimulator.start(script, "127.0.0.1", 0, () -> Long.MAX_VALUE, 0, null, null)) {
+            Map<String, String> p = parameters(sim.corbaloc(), rmi.url());
+            p.put("Streams", "gripper height, object class, sonar 9");
+            BehaviourMonitoringModuleESGM m = new BehaviourMonitoringModuleESGM(
+                    ParameterProvider.of(p, "BehaviourMonitoringModule"));
+            try {
+                awaitStored(m, 2, 30_000);
+            } finally {
+                m.stopModule();
+            }
+            assertEquals(1, m.getWarnings().size(), m.getWarnings().toString());
+            String w = m.getWarnings().get(0);
+            assertTrue(w.contains("stream 'sonar 9' is not offered by ESGM " + sim.corbaloc()), w);
+            for (var set : rmi.space(LiftingSession.BEHAVIOUR).getTrajectorySets()) {
+                assertEquals(java.util.Set.of(LiftingSession.BEHAVIOUR_STATE, "gripper height", "object class"),
+                        set.getTrajectoryIDs());
+            }
         }
     }
 }
