@@ -31,9 +31,13 @@ public final class ParallelIO {
         return Math.max(1, Runtime.getRuntime().availableProcessors());
     }
 
-    /** The number of threads for writing that forces files: twice the processors, at least 4. */
+    /**
+     * The number of threads for writing that forces files: 16 unless the system property
+     * {@code macs.storage.writeThreads} says otherwise. They mostly wait for the device, and
+     * concurrent forces share the file system's journal commits.
+     */
     public static int writeThreads() {
-        return Math.max(4, 2 * Runtime.getRuntime().availableProcessors());
+        return Math.max(1, Integer.getInteger("macs.storage.writeThreads", 16));
     }
 
     /**

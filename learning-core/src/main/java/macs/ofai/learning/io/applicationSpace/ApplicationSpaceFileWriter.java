@@ -48,7 +48,9 @@ import macs.ofai.learning.io.trajectory.GenericTrajectoryXMLFileWriter;
  * <p>{@link #write(ApplicationSpace, Path)} mirrors the space: afterwards the folder holds exactly
  * its sets and objects. It is two-phase: {@link #stage} writes every new set folder and object
  * file beside the old ones (hidden names) and, on any failure, removes them and throws with the
- * stored data untouched; {@link Staged#commit()} then renames them into place.
+ * stored data untouched; {@link Staged#commit()} then renames them into place. A set whose stored
+ * files already are, byte for byte, what would be written is left as it is, so rewriting a large,
+ * mostly unchanged space costs reading, not writing and forcing.
  * {@link #writeTrajectorySet} stores one set as it arrives and returns only once it is durable.
  *
  * <p>Every ID is checked to have a folder name before anything is written, and every trajectory to
@@ -174,9 +176,14 @@ public final class ApplicationSpaceFileWriter implements ApplicationSpaceWriter 
             List<TrajectorySet> sets = space.getTrajectorySetList();
             ParallelIO.map(sets, set -> {
                 String enc = names.sets.get(set.getID());
-                Path tmp = AtomicFiles.temporarySibling(folder.resolve(enc), "new");
+                Path existing = folder.resolve(enc);
+                if (Files.isDirectory(existing, LinkOption.NOFOLLOW_LINKS) && unchanged(set, existing)) {
+                    st.kept.add(enc);
+                    return null;
+                }
+                Path tmp = AtomicFiles.temporarySibling(existing, "new");
                 st.sets.put(enc, tmp);
-                writeSet(set, tmp, folder.resolve(enc), durable);
+                writeSet(set, tmp, existing, durable);
                 return null;
             }, ParallelIO.writeThreads());
             for (Kind<?> k : kinds(space)) {
@@ -211,6 +218,8 @@ public final class ApplicationSpaceFileWriter implements ApplicationSpaceWriter 
     private final class ExistingStage implements Staged {
         final Path folder;
         final Map<String, Path> sets = Collections.synchronizedMap(new HashMap<>());
+        /** Set folders whose stored files already are what would be written: left as they are. */
+        final Set<String> kept = ConcurrentHashMap.newKeySet();
         final Map<String, Map<String, Path>> objects = new HashMap<>();
         final List<Path> createdKindFolders = new ArrayList<>();
 
@@ -220,14 +229,24 @@ public final class ApplicationSpaceFileWriter implements ApplicationSpaceWriter 
 
         @Override
         public void commit() throws IOException {
+            // Renames first (quick, and each leaves a readable state), deletions after, in parallel.
+            List<Path> garbage = new ArrayList<>();
             for (Map.Entry<String, Path> e : sets.entrySet()) {
-                publish(e.getValue(), folder.resolve(e.getKey()));
+                Path target = folder.resolve(e.getKey());
+                if (Files.exists(target, LinkOption.NOFOLLOW_LINKS)) {
+                    Path aside = AtomicFiles.temporarySibling(target, "old");
+                    AtomicFiles.moveAtomically(target, aside);
+                    garbage.add(aside);
+                }
+                AtomicFiles.moveAtomically(e.getValue(), target);
             }
             for (Path p : list(folder)) {
                 String name = p.getFileName().toString();
                 if (!FolderNames.isInternal(name) && !SpaceLayout.isReserved(name) && !sets.containsKey(name)
-                        && Files.isDirectory(p, LinkOption.NOFOLLOW_LINKS)) {
-                    removeFolder(p);
+                        && !kept.contains(name) && Files.isDirectory(p, LinkOption.NOFOLLOW_LINKS)) {
+                    Path del = AtomicFiles.temporarySibling(p, "del");
+                    AtomicFiles.moveAtomically(p, del);
+                    garbage.add(del);
                 }
             }
             for (Map.Entry<String, Map<String, Path>> k : objects.entrySet()) {
@@ -253,6 +272,10 @@ public final class ApplicationSpaceFileWriter implements ApplicationSpaceWriter 
             if (durable) {
                 AtomicFiles.forceFolder(folder);
             }
+            ParallelIO.map(garbage, p -> {
+                AtomicFiles.deleteTree(p);
+                return null;
+            }, ParallelIO.writeThreads());
         }
 
         @Override
@@ -431,6 +454,41 @@ public final class ApplicationSpaceFileWriter implements ApplicationSpaceWriter 
         if (force) {
             AtomicFiles.forceFolder(dir);
         }
+    }
+
+    /**
+     * Whether the folder {@code dir} already stores exactly {@code set}: the same trajectory
+     * folders, each file byte for byte what would be written now. Then a mirroring write leaves it.
+     */
+    private boolean unchanged(TrajectorySet set, Path dir) throws IOException {
+        Set<String> expected = new HashSet<>();
+        for (String id : set.getTrajectoryIDs()) {
+            expected.add(SpaceLayout.trajectoryFolder(id));
+        }
+        Set<String> present = new HashSet<>();
+        for (Path p : list(dir)) {
+            String name = p.getFileName().toString();
+            if (!FolderNames.isInternal(name) && Files.isDirectory(p, LinkOption.NOFOLLOW_LINKS)) {
+                present.add(name);
+            }
+        }
+        if (!present.equals(expected)) {
+            return false;
+        }
+        for (GenericTrajectory<?> t : set.getTrajectories()) {
+            Path file = dir.resolve(SpaceLayout.trajectoryFolder(t.getID())).resolve(SpaceLayout.TRAJECTORY_FILE);
+            if (!Files.isRegularFile(file, LinkOption.NOFOLLOW_LINKS)) {
+                return false;
+            }
+            byte[] old = Files.readAllBytes(file);
+            trajectories.check(t, file.toString());
+            java.io.ByteArrayOutputStream now = new java.io.ByteArrayOutputStream(old.length + 64);
+            trajectories.write(t, now, file.toString());
+            if (now.size() != old.length || !java.util.Arrays.equals(now.toByteArray(), old)) {
+                return false;
+            }
+        }
+        return true;
     }
 
     private static void writeNewFile(Path file, AtomicFiles.Content content, boolean force) throws IOException {

@@ -28,8 +28,9 @@
  * read the aside folder in its place (the previous complete version) and the next writer puts it
  * back. Sets to be removed are renamed to {@code .<set>.del-<random>} before being deleted, so a
  * half-deleted set is never visible. Derived-object files are replaced atomically. Writing a whole
- * space first stages every new set and file, and only when all are written renames them in; a
- * failure while staging removes the staged files and leaves what was stored untouched. One process
+ * space first stages every new or changed set and file (a set stored byte-identically is left
+ * alone), and only when all are written renames them in; a failure while staging removes the
+ * staged files and leaves what was stored untouched. One process
  * at a time may write a given folder.
  */
 package macs.ofai.learning.io.applicationSpace;

@@ -69,7 +69,14 @@ public final class XmlInput implements AutoCloseable {
         }
     }
 
+    /** One configured factory per thread: creating one per file costs more than a small file's parse. */
+    private static final ThreadLocal<XMLInputFactory> FACTORY = ThreadLocal.withInitial(XmlInput::newFactory);
+
     private static XMLInputFactory factory() {
+        return FACTORY.get();
+    }
+
+    private static XMLInputFactory newFactory() {
         // The JDK's own implementation, not whatever a jar on the class path registers.
         XMLInputFactory f = XMLInputFactory.newDefaultFactory();
         f.setProperty(XMLInputFactory.SUPPORT_DTD, Boolean.FALSE);

@@ -145,6 +145,23 @@ class ApplicationSpacesModuleRoundTripTest {
     }
 
     @Test
+    void unchangedSetsAreLeftAndDamagedOnesRewritten(@TempDir Path dir) throws Exception {
+        Path folder = dir.resolve("module");
+        ApplicationSpacesModule m = IoTestData.sampleModule();
+        writer.write(m, folder.toString());
+        Path ts02 = folder.resolve("Action A/ts02");
+        Object before = Files.readAttributes(ts02, java.nio.file.attribute.BasicFileAttributes.class).fileKey();
+        Path blob = folder.resolve("Action A/ts01/Blob/trajectory.xml");
+        Files.writeString(blob, Files.readString(blob).substring(0, 100));
+        assertThrows(StorageException.class, () -> reader.read(folder.toString()));
+
+        writer.write(m, folder.toString());
+        assertEquals(m, reader.read(folder.toString()), "the damaged set was rewritten");
+        assertEquals(before, Files.readAttributes(ts02, java.nio.file.attribute.BasicFileAttributes.class).fileKey(),
+                "an unchanged set folder is left as it is");
+    }
+
+    @Test
     void oneSpaceAndOneSetAtATime(@TempDir Path dir) throws Exception {
         Path folder = dir.resolve("incremental");
         ApplicationSpacesModule expected = new ApplicationSpacesModule("incremental");
