@@ -9,8 +9,11 @@ set -euo pipefail
 cache="$1"; shared="$(cd "$2" && pwd)"; out="$3"; script="$4"; limit="${5:-240}"
 mkdir -p "$out"; out="$(cd "$out" && pwd)"
 [ -f "$cache/ready" ] || { echo "guest-run: no prepared guest in $cache (run prepare-guest.sh)" >&2; exit 2; }
-busybox="$(command -v busybox)"
-file "$busybox" 2>/dev/null | grep -q 'statically linked' || [ -x /bin/busybox ] || { echo "guest-run: busybox-static is missing" >&2; exit 2; }
+busybox="$(command -v busybox || true)"
+# The initramfs has no libraries: busybox must be the static build (Debian package busybox-static).
+if [ -z "$busybox" ] || ! LC_ALL=C ldd "$busybox" 2>&1 | grep -q 'not a dynamic executable'; then
+  echo "guest-run: a static busybox is missing (apt-get install busybox-static)" >&2; exit 2
+fi
 
 initrd="$out/initramfs.cpio.gz"
 root="$(mktemp -d "$out/initramfs.XXXXXX")"

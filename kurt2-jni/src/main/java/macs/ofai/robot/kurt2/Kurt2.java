@@ -173,11 +173,6 @@ public final class Kurt2 implements AutoCloseable {
      */
     public void send(Kurt2Command c) throws CanException {
         checkOpen();
-        if (c instanceof Kurt2Command.Reset) {
-            synchronized (this) {
-                odometry.reset(0, 0, 0);
-            }
-        }
         try {
             bus.send(c.encode());
         } catch (CanException e) {

@@ -128,7 +128,7 @@ class GuestSocketCanIT {
         int ok = Integer.parseInt(succeeded.group(1));
         int bad = Integer.parseInt(failed.group(1));
         assertEquals(0, bad, bad + " guest tests failed (output above; reports in " + reports + ")");
-        assertTrue(ok >= 8, "only " + ok + " guest tests ran");
+        assertTrue(ok >= 13, "only " + ok + " guest tests ran");
         assertEquals(0, rc, "the guest's test run exited with " + rc);
     }
 

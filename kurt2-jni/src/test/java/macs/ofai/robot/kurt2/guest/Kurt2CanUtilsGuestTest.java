@@ -92,6 +92,56 @@ class Kurt2CanUtilsGuestTest {
         assertEquals(0, p.waitFor(), "cansend " + frame);
     }
 
+    private static void sh(String... cmd) throws Exception {
+        assertEquals(0, new ProcessBuilder(cmd).inheritIO().start().waitFor(), String.join(" ", cmd));
+    }
+
+    @Test
+    void busLossOnTheKernelsInterfaceEndsInTheHardStop() throws Exception {
+        sh("ip", "link", "set", "up", "vcan1");
+        java.util.List<macs.ofai.robot.kurt2.CanFrame> seen = new java.util.concurrent.CopyOnWriteArrayList<>();
+        try (macs.ofai.robot.kurt2.CanBus tap = SocketCanBus.open("vcan1")) {
+            Thread t = new Thread(() -> {
+                while (!Thread.currentThread().isInterrupted()) {
+                    try {
+                        macs.ofai.robot.kurt2.CanFrame f = tap.receive(20);
+                        if (f != null) {
+                            seen.add(f);
+                        }
+                    } catch (macs.ofai.robot.kurt2.CanException e) {
+                        if (e.errno() == macs.ofai.robot.kurt2.CanException.EBADF) {
+                            return;
+                        }
+                    }
+                }
+            });
+            t.setDaemon(true);
+            t.start();
+            try (Kurt2 base = new Kurt2(SocketCanBus.open("vcan1"), Kurt2Geometry.INDOOR)) {
+                base.setWheelSpeeds(0.3, 0.3);
+                Thread.sleep(200);
+                sh("ip", "link", "set", "down", "vcan1");
+                Thread.sleep(300);
+                assertEquals(Kurt2.State.FAULT, base.state());
+                assertEquals("ENETDOWN", base.lastFault().cause().errnoName(), base.lastFault().toString());
+                int before = seen.size();
+                base.setWheelSpeeds(0.3, 0.3); // does not override the pending hard stop
+                sh("ip", "link", "set", "up", "vcan1");
+                Thread.sleep(300);
+                List<String> after = seen.subList(before, seen.size()).stream().map(Object::toString).toList();
+                assertTrue(!after.isEmpty(), "nothing on vcan1 after it came back");
+                assertEquals("001#00000103FF0103FF", after.get(0), "the first frame after the outage: " + after);
+                assertTrue(after.subList(1, after.size()).stream().allMatch("001#0002000000000001"::equals),
+                        "zero speed after the hard stop: " + after);
+                assertEquals(Kurt2.State.RUNNING, base.state());
+            } finally {
+                t.interrupt();
+            }
+        } finally {
+            new ProcessBuilder("ip", "link", "set", "down", "vcan1").inheritIO().start().waitFor();
+        }
+    }
+
     @Test
     void driverAndSimulatorInSeparateProcessesDriveASquare() throws Exception {
         String java = System.getProperty("kurt2.java");
