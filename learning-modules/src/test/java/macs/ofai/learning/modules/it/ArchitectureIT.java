@@ -111,7 +111,9 @@ class ArchitectureIT {
             partitions.add(new TreeSet<>(p.getMembers(k)));
         }
         assertEquals(Set.of(Set.of("ts00", "ts01"), Set.of("ts02", "ts03")), partitions);
-        assertEquals(1, control.getNumberOfPartitionings(DemoData.SPACE));
+        // the control module counts once partition() has returned, a moment after the Partitioner is stored
+        ModuleProcesses.await("the control module's count", Duration.ofSeconds(30),
+                () -> call(() -> control.getNumberOfPartitionings(DemoData.SPACE) == 1));
 
         ModuleProcesses.await("both ChannelExtractors", Duration.ofSeconds(60), () -> call(() ->
                 module.getStatus(DemoData.SPACE).channelExtractors().keySet().equals(Set.of(
@@ -186,8 +188,14 @@ class ArchitectureIT {
         ApplicationSpacesModuleInterface reread = RmiEndpoints.ModuleURL.parse("//127.0.0.1:" + port
                 + "/ApplicationSpacesModule").lookup(ApplicationSpacesModuleInterface.class);
         assertSameContent(before, reread.getApplicationSpace(DemoData.SPACE));
-        again.terminate();
-        again.waitFor(Duration.ofSeconds(60));
+        reread.addTrajectorySet("after restart", DemoData.actionA().getTrajectorySet("ts00"));
+        again.terminate(); // SIGTERM: the module is saved as on ENTER
+        int status = again.waitFor(Duration.ofSeconds(60));
+        assertTrue(status == 0 || status == 143, again.output());
+        assertTrue(again.output().contains("stopped //"), again.output());
+        var saved = new ApplicationSpacesModuleFileReader().read(written);
+        assertEquals(Set.of(DemoData.SPACE, "after restart"), saved.getApplicationSpaceIDs());
+        assertSameContent(before, saved.getApplicationSpace(DemoData.SPACE));
     }
 
     /** Equal TrajectorySets and derived objects of the same names, partitions and channels. */
