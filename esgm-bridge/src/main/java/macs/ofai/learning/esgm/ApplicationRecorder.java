@@ -207,6 +207,19 @@ public final class ApplicationRecorder {
         }
     }
 
+    /** The applications begun or ended and not yet recorded, in words (for a warning at stop). */
+    public List<String> describePending() {
+        List<String> out = new ArrayList<>();
+        for (Application a : ended) {
+            out.add("'" + a.behaviour + "' " + a.begin + ".." + a.end + " (waiting for frames after "
+                    + (a.end + postLength) + ")");
+        }
+        if (current != null && !overlong) {
+            out.add("'" + current.behaviour + "' since " + current.begin + " (still active)");
+        }
+        return out;
+    }
+
     /** Applications begun or ended and not yet recorded. */
     public int pending() {
         return ended.size() + (current != null && !overlong ? 1 : 0);

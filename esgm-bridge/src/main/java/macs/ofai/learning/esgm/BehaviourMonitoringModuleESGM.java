@@ -501,6 +501,12 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
         running = false;
         poller.interrupt();
         join(poller, replyTimeout + 1000);
+        if (flush && !poller.isAlive()) {
+            List<String> pending = recorder.describePending();
+            if (!pending.isEmpty()) {
+                warn("stopped while recording: applications " + pending + " are not complete and not stored");
+            }
+        }
         if (flush) {
             join(storer, 2 * replyTimeout + 1000);
         }

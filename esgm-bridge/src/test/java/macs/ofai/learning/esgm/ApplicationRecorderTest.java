@@ -78,6 +78,17 @@ class ApplicationRecorderTest {
     }
 
     @Test
+    void pendingApplicationsAreDescribed() {
+        ApplicationRecorder r = recorder(0, 100);
+        r.addState(0, on("lift"));
+        r.addState(10, off("lift"));
+        r.addState(20, on("push"));
+        assertEquals(List.of(), r.poll(0));
+        assertEquals(List.of("'lift' 0..0 (waiting for frames after 100)", "'push' since 20 (still active)"),
+                r.describePending());
+    }
+
+    @Test
     void switchingBehaviourEndsOneApplicationAndBeginsTheNext() {
         ApplicationRecorder r = recorder(0, 0);
         List<ApplicationRecorder.Recorded> out = new ArrayList<>();
