@@ -149,7 +149,23 @@ public final class Kurt2 implements AutoCloseable {
 
     /** Commands a RAW (PWM) frame, re-sent like a speed command. */
     public void setRaw(Kurt2Command.Raw raw) {
-        setCommand(raw, raw.leftPwm() == Kurt2Command.PWM_STOP && raw.rightPwm() == Kurt2Command.PWM_STOP);
+        setPeriodicCommand(raw);
+    }
+
+    /**
+     * Commands any motion frame (RAW, SPEED or SPEED_CM), re-sent every period and dropped to zero
+     * speed after {@value #COMMAND_TIMEOUT_MS} ms without a new command.
+     *
+     * @throws IllegalArgumentException for a command that is not a motion frame (send those with {@link #send})
+     */
+    public void setPeriodicCommand(Kurt2Command c) {
+        boolean zero = switch (c) {
+            case Kurt2Command.Raw r -> r.leftPwm() == Kurt2Command.PWM_STOP && r.rightPwm() == Kurt2Command.PWM_STOP;
+            case Kurt2Command.Speed s -> s.left() == 0 && s.right() == 0;
+            case Kurt2Command.SpeedCm s -> s.leftCmPerS() == 0 && s.rightCmPerS() == 0;
+            default -> throw new IllegalArgumentException(c + " is not a motion command (RAW, SPEED, SPEED_CM)");
+        };
+        setCommand(c, zero);
     }
 
     /** Zero speed now. */

@@ -203,6 +203,42 @@ class Kurt2DriverSimulatorTest {
             base.setRaw(new Kurt2Command.Raw(1, false, 0, 1, false, 0)); // full backward
             Thread.sleep(400);
             assertTrue(base.pose().x() < -0.05, "RAW full backward moves back: " + base.pose());
+            for (int i = 0; i < 8; i++) { // from -1 m/s at 2 m/s^2: 0.6 s
+                base.setPeriodicCommand(new Kurt2Command.Speed(20, 20)); // the simulator takes SPEED units as cm/s
+                Thread.sleep(100);
+            }
+            assertEquals(0.2, sim.wheelSpeeds()[0], 1e-9);
+            org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class,
+                    () -> base.setPeriodicCommand(new Kurt2Command.Reset()));
+        }
+    }
+
+    @Test
+    void simulatorSendsEverySensorFrameEach10ms() throws Exception {
+        InProcessCanNetwork net = new InProcessCanNetwork("rt0");
+        CanBus tap = net.open();
+        try (Kurt2Simulator sim = new Kurt2Simulator(net.open(), Kurt2Geometry.INDOOR)) {
+            Thread.sleep(200);
+            while (tap.receive(0) != null) {
+                // discard the start
+            }
+            java.util.Map<Integer, Integer> counts = new java.util.TreeMap<>();
+            long end = System.nanoTime() + 1_000_000_000L;
+            while (System.nanoTime() < end) {
+                CanFrame f = tap.receive(10);
+                if (f != null) {
+                    counts.merge(f.id(), 1, Integer::sum);
+                    assertTrue(Kurt2Protocol.decodeSensor(f) != null, "not a sensor frame: " + f);
+                }
+            }
+            for (int id : new int[] {0x005, 0x006, 0x007, 0x008, 0x009, 0x00A, 0x00B, 0x00C, 0x00D, 0x00E, 0x010}) {
+                int n = counts.getOrDefault(id, 0);
+                assertTrue(n >= 85 && n <= 110, String.format("frame 0x%03X %d times in 1 s (all: %s)", id, n, counts));
+            }
+            int info = counts.getOrDefault(0x004, 0);
+            assertTrue(info >= 1 && info <= 2, "INFO_1 " + info + " times in 1 s");
+        } finally {
+            tap.close();
         }
     }
 }
