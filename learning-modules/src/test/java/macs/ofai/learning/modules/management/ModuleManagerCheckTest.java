@@ -235,6 +235,27 @@ class ModuleManagerCheckTest {
     }
 
     @Test
+    void aTypeOutsideTheProjectNeedsAdmittedPackages() throws IOException {
+        String body = "  <Type>org.example.modules.ExternalModule</Type>\n  <RegistryHost>127.0.0.1</RegistryHost>\n"
+                + "  <ID>External</ID>\n  <Parameters>\n%s  </Parameters>\n</LAModule>\n";
+        Path refused = dir.resolve("external-refused.xml");
+        Files.writeString(refused, HEAD + body.formatted(""));
+        Run r = run("-c", refused.toString());
+        assertEquals(ModuleManager.CONFIG_ERROR, r.status(), r.out());
+        assertTrue(r.err().contains("line 3: Type org.example.modules.ExternalModule: outside"), r.err());
+        Path admitted = dir.resolve("external-admitted.xml");
+        Files.writeString(admitted, HEAD + body.formatted(
+                "    <Parameter name=\"AdmittedPackages\">org.example.modules</Parameter>\n"));
+        Run ok = run("-c", admitted.toString());
+        assertEquals(0, ok.status(), ok.err());
+        Path jdk = dir.resolve("external-jdk.xml");
+        Files.writeString(jdk, HEAD + body.formatted("    <Parameter name=\"AdmittedPackages\">java.util</Parameter>\n"));
+        Run bad = run("-r", jdk.toString());
+        assertEquals(ModuleManager.CONFIG_ERROR, bad.status(), bad.out());
+        assertTrue(bad.err().contains("parameter AdmittedPackages"), bad.err());
+    }
+
+    @Test
     void createTestFailsWhereNoRegistryCanBeReached() throws IOException {
         Path f = dir.resolve("broken/remote-host.xml");
         Files.createDirectories(f.getParent());
