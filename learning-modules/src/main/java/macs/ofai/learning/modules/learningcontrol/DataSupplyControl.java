@@ -42,7 +42,7 @@ import macs.ofai.tools.ParameterSchema;
  * module names them {@code <module>-<extractor>}), or every characteriser of the space where that
  * naming is not followed.
  */
-public class DataSupplyControl extends PollingControlModule implements DataSupplyControlModule {
+public final class DataSupplyControl extends PollingControlModule implements DataSupplyControlModule {
 
     /** The accepted parameters. */
     public static final ParameterSchema PARAMETERS = baseSchema()

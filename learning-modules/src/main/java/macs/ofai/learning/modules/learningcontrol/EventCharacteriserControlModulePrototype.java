@@ -23,7 +23,7 @@ import macs.ofai.tools.ParameterSchema;
  * {@code EventCharacterisationModuleInterface}, with the Partitioner named by {@code Partitioner}
  * (default: the space's only one).
  */
-public class EventCharacteriserControlModulePrototype extends PollingControlModule
+public final class EventCharacteriserControlModulePrototype extends PollingControlModule
         implements EventCharacteriserControlModule {
 
     /** The accepted parameters. */

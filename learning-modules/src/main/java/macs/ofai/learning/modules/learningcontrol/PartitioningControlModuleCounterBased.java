@@ -29,7 +29,7 @@ import macs.ofai.tools.ParameterSchema;
  * trigger the first partitioning. (The spec says "exceeds"; we partition when the count reaches
  * the Threshold, so that Threshold 4 partitions at the 4th new set.)
  */
-public class PartitioningControlModuleCounterBased extends PollingControlModule implements PartitioningControlModule {
+public final class PartitioningControlModuleCounterBased extends PollingControlModule implements PartitioningControlModule {
 
     /** The accepted parameters. */
     public static final ParameterSchema PARAMETERS = baseSchema()

@@ -24,7 +24,7 @@ import macs.ofai.tools.ParameterSchema;
  * CUE extractor). {@code Partitioner} optionally names the Partitioner to follow (default: the
  * space's only one).
  */
-public class RelevantSensorChannelExtractionControlModuleBasic extends PollingControlModule
+public final class RelevantSensorChannelExtractionControlModuleBasic extends PollingControlModule
         implements RelevantSensorChannelExtractionControlModule {
 
     /** The accepted parameters. */
