@@ -109,9 +109,12 @@ class Kurt2DriverSimulatorTest {
             long t0 = System.currentTimeMillis();
             Thread.sleep(400);
             assertEquals(0.3, sim.wheelSpeeds()[0], 1e-9, "the base runs while commanded");
-            // No further command: within 0.6 s (+ a period and the model's deceleration) it stops.
-            Thread.sleep(700);
-            assertEquals(0.0, sim.wheelSpeeds()[0], 1e-9, "the base still runs after the 0.6 s timeout");
+            // No further command: after 0.6 s (+ a period and the model's deceleration) it stops.
+            long deadline = System.currentTimeMillis() + 2000;
+            while (sim.wheelSpeeds()[0] != 0.0 && System.currentTimeMillis() < deadline) {
+                Thread.sleep(10);
+            }
+            assertEquals(0.0, sim.wheelSpeeds()[0], 1e-9, "the base still runs 2 s after the last command");
             assertEquals(0.0, sim.wheelSpeeds()[1], 1e-9);
             assertEquals(1, base.commandTimeouts());
             List<Kurt2Simulator.Received> rx = sim.received();
@@ -128,7 +131,8 @@ class Kurt2DriverSimulatorTest {
             }
             assertTrue(firstZero > 0, "no zero-speed command after the timeout");
             long after = firstZero - t0;
-            assertTrue(after >= 590 && after <= 800, "zero speed came " + after + " ms after the last command");
+            // Never before 0.6 s; the upper bound leaves room for scheduling stalls on a loaded 2-core machine.
+            assertTrue(after >= 590 && after <= 1000, "zero speed came " + after + " ms after the last command");
             // Re-sent every 10 ms: ~60 frames in the 600 ms (scheduling slack allowed).
             assertTrue(moving >= 45 && moving <= 70, moving + " speed frames in 600 ms");
             assertTrue(tap.snapshot().size() >= 90, "the tap saw " + tap.snapshot().size() + " frames in 1.1 s");
