@@ -40,6 +40,11 @@ import macs.ofai.tools.ParameterProvider;
 @Measurement(iterations = 3, time = 3)
 public class EsgmStoreBenchmark {
 
+    static {
+        // The module logs each stored set at info; in a benchmark that is only noise.
+        System.setProperty("org.slf4j.simpleLogger.log.macs.ofai.learning.esgm", "warn");
+    }
+
     private EsgmSimulator sim;
     private Registry registry;
     private int registryPort;
