@@ -147,7 +147,7 @@ public final class ApplicationSpaceFileWriter implements ApplicationSpaceWriter 
             createDurably(parent);
             Path tmp = AtomicFiles.temporarySibling(folder, "new");
             try {
-                writeInto(space, names, tmp, durable);
+                writeInto(space, names, tmp, folder, durable);
             } catch (IOException | RuntimeException e) {
                 deleteQuietly(tmp);
                 throw e;
@@ -294,17 +294,19 @@ public final class ApplicationSpaceFileWriter implements ApplicationSpaceWriter 
      * Writes {@code space} completely into {@code folder}, which must not exist yet (no renaming:
      * the caller makes the folder visible, as the module writer does with a whole new module).
      *
+     * @param shown the folder's final place, named in errors
      * @param force whether to force every file and folder to the device
      */
-    public void writeInto(ApplicationSpace space, Path folder, boolean force) throws IOException {
-        writeInto(space, names(space, folder), folder, force);
+    public void writeInto(ApplicationSpace space, Path folder, Path shown, boolean force) throws IOException {
+        writeInto(space, names(space, shown), folder, shown, force);
     }
 
-    private void writeInto(ApplicationSpace space, Names names, Path folder, boolean force) throws IOException {
+    private void writeInto(ApplicationSpace space, Names names, Path folder, Path shown, boolean force)
+            throws IOException {
         createFolder(folder);
         ParallelIO.map(space.getTrajectorySetList(), set -> {
-            Path dir = folder.resolve(names.sets.get(set.getID()));
-            writeSet(set, dir, dir, force);
+            String enc = names.sets.get(set.getID());
+            writeSet(set, folder.resolve(enc), shown.resolve(enc), force);
             return null;
         }, ParallelIO.writeThreads());
         for (Kind<?> k : kinds(space)) {
@@ -315,7 +317,8 @@ public final class ApplicationSpaceFileWriter implements ApplicationSpaceWriter 
             createFolder(dir);
             for (Map.Entry<String, ?> e : k.objects.entrySet()) {
                 Path file = dir.resolve(SpaceLayout.objectFile(e.getKey()));
-                writeNewFile(file, out -> k.write(e.getValue(), out, file.toString()), force);
+                String shownFile = shown.resolve(k.folder).resolve(file.getFileName().toString()).toString();
+                writeNewFile(file, out -> k.write(e.getValue(), out, shownFile), force);
             }
             if (force) {
                 AtomicFiles.forceFolder(dir);

@@ -128,7 +128,8 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
             Files.createDirectory(tmp);
             int i = 0;
             for (ApplicationSpace s : module.getApplicationSpaces()) {
-                spaces.writeInto(s, tmp.resolve(names.get(i++)), durable);
+                String name = names.get(i++);
+                spaces.writeInto(s, tmp.resolve(name), folder.resolve(name), durable);
             }
             writeMarker(tmp, module.getID());
             if (durable) {

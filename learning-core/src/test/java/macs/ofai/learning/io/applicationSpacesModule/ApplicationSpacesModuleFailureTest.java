@@ -185,6 +185,17 @@ class ApplicationSpacesModuleFailureTest {
     }
 
     @Test
+    void aFailedFreshWriteLeavesNothingAndNamesTheFinalPath(@TempDir Path dir) throws Exception {
+        Path folder = dir.resolve("fresh");
+        GenericTrajectory<String> bad = IoTestData.of("control", String.class, 0, List.of("nul \u0000"));
+        StorageException e = assertThrows(StorageException.class, () -> writer.write(withBadTrajectory(bad), folder));
+        assertEquals(folder.resolve("Action A/tsBad/control/trajectory.xml").toString(), e.getFile());
+        try (Stream<Path> top = Files.list(dir)) {
+            assertEquals(0, top.count(), "nothing left behind");
+        }
+    }
+
+    @Test
     void tooLongAnIdIsRefusedBeforeWriting(@TempDir Path dir) throws Exception {
         Path folder = dir.resolve("module");
         ApplicationSpacesModule m = new ApplicationSpacesModule("m");
