@@ -135,7 +135,9 @@ class Kurt2DriverSimulatorTest {
             assertTrue(after >= 590 && after <= 1000, "zero speed came " + after + " ms after the last command");
             // Re-sent every 10 ms: ~60 frames in the 600 ms (scheduling slack allowed).
             assertTrue(moving >= 45 && moving <= 70, moving + " speed frames in 600 ms");
-            assertTrue(tap.snapshot().size() >= 90, "the tap saw " + tap.snapshot().size() + " frames in 1.1 s");
+            long elapsed = System.currentTimeMillis() - t0;
+            int tapped = tap.snapshot().size();
+            assertTrue(tapped >= elapsed / 10 * 0.8, "the tap saw " + tapped + " control frames in " + elapsed + " ms");
         }
     }
 
