@@ -91,6 +91,11 @@ final class JavaProcess implements AutoCloseable {
         return -1;
     }
 
+    /** Kills the process at once (SIGKILL): no shutdown hook runs, sockets are dropped. */
+    void kill() throws InterruptedException {
+        process.destroyForcibly().waitFor(10, TimeUnit.SECONDS);
+    }
+
     boolean isAlive() {
         return process.isAlive();
     }

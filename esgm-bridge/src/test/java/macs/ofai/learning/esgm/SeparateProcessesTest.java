@@ -113,6 +113,41 @@ class SeparateProcessesTest {
         partitionsByOutcome.values().forEach(v -> assertEquals(1, v.size(), "SetPartitions.txt: " + lines));
     }
 
+    @Test
+    @Timeout(180)
+    void anEsgmProcessKilledMidStreamAndStartedAgainCostsNothing(@TempDir Path dir) throws Exception {
+        int esgmPort = EsgmSimulator.freePort("127.0.0.1");
+        String outcomes = "1001";
+        SimulationScript script = new LiftingSession().seed(11).script(LiftingSession.parseOutcomes(outcomes));
+        try (RmiFixture rmi = new RmiFixture(dir.resolve("asm"))) {
+            BehaviourMonitoringModuleESGM m = new BehaviourMonitoringModuleESGM(macs.ofai.tools.ParameterProvider.of(
+                    MonitoringPipelineTest.parameters("corbaloc::127.0.0.1:" + esgmPort + "/ESGM", rmi.url()),
+                    "BehaviourMonitoringModule"));
+            try {
+                try (JavaProcess sim = new JavaProcess("EsgmSimulator", dir, List.of(), EsgmSimulator.class.getName(),
+                        "--port", Integer.toString(esgmPort), "--speed", "2", "--outcomes", outcomes, "--seed", "11")) {
+                    sim.awaitLine(l -> l.startsWith("corbaloc::"), 30_000);
+                    MonitoringPipelineTest.awaitStored(m, 1, 60_000);
+                    sim.kill(); // mid-stream: the second application is recorded or about to be
+                }
+                Thread.sleep(1000);
+                assertTrue(m.getWarnings().stream().anyMatch(w -> w.contains("corbaloc::127.0.0.1:" + esgmPort)),
+                        m.getWarnings().toString());
+                // Started again, it serves the same script; the module resumes at its positions.
+                try (JavaProcess sim = new JavaProcess("EsgmSimulator again", dir, List.of(),
+                        EsgmSimulator.class.getName(), "--port", Integer.toString(esgmPort), "--speed", "0",
+                        "--outcomes", outcomes, "--seed", "11")) {
+                    sim.awaitLine(l -> l.startsWith("corbaloc::"), 30_000);
+                    MonitoringPipelineTest.awaitStored(m, outcomes.length(), 60_000);
+                }
+            } finally {
+                m.stopModule();
+            }
+            SessionAssertions.assertRecorded(script, rmi.space(LiftingSession.BEHAVIOUR), MonitoringPipelineTest.PRE,
+                    MonitoringPipelineTest.POST);
+        }
+    }
+
     private static <T extends java.rmi.Remote> T await(RmiEndpoints.RegistryAddress registry, String id, Class<T> type,
             JavaProcess p) throws Exception {
         long deadline = System.currentTimeMillis() + 60_000;

@@ -2,8 +2,6 @@ package macs.ofai.learning.esgm.simulator;
 
 import java.io.IOException;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import java.util.Objects;
 import java.util.concurrent.CountDownLatch;
 import java.util.function.LongSupplier;
@@ -225,19 +223,12 @@ public final class EsgmSimulator implements AutoCloseable {
     }
 
     static boolean[] parseOutcomes(String s) {
-        List<Boolean> l = new ArrayList<>();
-        for (char c : s.toCharArray()) {
-            switch (c) {
-                case '1' -> l.add(true);
-                case '0' -> l.add(false);
-                default -> fail("--outcomes takes 0 and 1 (1 = liftable), not '" + c + "'");
-            }
+        try {
+            return LiftingSession.parseOutcomes(s);
+        } catch (IllegalArgumentException e) {
+            fail(e.getMessage());
+            return new boolean[0];
         }
-        boolean[] out = new boolean[l.size()];
-        for (int i = 0; i < out.length; i++) {
-            out[i] = l.get(i);
-        }
-        return out;
     }
 
     private static String value(String[] args, int i, String option) {

@@ -131,6 +131,24 @@ public final class LiftingSession {
         return b.build();
     }
 
+    /**
+     * Outcomes written as digits, as the simulator's --outcomes takes them: '1' a liftable object,
+     * '0' a heavy one ("10110010").
+     *
+     * @throws IllegalArgumentException for any other character
+     */
+    public static boolean[] parseOutcomes(String digits) {
+        boolean[] out = new boolean[digits.length()];
+        for (int i = 0; i < out.length; i++) {
+            char c = digits.charAt(i);
+            if (c != '0' && c != '1') {
+                throw new IllegalArgumentException("outcomes are 0 and 1 (1 = liftable), not '" + c + "'");
+            }
+            out[i] = c == '1';
+        }
+        return out;
+    }
+
     private long grid(long t) {
         return start + ((t - start) / period) * period;
     }
