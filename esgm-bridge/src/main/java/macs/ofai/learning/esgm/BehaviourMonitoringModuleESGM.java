@@ -128,6 +128,8 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
     private final EsgmConnection esgm;
 
     private final Map<String, Long> cursors = new LinkedHashMap<>();
+    /** The streams pulled now; a stream the ESGM stops offering keeps its cursor for its return. */
+    private final Set<String> active = new LinkedHashSet<>();
     private final Set<String> warnedMissing = new HashSet<>();
     private long lastStreamRefresh = Long.MIN_VALUE;
     private boolean disconnected;
@@ -277,15 +279,15 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
 
     private void pullOnce() throws EsgmUnavailableException {
         long now = System.currentTimeMillis();
-        if (cursors.isEmpty() || now - lastStreamRefresh >= STREAM_REFRESH_MILLIS || disconnected) {
+        if (active.isEmpty() || now - lastStreamRefresh >= STREAM_REFRESH_MILLIS || disconnected) {
             refreshStreams();
             lastStreamRefresh = now;
         }
         // The behaviour state first: the other streams then reach at least as far in time.
-        if (cursors.containsKey(stateStream)) {
+        if (active.contains(stateStream)) {
             pullStream(stateStream);
         }
-        for (String s : new ArrayList<>(cursors.keySet())) {
+        for (String s : new ArrayList<>(active)) {
             if (!s.equals(stateStream)) {
                 pullStream(s);
             }
@@ -300,6 +302,8 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
             boolean wanted = wantedStreams == null || wantedStreams.contains(i.name);
             if (wanted && !cursors.containsKey(i.name)) {
                 cursors.put(i.name, startAtOldest ? 0L : i.next);
+            }
+            if (wanted && active.add(i.name)) {
                 LOG.info("{}: recording stream '{}' ({}) from position {}", id, i.name, i.entity,
                         cursors.get(i.name));
             }
@@ -331,8 +335,9 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
             try {
                 r = esgm.pull(stream, from, maxFramesPerPull);
             } catch (UnknownStream e) {
-                warn("stream '" + stream + "' is no longer offered by ESGM " + esgm.location() + ": " + e.name);
-                cursors.remove(stream);
+                warn("stream '" + stream + "' is no longer offered by ESGM " + esgm.location() + ": " + e.name
+                        + "; its position " + from + " is kept for its return");
+                active.remove(stream);
                 return;
             }
             if (r.first_held > from) {
