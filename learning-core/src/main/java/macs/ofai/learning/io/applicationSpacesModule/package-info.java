@@ -18,7 +18,10 @@
  * {@link macs.ofai.learning.io.applicationSpace.ApplicationSpaceFileWriter#stage}); only when all
  * spaces are staged are the staged folders and files renamed into place. A failure while staging
  * (a datum that does not read back, a full disk, a folder that cannot be written) removes what was
- * staged and leaves the stored module exactly as it was. An existing folder is only mirrored into
+ * staged and leaves the stored module exactly as it was. Should the process die during the short
+ * rename phase that follows, each set is in its old or its new version, complete, and the next
+ * write completes the mirror. Sets stored byte-identically are left alone, so rewriting a large,
+ * mostly unchanged module is cheap. An existing folder is only mirrored into
  * when it carries the module marker file {@code .ApplicationSpacesModule} (written by the writer)
  * or holds nothing but folders, so that a wrong location never has its content deleted.
  *

@@ -79,20 +79,21 @@ public final class GenericTrajectoryXMLFileReader implements TrajectoryReader {
 
     private GenericTrajectory<?> read(XmlInput in) throws StorageException {
         in.enterRoot(GenericTrajectoryXMLFileWriter.ROOT);
-        in.requireChild("Id");
+        in.requireNoAttributes();
+        child(in, "Id");
         String id = in.text();
         if (id.isBlank()) {
             throw in.error("<Id> is empty");
         }
-        in.requireChild("Type");
+        child(in, "Type");
         String typeName = in.text().strip();
         DataType<?> type = registry.forName(typeName).orElseThrow(() -> in.error("unknown <Type> '" + typeName
                 + "': not a data type of the DataTypeRegistry (registered: " + registry.names() + ")"));
-        in.requireChild("BeginOfActionApplication");
+        child(in, "BeginOfActionApplication");
         long begin = in.longText();
-        in.requireChild("EndOfActionApplication");
+        child(in, "EndOfActionApplication");
         long end = in.longText();
-        in.requireChild("DataSets");
+        child(in, "DataSets");
         GenericTrajectory<?> t = type.type() == Double.class ? readDoubles(in, id) : readObjects(in, id, type);
         in.requireEnd();
         in.requireDocumentEnd();
@@ -111,7 +112,7 @@ public final class GenericTrajectoryXMLFileReader implements TrajectoryReader {
         StringBuilder buf = new StringBuilder(32);
         while (in.nextChild()) {
             long time = time(in);
-            in.requireChild("Data");
+            child(in, "Data");
             buf.setLength(0);
             in.text(buf);
             double v = in.parseDouble(buf, "Data");
@@ -130,7 +131,7 @@ public final class GenericTrajectoryXMLFileReader implements TrajectoryReader {
         GenericTrajectory<T> t = new GenericTrajectory<>(id, type.type(), 64);
         while (in.nextChild()) {
             long time = time(in);
-            in.requireChild("Data");
+            child(in, "Data");
             String s = in.text();
             T v;
             try {
@@ -156,8 +157,15 @@ public final class GenericTrajectoryXMLFileReader implements TrajectoryReader {
         if (!in.name().equals("Datum")) {
             throw in.error("expected <Datum> in <DataSets>, found <" + in.name() + ">");
         }
-        in.requireChild("Time");
+        in.requireNoAttributes();
+        child(in, "Time");
         return in.longText();
+    }
+
+    /** The next child must be {@code name}, without attributes (the DTD declares none). */
+    private static void child(XmlInput in, String name) throws StorageException {
+        in.requireChild(name);
+        in.requireNoAttributes();
     }
 
     private static String abbreviate(String s) {

@@ -315,6 +315,19 @@ public final class XmlInput implements AutoCloseable {
         }
     }
 
+    /**
+     * Checks that the current element (at its start) carries no attribute, as a DTD without
+     * ATTLIST for it prescribes.
+     *
+     * @throws StorageException naming the first attribute
+     */
+    public void requireNoAttributes() throws StorageException {
+        if (r.getAttributeCount() > 0) {
+            throw error("<" + r.getLocalName() + "> has attribute '" + r.getAttributeLocalName(0)
+                    + "', which the DTD does not declare");
+        }
+    }
+
     /** The value of attribute {@code name} of the current element, or null. */
     public String optionalAttribute(String name) {
         return r.getAttributeValue(null, name);
