@@ -143,12 +143,13 @@ public final class InProcessCanNetwork {
             try {
                 while (true) {
                     checkOpen("read");
-                    if (down) {
-                        throw netDown("read");
-                    }
+                    // Frames queued before the bus went down are still read first, as from a kernel socket.
                     CanFrame f = queue.poll();
                     if (f != null) {
                         return f;
+                    }
+                    if (down) {
+                        throw netDown("read");
                     }
                     if (timeoutMillis < 0) {
                         arrived.await();
