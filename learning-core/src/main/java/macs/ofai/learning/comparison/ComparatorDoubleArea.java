@@ -54,39 +54,26 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
      * depend on {@code exitAt}, so a result that is returned is the exact distance.
      */
     static double area(double[] x, int xo, double[] y, int yo, int n, double exitAt) {
-        double l0 = 0, l1 = 0, l2 = 0, l3 = 0;
-        double m0 = 0, m1 = 0, m2 = 0, m3 = 0;
+        // one accumulator each, in blocks: the simple loop is the one the JIT compiles best
+        double l1 = 0;
+        double max = 0;
         int k = 0;
-        while (k + 16 <= n) {
-            int end = k + 16;
-            for (; k < end; k += 4) {
-                double a0 = x[xo + k], a1 = x[xo + k + 1], a2 = x[xo + k + 2], a3 = x[xo + k + 3];
-                double b0 = y[yo + k], b1 = y[yo + k + 1], b2 = y[yo + k + 2], b3 = y[yo + k + 3];
-                l0 += Math.abs(a0 - b0);
-                l1 += Math.abs(a1 - b1);
-                l2 += Math.abs(a2 - b2);
-                l3 += Math.abs(a3 - b3);
-                m0 += Math.max(Math.abs(a0), Math.abs(b0));
-                m1 += Math.max(Math.abs(a1), Math.abs(b1));
-                m2 += Math.max(Math.abs(a2), Math.abs(b2));
-                m3 += Math.max(Math.abs(a3), Math.abs(b3));
+        while (k < n) {
+            int end = Math.min(n, k + 64);
+            for (; k < end; k++) {
+                double a = x[xo + k];
+                double b = y[yo + k];
+                l1 += Math.abs(a - b);
+                max += Math.max(Math.abs(a), Math.abs(b));
             }
-            if ((l0 + l1) + (l2 + l3) > exitAt) {
+            if (l1 > exitAt) {
                 return Double.POSITIVE_INFINITY;
             }
         }
-        for (; k < n; k++) {
-            double a = x[xo + k];
-            double b = y[yo + k];
-            l0 += Math.abs(a - b);
-            m0 += Math.max(Math.abs(a), Math.abs(b));
-        }
-        double l1sum = (l0 + l1) + (l2 + l3);
-        double max = (m0 + m1) + (m2 + m3);
         if (max == 0.0) {
             return 0.0;
         }
-        return Math.min(1.0, l1sum / max);
+        return Math.min(1.0, l1 / max);
     }
 
     @Override
