@@ -11,7 +11,8 @@ mkdir -p "$out"; out="$(cd "$out" && pwd)"
 [ -f "$cache/ready" ] || { echo "guest-run: no prepared guest in $cache (run prepare-guest.sh)" >&2; exit 2; }
 busybox="$(command -v busybox || true)"
 # The initramfs has no libraries: busybox must be the static build (Debian package busybox-static).
-if [ -z "$busybox" ] || ! LC_ALL=C ldd "$busybox" 2>&1 | grep -q 'not a dynamic executable'; then
+lddout="$( [ -n "$busybox" ] && LC_ALL=C ldd "$busybox" 2>&1 || true)"
+if [ -z "$busybox" ] || ! grep -q 'not a dynamic executable' <<< "$lddout"; then
   echo "guest-run: a static busybox is missing (apt-get install busybox-static)" >&2; exit 2
 fi
 
