@@ -72,6 +72,7 @@
             <goals><goal>shade</goal></goals>
             <configuration>
               <finalName>benchmarks</finalName>
+              <createDependencyReducedPom>false</createDependencyReducedPom>
               <transformers>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
                   <mainClass>org.openjdk.jmh.Main</mainClass>
