@@ -19,8 +19,9 @@ final class NumberText {
      *
      * <p>Decimals of at most 15 significant digits and a decimal exponent within ±22 are computed
      * exactly as one correctly rounded multiplication or division of two exactly representable
-     * doubles (Clinger's fast path), which gives the same double as {@link Double#parseDouble};
-     * everything else goes to {@link Double#parseDouble}.
+     * doubles (Clinger's fast path); up to 19 significant digits by
+     * {@link #productOfPowerOfFive}; both give the same double as {@link Double#parseDouble},
+     * which decides everything else.
      */
     static double parseDouble(CharSequence s) {
         int from = 0;
@@ -53,7 +54,7 @@ final class NumberText {
             negative = c == '-';
             i++;
         }
-        long mantissa = 0;
+        long mantissa = 0;   // unsigned: up to 19 significant digits
         int digits = 0;      // significant digits taken into the mantissa
         int exponent = 0;
         boolean any = false;
@@ -66,7 +67,7 @@ final class NumberText {
             if (mantissa == 0 && c == '0') {
                 continue;
             }
-            if (++digits > 15) {
+            if (++digits > 19) {
                 return Double.NaN;
             }
             mantissa = mantissa * 10 + (c - '0');
@@ -83,7 +84,7 @@ final class NumberText {
                 if (mantissa == 0 && c == '0') {
                     continue;
                 }
-                if (++digits > 15) {
+                if (++digits > 19) {
                     return Double.NaN;
                 }
                 mantissa = mantissa * 10 + (c - '0');
@@ -119,13 +120,100 @@ final class NumberText {
         double v;
         if (mantissa == 0) {
             v = 0.0;
-        } else if (exponent >= 0 && exponent <= 22) {
+        } else if (digits <= 15 && exponent >= 0 && exponent <= 22) {
             v = (double) mantissa * POW10[exponent];
-        } else if (exponent < 0 && exponent >= -22) {
+        } else if (digits <= 15 && exponent < 0 && exponent >= -22) {
             v = (double) mantissa / POW10[-exponent];
         } else {
-            return Double.NaN;
+            v = productOfPowerOfFive(mantissa, exponent);
+            if (Double.isNaN(v)) {
+                return Double.NaN;
+            }
         }
         return negative ? -v : v;
+    }
+
+    // ------------------------------------------------------------------ 17-digit numbers
+
+    private static final int MIN_Q = -342;
+    private static final int MAX_Q = 308;
+    /** For each decimal exponent q: 5^q as a 128-bit P (top bit set) and e with P = floor(5^q / 2^e). */
+    private static final long[] P_HI = new long[MAX_Q - MIN_Q + 1];
+    private static final long[] P_LO = new long[MAX_Q - MIN_Q + 1];
+    private static final int[] P_EXP = new int[MAX_Q - MIN_Q + 1];
+
+    static {
+        java.math.BigInteger five = java.math.BigInteger.valueOf(5);
+        java.math.BigInteger mask = java.math.BigInteger.ONE.shiftLeft(64).subtract(java.math.BigInteger.ONE);
+        for (int q = MIN_Q; q <= MAX_Q; q++) {
+            java.math.BigInteger p;
+            int e;
+            if (q >= 0) {
+                java.math.BigInteger b = five.pow(q);
+                e = b.bitLength() - 128;
+                p = e <= 0 ? b.shiftLeft(-e) : b.shiftRight(e);
+            } else {
+                java.math.BigInteger d = five.pow(-q);
+                int k = 127 + d.bitLength();
+                p = java.math.BigInteger.ONE.shiftLeft(k).divide(d);
+                e = -k;
+            }
+            P_HI[q - MIN_Q] = p.shiftRight(64).longValue();
+            P_LO[q - MIN_Q] = p.and(mask).longValue();
+            P_EXP[q - MIN_Q] = e;
+        }
+    }
+
+    /**
+     * The double nearest to {@code w × 10^q} ({@code w} unsigned, non-zero), or NaN where this
+     * method cannot decide it, which then falls back to {@link Double#parseDouble}.
+     *
+     * <p>Method (after Eisel and Lemire's): with P = floor(5^q / 2^e) of 128 bits, the exact
+     * product w·5^q/2^e lies in [w·P, w·P + w). Where every number of that interval rounds to the
+     * same 53-bit mantissa — the bits below the rounding position are not within 2^64 of the
+     * half-way point — that mantissa is the correctly rounded one. Otherwise (near half-way, and
+     * for results outside the normal range) the JDK decides.
+     */
+    static double productOfPowerOfFive(long w, int q) {
+        if (q < MIN_Q || q > MAX_Q) {
+            return Double.NaN;
+        }
+        int lz = Long.numberOfLeadingZeros(w);
+        long wn = w << lz;
+        long pHi = P_HI[q - MIN_Q];
+        long pLo = P_LO[q - MIN_Q];
+        long a0 = wn * pLo;
+        long lowHigh = Math.unsignedMultiplyHigh(wn, pLo);
+        long midLow = wn * pHi;
+        long a2 = Math.unsignedMultiplyHigh(wn, pHi);
+        long a1 = midLow + lowHigh;
+        if (Long.compareUnsigned(a1, midLow) < 0) {
+            a2++;
+        }
+        int sh = a2 < 0 ? 11 : 10;     // bits of a2 below the 53-bit mantissa
+        long half = 1L << (sh - 1);
+        long low = half - 1;
+        long m = a2 >>> sh;
+        if ((a2 & half) == 0) {
+            if ((a2 & low) == low && a1 == -1L) {
+                return Double.NaN;     // adding less than 2^64 could reach half-way
+            }
+        } else {
+            if ((a2 & low) == 0 && a1 == 0 && a0 == 0) {
+                return Double.NaN;     // exactly half-way at the lower end: ties need the exact value
+            }
+            m++;
+        }
+        // value = m × 2^(bits below the mantissa in the 192-bit product + e + q − lz)
+        int e2 = (sh + 128) + P_EXP[q - MIN_Q] + q - lz;
+        if (m == 1L << 53) {
+            m >>>= 1;
+            e2++;
+        }
+        int biased = e2 + 52 + 1023;
+        if (biased < 1 || biased > 2046) {
+            return Double.NaN;         // subnormal or overflow: the JDK decides
+        }
+        return Double.longBitsToDouble(((long) biased << 52) | (m & ((1L << 52) - 1)));
     }
 }
