@@ -54,8 +54,9 @@ static void throw_errno(JNIEnv *env, const char *operation, const char *ifname, 
     }
 }
 
+/* Opens and binds; a positive receiveBuffer is applied before bind, so no frame meets the default queue. */
 JNIEXPORT jint JNICALL Java_macs_ofai_robot_kurt2_SocketCanNative_open(JNIEnv *env, jclass cls,
-        jstring jifname) {
+        jstring jifname, jint receiveBuffer) {
     (void) cls;
     const char *ifname = (*env)->GetStringUTFChars(env, jifname, NULL);
     if (ifname == NULL) {
@@ -99,6 +100,17 @@ JNIEXPORT jint JNICALL Java_macs_ofai_robot_kurt2_SocketCanNative_open(JNIEnv *e
         throw_errno(env, "open (interface is down)", ifname, ENETDOWN);
         (*env)->ReleaseStringUTFChars(env, jifname, ifname);
         return -1;
+    }
+    if (receiveBuffer > 0) {
+        int value = receiveBuffer;
+        if (setsockopt(fd, SOL_SOCKET, SO_RCVBUFFORCE, &value, sizeof value) < 0
+                && setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &value, sizeof value) < 0) {
+            err = errno;
+            close(fd);
+            throw_errno(env, "setsockopt(SO_RCVBUF)", ifname, err);
+            (*env)->ReleaseStringUTFChars(env, jifname, ifname);
+            return -1;
+        }
     }
     struct sockaddr_can addr;
     memset(&addr, 0, sizeof addr);

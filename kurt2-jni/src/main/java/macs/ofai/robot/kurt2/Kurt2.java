@@ -115,6 +115,22 @@ public final class Kurt2 implements AutoCloseable {
         this.sender.scheduleAtFixedRate(this::tick, 0, COMMAND_PERIOD_MS, TimeUnit.MILLISECONDS);
     }
 
+    /**
+     * The driver on SocketCAN interface {@code interfaceName} (e.g. "can0"), its socket opened with
+     * the {@value #RECEIVE_BUFFER_BYTES}-byte receive queue before the bind.
+     *
+     * @throws CanException with errno when the interface cannot be opened
+     */
+    public static Kurt2 open(String interfaceName, Kurt2Geometry geometry) throws CanException {
+        SocketCanBus bus = SocketCanBus.open(interfaceName, RECEIVE_BUFFER_BYTES);
+        try {
+            return new Kurt2(bus, geometry);
+        } catch (CanException | RuntimeException e) {
+            bus.close();
+            throw e;
+        }
+    }
+
     private static Kurt2Command zero() {
         return Kurt2Command.SpeedCm.of(0, 0);
     }

@@ -37,7 +37,7 @@ public final class Kurt2Drive {
                     + " [--turn-rate RAD/S] (--square SIDE | --straight METRES | --turn RADIANS | --watch SECONDS)");
             System.exit(2);
         }
-        Kurt2 base = new Kurt2(SocketCanBus.open(iface), Kurt2Geometry.named(geometry));
+        Kurt2 base = Kurt2.open(iface, Kurt2Geometry.named(geometry));
         Runtime.getRuntime().addShutdownHook(new Thread(() -> {
             try {
                 base.close();

@@ -25,10 +25,21 @@ public final class SocketCanBus implements CanBus {
      * @throws UnsatisfiedLinkError  when the shim cannot be loaded on this platform
      */
     public static SocketCanBus open(String interfaceName) throws CanException {
+        return open(interfaceName, 0);
+    }
+
+    /**
+     * Opens a raw CAN socket bound to {@code interfaceName} whose receive buffer of
+     * {@code receiveBufferBytes} (SO_RCVBUFFORCE where permitted, else SO_RCVBUF) is set before the
+     * bind, so that a busy bus cannot overflow the default queue before the owner starts reading.
+     *
+     * @throws CanException with errno when the socket cannot be made, sized or bound
+     */
+    public static SocketCanBus open(String interfaceName, int receiveBufferBytes) throws CanException {
         if (interfaceName == null || interfaceName.isBlank()) {
             throw new IllegalArgumentException("a CAN interface name is required (e.g. can0)");
         }
-        return new SocketCanBus(interfaceName, SocketCanNative.open(interfaceName));
+        return new SocketCanBus(interfaceName, SocketCanNative.open(interfaceName, Math.max(0, receiveBufferBytes)));
     }
 
     @Override

@@ -13,8 +13,11 @@ final class SocketCanNative {
     private SocketCanNative() {
     }
 
-    /** socket(PF_CAN, SOCK_RAW, CAN_RAW) bound to {@code interfaceName}; the descriptor. */
-    static native int open(String interfaceName) throws CanException;
+    /**
+     * socket(PF_CAN, SOCK_RAW, CAN_RAW) bound to {@code interfaceName}, with a receive buffer of
+     * {@code receiveBuffer} bytes set before the bind (0: the system default); the descriptor.
+     */
+    static native int open(String interfaceName, int receiveBuffer) throws CanException;
 
     static native void setLoopback(int fd, boolean on) throws CanException;
 

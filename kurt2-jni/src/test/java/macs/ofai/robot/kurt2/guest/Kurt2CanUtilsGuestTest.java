@@ -36,7 +36,7 @@ class Kurt2CanUtilsGuestTest {
     void candumpSeesTheDriversFramesByteExact() throws Exception {
         try (GuestSupport.Child dump = new GuestSupport.Child(List.of("candump", "-L", "vcan0,001:7FF"))) {
             Thread.sleep(300);
-            Kurt2 base = new Kurt2(SocketCanBus.open(GuestSupport.IFACE), Kurt2Geometry.INDOOR);
+            Kurt2 base = Kurt2.open(GuestSupport.IFACE, Kurt2Geometry.INDOOR);
             Thread.sleep(100);
             base.setWheelSpeeds(0.25, -0.10);
             Thread.sleep(200);
@@ -55,7 +55,7 @@ class Kurt2CanUtilsGuestTest {
         }
         try (GuestSupport.Child dump = new GuestSupport.Child(List.of("candump", "-L", "vcan0,080:7FF"))) {
             Thread.sleep(300);
-            try (Kurt2 base = new Kurt2(SocketCanBus.open(GuestSupport.IFACE), Kurt2Geometry.INDOOR)) {
+            try (Kurt2 base = Kurt2.open(GuestSupport.IFACE, Kurt2Geometry.INDOOR)) {
                 base.setRotationUnit(Math.PI);
                 Thread.sleep(200);
             }
@@ -66,7 +66,7 @@ class Kurt2CanUtilsGuestTest {
 
     @Test
     void cansendFramesArriveDecoded() throws Exception {
-        try (Kurt2 base = new Kurt2(SocketCanBus.open(GuestSupport.IFACE), Kurt2Geometry.INDOOR)) {
+        try (Kurt2 base = Kurt2.open(GuestSupport.IFACE, Kurt2Geometry.INDOOR)) {
             send("009#0064FF9C00000000"); // left +100, right -100 ticks
             send("00E#1AC82BA6000061A8"); // 90 degrees, sigma 2.5
             send("00D#87AE70A401020304"); // roll asin(0.5), pitch -90 degrees
@@ -117,17 +117,27 @@ class Kurt2CanUtilsGuestTest {
             });
             t.setDaemon(true);
             t.start();
-            try (Kurt2 base = new Kurt2(SocketCanBus.open("vcan1"), Kurt2Geometry.INDOOR)) {
+            try (Kurt2 base = Kurt2.open("vcan1", Kurt2Geometry.INDOOR)) {
                 base.setWheelSpeeds(0.3, 0.3);
                 Thread.sleep(200);
                 sh("ip", "link", "set", "down", "vcan1");
-                Thread.sleep(300);
-                assertEquals(Kurt2.State.FAULT, base.state());
+                // Under TCG the driver's threads may take a while to be scheduled: wait for the state, bounded.
+                long deadline = System.currentTimeMillis() + 3000;
+                while (base.state() != Kurt2.State.FAULT && System.currentTimeMillis() < deadline) {
+                    Thread.sleep(10);
+                }
+                assertEquals(Kurt2.State.FAULT, base.state(), "3 s after vcan1 went down");
+                Thread.sleep(100);
+                assertEquals(Kurt2.State.FAULT, base.state(), "the fault must hold while the interface is down");
                 assertEquals("ENETDOWN", base.lastFault().cause().errnoName(), base.lastFault().toString());
                 int before = seen.size();
                 base.setWheelSpeeds(0.3, 0.3); // does not override the pending hard stop
                 sh("ip", "link", "set", "up", "vcan1");
-                Thread.sleep(300);
+                deadline = System.currentTimeMillis() + 3000;
+                while (base.state() != Kurt2.State.RUNNING && System.currentTimeMillis() < deadline) {
+                    Thread.sleep(10);
+                }
+                Thread.sleep(200);
                 List<String> after = seen.subList(before, seen.size()).stream().map(Object::toString).toList();
                 assertTrue(!after.isEmpty(), "nothing on vcan1 after it came back");
                 assertEquals("001#00000103FF0103FF", after.get(0), "the first frame after the outage: " + after);
@@ -151,7 +161,7 @@ class Kurt2CanUtilsGuestTest {
                 "macs.ofai.robot.kurt2.Kurt2Simulator", "--interface", "vcan0"))) {
             assertNotNull(sim.await("ready", 30_000), "the simulator did not start: " + sim.lines());
             Odometry.Pose odo;
-            try (Kurt2 base = new Kurt2(SocketCanBus.open(GuestSupport.IFACE), Kurt2Geometry.INDOOR)) {
+            try (Kurt2 base = Kurt2.open(GuestSupport.IFACE, Kurt2Geometry.INDOOR)) {
                 new Kurt2Moves(base, 0.4, 1.0).square(0.6);
                 Thread.sleep(200);
                 odo = base.pose();
