@@ -119,6 +119,8 @@
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-surefire-plugin</artifactId>
         <configuration>
+          <!-- The shim and jSerialComm load native code: say so, instead of JDK 22+'s warnings. -->
+          <argLine>--enable-native-access=ALL-UNNAMED</argLine>
           <excludes>
             <!-- Guest-side tests need the kernel's CAN: GuestSocketCanIT runs them in qemu. -->
             <exclude>**/guest/**</exclude>
@@ -129,6 +131,7 @@
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-failsafe-plugin</artifactId>
         <configuration>
+          <argLine>--enable-native-access=ALL-UNNAMED</argLine>
           <excludes>
             <exclude>**/guest/**</exclude>
           </excludes>
