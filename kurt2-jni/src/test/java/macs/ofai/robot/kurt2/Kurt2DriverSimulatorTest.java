@@ -13,6 +13,7 @@ import macs.ofai.learning.data.GenericTrajectory;
 import org.junit.jupiter.api.Test;
 
 /** The driver against the board simulator over the in-process bus. */
+@SuppressWarnings("try") // resources opened for their side effects on the bus
 class Kurt2DriverSimulatorTest {
 
     /** Collects everything sent on the bus (what candump would see). */

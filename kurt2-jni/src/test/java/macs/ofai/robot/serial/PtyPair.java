@@ -13,6 +13,7 @@ import java.util.concurrent.TimeUnit;
  * A pty pair made by socat ({@code socat pty,raw,echo=0,link=A pty,raw,echo=0,link=B}): bytes
  * written on one end arrive on the other. Without socat the test is skipped, or fails under CI=true.
  */
+@SuppressWarnings("try")
 final class PtyPair implements AutoCloseable {
     final Path a;
     final Path b;

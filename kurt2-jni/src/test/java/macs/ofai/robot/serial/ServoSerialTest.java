@@ -12,6 +12,7 @@ import java.time.Duration;
 import org.junit.jupiter.api.Test;
 
 /** The pan-tilt unit on a Maestro and the arm on an SSC-32, each against its simulator over a pty pair. */
+@SuppressWarnings("try")
 class ServoSerialTest {
 
     @Test

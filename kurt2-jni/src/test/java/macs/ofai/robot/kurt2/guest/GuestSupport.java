@@ -10,6 +10,7 @@ import java.util.ArrayList;
 import java.util.List;
 
 /** Helpers of the guest-side tests. */
+@SuppressWarnings("try")
 final class GuestSupport {
     static final String IFACE = "vcan0";
 

@@ -20,6 +20,7 @@ import org.junit.jupiter.api.Test;
  * The driver on vcan0 with can-utils as the independent peer: candump sees its frames byte-exact,
  * frames sent with cansend arrive decoded; and the driver against the simulator in another process.
  */
+@SuppressWarnings("try")
 class Kurt2CanUtilsGuestTest {
 
     @BeforeEach
