@@ -4,6 +4,8 @@ import java.rmi.RemoteException;
 
 import macs.ofai.learning.channelExtraction.ChannelExtractor;
 import macs.ofai.learning.characterisation.EventCharacteriser;
+import macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser;
+import macs.ofai.learning.characterisation.PrototypeEventCharacteriser;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.EventCharacterisationModuleInterface;
@@ -20,7 +22,12 @@ import macs.ofai.tools.ParameterSchema.Kind;
  * <p>Parameter {@code EventCharacteriser}: the class (default
  * {@code macs.ofai.learning.characterisation.PrototypeEventCharacteriser}, trajectory prototypes;
  * {@code macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser} is the other one the
- * project has), created through its no-argument constructor.
+ * project has). The two project characterisers take their settings from the config too:
+ * {@code Resolution} (points on the relative time axis, both); for the neural network
+ * {@code HiddenUnits}, {@code Epochs}, {@code BatchSize}, {@code LearningRate}, {@code Momentum},
+ * {@code WeightDecay}, {@code TargetLoss}, {@code TestFraction}, {@code Seed} and
+ * {@code CueChannels} (see {@link NeuralNetworkEventCharacteriser.Settings}). Another class is
+ * created through its no-argument constructor.
  */
 public class EventCharacterisationModule implements EventCharacterisationModuleInterface {
 
@@ -29,7 +36,18 @@ public class EventCharacterisationModule implements EventCharacterisationModuleI
 
     /** The accepted parameters. */
     public static final ParameterSchema PARAMETERS = new ParameterSchema()
-            .optional("EventCharacteriser", Kind.CLASS_NAME, "the EventCharacteriser class");
+            .optional("EventCharacteriser", Kind.CLASS_NAME, "the EventCharacteriser class")
+            .optional("Resolution", Kind.POSITIVE_INT, "points of the relative time axis")
+            .optional("HiddenUnits", Kind.POSITIVE_INT, "neural network: hidden units")
+            .optional("Epochs", Kind.POSITIVE_INT, "neural network: most training epochs")
+            .optional("BatchSize", Kind.POSITIVE_INT, "neural network: mini-batch size")
+            .optional("LearningRate", Kind.POSITIVE_DOUBLE, "neural network: learning rate")
+            .optional("Momentum", Kind.DOUBLE, "neural network: momentum")
+            .optional("WeightDecay", Kind.DOUBLE, "neural network: L2 weight decay")
+            .optional("TargetLoss", Kind.DOUBLE, "neural network: training stops below this loss")
+            .optional("TestFraction", Kind.DOUBLE, "neural network: fraction of sets held out")
+            .optional("Seed", Kind.LONG, "neural network: random seed")
+            .optional("CueChannels", Kind.STRING, "neural network: the cue channels (comma-separated)");
 
     private final String id;
     private final Class<? extends EventCharacteriser> characteriserClass;
@@ -46,6 +64,17 @@ public class EventCharacterisationModule implements EventCharacterisationModuleI
     }
 
     private EventCharacteriser newCharacteriser() {
+        java.util.function.Function<String, String> setting = name -> parameters.getString(name, null);
+        try {
+            if (characteriserClass == PrototypeEventCharacteriser.class) {
+                return PrototypeEventCharacteriser.fromParameters(setting);
+            }
+            if (characteriserClass == NeuralNetworkEventCharacteriser.class) {
+                return new NeuralNetworkEventCharacteriser(NeuralNetworkEventCharacteriser.Settings.parse(setting));
+            }
+        } catch (IllegalArgumentException e) {
+            throw parameters.error("EventCharacteriser", e.getMessage(), e);
+        }
         return AdmittedClasses.instantiate(characteriserClass, null, null, parameters, "EventCharacteriser");
     }
 
