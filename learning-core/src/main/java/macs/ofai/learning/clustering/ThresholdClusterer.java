@@ -23,10 +23,11 @@ import macs.ofai.learning.data.Part;
  * trajectory falls in the cluster of its nearest member when that distance is ≤ the threshold,
  * else in none ({@link #UNKNOWN}).
  *
- * <p>Clustering is union-find over pairs, without an N×N matrix: a pair already in one component
- * is not compared, and the comparator's {@link DistanceBatch#within} stops summing as soon as the
- * answer is certain. O(N²) comparisons in the worst case (N singletons), far fewer with few
- * clusters.
+ * <p>Clustering needs no N×N matrix: each trajectory in turn is tested against the clusters of
+ * those before it, a cluster it has joined is not compared again, a cluster whose summary
+ * ({@link DistanceBatch#groupBounds}) rules it out is skipped whole, and the comparator's
+ * {@link DistanceBatch#within} stops summing as soon as the answer is certain. O(N·C) tests for
+ * C clusters when summaries rule out the others; O(N²) in the worst case (N singletons).
  */
 public final class ThresholdClusterer implements Clusterer {
     @Serial
@@ -124,106 +125,112 @@ public final class ThresholdClusterer implements Clusterer {
                 setIDs.toArray(String[]::new), members.toArray(GenericTrajectory<?>[]::new), labels.clone());
     }
 
+    /** Summaries that rule nothing out, for batches without bounds of their own. */
+    private static final DistanceBatch.GroupBounds NO_BOUNDS = new DistanceBatch.GroupBounds() {
+        @Override
+        public Object summary(int i) {
+            return null;
+        }
+
+        @Override
+        public Object merge(Object into, Object other) {
+            return null;
+        }
+
+        @Override
+        public boolean mayBeWithin(int i, Object summary, double threshold) {
+            return true;
+        }
+    };
+
     /**
-     * Single-linkage labels for the prepared trajectories: union-find over pairs within the
-     * threshold, numbered by first member.
+     * Single-linkage labels for the prepared trajectories, numbered by first member: the
+     * connected components of the graph of pairs within the threshold.
      */
     public static int[] singleLinkage(DistanceBatch batch, double threshold) {
-        int n = batch.size();
-        int[] parent = new int[n];
-        for (int i = 0; i < n; i++) {
-            parent[i] = i;
-        }
-        DistanceBatch.Pruning pruning = batch.pruning();
-        if (pruning != null) {
-            prunedPairs(batch, threshold, parent, pruning);
-        } else {
-            for (int i = 0; i < n; i++) {
-                for (int j = i + 1; j < n; j++) {
-                    link(batch, threshold, parent, i, j);
-                }
-            }
-        }
-        int[] labels = new int[n];
-        int[] labelOfRoot = new int[n];
-        Arrays.fill(labelOfRoot, -1);
-        int next = 0;
-        for (int i = 0; i < n; i++) {
-            int r = find(parent, i);
-            if (labelOfRoot[r] < 0) {
-                labelOfRoot[r] = next++;
-            }
-            labels[i] = labelOfRoot[r];
-        }
-        return labels;
-    }
-
-    private static void link(DistanceBatch batch, double threshold, int[] parent, int i, int j) {
-        int ri = find(parent, i);
-        int rj = find(parent, j);
-        if (ri != rj && batch.within(i, j, threshold)) {
-            // the smaller root wins, so roots are first members
-            if (ri < rj) {
-                parent[rj] = ri;
-            } else {
-                parent[ri] = rj;
-            }
-        }
+        DistanceBatch.GroupBounds groups = batch.groupBounds();
+        return numberByFirstMember(groupLinkage(batch, threshold, groups != null ? groups : NO_BOUNDS));
     }
 
     /**
-     * The same components as all pairs, visiting only the pairs the pruning keys allow: sorted by
-     * the first key, a sweep stops once the key difference exceeds what the largest scale allows;
-     * the other keys filter the rest. A margin keeps rounding from ever dropping a pair.
+     * Single linkage against whole clusters: each trajectory in turn is tested against every
+     * cluster of the trajectories before it; a cluster whose summary rules it out is skipped whole,
+     * otherwise its members are tried until one is within the threshold, and every cluster it links
+     * to is merged. Every pair within the threshold still ends in one cluster: the summary never
+     * rules out a cluster holding such a partner. Returns a component number per trajectory.
      */
-    private static void prunedPairs(DistanceBatch batch, double threshold, int[] parent, DistanceBatch.Pruning pr) {
+    private static int[] groupLinkage(DistanceBatch batch, double threshold, DistanceBatch.GroupBounds g) {
         int n = batch.size();
-        double[][] keys = pr.keys();
-        double[] scales = pr.scales();
-        double maxScale = 0;
-        for (double s : scales) {
-            maxScale = Math.max(maxScale, s);
-        }
-        double[] k0 = keys[0];
-        Integer[] boxed = new Integer[n];
+        int[] component = new int[n];
+        java.util.List<int[]> members = new java.util.ArrayList<>();   // [size, m0, m1, …] grown on demand
+        java.util.List<Object> summaries = new java.util.ArrayList<>();
+        java.util.List<Integer> live = new java.util.ArrayList<>();
         for (int i = 0; i < n; i++) {
-            boxed[i] = i;
-        }
-        java.util.Arrays.sort(boxed, (x, y) -> Double.compare(k0[x], k0[y]));
-        int[] order = new int[n];
-        for (int i = 0; i < n; i++) {
-            order[i] = boxed[i];
-        }
-        final double slack = 1 + 1e-9;
-        for (int a = 0; a < n; a++) {
-            int i = order[a];
-            double reach = threshold * (scales[i] + maxScale) * slack + 1e-12;
-            for (int b = a + 1; b < n; b++) {
-                int j = order[b];
-                if (k0[j] - k0[i] > reach) {
-                    break;
+            Object own = g.summary(i);
+            int joined = -1;
+            for (int li = 0; li < live.size(); li++) {
+                int c = live.get(li);
+                if (!g.mayBeWithin(i, summaries.get(c), threshold)) {
+                    continue;
                 }
-                double allowed = threshold * (scales[i] + scales[j]) * slack + 1e-12;
-                boolean possible = true;
-                for (double[] key : keys) {
-                    if (Math.abs(key[i] - key[j]) > allowed) {
-                        possible = false;
+                int[] ms = members.get(c);
+                boolean linked = false;
+                for (int k = 1; k <= ms[0]; k++) {
+                    if (batch.within(ms[k], i, threshold)) {
+                        linked = true;
                         break;
                     }
                 }
-                if (possible) {
-                    link(batch, threshold, parent, Math.min(i, j), Math.max(i, j));
+                if (!linked) {
+                    continue;
+                }
+                if (joined < 0) {
+                    joined = c;
+                } else {
+                    // i links two clusters: merge c into the one i joined
+                    int[] into = members.get(joined);
+                    int[] from = members.get(c);
+                    int[] grown = java.util.Arrays.copyOf(into, into[0] + from[0] + 1);
+                    System.arraycopy(from, 1, grown, into[0] + 1, from[0]);
+                    grown[0] = into[0] + from[0];
+                    for (int k = 1; k <= from[0]; k++) {
+                        component[from[k]] = joined;
+                    }
+                    members.set(joined, grown);
+                    summaries.set(joined, g.merge(summaries.get(joined), summaries.get(c)));
+                    members.set(c, null);
+                    summaries.set(c, null);
+                    live.remove(li);
+                    li--;
                 }
             }
+            if (joined < 0) {
+                joined = members.size();
+                members.add(new int[] {0, 0, 0, 0, 0});
+                summaries.add(own);
+                live.add(joined);
+            } else {
+                summaries.set(joined, g.merge(summaries.get(joined), own));
+            }
+            int[] ms = members.get(joined);
+            if (ms[0] + 1 >= ms.length) {
+                ms = java.util.Arrays.copyOf(ms, ms.length * 2);
+                members.set(joined, ms);
+            }
+            ms[++ms[0]] = i;
+            component[i] = joined;
         }
+        return component;
     }
 
-    private static int find(int[] parent, int i) {
-        while (parent[i] != i) {
-            parent[i] = parent[parent[i]];
-            i = parent[i];
+    /** Labels 0, 1, … in the order of each component's first member. */
+    private static int[] numberByFirstMember(int[] component) {
+        java.util.Map<Integer, Integer> label = new java.util.HashMap<>();
+        int[] out = new int[component.length];
+        for (int i = 0; i < component.length; i++) {
+            out[i] = label.computeIfAbsent(component[i], k -> label.size());
         }
-        return i;
+        return out;
     }
 
     @Override

@@ -47,6 +47,7 @@ public abstract class CategoricalComparator<T> implements Comparator<T> {
         private final List<GenericTrajectory<T>> ts;
         private final int[][] codes; // per trajectory, per sample
         private final boolean[] uniform;
+        private final int dictionarySize;
         private final ConcurrentHashMap<Long, int[]> aligned = new ConcurrentHashMap<>();
 
         CodedBatch(List<GenericTrajectory<T>> trajectories) {
@@ -63,6 +64,7 @@ public abstract class CategoricalComparator<T> implements Comparator<T> {
                 codes[i] = c;
                 uniform[i] = TimeAxis.isUniform(t.timesUnsafe(), t.size());
             }
+            dictionarySize = dictionary.size();
         }
 
         @Override
@@ -105,6 +107,59 @@ public abstract class CategoricalComparator<T> implements Comparator<T> {
         @Override
         public double distance(int i, int j) {
             return count(i, j, Integer.MAX_VALUE);
+        }
+
+        /**
+         * Per position, the set of codes the group's members hold there (a bit mask, for up to 64
+         * distinct values): a trajectory differs from every member at least where its code is not
+         * in the set, so more such positions than the threshold allows rule the group out.
+         */
+        @Override
+        public GroupBounds groupBounds() {
+            if (codes.length < 64 || dictionarySize > 64) {
+                return null;
+            }
+            int n = codes[0].length;
+            for (int i = 0; i < codes.length; i++) {
+                if (codes[i].length != n || n == 0 || !uniform[i]) {
+                    return null;
+                }
+            }
+            return new GroupBounds() {
+                @Override
+                public Object summary(int i) {
+                    long[] m = new long[n];
+                    for (int k = 0; k < n; k++) {
+                        m[k] = 1L << codes[i][k];
+                    }
+                    return m;
+                }
+
+                @Override
+                public Object merge(Object into, Object other) {
+                    long[] a = (long[]) into;
+                    long[] o = (long[]) other;
+                    for (int k = 0; k < n; k++) {
+                        a[k] |= o[k];
+                    }
+                    return a;
+                }
+
+                @Override
+                public boolean mayBeWithin(int i, Object summary, double threshold) {
+                    long[] m = (long[]) summary;
+                    int[] c = codes[i];
+                    long limit = (long) Math.floor(threshold * n) + 1;
+                    int outside = 0;
+                    for (int k = 0; k < n; k++) {
+                        if ((m[k] & (1L << c[k])) == 0 && ++outside >= limit) {
+                            // at least floor(t·n) + 1 differing positions: d > t for every member
+                            return false;
+                        }
+                    }
+                    return true;
+                }
+            };
         }
 
         @Override

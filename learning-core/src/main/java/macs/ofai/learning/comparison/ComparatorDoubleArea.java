@@ -11,8 +11,9 @@ import macs.ofai.learning.data.GenericTrajectory;
  * zero, and capped at 1 (trajectories of opposite sign can exceed it).
  *
  * <p>Scale matters: 2·s and s are at distance 0.5. O(n) a pair. The batch form resamples each
- * trajectory once and stops summing as soon as {@code Σ|a−b|} exceeds {@code t·(Σ|a|+Σ|b|)}, which
- * proves {@code d > t} (the denominator is at most {@code Σ|a|+Σ|b|}, partial sums only grow).
+ * trajectory once and stops summing as soon as {@code Σ|a−b|} exceeds
+ * {@code t/(2−t)·(Σ|a|+Σ|b|)}, which proves {@code d > t} (see {@link #reach}; partial sums only
+ * grow), and bounds whole clusters at once by boxes of block sums.
  */
 public final class ComparatorDoubleArea implements Comparator<Double> {
 
@@ -81,6 +82,16 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
         return new AreaBatch(trajectories);
     }
 
+    /**
+     * The factor r with {@code d ≤ t ⇒ Σ|a−b| ≤ r·(Σ|a| + Σ|b|)}: since
+     * {@code max(|a|,|b|) = (|a| + |b| + ||a|−|b||)/2} and {@code ||a|−|b|| ≤ |a−b|}, the
+     * denominator is at most {@code (Σ|a| + Σ|b| + L1)/2}, so {@code L1 ≤ t·(Σ|a|+Σ|b|+L1)/2},
+     * i.e. {@code L1 ≤ t/(2−t)·(Σ|a|+Σ|b|)}.
+     */
+    static double reach(double threshold) {
+        return threshold / (2.0 - threshold);
+    }
+
     private static final class AreaBatch extends NumericBatch {
         private final double[] absSums;
 
@@ -104,60 +115,89 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
             return compute(i, j, Double.POSITIVE_INFINITY);
         }
 
+        /** Blocks of the group bound. */
+        private static final int BLOCKS = 16;
+        private double[][] blockSums;
+
+        private double[] blockSums(int i) {
+            double[][] all = blockSums;
+            if (all == null) {
+                int n = length();
+                all = new double[size()][];
+                for (int t = 0; t < size(); t++) {
+                    double[] b = new double[BLOCKS];
+                    for (int k = 0; k < BLOCKS; k++) {
+                        int from = (int) ((long) k * n / BLOCKS);
+                        int to = (int) ((long) (k + 1) * n / BLOCKS);
+                        double sum = 0;
+                        for (int x = from; x < to; x++) {
+                            sum += matrix[t * n + x];
+                        }
+                        b[k] = sum;
+                    }
+                    all[t] = b;
+                }
+                blockSums = all;
+            }
+            return all[i];
+        }
+
         /**
-         * L1 distances to a few pivots (farthest-first). L1 is a metric, so
-         * {@code |L1(i,p) − L1(j,p)| ≤ L1(i,j)}, and {@code d ≤ t} needs
-         * {@code L1(i,j) ≤ t·Σmax ≤ t·(Σ|a|+Σ|b|)}.
+         * Boxes of block sums: {@code Σ|a−b| ≥ Σ_blocks |Σa − Σb|}, which is at least the distance
+         * of a's block sums to the group's box, and {@code d ≤ t} needs
+         * {@code Σ|a−b| ≤ reach(t)·(Σ|a| + Σ|b|)}; with the group's largest {@code Σ|b|} that rules a
+         * whole group out at once.
          */
         @Override
-        public Pruning pruning() {
-            int count = size();
-            if (!uniformLength() || count < 64) {
+        public GroupBounds groupBounds() {
+            if (!uniformLength() || size() < 64 || length() < BLOCKS) {
                 return null;
             }
-            for (int i = 0; i < count; i++) {
+            for (int i = 0; i < size(); i++) {
                 if (sizeOf(i) == 0) {
                     return null;
                 }
             }
-            int n = length();
-            int pivots = 4;
-            double[][] keys = new double[pivots][count];
-            double[] nearest = new double[count];
-            java.util.Arrays.fill(nearest, Double.POSITIVE_INFINITY);
-            int pivot = 0;
-            for (int p = 0; p < pivots; p++) {
-                int far = 0;
-                for (int i = 0; i < count; i++) {
-                    double l1 = 0;
-                    int a = i * n;
-                    int b = pivot * n;
-                    for (int k = 0; k < n; k++) {
-                        l1 += Math.abs(matrix[a + k] - matrix[b + k]);
-                    }
-                    keys[p][i] = l1;
-                    nearest[i] = Math.min(nearest[i], l1);
-                    if (nearest[i] > nearest[far]) {
-                        far = i;
-                    }
+            blockSums(0);
+            return new GroupBounds() {
+                @Override
+                public Object summary(int i) {
+                    double[] b = blockSums(i);
+                    return new double[][] {b.clone(), b.clone(), {absSums[i]}};
                 }
-                pivot = far;
-            }
-            return new Pruning(keys, absSums.clone());
-        }
 
-        @Override
-        public boolean within(int i, int j, double threshold) {
-            if (threshold >= 1.0) {
-                return true;
-            }
-            double exitAt = Double.POSITIVE_INFINITY;
-            if (uniformLength()) {
-                // d >= L1 / (Σ|a| + Σ|b|): once L1 passes t·(Σ|a| + Σ|b|), d > t. The margin keeps
-                // rounding of the two sums from ever deciding a case that is not certain.
-                exitAt = threshold * (absSums[i] + absSums[j]) * (1 + 1e-9) + Double.MIN_NORMAL;
-            }
-            return compute(i, j, exitAt) <= threshold;
+                @Override
+                public Object merge(Object into, Object other) {
+                    double[][] a = (double[][]) into;
+                    double[][] o = (double[][]) other;
+                    for (int k = 0; k < BLOCKS; k++) {
+                        a[0][k] = Math.min(a[0][k], o[0][k]);
+                        a[1][k] = Math.max(a[1][k], o[1][k]);
+                    }
+                    a[2][0] = Math.max(a[2][0], o[2][0]);
+                    return a;
+                }
+
+                @Override
+                public boolean mayBeWithin(int i, Object summary, double threshold) {
+                    if (threshold >= 1.0) {
+                        return true;
+                    }
+                    double[][] box = (double[][]) summary;
+                    double[] b = blockSums(i);
+                    double limit = reach(threshold) * (absSums[i] + box[2][0]) * (1 + 1e-9) + 1e-12;
+                    double lb = 0;
+                    for (int k = 0; k < BLOCKS; k++) {
+                        double v = b[k];
+                        double d = v < box[0][k] ? box[0][k] - v : (v > box[1][k] ? v - box[1][k] : 0.0);
+                        lb += d;
+                        if (lb > limit) {
+                            return false;
+                        }
+                    }
+                    return true;
+                }
+            };
         }
 
         private double compute(int i, int j, double exitAt) {

@@ -236,6 +236,85 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
         }
 
         /**
+         * Boxes of the block sums (see {@link #bound}): per window and block the least and the
+         * largest value over the group; the distance of a point to a box bounds its distance to
+         * every point inside, so a lag ruled out for the box is ruled out for every member.
+         */
+        @Override
+        public GroupBounds groupBounds() {
+            if (!uniformLength() || size() < 64) {
+                return null;
+            }
+            for (int i = 0; i < size(); i++) {
+                if (bound[i] == null || series[i].constant) {
+                    return null;
+                }
+            }
+            return new GroupBounds() {
+                @Override
+                public Object summary(int i) {
+                    double[] b = bound[i];
+                    return new double[][] {b.clone(), b.clone()};
+                }
+
+                @Override
+                public Object merge(Object into, Object other) {
+                    double[][] a = (double[][]) into;
+                    double[][] o = (double[][]) other;
+                    for (int k = 0; k < a[0].length; k++) {
+                        // NaN (a constant window) spreads: such a box rules nothing out
+                        a[0][k] = Math.min(a[0][k], o[0][k]);
+                        a[1][k] = Math.max(a[1][k], o[1][k]);
+                    }
+                    return a;
+                }
+
+                @Override
+                public boolean mayBeWithin(int i, Object summary, double threshold) {
+                    if (threshold >= 1.0) {
+                        return true;
+                    }
+                    double[][] box = (double[][]) summary;
+                    double[] lo = box[0];
+                    double[] hi = box[1];
+                    double[] bx = bound[i];
+                    int n = length();
+                    for (int lag = -maxLag; lag <= maxLag; lag++) {
+                        int a = Math.abs(lag);
+                        int m = n - a;
+                        int wx = lag >= 0 ? a : maxLag + a;
+                        int wy = lag >= 0 ? maxLag + a : a;
+                        if (a == 0) {
+                            wy = 0;
+                        }
+                        int ox = wx * BOUND_BLOCKS;
+                        int oy = wy * BOUND_BLOCKS;
+                        double limit = 2.0 * m * (threshold + 1e-9);
+                        double lb = 0;
+                        int b = 0;
+                        for (; b < BOUND_BLOCKS; b++) {
+                            double v = bx[ox + b];
+                            double l = lo[oy + b];
+                            double h = hi[oy + b];
+                            if (Double.isNaN(v) || Double.isNaN(l) || Double.isNaN(h)) {
+                                return true;
+                            }
+                            double d = v < l ? l - v : (v > h ? v - h : 0.0);
+                            lb += d * d;
+                            if (lb > limit) {
+                                break;
+                            }
+                        }
+                        if (b == BOUND_BLOCKS) {
+                            return true;
+                        }
+                    }
+                    return false;
+                }
+            };
+        }
+
+        /**
          * Exact: a lag can bring the distance to {@code t} only if its correlation reaches 1 − t;
          * the correlation of z-normalised windows is {@code 1 − ‖x̂ − ŷ‖² / 2m}, and the block
          * sums bound {@code ‖x̂ − ŷ‖²} from below (piecewise aggregate approximation), so a lag whose
@@ -266,13 +345,19 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
                         possible = true;
                         break;
                     }
+                    // the lag is possible while 1 − lb/2m ≥ 1 − t, i.e. lb ≤ 2m·t; partial sums of
+                    // the bound only grow, so the lag is ruled out as soon as one passes that
+                    double limit = 2.0 * m * (1.0 - need + 1e-9);
                     double lb = 0;
-                    for (int b = 0; b < BOUND_BLOCKS; b++) {
+                    int b = 0;
+                    for (; b < BOUND_BLOCKS; b++) {
                         double d = bx[ox + b] - by[oy + b];
                         lb += d * d;
+                        if (lb > limit) {
+                            break;
+                        }
                     }
-                    double upper = 1.0 - lb / (2.0 * m);
-                    possible = upper >= need - 1e-9;
+                    possible = b == BOUND_BLOCKS;
                 }
                 if (!possible) {
                     return false;

@@ -21,21 +21,26 @@ public interface DistanceBatch {
     }
 
     /**
-     * Optional pruning data: {@code keys[p][i]} and {@code scales[i]} such that
-     * {@code within(i, j, t)} implies {@code |keys[p][i] − keys[p][j]| ≤ t·(scales[i] + scales[j])}
-     * for every p (e.g. distances to pivots under a metric that bounds the comparator's distance).
-     * Clustering may then skip pairs that break it, without changing the result. Null where the
-     * batch offers none.
+     * Optional summaries of groups of trajectories that bound the distance of a trajectory to every
+     * member of a group at once. Clustering may then test a trajectory against a whole cluster and
+     * skip it, without changing the result. Null where the batch offers none.
      */
-    default Pruning pruning() {
+    default GroupBounds groupBounds() {
         return null;
     }
 
     /**
-     * See {@link #pruning()}.
-     *
-     * @param keys   per pivot, per trajectory
-     * @param scales per trajectory, &ge; 0
+     * Summaries of groups: {@link #mayBeWithin} must answer true whenever some member of the group
+     * is within the threshold of trajectory {@code i}.
      */
-    record Pruning(double[][] keys, double[] scales) { }
+    interface GroupBounds {
+        /** The summary of the group holding trajectory {@code i} alone. */
+        Object summary(int i);
+
+        /** The summary of the union of two groups (may reuse {@code into}). */
+        Object merge(Object into, Object other);
+
+        /** False only if no member of the group summarised can be within {@code threshold} of {@code i}. */
+        boolean mayBeWithin(int i, Object summary, double threshold);
+    }
 }

@@ -88,7 +88,7 @@ class ThresholdClustererTest {
     }
 
     @Test
-    void pivotPruningGivesTheSameClustersAsAllPairs() {
+    void areaClusterBoundsGiveTheSameClustersAsAllPairs() {
         Random r = new Random(11);
         for (int trial = 0; trial < 6; trial++) {
             List<GenericTrajectory<Double>> ts = new ArrayList<>();
@@ -106,7 +106,7 @@ class ThresholdClustererTest {
                 ts.add(GenericTrajectory.ofDoubles("x", t, v));
             }
             var batch = new ComparatorDoubleArea().prepare(ts);
-            org.junit.jupiter.api.Assertions.assertNotNull(batch.pruning());
+            org.junit.jupiter.api.Assertions.assertNotNull(batch.groupBounds());
             macs.ofai.learning.comparison.DistanceBatch allPairs = new macs.ofai.learning.comparison.DistanceBatch() {
                 @Override
                 public int size() {
@@ -119,6 +119,86 @@ class ThresholdClustererTest {
                 }
             };
             for (double th : new double[] {0.05, 0.1, 0.15, 0.3}) {
+                assertArrayEquals(ThresholdClusterer.singleLinkage(allPairs, th), ThresholdClusterer.singleLinkage(batch, th),
+                        "trial " + trial + " threshold " + th);
+            }
+        }
+    }
+
+    @Test
+    void clusterBoundsGiveTheSameClustersAsAllPairs() {
+        Random r = new Random(12);
+        for (int trial = 0; trial < 6; trial++) {
+            List<GenericTrajectory<Double>> ts = new ArrayList<>();
+            for (int i = 0; i < 250; i++) {
+                double[] v = new double[60];
+                int kind = r.nextInt(4);
+                double noise = trial % 3 == 0 ? 0.05 : (trial % 3 == 1 ? 0.4 : 1.5);
+                int shift = r.nextInt(5);
+                for (int k = 0; k < 60; k++) {
+                    double x = (k + shift) / 60.0;
+                    double shape = switch (kind) {
+                        case 0 -> Math.sin(2 * Math.PI * x);
+                        case 1 -> x * x;
+                        case 2 -> Math.cos(6 * x);
+                        default -> -x;
+                    };
+                    v[k] = 3 + shape + noise * 0.3 * r.nextGaussian();
+                }
+                long[] t = new long[60];
+                for (int k = 0; k < 60; k++) {
+                    t[k] = 10L * k;
+                }
+                ts.add(GenericTrajectory.ofDoubles("x", t, v));
+            }
+            var batch = new ComparatorDoubleCorrelation().prepare(ts);
+            org.junit.jupiter.api.Assertions.assertNotNull(batch.groupBounds());
+            macs.ofai.learning.comparison.DistanceBatch allPairs = new macs.ofai.learning.comparison.DistanceBatch() {
+                @Override
+                public int size() {
+                    return batch.size();
+                }
+
+                @Override
+                public double distance(int i, int j) {
+                    return batch.distance(i, j);
+                }
+            };
+            for (double th : new double[] {0.02, 0.1, 0.2, 0.4}) {
+                assertArrayEquals(ThresholdClusterer.singleLinkage(allPairs, th), ThresholdClusterer.singleLinkage(batch, th),
+                        "trial " + trial + " threshold " + th);
+            }
+        }
+    }
+
+    @Test
+    void categoricalClusterBoundsGiveTheSameClustersAsAllPairs() {
+        Random r = new Random(13);
+        for (int trial = 0; trial < 4; trial++) {
+            List<GenericTrajectory<macs.ofai.learning.data.types.Index>> ts = new ArrayList<>();
+            for (int i = 0; i < 200; i++) {
+                var t = new GenericTrajectory<>("i", macs.ofai.learning.data.types.Index.class);
+                int kind = r.nextInt(3);
+                for (int k = 0; k < 30; k++) {
+                    int v = r.nextInt(10) < trial ? r.nextInt(6) : kind + (k > 15 ? 3 : 0);
+                    t.add(10L * k, new macs.ofai.learning.data.types.Index(v));
+                }
+                ts.add(t);
+            }
+            var batch = new macs.ofai.learning.comparison.ComparatorIndex().prepare(ts);
+            org.junit.jupiter.api.Assertions.assertNotNull(batch.groupBounds());
+            macs.ofai.learning.comparison.DistanceBatch allPairs = new macs.ofai.learning.comparison.DistanceBatch() {
+                @Override
+                public int size() {
+                    return batch.size();
+                }
+
+                @Override
+                public double distance(int i, int j) {
+                    return batch.distance(i, j);
+                }
+            };
+            for (double th : new double[] {0.0, 0.1, 0.2, 0.5}) {
                 assertArrayEquals(ThresholdClusterer.singleLinkage(allPairs, th), ThresholdClusterer.singleLinkage(batch, th),
                         "trial " + trial + " threshold " + th);
             }
