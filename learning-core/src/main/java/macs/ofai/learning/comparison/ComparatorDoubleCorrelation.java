@@ -172,12 +172,26 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
          */
         private final double[][] bound;
         private final int maxLag;
+        /**
+         * Per lag (index lag + maxLag), the offsets in {@link #bound} of the x and the y window:
+         * x's is the head window for lag ≥ 0 and the tail window for lag &lt; 0, y's the other
+         * way round.
+         */
+        private final int[] xWindow;
+        private final int[] yWindow;
 
         CorrelationBatch(List<GenericTrajectory<Double>> ts) {
             super(ts);
             series = new Series[ts.size()];
             int n = length();
             maxLag = maxLag(n);
+            xWindow = new int[2 * maxLag + 1];
+            yWindow = new int[2 * maxLag + 1];
+            for (int lag = -maxLag; lag <= maxLag; lag++) {
+                int a = Math.abs(lag);
+                xWindow[lag + maxLag] = (lag >= 0 ? a : maxLag + a) * BOUND_BLOCKS;
+                yWindow[lag + maxLag] = (lag > 0 ? maxLag + a : a) * BOUND_BLOCKS;
+            }
             bound = new double[ts.size()][];
             if (uniformLength()) {
                 for (int i = 0; i < ts.size(); i++) {
@@ -280,15 +294,9 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
                     double[] bx = bound[i];
                     int n = length();
                     for (int lag = -maxLag; lag <= maxLag; lag++) {
-                        int a = Math.abs(lag);
-                        int m = n - a;
-                        int wx = lag >= 0 ? a : maxLag + a;
-                        int wy = lag >= 0 ? maxLag + a : a;
-                        if (a == 0) {
-                            wy = 0;
-                        }
-                        int ox = wx * BOUND_BLOCKS;
-                        int oy = wy * BOUND_BLOCKS;
+                        int m = n - Math.abs(lag);
+                        int ox = xWindow[lag + maxLag];
+                        int oy = yWindow[lag + maxLag];
                         double limit = 2.0 * m * (threshold + 1e-9);
                         double lb = 0;
                         int b = 0;
@@ -331,16 +339,9 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
                 double[] by = bound[j];
                 boolean possible = false;
                 for (int lag = -maxLag; lag <= maxLag && !possible; lag++) {
-                    int a = Math.abs(lag);
-                    int m = n - a;
-                    // x's window: head for lag >= 0, tail for lag < 0; y's the other way round
-                    int wx = lag >= 0 ? a : maxLag + a;
-                    int wy = lag >= 0 ? maxLag + a : a;
-                    if (a == 0) {
-                        wy = 0;
-                    }
-                    int ox = wx * BOUND_BLOCKS;
-                    int oy = wy * BOUND_BLOCKS;
+                    int m = n - Math.abs(lag);
+                    int ox = xWindow[lag + maxLag];
+                    int oy = yWindow[lag + maxLag];
                     if (Double.isNaN(bx[ox]) || Double.isNaN(by[oy])) {
                         possible = true;
                         break;
