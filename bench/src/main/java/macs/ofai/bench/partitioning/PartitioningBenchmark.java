@@ -33,7 +33,7 @@ import macs.ofai.learning.partitioning.GraphPartitioner;
 /**
  * Partitioning synthetic application spaces ({@link SyntheticSpaces#lift}: 3 outcomes, 16
  * channels, 256 samples, 1 % noise) of 100, 1,000 and 10,000 TrajectorySets: in memory, and from
- * disk (read the module, partition, write {@code _new}), single shot per iteration.
+ * disk (read the module, partition, write a fresh {@code _new} durably), single shot per iteration.
  *
  * <pre>
  * ./mvnw -B -pl bench -am package -DskipTests
@@ -69,9 +69,22 @@ public class PartitioningBenchmark {
         ApplicationSpacesModuleWriterFactory.getWriter(MediaType.FILESYSTEM).write(m, folder.resolve("m").toString());
     }
 
+    /** Every read–partition–write writes a new module: no set is left from the run before. */
+    @Setup(Level.Iteration)
+    public void removeWritten() throws IOException {
+        delete(folder.resolve("m_new"));
+    }
+
     @TearDown(Level.Trial)
     public void tearDown() throws IOException {
-        try (Stream<Path> s = Files.walk(folder)) {
+        delete(folder);
+    }
+
+    private static void delete(Path root) throws IOException {
+        if (!Files.exists(root)) {
+            return;
+        }
+        try (Stream<Path> s = Files.walk(root)) {
             for (Path p : s.sorted(Comparator.reverseOrder()).toList()) {
                 Files.delete(p);
             }
