@@ -100,6 +100,8 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
             .optional("ReplyTimeout", Kind.POSITIVE_INT, "ms a CORBA reply may take (default 2000)")
             .optional("ReconnectDelay", Kind.POSITIVE_INT, "first back-off after a failure, ms (default 100)")
             .optional("MaximumReconnectDelay", Kind.POSITIVE_INT, "longest back-off, ms (default 5000)")
+            .optional("StoreTimeout", Kind.POSITIVE_INT, "ms an ApplicationSpacesModule may take to acknowledge a "
+                    + "TrajectorySet before the store is retried (default 30000)")
             .optional("StartMonitoring", Kind.BOOLEAN, "whether to monitor from the start (default true)")
             .rule(p -> {
                 if (p.has("ESGM") && p.has("NamingService")) {
@@ -121,6 +123,9 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
     private final long reconnectDelay;
     private final long maxReconnectDelay;
     private final long replyTimeout;
+    private final long storeTimeout;
+    /** Runs the RMI store calls, so that one that never returns is abandoned after StoreTimeout. */
+    private final java.util.concurrent.ExecutorService storeCalls;
 
     private final DataStructureConverter converter = new DataStructureConverter();
     private final ApplicationRecorder recorder;
@@ -191,6 +196,7 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
         replyTimeout = positive(p, "ReplyTimeout", 2000);
         reconnectDelay = positive(p, "ReconnectDelay", 100);
         maxReconnectDelay = Math.max(reconnectDelay, positive(p, "MaximumReconnectDelay", 5000));
+        storeTimeout = positive(p, "StoreTimeout", 30_000);
         boolean start = p.getBoolean("StartMonitoring", true);
 
         String esgmUrl = p.getString("ESGM", "corbaloc::127.0.0.1:20570/ESGM");
@@ -204,6 +210,11 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
                 ? EsgmConnection.inNamingService(orb, p.getString("NamingService"), nonBlank(p, "ESGMName", "ESGM"))
                 : EsgmConnection.atUrl(orb, esgmUrl);
         monitoring = start;
+        storeCalls = java.util.concurrent.Executors.newCachedThreadPool(r -> {
+            Thread t = new Thread(r, id + " store call");
+            t.setDaemon(true);
+            return t;
+        });
         poller = new Thread(this::pollLoop, id + " ESGM poller");
         storer = new Thread(this::storeLoop, id + " TrajectorySet storer");
         poller.setDaemon(true);
@@ -422,10 +433,14 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
                     a = asmLocation.lookup(ApplicationSpacesModuleInterface.class);
                     asm = a;
                 }
-                a.addTrajectorySet(r.behaviour(), r.set());
+                store(a, r);
                 stored.incrementAndGet();
                 backoff = reconnectDelay;
                 LOG.info("{}: stored TrajectorySet {} into ApplicationSpace '{}'", id, r.set().getID(), r.behaviour());
+            } catch (InterruptedException e) {
+                // stopped while a store call was under way: the set stays to be stored
+                toStore.addFirst(r);
+                return;
             } catch (RemoteException | NotBoundException | RuntimeException e) {
                 asm = null;
                 toStore.addFirst(r);
@@ -437,6 +452,35 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
                 sleep(backoff);
                 backoff = Math.min(backoff * 2, maxReconnectDelay);
             }
+        }
+    }
+
+    /**
+     * One RMI store call, bounded by StoreTimeout. A call that times out is abandoned (its thread
+     * may still be blocked in the transport) and the set is stored again later; set IDs are the
+     * application's begin stamp, so a late acknowledgement of the abandoned call only replaces the
+     * set with itself.
+     */
+    private void store(ApplicationSpacesModuleInterface a, ApplicationRecorder.Recorded r)
+            throws RemoteException, InterruptedException {
+        java.util.concurrent.Future<?> call = storeCalls.submit(() -> {
+            a.addTrajectorySet(r.behaviour(), r.set());
+            return null;
+        });
+        try {
+            call.get(storeTimeout, TimeUnit.MILLISECONDS);
+        } catch (java.util.concurrent.TimeoutException e) {
+            call.cancel(true);
+            throw new RemoteException("no acknowledgement within " + storeTimeout + " ms (StoreTimeout)");
+        } catch (java.util.concurrent.ExecutionException e) {
+            Throwable c = e.getCause();
+            if (c instanceof RemoteException re) {
+                throw re;
+            }
+            if (c instanceof RuntimeException re) {
+                throw re;
+            }
+            throw new RemoteException(String.valueOf(c), c);
         }
     }
 
@@ -527,6 +571,7 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
             lastError = m;
             LOG.error(m);
         }
+        storeCalls.shutdownNow();
         try {
             orb.shutdown(false);
             orb.destroy();

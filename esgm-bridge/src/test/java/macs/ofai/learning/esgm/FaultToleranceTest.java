@@ -155,6 +155,53 @@ class FaultToleranceTest {
     }
 
     @Test
+    @Timeout(120)
+    void applicationSpacesModuleThatNeverAcknowledgesIsRetriedAfterStoreTimeout(@TempDir Path dir) throws Exception {
+        SimulationScript script = new LiftingSession().seed(5).script(OUTCOMES);
+        java.util.concurrent.CountDownLatch release = new java.util.concurrent.CountDownLatch(1);
+        java.util.concurrent.atomic.AtomicInteger adds = new java.util.concurrent.atomic.AtomicInteger();
+        try (RmiFixture rmi = new RmiFixture(dir.resolve("asm"));
+                EsgmSimulator sim = EsgmSimulator.start(script, "127.0.0.1", 0, () -> Long.MAX_VALUE, 0, null, null)) {
+            // the real module behind a front whose first add never answers (until the test ends)
+            macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface real = rmi.asm;
+            var front = (macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface) java.lang.reflect.Proxy
+                    .newProxyInstance(getClass().getClassLoader(),
+                            new Class<?>[] {macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface.class},
+                            (proxy, method, args) -> {
+                                if (method.getName().equals("addTrajectorySet") && adds.incrementAndGet() == 1) {
+                                    release.await();
+                                }
+                                try {
+                                    return method.invoke(real, args);
+                                } catch (java.lang.reflect.InvocationTargetException e) {
+                                    throw e.getCause();
+                                }
+                            });
+            java.rmi.Remote stub = java.rmi.server.UnicastRemoteObject.exportObject(front, 0);
+            rmi.registry.rebind("Hanging", stub);
+            Map<String, String> parameters = new java.util.HashMap<>(MonitoringPipelineTest.parameters(sim.corbaloc(),
+                    "//127.0.0.1:" + rmi.port + "/Hanging"));
+            parameters.put("StoreTimeout", "500");
+            BehaviourMonitoringModuleESGM m = new BehaviourMonitoringModuleESGM(ParameterProvider.of(parameters,
+                    "BehaviourMonitoringModule"));
+            try {
+                MonitoringPipelineTest.awaitStored(m, OUTCOMES.length, 60_000);
+            } finally {
+                long t0 = System.nanoTime();
+                m.stopModule();
+                assertTrue(System.nanoTime() - t0 < 15_000_000_000L, "stopModule took too long");
+                release.countDown();
+                java.rmi.server.UnicastRemoteObject.unexportObject(front, true);
+            }
+            assertTrue(anyWarning(m, "no acknowledgement within 500 ms (StoreTimeout)", "retrying in"),
+                    m.getWarnings().toString());
+            assertTrue(adds.get() > OUTCOMES.length, "the timed-out store was made again: " + adds.get());
+            SessionAssertions.assertRecorded(script, rmi.space(LiftingSession.BEHAVIOUR),
+                    MonitoringPipelineTest.PRE, MonitoringPipelineTest.POST);
+        }
+    }
+
+    @Test
     @Timeout(60)
     void framesTheEsgmNoLongerHoldsAreNamedAsLost(@TempDir Path dir) throws Exception {
         SimulationScript script = new LiftingSession().seed(3).script(OUTCOMES);
