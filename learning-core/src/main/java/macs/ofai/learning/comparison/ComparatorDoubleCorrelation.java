@@ -86,32 +86,69 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
         }
         double best = 1.0;
         for (int lag = -maxLag; lag <= maxLag; lag++) {
-            int m = n - Math.abs(lag);
-            if (m < 2) {
-                continue;
-            }
-            int xo = Math.max(0, -lag);
-            int yo = Math.max(0, lag);
-            double sx = x.sum(xo, m);
-            double sy = y.sum(yo, m);
-            double qx = x.sumSq(xo, m);
-            double qy = y.sumSq(yo, m);
-            double vx = m * qx - sx * sx;
-            double vy = m * qy - sy * sy;
-            boolean cx = vx <= CONSTANT * m * qx + Double.MIN_NORMAL;
-            boolean cy = vy <= CONSTANT * m * qy + Double.MIN_NORMAL;
-            double r;
-            if (cx || cy) {
-                r = cx && cy ? 1.0 : 0.0;
-            } else {
-                r = (m * cross[maxLag + lag] - sx * sy) / Math.sqrt(vx * vy);
-            }
-            double d = 1.0 - Math.max(0.0, Math.min(1.0, r));
+            double d = lagDistance(x, y, lag, cross[maxLag + lag]);
             if (d < best) {
                 best = d;
             }
         }
         return best;
+    }
+
+    /**
+     * {@code 1 − max(0, r(lag))} for the overlap of lag {@code lag} with cross sum {@code cross}
+     * (Σ x.c[i]·y.c[i+lag], summed in ascending i); 1 where the overlap is too short.
+     */
+    private static double lagDistance(Series x, Series y, int lag, double cross) {
+        int n = x.v.length;
+        int m = n - Math.abs(lag);
+        if (m < 2) {
+            return 1.0;
+        }
+        int xo = Math.max(0, -lag);
+        int yo = Math.max(0, lag);
+        double sx = x.sum(xo, m);
+        double sy = y.sum(yo, m);
+        double qx = x.sumSq(xo, m);
+        double qy = y.sumSq(yo, m);
+        double vx = m * qx - sx * sx;
+        double vy = m * qy - sy * sy;
+        boolean cx = vx <= CONSTANT * m * qx + Double.MIN_NORMAL;
+        boolean cy = vy <= CONSTANT * m * qy + Double.MIN_NORMAL;
+        double r;
+        if (cx || cy) {
+            r = cx && cy ? 1.0 : 0.0;
+        } else {
+            r = (m * cross - sx * sy) / Math.sqrt(vx * vy);
+        }
+        return 1.0 - Math.max(0.0, Math.min(1.0, r));
+    }
+
+    /**
+     * Whether {@code distance(x, y) <= threshold}, trying the lags one by one (0, 1, −1, 2, …)
+     * and stopping at the first that qualifies. Each lag's cross sum is summed in the same order
+     * as in {@link #distance}, so the answer is exactly {@code distance(x, y) <= threshold}.
+     */
+    static boolean within(Series x, Series y, double threshold) {
+        int n = x.v.length;
+        if (x.constant || y.constant) {
+            return (x.constant && y.constant ? 0.0 : 1.0) <= threshold;
+        }
+        int maxLag = maxLag(n);
+        double[] xc = x.c;
+        double[] yc = y.c;
+        for (int s = 0; s <= 2 * maxLag; s++) {
+            int lag = (s & 1) == 1 ? (s + 1) / 2 : -(s / 2);
+            int from = Math.max(0, -lag);
+            int to = Math.min(n, n - lag);
+            double cross = 0;
+            for (int i = from; i < to; i++) {
+                cross += xc[i] * yc[i + lag];
+            }
+            if (lagDistance(x, y, lag, cross) <= threshold) {
+                return true;
+            }
+        }
+        return 1.0 <= threshold;
     }
 
     /** A series centred on its mean, with prefix sums of values and squares. */
@@ -363,6 +400,7 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
                 if (!possible) {
                     return false;
                 }
+                return ComparatorDoubleCorrelation.within(series[i], series[j], threshold);
             }
             return distance(i, j) <= threshold;
         }
