@@ -65,15 +65,10 @@ public final class DataSupplyControl extends PollingControlModule implements Dat
     protected Set<String> check() throws RemoteException, NotBoundException {
         ApplicationSpacesModuleInterface asm = appModule();
         Set<String> acted = new TreeSet<>();
-        for (String spaceID : asm.getApplicationSpaceIDs()) {
-            ApplicationSpaceStatus status = asm.getStatus(spaceID);
-            if (status == null) {
-                continue;
-            }
-            String name = partitionerToFollow(status.partitioners(), partitioner);
-            if (name == null) {
-                continue;
-            }
+        for (Followed f : followedSpaces(asm, partitioner)) {
+            String spaceID = f.spaceID();
+            ApplicationSpaceStatus status = f.status();
+            String name = f.partitioner();
             String fingerprint = name + "#" + status.partitioners().get(name) + new TreeMap<>(status.channelExtractors())
                     + new TreeMap<>(status.eventCharacterisers());
             if (fingerprint.equals(transferred.get(spaceID))) {

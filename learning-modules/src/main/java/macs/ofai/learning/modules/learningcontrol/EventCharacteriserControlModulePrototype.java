@@ -47,15 +47,10 @@ public final class EventCharacteriserControlModulePrototype extends PollingContr
     protected Set<String> check() throws RemoteException, NotBoundException {
         ApplicationSpacesModuleInterface asm = appModule();
         Set<String> acted = new TreeSet<>();
-        for (String spaceID : asm.getApplicationSpaceIDs()) {
-            ApplicationSpaceStatus status = asm.getStatus(spaceID);
-            if (status == null) {
-                continue;
-            }
-            String name = partitionerToFollow(status.partitioners(), partitioner);
-            if (name == null) {
-                continue;
-            }
+        for (Followed f : followedSpaces(asm, partitioner)) {
+            String spaceID = f.spaceID();
+            ApplicationSpaceStatus status = f.status();
+            String name = f.partitioner();
             for (Map.Entry<String, Long> e : status.channelExtractors().entrySet()) {
                 String key = spaceID + "\u0000" + e.getKey();
                 if (done.getOrDefault(key, 0L).equals(e.getValue())) {

@@ -207,4 +207,32 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
         }
         return partitioners.size() == 1 ? partitioners.keySet().iterator().next() : null;
     }
+
+    /**
+     * A space of the observed ApplicationSpacesModule, its status, and the Partitioner to follow
+     * in it.
+     */
+    protected record Followed(String spaceID, macs.ofai.learning.modules.rmi.ApplicationSpaceStatus status,
+                              String partitioner) {
+    }
+
+    /**
+     * The spaces of {@code asm} that have a Partitioner to follow ({@link #partitionerToFollow}),
+     * in ID order, with their status.
+     */
+    protected static java.util.List<Followed> followedSpaces(ApplicationSpacesModuleInterface asm, String configured)
+            throws RemoteException {
+        java.util.List<Followed> out = new java.util.ArrayList<>();
+        for (String spaceID : asm.getApplicationSpaceIDs()) {
+            macs.ofai.learning.modules.rmi.ApplicationSpaceStatus status = asm.getStatus(spaceID);
+            if (status == null) {
+                continue;
+            }
+            String name = partitionerToFollow(status.partitioners(), configured);
+            if (name != null) {
+                out.add(new Followed(spaceID, status, name));
+            }
+        }
+        return out;
+    }
 }

@@ -49,15 +49,10 @@ public final class RelevantSensorChannelExtractionControlModuleBasic extends Pol
     protected Set<String> check() throws RemoteException, NotBoundException {
         ApplicationSpacesModuleInterface asm = appModule();
         Set<String> acted = new TreeSet<>();
-        for (String spaceID : asm.getApplicationSpaceIDs()) {
-            ApplicationSpaceStatus status = asm.getStatus(spaceID);
-            if (status == null) {
-                continue;
-            }
-            String name = partitionerToFollow(status.partitioners(), partitioner);
-            if (name == null) {
-                continue;
-            }
+        for (Followed f : followedSpaces(asm, partitioner)) {
+            String spaceID = f.spaceID();
+            ApplicationSpaceStatus status = f.status();
+            String name = f.partitioner();
             long revision = status.partitioners().get(name);
             for (RmiEndpoints.ModuleURL url : extractors) {
                 String key = spaceID + "\u0000" + url;
