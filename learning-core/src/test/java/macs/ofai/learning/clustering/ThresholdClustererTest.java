@@ -107,17 +107,7 @@ class ThresholdClustererTest {
             }
             var batch = new ComparatorDoubleArea().prepare(ts);
             org.junit.jupiter.api.Assertions.assertNotNull(batch.groupBounds());
-            macs.ofai.learning.comparison.DistanceBatch allPairs = new macs.ofai.learning.comparison.DistanceBatch() {
-                @Override
-                public int size() {
-                    return batch.size();
-                }
-
-                @Override
-                public double distance(int i, int j) {
-                    return batch.distance(i, j);
-                }
-            };
+            macs.ofai.learning.comparison.DistanceBatch allPairs = withoutBounds(batch);
             for (double th : new double[] {0.05, 0.1, 0.15, 0.3}) {
                 assertArrayEquals(ThresholdClusterer.singleLinkage(allPairs, th), ThresholdClusterer.singleLinkage(batch, th),
                         "trial " + trial + " threshold " + th);
@@ -153,17 +143,7 @@ class ThresholdClustererTest {
             }
             var batch = new ComparatorDoubleCorrelation().prepare(ts);
             org.junit.jupiter.api.Assertions.assertNotNull(batch.groupBounds());
-            macs.ofai.learning.comparison.DistanceBatch allPairs = new macs.ofai.learning.comparison.DistanceBatch() {
-                @Override
-                public int size() {
-                    return batch.size();
-                }
-
-                @Override
-                public double distance(int i, int j) {
-                    return batch.distance(i, j);
-                }
-            };
+            macs.ofai.learning.comparison.DistanceBatch allPairs = withoutBounds(batch);
             for (double th : new double[] {0.02, 0.1, 0.2, 0.4}) {
                 assertArrayEquals(ThresholdClusterer.singleLinkage(allPairs, th), ThresholdClusterer.singleLinkage(batch, th),
                         "trial " + trial + " threshold " + th);
@@ -187,22 +167,27 @@ class ThresholdClustererTest {
             }
             var batch = new macs.ofai.learning.comparison.ComparatorIndex().prepare(ts);
             org.junit.jupiter.api.Assertions.assertNotNull(batch.groupBounds());
-            macs.ofai.learning.comparison.DistanceBatch allPairs = new macs.ofai.learning.comparison.DistanceBatch() {
-                @Override
-                public int size() {
-                    return batch.size();
-                }
-
-                @Override
-                public double distance(int i, int j) {
-                    return batch.distance(i, j);
-                }
-            };
+            macs.ofai.learning.comparison.DistanceBatch allPairs = withoutBounds(batch);
             for (double th : new double[] {0.0, 0.1, 0.2, 0.5}) {
                 assertArrayEquals(ThresholdClusterer.singleLinkage(allPairs, th), ThresholdClusterer.singleLinkage(batch, th),
                         "trial " + trial + " threshold " + th);
             }
         }
+    }
+
+    /** The same distances without group bounds: clustering then tries every pair. */
+    static macs.ofai.learning.comparison.DistanceBatch withoutBounds(macs.ofai.learning.comparison.DistanceBatch batch) {
+        return new macs.ofai.learning.comparison.DistanceBatch() {
+            @Override
+            public int size() {
+                return batch.size();
+            }
+
+            @Override
+            public double distance(int i, int j) {
+                return batch.distance(i, j);
+            }
+        };
     }
 
     @Test
