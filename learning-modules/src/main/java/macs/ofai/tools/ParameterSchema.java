@@ -30,6 +30,8 @@ public final class ParameterSchema {
     }
 
     private final Map<String, Spec> specs = new LinkedHashMap<>();
+    /** Families of parameters named by a prefix and what follows it (e.g. {@code Threshold:…}). */
+    private final Map<String, Spec> prefixes = new LinkedHashMap<>();
     private final List<Consumer<ParameterProvider>> rules = new ArrayList<>();
 
     /** Adds a required parameter. */
@@ -42,6 +44,26 @@ public final class ParameterSchema {
     public ParameterSchema optional(String name, Kind kind, String doc) {
         specs.put(name, new Spec(name, kind, false, List.of(), doc));
         return this;
+    }
+
+    /**
+     * Adds an optional family of parameters whose names start with {@code prefix} (the rest of the
+     * name is the module's to interpret), each a value of {@code kind}.
+     */
+    public ParameterSchema optionalPrefix(String prefix, Kind kind, String doc) {
+        prefixes.put(prefix, new Spec(prefix + "…", kind, false, List.of(), doc));
+        return this;
+    }
+
+    /** The names in {@code p} that belong to the family {@code prefix}. */
+    public static List<String> namesWithPrefix(ParameterProvider p, String prefix) {
+        List<String> out = new ArrayList<>();
+        for (String n : p.names()) {
+            if (n.startsWith(prefix)) {
+                out.add(n);
+            }
+        }
+        return out;
     }
 
     /** Adds a choice parameter. */
@@ -68,8 +90,24 @@ public final class ParameterSchema {
      */
     public void check(ParameterProvider p) {
         for (String n : p.names()) {
+            Spec family = null;
+            for (Map.Entry<String, Spec> e : prefixes.entrySet()) {
+                if (n.startsWith(e.getKey()) && n.length() > e.getKey().length()) {
+                    family = e.getValue();
+                }
+            }
+            if (family != null) {
+                if (family.kind() == Kind.DOUBLE) {
+                    p.getDouble(n);
+                } else if (p.getString(n).isEmpty()) {
+                    throw p.error(n, "must not be empty");
+                }
+                continue;
+            }
             if (!specs.containsKey(n) && !ModuleParameters.RESERVED.contains(n)) {
-                throw p.error(n, "unknown parameter (this module accepts " + String.join(", ", specs.keySet()) + ")");
+                List<String> known = new ArrayList<>(specs.keySet());
+                prefixes.values().forEach(f -> known.add(f.name()));
+                throw p.error(n, "unknown parameter (this module accepts " + String.join(", ", known) + ")");
             }
         }
         for (Spec s : specs.values()) {

@@ -6,6 +6,7 @@ import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.Part;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.PartitioningModuleInterface;
+import macs.ofai.learning.partitioning.GraphPartitioner;
 import macs.ofai.learning.partitioning.Partitioner;
 import macs.ofai.tools.AdmittedClasses;
 import macs.ofai.tools.ParameterProvider;
@@ -20,6 +21,8 @@ import macs.ofai.tools.ParameterSchema.Kind;
  * <p>Parameters: {@code Part} (PRE, POST, DURING or COMPLETE) and {@code Partitioner} (the class,
  * e.g. {@code macs.ofai.learning.partitioning.GraphPartitioner}; it is created through its
  * {@code (Part)} constructor, or its no-argument one whose {@code getPart()} must then agree).
+ * The GraphPartitioner also takes the options of {@link GraphAlgorithmOptions}: MinimumSupport,
+ * ActionRelatedChannels, ComparatorPackages and {@code Threshold:<comparator>[:<channel>]}.
  *
  * <p>{@link #main} is the spec 5.4 command {@code java macs.ofai.learning.modules.PartitioningModule
  * <ApplicationSpacesModule location> <ApplicationSpace ID>}; it runs
@@ -28,14 +31,15 @@ import macs.ofai.tools.ParameterSchema.Kind;
 public class PartitioningModule implements PartitioningModuleInterface {
 
     /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = new ParameterSchema()
+    public static final ParameterSchema PARAMETERS = GraphAlgorithmOptions.addTo(new ParameterSchema()
             .choice("Part", true, "the phase of the trajectories used", "PRE", "POST", "DURING", "COMPLETE")
-            .required("Partitioner", Kind.CLASS_NAME, "the Partitioner class");
+            .required("Partitioner", Kind.CLASS_NAME, "the Partitioner class"), true);
 
     private final String id;
     private final Part part;
     private final Class<? extends Partitioner> partitionerClass;
     private final ParameterProvider parameters;
+    private final GraphAlgorithmOptions options;
 
     /** @throws macs.ofai.tools.ParameterException naming the parameter at fault */
     public PartitioningModule(ParameterProvider p) {
@@ -44,6 +48,14 @@ public class PartitioningModule implements PartitioningModuleInterface {
         this.id = ModuleSupport.moduleID(p, "PartitioningModule");
         this.part = Part.parse(p.getString("Part"), "Part");
         this.partitionerClass = AdmittedClasses.load(p.getString("Partitioner"), Partitioner.class, p, "Partitioner");
+        if (partitionerClass == GraphPartitioner.class) {
+            options = GraphAlgorithmOptions.read(p);
+        } else if (GraphAlgorithmOptions.given(p)) {
+            throw p.error(GraphAlgorithmOptions.firstGiven(p), "only the GraphPartitioner takes this option, not "
+                    + partitionerClass.getName());
+        } else {
+            options = null;
+        }
         Partitioner probe = newPartitioner(); // fails now, not at the first partitioning
         if (probe.getPart() != part) {
             throw p.error("Partitioner", partitionerClass.getName() + " works on part " + probe.getPart()
@@ -52,6 +64,10 @@ public class PartitioningModule implements PartitioningModuleInterface {
     }
 
     private Partitioner newPartitioner() {
+        if (options != null) {
+            return new GraphPartitioner(part, options.thresholds(), options.actionRelatedChannels(),
+                    options.minimumSupport(), options.comparatorPackages());
+        }
         return AdmittedClasses.instantiate(partitionerClass, Part.class, part, parameters, "Partitioner");
     }
 

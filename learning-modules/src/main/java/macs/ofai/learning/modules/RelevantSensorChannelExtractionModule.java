@@ -5,6 +5,7 @@ import java.util.Set;
 import java.util.TreeSet;
 
 import macs.ofai.learning.channelExtraction.ChannelExtractor;
+import macs.ofai.learning.channelExtraction.GraphChannelExtractor;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.RelevantSensorChannelExtractionModuleInterface;
@@ -24,11 +25,15 @@ import macs.ofai.tools.ParameterSchema.Kind;
  * it {@code ChannelExtractorType}, accepted as well; created through its
  * {@code (ChannelExtractor.Type)} constructor or its no-argument one), and optionally
  * {@code Partitioner} (the name of the Partitioner in the space to use; default: the only one).
+ * The GraphChannelExtractor also takes {@code CueMethod}, {@code MinimumSupport} and
+ * {@code Threshold:<comparator>[:<channel>]} (see {@link GraphAlgorithmOptions}).
  */
 public class RelevantSensorChannelExtractionModule implements RelevantSensorChannelExtractionModuleInterface {
 
     /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = new ParameterSchema()
+    public static final ParameterSchema PARAMETERS = GraphAlgorithmOptions.addTo(new ParameterSchema(), false)
+            .choice("CueMethod", false, "GraphChannelExtractor, CUE: PREDICTIVE (default) or WITHIN_PARTITION "
+                    + "(spec 5.5 to the letter)", "PREDICTIVE", "WITHIN_PARTITION")
             .choice("Type", true, "what the channels are relevant for", "OUTCOME", "CUE")
             .optional("ChannelExtractor", Kind.CLASS_NAME, "the ChannelExtractor class")
             .optional("ChannelExtractorType", Kind.CLASS_NAME, "the same (the spec's prose names it so)")
@@ -46,6 +51,8 @@ public class RelevantSensorChannelExtractionModule implements RelevantSensorChan
     private final String partitionerName;
     private final ParameterProvider parameters;
     private final String classParameter;
+    private final GraphAlgorithmOptions options;
+    private final GraphChannelExtractor.CueMethod cueMethod;
 
     /** @throws macs.ofai.tools.ParameterException naming the parameter at fault */
     public RelevantSensorChannelExtractionModule(ParameterProvider p) {
@@ -57,6 +64,17 @@ public class RelevantSensorChannelExtractionModule implements RelevantSensorChan
         this.extractorClass = AdmittedClasses.load(p.getString(classParameter), ChannelExtractor.class, p,
                 classParameter);
         this.partitionerName = p.getOptionalString("Partitioner").orElse(null);
+        if (extractorClass == GraphChannelExtractor.class) {
+            options = GraphAlgorithmOptions.read(p);
+            cueMethod = p.has("CueMethod") ? GraphChannelExtractor.CueMethod.parse(p.getString("CueMethod"), "CueMethod")
+                    : GraphChannelExtractor.CueMethod.PREDICTIVE;
+        } else if (GraphAlgorithmOptions.given(p)) {
+            throw p.error(GraphAlgorithmOptions.firstGiven(p), "only the GraphChannelExtractor takes this option, not "
+                    + extractorClass.getName());
+        } else {
+            options = null;
+            cueMethod = null;
+        }
         ChannelExtractor probe = newExtractor();
         if (probe.getType() != type) {
             throw p.error(classParameter, extractorClass.getName() + " extracts " + probe.getType()
@@ -65,6 +83,9 @@ public class RelevantSensorChannelExtractionModule implements RelevantSensorChan
     }
 
     private ChannelExtractor newExtractor() {
+        if (options != null) {
+            return new GraphChannelExtractor(type, cueMethod, options.thresholds(), options.minimumSupport());
+        }
         return AdmittedClasses.instantiate(extractorClass, ChannelExtractor.Type.class, type, parameters,
                 classParameter);
     }
