@@ -18,23 +18,12 @@ import macs.ofai.learning.data.GenericTrajectory;
  *
  * @param <T> the data type, compared with {@link Object#equals}
  */
-public abstract class CategoricalComparator<T> implements Comparator<T> {
+public abstract class CategoricalComparator<T> extends PointwiseComparator<T> {
 
+    /** 0 where the two values are equal, 1 where they differ. */
     @Override
-    public double compare(GenericTrajectory<T> a, GenericTrajectory<T> b) {
-        if (a.isEmpty() || b.isEmpty()) {
-            return a.isEmpty() && b.isEmpty() ? 0.0 : 1.0;
-        }
-        int n = TimeAxis.commonLength(a.size(), b.size());
-        int[] ia = TimeAxis.nearest(a, n);
-        int[] ib = TimeAxis.nearest(b, n);
-        int differing = 0;
-        for (int k = 0; k < n; k++) {
-            if (!Objects.equals(a.getData(ia[k]), b.getData(ib[k]))) {
-                differing++;
-            }
-        }
-        return (double) differing / n;
+    protected final double sampleDistance(T a, T b) {
+        return Objects.equals(a, b) ? 0.0 : 1.0;
     }
 
     @Override

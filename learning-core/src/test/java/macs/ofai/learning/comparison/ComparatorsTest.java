@@ -121,6 +121,19 @@ class ComparatorsTest {
         assertEquals(0.25, c.compare(ix(1, 2), ix(1, 1, 2, 3)), EPS);
         assertEquals(1.0, c.compare(ix(), ix(1)), EPS);
         assertEquals(0.0, c.compare(ix(), ix()), EPS);
+        // the coded batch gives the same distances to the bit, and within() agrees
+        List<GenericTrajectory<Index>> some = List.of(ix(1, 2, 3, 4), ix(1, 2, 3, 5), ix(7), ix(7, 7, 7), ix(1, 2),
+                ix(1, 1, 2, 3), ix());
+        DistanceBatch b = c.prepare(some);
+        for (int i = 0; i < some.size(); i++) {
+            for (int j = 0; j < some.size(); j++) {
+                double expected = c.compare(some.get(i), some.get(j));
+                assertEquals(expected, b.distance(i, j), 0.0);
+                for (double th : new double[] {0.0, 0.25, 0.5}) {
+                    assertEquals(expected <= th, b.within(i, j, th));
+                }
+            }
+        }
         ComparatorAction a = new ComparatorAction();
         GenericTrajectory<Action> x = new GenericTrajectory<>("a", Action.class);
         GenericTrajectory<Action> y = new GenericTrajectory<>("a", Action.class);
