@@ -45,19 +45,16 @@ import macs.ofai.tools.ParameterSchema;
 public final class DataSupplyControl extends PollingControlModule implements DataSupplyControlModule {
 
     /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = baseSchema()
+    public static final ParameterSchema PARAMETERS = followingSchema()
             .required("AffordanceRepresentationRepositoryInterface", ParameterSchema.Kind.MODULE_URL,
-                    "the repository to write to")
-            .optional("Partitioner", ParameterSchema.Kind.STRING, "the name of the Partitioner to follow");
+                    "the repository to write to");
 
     private final RmiEndpoints.ModuleURL repositoryURL;
-    private final String partitioner;
     private final Map<String, String> transferred = new ConcurrentHashMap<>();
 
     public DataSupplyControl(ParameterProvider p) {
         super(p, PARAMETERS, "DataSupplyControlModule");
         this.repositoryURL = url(p, "AffordanceRepresentationRepositoryInterface");
-        this.partitioner = p.getOptionalString("Partitioner").orElse(null);
         startChecking();
     }
 
@@ -65,7 +62,7 @@ public final class DataSupplyControl extends PollingControlModule implements Dat
     protected Set<String> check() throws RemoteException, NotBoundException {
         ApplicationSpacesModuleInterface asm = appModule();
         Set<String> acted = new TreeSet<>();
-        for (Followed f : followedSpaces(asm, partitioner)) {
+        for (Followed f : followedSpaces(asm)) {
             String spaceID = f.spaceID();
             ApplicationSpaceStatus status = f.status();
             String name = f.partitioner();

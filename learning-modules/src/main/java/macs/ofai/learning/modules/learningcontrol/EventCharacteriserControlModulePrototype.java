@@ -27,19 +27,16 @@ public final class EventCharacteriserControlModulePrototype extends PollingContr
         implements EventCharacteriserControlModule {
 
     /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = baseSchema()
+    public static final ParameterSchema PARAMETERS = followingSchema()
             .required("EventCharacterisationModuleInterface", ParameterSchema.Kind.MODULE_URL,
-                    "the characterisation module to invoke")
-            .optional("Partitioner", ParameterSchema.Kind.STRING, "the name of the Partitioner to follow");
+                    "the characterisation module to invoke");
 
     private final RmiEndpoints.ModuleURL characterisation;
-    private final String partitioner;
     private final Map<String, Long> done = new ConcurrentHashMap<>();
 
     public EventCharacteriserControlModulePrototype(ParameterProvider p) {
         super(p, PARAMETERS, "EventCharacteriserControlModule");
         this.characterisation = url(p, "EventCharacterisationModuleInterface");
-        this.partitioner = p.getOptionalString("Partitioner").orElse(null);
         startChecking();
     }
 
@@ -47,7 +44,7 @@ public final class EventCharacteriserControlModulePrototype extends PollingContr
     protected Set<String> check() throws RemoteException, NotBoundException {
         ApplicationSpacesModuleInterface asm = appModule();
         Set<String> acted = new TreeSet<>();
-        for (Followed f : followedSpaces(asm, partitioner)) {
+        for (Followed f : followedSpaces(asm)) {
             String spaceID = f.spaceID();
             ApplicationSpaceStatus status = f.status();
             String name = f.partitioner();

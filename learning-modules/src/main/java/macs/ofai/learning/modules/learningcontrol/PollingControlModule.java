@@ -42,7 +42,16 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
                         "the observed ApplicationSpacesModule");
     }
 
+    /** Parameter of the modules that follow a Partitioner: its name in the space. */
+    public static final String PARTITIONER = "Partitioner";
+
+    /** The schema of the control modules that follow a space's Partitioner. */
+    protected static ParameterSchema followingSchema() {
+        return baseSchema().optional(PARTITIONER, ParameterSchema.Kind.STRING, "the name of the Partitioner to follow");
+    }
+
     private final String id;
+    private final String followedPartitioner;
     private final long intervalMillis;
     private final RmiEndpoints.ModuleURL appModuleURL;
     private final Map<RmiEndpoints.ModuleURL, Remote> stubs = new ConcurrentHashMap<>();
@@ -59,6 +68,7 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
         double seconds = p.getDouble(UPDATE_INTERVAL);
         this.intervalMillis = Math.max(1L, Math.round(seconds * 1000.0));
         this.appModuleURL = url(p, APPLICATION_SPACES_MODULE);
+        this.followedPartitioner = p.getOptionalString(PARTITIONER).orElse(null);
         this.timer = Executors.newSingleThreadScheduledExecutor(r -> {
             Thread t = new Thread(r, id + "-check");
             t.setDaemon(true);
@@ -217,11 +227,12 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
     }
 
     /**
-     * The spaces of {@code asm} that have a Partitioner to follow ({@link #partitionerToFollow}),
-     * in ID order, with their status.
+     * The spaces of {@code asm} that have a Partitioner to follow ({@link #partitionerToFollow}
+     * with this module's {@code Partitioner} parameter), in ID order, with their status.
      */
-    protected static java.util.List<Followed> followedSpaces(ApplicationSpacesModuleInterface asm, String configured)
+    protected final java.util.List<Followed> followedSpaces(ApplicationSpacesModuleInterface asm)
             throws RemoteException {
+        String configured = followedPartitioner;
         java.util.List<Followed> out = new java.util.ArrayList<>();
         for (String spaceID : asm.getApplicationSpaceIDs()) {
             macs.ofai.learning.modules.rmi.ApplicationSpaceStatus status = asm.getStatus(spaceID);

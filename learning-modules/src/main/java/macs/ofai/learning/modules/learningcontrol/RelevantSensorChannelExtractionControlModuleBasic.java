@@ -28,20 +28,17 @@ public final class RelevantSensorChannelExtractionControlModuleBasic extends Pol
         implements RelevantSensorChannelExtractionControlModule {
 
     /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = baseSchema()
+    public static final ParameterSchema PARAMETERS = followingSchema()
             .required("RelevantSensorChannelExtractionModuleInterface", ParameterSchema.Kind.MODULE_URL,
-                    "the extraction module(s) to invoke")
-            .optional("Partitioner", ParameterSchema.Kind.STRING, "the name of the Partitioner to follow");
+                    "the extraction module(s) to invoke");
 
     private final List<RmiEndpoints.ModuleURL> extractors;
-    private final String partitioner;
     /** (space, extractor URL) to the Partitioner revision extracted for. */
     private final Map<String, Long> done = new ConcurrentHashMap<>();
 
     public RelevantSensorChannelExtractionControlModuleBasic(ParameterProvider p) {
         super(p, PARAMETERS, "RelevantSensorExtractionControlModule");
         this.extractors = urls(p, "RelevantSensorChannelExtractionModuleInterface");
-        this.partitioner = p.getOptionalString("Partitioner").orElse(null);
         startChecking();
     }
 
@@ -49,7 +46,7 @@ public final class RelevantSensorChannelExtractionControlModuleBasic extends Pol
     protected Set<String> check() throws RemoteException, NotBoundException {
         ApplicationSpacesModuleInterface asm = appModule();
         Set<String> acted = new TreeSet<>();
-        for (Followed f : followedSpaces(asm, partitioner)) {
+        for (Followed f : followedSpaces(asm)) {
             String spaceID = f.spaceID();
             ApplicationSpaceStatus status = f.status();
             String name = f.partitioner();
