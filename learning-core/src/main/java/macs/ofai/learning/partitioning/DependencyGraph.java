@@ -9,7 +9,6 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
-import java.util.SortedSet;
 import java.util.TreeSet;
 
 import macs.ofai.learning.clustering.Clusterer;
@@ -162,23 +161,6 @@ public final class DependencyGraph {
     /** The Clusterers that take part, ordered by trajectory ID and comparator. */
     public List<Clusterer> clusterers() {
         return clusterers;
-    }
-
-    /** The extension of {@code node}: the IDs of the sets in one of its clusters. */
-    public SortedSet<String> extension(DependencyNode node) {
-        for (int k = 0; k < clusterers.size(); k++) {
-            Clusterer c = clusterers.get(k);
-            if (c.getTrajectoryID().equals(node.trajectoryID()) && c.getComparatorName().equals(node.comparatorName())) {
-                TreeSet<String> out = new TreeSet<>();
-                for (int cluster : node.clusters()) {
-                    for (int s : members[k][cluster]) {
-                        out.add(setIDs.get(s));
-                    }
-                }
-                return out;
-            }
-        }
-        throw new IllegalArgumentException("no Clusterer for node " + node);
     }
 
     /** The nodes before summarising: one per (ID, comparator, cluster) of the Clusterers taking part. */
