@@ -47,9 +47,17 @@ public interface Partitioner extends Serializable {
      * none is fulfilled.
      */
     default int partitionOf(TrajectorySet set) {
+        return partitionOf(query(set));
+    }
+
+    /**
+     * The one partition of a set that fulfils {@code fulfilled} (as {@link #query} returns them):
+     * the one with the fewest members, ties to the lower number; -1 where the list is empty.
+     */
+    default int partitionOf(List<Integer> fulfilled) {
         int best = -1;
         int bestSize = Integer.MAX_VALUE;
-        for (int p : query(set)) {
+        for (int p : fulfilled) {
             int n = getMembers(p).size();
             if (n < bestSize) {
                 best = p;

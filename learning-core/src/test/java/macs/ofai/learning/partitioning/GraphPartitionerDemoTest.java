@@ -108,6 +108,22 @@ class GraphPartitionerDemoTest {
     }
 
     @Test
+    void learnedSetsAreInTheDsgsTheirQueryGives() {
+        for (ApplicationSpace space : List.of(DemoData.actionA(),
+                macs.ofai.learning.demo.SyntheticSpaces.lift(150, 8, 48, 0.05, 3))) {
+            GraphPartitioner p = new GraphPartitioner(Part.POST);
+            p.partition(space);
+            assertTrue(p.getNumberOfPartitions() > 0);
+            for (TrajectorySet s : space.getTrajectorySets()) {
+                assertTrue(p.isLearned(s.getID()));
+                assertEquals(p.query(s), p.learnedPartitions(s.getID()), s.getID());
+            }
+            assertEquals(List.of(), p.learnedPartitions("never seen"));
+            assertTrue(!p.isLearned("never seen"));
+        }
+    }
+
+    @Test
     void minimumSupportAndActionRelatedChannels() {
         GraphPartitioner strict = new GraphPartitioner(Part.POST,
                 macs.ofai.learning.clustering.ClusteringThresholds.defaults(), Set.of(), 3, Set.of());
