@@ -288,6 +288,20 @@ public final class ThresholdClusterer implements Clusterer {
         return i >= 0 ? labels[i] : UNKNOWN;
     }
 
+    /**
+     * The cluster of {@code trajectory} of TrajectorySet {@code setID}: where it is the very
+     * trajectory clustered under that ID (equal to it), its learned cluster without any
+     * comparison — what {@link #cluster(GenericTrajectory)} gives too, since it is at distance 0 of
+     * itself; otherwise {@link #cluster(GenericTrajectory)}.
+     */
+    public int cluster(String setID, GenericTrajectory<?> trajectory) {
+        int i = Arrays.binarySearch(setIDs, setID);
+        if (i >= 0 && (members[i] == trajectory || members[i].equals(trajectory))) {
+            return labels[i];
+        }
+        return cluster(trajectory);
+    }
+
     @Override
     @SuppressWarnings("unchecked")
     public int cluster(GenericTrajectory<?> trajectory) {

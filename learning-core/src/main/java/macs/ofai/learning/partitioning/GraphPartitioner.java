@@ -230,31 +230,6 @@ public final class GraphPartitioner implements Partitioner {
         return dsgs.get(partition).trajectoryIDs();
     }
 
-    /**
-     * The DSGs whose extension holds the learned TrajectorySet {@code setID}: what {@link #query}
-     * gives for that set (its trajectories fall in their own clusters), without comparing anything.
-     * Empty for a set that was not learned.
-     */
-    public List<Integer> learnedPartitions(String setID) {
-        List<Integer> out = new ArrayList<>();
-        for (int i = 0; i < dsgs.size(); i++) {
-            if (dsgs.get(i).extension().contains(setID)) {
-                out.add(i);
-            }
-        }
-        return out;
-    }
-
-    /** Whether {@code setID} was among the TrajectorySets learned. */
-    public boolean isLearned(String setID) {
-        for (ThresholdClusterer c : clusterers) {
-            if (c.clusterOf(setID) != Clusterer.UNKNOWN) {
-                return true;
-            }
-        }
-        return false;
-    }
-
     @Override
     public List<Integer> query(TrajectorySet set) {
         double[] f = queryFulfilment(set);
@@ -278,7 +253,11 @@ public final class GraphPartitioner implements Partitioner {
                 Clusterer c = clusterer(n);
                 int cluster = cache.computeIfAbsent(c, x -> {
                     GenericTrajectory<?> t = set.trajectory(x.getTrajectoryID());
-                    return t == null ? Clusterer.UNKNOWN : x.cluster(t);
+                    if (t == null) {
+                        return Clusterer.UNKNOWN;
+                    }
+                    // a learned set's own trajectory needs no comparison
+                    return x instanceof ThresholdClusterer tc ? tc.cluster(set.getID(), t) : x.cluster(t);
                 });
                 if (n.clusters().contains(cluster)) {
                     fulfilled++;

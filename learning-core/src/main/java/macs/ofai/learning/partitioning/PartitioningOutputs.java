@@ -90,9 +90,7 @@ public final class PartitioningOutputs {
     public static String setPartitions(ApplicationSpace space, Partitioner p) {
         StringBuilder sb = new StringBuilder();
         for (TrajectorySet s : space.getTrajectorySets()) {
-            // a set the GraphPartitioner learned is in the DSGs of its extension: no comparison needed
-            List<Integer> q = p instanceof GraphPartitioner g && g.isLearned(s.getID())
-                    ? g.learnedPartitions(s.getID()) : p.query(s);
+            List<Integer> q = p.query(s);
             sb.append(s.getID()).append('\t').append(p.partitionOf(q)).append('\t')
                     .append(q.stream().map(String::valueOf).collect(Collectors.joining(","))).append('\n');
         }

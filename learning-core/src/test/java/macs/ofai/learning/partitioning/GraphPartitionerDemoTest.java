@@ -108,18 +108,26 @@ class GraphPartitionerDemoTest {
     }
 
     @Test
-    void learnedSetsAreInTheDsgsTheirQueryGives() {
+    void learnedSetsAreInTheDsgsOfTheirExtensionWhetherTheSameObjectOrACopy() {
         for (ApplicationSpace space : List.of(DemoData.actionA(),
                 macs.ofai.learning.demo.SyntheticSpaces.lift(150, 8, 48, 0.05, 3))) {
             GraphPartitioner p = new GraphPartitioner(Part.POST);
             p.partition(space);
             assertTrue(p.getNumberOfPartitions() > 0);
             for (TrajectorySet s : space.getTrajectorySets()) {
-                assertTrue(p.isLearned(s.getID()));
-                assertEquals(p.query(s), p.learnedPartitions(s.getID()), s.getID());
+                List<Integer> expected = new java.util.ArrayList<>();
+                for (DependencySubGraph d : p.getDependencySubGraphs()) {
+                    if (d.extension().contains(s.getID())) {
+                        expected.add(d.number());
+                    }
+                }
+                assertEquals(expected, p.query(s), s.getID());
+                assertEquals(expected, p.query(s.copy()), s.getID() + " (a copy)");
+                // under another ID the trajectories are compared, with the same answer
+                TrajectorySet renamed = new TrajectorySet("other " + s.getID());
+                s.getTrajectories().forEach(t -> renamed.add(t.copy()));
+                assertEquals(expected, p.query(renamed), s.getID() + " (renamed)");
             }
-            assertEquals(List.of(), p.learnedPartitions("never seen"));
-            assertTrue(!p.isLearned("never seen"));
         }
     }
 
