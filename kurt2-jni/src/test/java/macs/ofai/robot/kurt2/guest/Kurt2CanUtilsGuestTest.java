@@ -139,7 +139,10 @@ class Kurt2CanUtilsGuestTest {
                     Thread.sleep(10);
                 }
                 Thread.sleep(200);
-                List<String> after = seen.subList(before, seen.size()).stream().map(Object::toString).toList();
+                // a snapshot: the candump thread keeps appending, and a CopyOnWriteArrayList's subList
+                // fails on any later modification
+                List<?> snapshot = List.copyOf(seen);
+                List<String> after = snapshot.subList(before, snapshot.size()).stream().map(Object::toString).toList();
                 assertTrue(!after.isEmpty(), "nothing on vcan1 after it came back");
                 assertEquals("001#00000103FF0103FF", after.get(0), "the first frame after the outage: " + after);
                 assertTrue(after.subList(1, after.size()).stream().allMatch("001#0002000000000001"::equals),
