@@ -27,6 +27,31 @@
     </resources>
     <plugins>
       <plugin>
+        <!-- The launchers run everything on the class path; so do the tests (the module
+             descriptor itself is checked by ModuleDescriptorTest, in a layer of its own). -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-surefire-plugin</artifactId>
+        <configuration>
+          <useModulePath>false</useModulePath>
+        </configuration>
+      </plugin>
+      <plugin>
+        <!-- Tests are compiled into the module (patched); they also use the JDK's HTTP server. -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-compiler-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>default-testCompile</id>
+            <configuration>
+              <compilerArgs combine.children="append">
+                <arg>--add-modules=jdk.httpserver</arg>
+                <arg>--add-reads=macs.learning.core=jdk.httpserver</arg>
+              </compilerArgs>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-jar-plugin</artifactId>
         <executions>

@@ -2,6 +2,7 @@ package macs.ofai.learning.characterisation;
 
 import java.util.List;
 
+import macs.ofai.learning.data.internal.TrajectoryArrays;
 import macs.ofai.learning.data.GenericTrajectory;
 import macs.ofai.learning.data.types.ColorBlob;
 import macs.ofai.learning.data.types.Point2dFeature;
@@ -91,7 +92,7 @@ public final class RelativeTimeResampler {
         int c = components(t.getType()).size();
         double[][] v;
         if (t.isNumeric()) { // Double: the primitive array itself, no boxing
-            v = new double[][] {t.doubleValuesUnsafe()};
+            v = new double[][] {TrajectoryArrays.doubles(t)};
             for (int i = 0; i < size; i++) {
                 finite(v[0][i], t, i);
             }
@@ -102,7 +103,7 @@ public final class RelativeTimeResampler {
             }
         }
         double[][] out = new double[c][m];
-        long[] times = t.timesUnsafe();
+        long[] times = TrajectoryArrays.times(t);
         for (int k = 0; k < m; k++) {
             Segment s = locate(times, size, k, m);
             for (int j = 0; j < c; j++) {
@@ -125,7 +126,7 @@ public final class RelativeTimeResampler {
             throw new EventCharacterisationException("trajectory '" + t.getID() + "' has no samples to resample");
         }
         String[] out = new String[m];
-        long[] times = t.timesUnsafe();
+        long[] times = TrajectoryArrays.times(t);
         for (int k = 0; k < m; k++) {
             Segment s = locate(times, size, k, m);
             int i = s.index;

@@ -7,6 +7,7 @@ import java.util.Map;
 import java.util.Objects;
 import java.util.concurrent.ConcurrentHashMap;
 
+import macs.ofai.learning.data.internal.TrajectoryArrays;
 import macs.ofai.learning.data.GenericTrajectory;
 
 /**
@@ -51,7 +52,7 @@ public abstract class CategoricalComparator<T> extends PointwiseComparator<T> {
                     c[k] = dictionary.computeIfAbsent(t.getData(k), x -> dictionary.size());
                 }
                 codes[i] = c;
-                uniform[i] = TimeAxis.isUniform(t.timesUnsafe(), t.size());
+                uniform[i] = TimeAxis.isUniform(TrajectoryArrays.times(t), t.size());
             }
             dictionarySize = dictionary.size();
         }

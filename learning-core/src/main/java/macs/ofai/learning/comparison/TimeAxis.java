@@ -1,5 +1,6 @@
 package macs.ofai.learning.comparison;
 
+import macs.ofai.learning.data.internal.TrajectoryArrays;
 import macs.ofai.learning.data.GenericTrajectory;
 
 /**
@@ -45,7 +46,7 @@ public final class TimeAxis {
      */
     public static double[] resample(GenericTrajectory<Double> t, int n) {
         int size = t.size();
-        double[] v = t.doubleValuesUnsafe();
+        double[] v = TrajectoryArrays.doubles(t);
         if (size == 0) {
             return new double[0];
         }
@@ -54,7 +55,7 @@ public final class TimeAxis {
             java.util.Arrays.fill(out, v[0]);
             return out;
         }
-        long[] times = t.timesUnsafe();
+        long[] times = TrajectoryArrays.times(t);
         if (n == size && isUniform(times, size)) {
             System.arraycopy(v, 0, out, 0, n);
             return out;
@@ -95,7 +96,7 @@ public final class TimeAxis {
         if (size == 1 || n == 1) {
             return out;
         }
-        long[] times = t.timesUnsafe();
+        long[] times = TrajectoryArrays.times(t);
         long t0 = times[0];
         long span = times[size - 1] - t0;
         long m = n - 1;

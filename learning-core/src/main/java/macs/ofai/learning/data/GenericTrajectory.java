@@ -7,6 +7,8 @@ import java.io.Serializable;
 import java.util.Arrays;
 import java.util.Objects;
 
+import macs.ofai.learning.data.internal.TrajectoryArrays;
+
 /**
  * A time series of time-stamped data of one data type, recorded from one source (spec 2.2.2).
  *
@@ -40,6 +42,23 @@ public final class GenericTrajectory<T> implements Serializable {
     private boolean endSet;
     private long beginOfApplication;
     private long endOfApplication;
+
+    static {
+        TrajectoryArrays.install(new TrajectoryArrays.Access() {
+            @Override
+            public double[] doubles(GenericTrajectory<?> t) {
+                if (!t.numeric) {
+                    throw new IllegalStateException("trajectory '" + t.id + "' is not numeric");
+                }
+                return t.doubles;
+            }
+
+            @Override
+            public long[] times(GenericTrajectory<?> t) {
+                return t.times;
+            }
+        });
+    }
 
     /** An empty trajectory of source {@code id} holding values of {@code type}. */
     public GenericTrajectory(String id, Class<T> type) {
@@ -212,22 +231,6 @@ public final class GenericTrajectory<T> implements Serializable {
             throw new IllegalStateException("trajectory '" + id + "' is not numeric");
         }
         return Arrays.copyOf(doubles, size);
-    }
-
-    /**
-     * The backing array of the values, not copied (valid up to {@link #size()}); for comparators
-     * and clusterers on the hot path. Callers must not modify it.
-     */
-    public double[] doubleValuesUnsafe() {
-        if (!numeric) {
-            throw new IllegalStateException("trajectory '" + id + "' is not numeric");
-        }
-        return doubles;
-    }
-
-    /** The backing array of the time stamps, not copied (valid up to {@link #size()}). */
-    public long[] timesUnsafe() {
-        return times;
     }
 
     /** Position in [0, 1] of {@code time} on the span from the first to the last stamp. */

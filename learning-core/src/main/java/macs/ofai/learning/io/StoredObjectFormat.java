@@ -1,5 +1,7 @@
 package macs.ofai.learning.io;
 
+import macs.ofai.learning.io.internal.AtomicFiles;
+import macs.ofai.learning.io.internal.StorageProviders;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.file.Path;

@@ -19,7 +19,7 @@ import java.util.stream.Collectors;
 import macs.ofai.learning.clustering.ThresholdClusterer;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.TrajectorySet;
-import macs.ofai.learning.io.AtomicFiles;
+import macs.ofai.learning.io.internal.AtomicFiles;
 
 /**
  * The files of spec 5.4 (DESIGN 7) for a partitioned ApplicationSpace:

@@ -1,5 +1,6 @@
 package macs.ofai.learning.io.applicationSpace;
 
+import macs.ofai.learning.io.internal.SpaceLayout;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.LinkOption;
@@ -14,9 +15,9 @@ import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.GenericTrajectory;
 import macs.ofai.learning.data.TrajectoryDataException;
 import macs.ofai.learning.data.TrajectorySet;
-import macs.ofai.learning.io.FolderNames;
+import macs.ofai.learning.io.internal.FolderNames;
 import macs.ofai.learning.io.MediaType;
-import macs.ofai.learning.io.ParallelIO;
+import macs.ofai.learning.io.internal.ParallelIO;
 import macs.ofai.learning.io.StorageException;
 import macs.ofai.learning.io.channelExtractor.ChannelExtractorStorage;
 import macs.ofai.learning.io.eventCharacteriser.EventCharacteriserStorage;

@@ -1,5 +1,6 @@
 package macs.ofai.learning.io.applicationSpace;
 
+import macs.ofai.learning.io.internal.SpaceLayout;
 import java.io.BufferedOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
@@ -27,10 +28,10 @@ import java.util.regex.Pattern;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.GenericTrajectory;
 import macs.ofai.learning.data.TrajectorySet;
-import macs.ofai.learning.io.AtomicFiles;
-import macs.ofai.learning.io.FolderNames;
+import macs.ofai.learning.io.internal.AtomicFiles;
+import macs.ofai.learning.io.internal.FolderNames;
 import macs.ofai.learning.io.MediaType;
-import macs.ofai.learning.io.ParallelIO;
+import macs.ofai.learning.io.internal.ParallelIO;
 import macs.ofai.learning.io.StorageException;
 import macs.ofai.learning.io.StoredObjectFormat;
 import macs.ofai.learning.io.channelExtractor.ChannelExtractorStorage;

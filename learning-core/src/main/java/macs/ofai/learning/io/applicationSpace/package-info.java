@@ -4,14 +4,14 @@
  * {@link macs.ofai.learning.io.applicationSpace.ApplicationSpaceReader}, their factories, and the
  * file-system implementations {@code ApplicationSpaceFileWriter} / {@code ApplicationSpaceFileReader}.
  *
- * <p><b>Layout</b> ({@link macs.ofai.learning.io.applicationSpace.SpaceLayout}):
+ * <p><b>Layout</b> ({@link macs.ofai.learning.io.internal.SpaceLayout}):
  * <pre>
  * &lt;ApplicationSpace folder&gt;/&lt;TrajectorySet ID&gt;/&lt;GenericTrajectory ID&gt;/trajectory.xml
  * &lt;ApplicationSpace folder&gt;/partitioners/&lt;name&gt;.xml
  * &lt;ApplicationSpace folder&gt;/channelExtractors/&lt;name&gt;.xml
  * &lt;ApplicationSpace folder&gt;/eventCharacterisers/&lt;name&gt;.xml
  * </pre>
- * Every ID and name is a folder or file name through {@link macs.ofai.learning.io.FolderNames}
+ * Every ID and name is a folder or file name through {@link macs.ofai.learning.io.internal.FolderNames}
  * (unsafe characters percent-encoded, nothing can escape its folder). The reserved folders cannot
  * collide with a TrajectorySet: a set whose ID equals {@code partitioners},
  * {@code channelExtractors} or {@code eventCharacterisers} (ignoring case) is stored with its first

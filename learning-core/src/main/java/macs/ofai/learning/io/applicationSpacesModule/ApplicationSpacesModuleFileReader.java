@@ -10,11 +10,11 @@ import java.util.Objects;
 
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.ApplicationSpacesModule;
-import macs.ofai.learning.io.FolderNames;
+import macs.ofai.learning.io.internal.FolderNames;
 import macs.ofai.learning.io.MediaType;
 import macs.ofai.learning.io.StorageException;
 import macs.ofai.learning.io.applicationSpace.ApplicationSpaceFileReader;
-import macs.ofai.learning.io.applicationSpace.SpaceLayout;
+import macs.ofai.learning.io.internal.SpaceLayout;
 import macs.ofai.learning.io.trajectory.GenericTrajectoryXMLFileReader;
 
 /**

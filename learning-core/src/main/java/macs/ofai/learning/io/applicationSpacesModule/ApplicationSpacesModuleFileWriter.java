@@ -15,12 +15,12 @@ import java.util.Set;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.ApplicationSpacesModule;
 import macs.ofai.learning.data.TrajectorySet;
-import macs.ofai.learning.io.AtomicFiles;
-import macs.ofai.learning.io.FolderNames;
+import macs.ofai.learning.io.internal.AtomicFiles;
+import macs.ofai.learning.io.internal.FolderNames;
 import macs.ofai.learning.io.MediaType;
 import macs.ofai.learning.io.StorageException;
 import macs.ofai.learning.io.applicationSpace.ApplicationSpaceFileWriter;
-import macs.ofai.learning.io.applicationSpace.SpaceLayout;
+import macs.ofai.learning.io.internal.SpaceLayout;
 import macs.ofai.learning.io.trajectory.GenericTrajectoryXMLFileWriter;
 
 /**

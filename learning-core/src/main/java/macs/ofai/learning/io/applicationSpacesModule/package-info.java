@@ -8,7 +8,7 @@
  * ({@code DEFAULT} = this package), and the file-system implementations.
  *
  * <p>A module is a folder holding one folder per ApplicationSpace (its ID encoded by
- * {@link macs.ofai.learning.io.FolderNames}), each laid out as described in
+ * {@link macs.ofai.learning.io.internal.FolderNames}), each laid out as described in
  * {@link macs.ofai.learning.io.applicationSpace}. The module's ID is the folder's name.
  *
  * <p><b>Whole-module writes</b> mirror the module: spaces and sets no longer present are removed.

@@ -10,10 +10,11 @@ import java.nio.file.Path;
 import java.util.Objects;
 import java.util.Set;
 
+import macs.ofai.learning.data.internal.TrajectoryArrays;
 import macs.ofai.learning.data.GenericTrajectory;
 import macs.ofai.learning.data.types.DataType;
 import macs.ofai.learning.data.types.DataTypeRegistry;
-import macs.ofai.learning.io.AtomicFiles;
+import macs.ofai.learning.io.internal.AtomicFiles;
 import macs.ofai.learning.io.MediaType;
 import macs.ofai.learning.io.StorageException;
 import macs.ofai.learning.io.xml.XmlOutput;
@@ -159,9 +160,9 @@ public final class GenericTrajectoryXMLFileWriter implements TrajectoryWriter {
                 .append("  <EndOfActionApplication>").append(trajectory.getEndOfApplication())
                 .append("</EndOfActionApplication>\n  <DataSets>\n");
         int n = trajectory.size();
-        long[] times = trajectory.timesUnsafe();
+        long[] times = TrajectoryArrays.times(trajectory);
         if (trajectory.isNumeric()) {
-            double[] values = trajectory.doubleValuesUnsafe();
+            double[] values = TrajectoryArrays.doubles(trajectory);
             for (int i = 0; i < n; i++) {
                 sb.append("    <Datum><Time>").append(times[i]).append("</Time><Data>")
                         .append(values[i]).append("</Data></Datum>\n");

@@ -4,7 +4,7 @@ import java.util.List;
 
 import macs.ofai.learning.io.MediaType;
 import macs.ofai.learning.io.StorageException;
-import macs.ofai.learning.io.StorageProviders;
+import macs.ofai.learning.io.internal.StorageProviders;
 
 /**
  * Finds a {@link TrajectoryWriter} for a medium among the implementations registered with

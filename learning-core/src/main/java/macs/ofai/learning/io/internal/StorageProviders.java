@@ -1,5 +1,6 @@
-package macs.ofai.learning.io;
+package macs.ofai.learning.io.internal;
 
+import macs.ofai.learning.io.MediaType;
 import java.lang.System.Logger.Level;
 import java.util.ArrayList;
 import java.util.Iterator;

@@ -1,5 +1,6 @@
-package macs.ofai.learning.io;
+package macs.ofai.learning.io.internal;
 
+import macs.ofai.learning.io.StorageException;
 import java.io.BufferedOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;

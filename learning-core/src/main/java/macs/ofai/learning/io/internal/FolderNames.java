@@ -1,4 +1,4 @@
-package macs.ofai.learning.io;
+package macs.ofai.learning.io.internal;
 
 import java.io.ByteArrayOutputStream;
 import java.nio.ByteBuffer;

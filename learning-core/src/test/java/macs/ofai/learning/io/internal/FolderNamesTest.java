@@ -1,4 +1,4 @@
-package macs.ofai.learning.io;
+package macs.ofai.learning.io.internal;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -12,6 +12,8 @@ import java.util.Random;
 import java.util.Set;
 
 import org.junit.jupiter.api.Test;
+
+import macs.ofai.learning.io.IoTestData;
 
 /** IDs become safe, reversible folder names. */
 class FolderNamesTest {

@@ -1,10 +1,9 @@
-package macs.ofai.learning.io.applicationSpace;
+package macs.ofai.learning.io.internal;
 
 import java.util.Set;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
-import macs.ofai.learning.io.FolderNames;
 import macs.ofai.learning.io.channelExtractor.ChannelExtractorStorage;
 import macs.ofai.learning.io.eventCharacteriser.EventCharacteriserStorage;
 import macs.ofai.learning.io.partitioner.PartitionerStorage;
