@@ -31,6 +31,16 @@
       <artifactId>jSerialComm</artifactId>
     </dependency>
     <dependency>
+      <groupId>org.slf4j</groupId>
+      <artifactId>slf4j-api</artifactId>
+    </dependency>
+    <!-- The commands' log binding (Kurt2Drive, Kurt2Simulator): info and above to stderr. -->
+    <dependency>
+      <groupId>org.slf4j</groupId>
+      <artifactId>slf4j-simple</artifactId>
+      <scope>runtime</scope>
+    </dependency>
+    <dependency>
       <groupId>org.junit.platform</groupId>
       <artifactId>junit-platform-console-standalone</artifactId>
       <version>${junit.platform.version}</version>
@@ -56,19 +66,19 @@
         <artifactId>exec-maven-plugin</artifactId>
         <executions>
           <execution>
-            <!-- The shim, with Debian's gcc, into the jar's resources (NativeLibrary loads it from there). -->
+            <!-- The shim, with Debian's gcc, into the jar's resources (NativeLibrary loads it from there);
+                 without gcc a warning, and the tests that need the shim skip (src/main/c/build.sh). -->
             <id>build-shim</id>
             <phase>process-classes</phase>
             <goals><goal>exec</goal></goals>
             <configuration>
               <executable>bash</executable>
               <arguments>
-                <argument>-euc</argument>
-                <argument>mkdir -p "$0" &amp;&amp; gcc -std=gnu11 -O2 -fPIC -shared -Wall -Wextra -Werror -I"$1" -I"$2/include" -I"$2/include/linux" -o "$0/libkurt2can.so" "$3" -Wl,-z,noexecstack</argument>
+                <argument>${project.basedir}/src/main/c/build.sh</argument>
+                <argument>shim</argument>
                 <argument>${native.dir}</argument>
                 <argument>${jni.include}</argument>
                 <argument>${java.home}</argument>
-                <argument>${project.basedir}/src/main/c/socketcan.c</argument>
               </arguments>
             </configuration>
           </execution>
@@ -80,10 +90,9 @@
             <configuration>
               <executable>bash</executable>
               <arguments>
-                <argument>-euc</argument>
-                <argument>mkdir -p "$0" &amp;&amp; gcc -std=gnu11 -O2 -Wall -Wextra -Werror -o "$0/canbench" "$1"</argument>
+                <argument>${project.basedir}/src/main/c/build.sh</argument>
+                <argument>bench</argument>
                 <argument>${project.build.directory}/native-test</argument>
-                <argument>${project.basedir}/src/test/c/canbench.c</argument>
               </arguments>
             </configuration>
           </execution>

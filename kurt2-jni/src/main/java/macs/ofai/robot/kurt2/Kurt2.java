@@ -9,10 +9,9 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import java.util.function.Consumer;
-import java.util.logging.Level;
-import java.util.logging.Logger;
-
 import macs.ofai.learning.data.GenericTrajectory;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
 
 /**
  * The Kurt2 base driver over a {@link CanBus}: sends the speed command and decodes the sensor
@@ -33,7 +32,7 @@ import macs.ofai.learning.data.GenericTrajectory;
  * The driver owns the bus it is given and closes it on {@link #close()}. Thread-safe.
  */
 public final class Kurt2 implements AutoCloseable {
-    private static final Logger LOG = Logger.getLogger(Kurt2.class.getName());
+    private static final Logger LOG = LoggerFactory.getLogger(Kurt2.class);
 
     /** How often the command is re-sent. */
     public static final long COMMAND_PERIOD_MS = 10;
@@ -98,7 +97,7 @@ public final class Kurt2 implements AutoCloseable {
         try {
             bus.setReceiveBufferSize(RECEIVE_BUFFER_BYTES);
         } catch (CanException e) {
-            LOG.warning("Kurt2 on " + bus.name() + ": cannot enlarge the receive buffer: " + e.getMessage());
+            LOG.warn("Kurt2 on {}: cannot enlarge the receive buffer: {}", bus.name(), e.getMessage());
         }
         this.command = zero();
         this.lastCommandNanos = System.nanoTime();
@@ -258,7 +257,7 @@ public final class Kurt2 implements AutoCloseable {
                         commandIsZero = true;
                     }
                     state = State.RUNNING;
-                    LOG.info("Kurt2 on " + bus.name() + ": hard stop sent after the fault; re-sending zero speed");
+                    LOG.info("Kurt2 on {}: hard stop sent after the fault; re-sending zero speed", bus.name());
                 } catch (CanException e) {
                     // the bus is still gone: try again next period
                 }
@@ -270,7 +269,7 @@ public final class Kurt2 implements AutoCloseable {
                     command = zero();
                     commandIsZero = true;
                     timeouts++;
-                    LOG.warning("Kurt2 on " + bus.name() + ": no command for " + COMMAND_TIMEOUT_MS + " ms, zero speed");
+                    LOG.warn("Kurt2 on {}: no command for {} ms, zero speed", bus.name(), COMMAND_TIMEOUT_MS);
                 }
                 c = command;
             }
@@ -281,7 +280,8 @@ public final class Kurt2 implements AutoCloseable {
                 fault("command send failed", e);
             }
         } catch (RuntimeException e) {
-            LOG.log(Level.SEVERE, "Kurt2 sender on " + bus.name() + " failed", e);
+            LOG.error("Kurt2 sender on {} failed: {}", bus.name(), e.toString());
+            LOG.debug("stack", e);
         }
     }
 
@@ -295,8 +295,8 @@ public final class Kurt2 implements AutoCloseable {
         }
         lastFault = new Fault(System.currentTimeMillis(), reason, cause);
         if (state != State.FAULT) {
-            LOG.warning("Kurt2 on " + bus.name() + ": " + reason + (cause == null ? "" : ": " + cause.getMessage())
-                    + "; sending the hard stop");
+            LOG.warn("Kurt2 on {}: {}{}; sending the hard stop", bus.name(), reason,
+                    cause == null ? "" : ": " + cause.getMessage());
         }
         state = State.FAULT;
     }
@@ -326,7 +326,7 @@ public final class Kurt2 implements AutoCloseable {
                 s = Kurt2Protocol.decodeSensor(f);
             } catch (Kurt2ProtocolException e) {
                 malformedFrames++;
-                LOG.warning("Kurt2 on " + bus.name() + ": " + e.getMessage());
+                LOG.warn("Kurt2 on {}: {}", bus.name(), e.getMessage());
                 continue;
             }
             if (s != null) {
@@ -393,7 +393,8 @@ public final class Kurt2 implements AutoCloseable {
             try {
                 l.accept(s);
             } catch (RuntimeException e) {
-                LOG.log(Level.WARNING, "Kurt2 sensor listener failed", e);
+                LOG.warn("Kurt2 on {}: a sensor listener failed: {}", bus.name(), e.toString());
+                LOG.debug("stack", e);
             }
         }
     }

@@ -9,8 +9,9 @@ import java.util.Locale;
 import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
-import java.util.logging.Level;
-import java.util.logging.Logger;
+
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
 
 /**
  * A Kurt2 motor/sensor board on a {@link CanBus}: it answers the control frames (RAW, SPEED,
@@ -32,7 +33,7 @@ import java.util.logging.Logger;
  * <p>Run on a CAN interface with {@link #main(String[])}.
  */
 public final class Kurt2Simulator implements AutoCloseable {
-    private static final Logger LOG = Logger.getLogger(Kurt2Simulator.class.getName());
+    private static final Logger LOG = LoggerFactory.getLogger(Kurt2Simulator.class);
 
     /** m/s² each side may accelerate. */
     public static final double ACCELERATION = 2.0;
@@ -106,7 +107,7 @@ public final class Kurt2Simulator implements AutoCloseable {
                     }
                 }
             } catch (Kurt2ProtocolException e) {
-                LOG.warning("Kurt2 simulator: " + e.getMessage());
+                LOG.warn("Kurt2 simulator on {}: {}", bus.name(), e.getMessage());
             } catch (CanException e) {
                 if (!running) {
                     return;
@@ -180,7 +181,8 @@ public final class Kurt2Simulator implements AutoCloseable {
                 }
             }
         } catch (RuntimeException e) {
-            LOG.log(Level.SEVERE, "Kurt2 simulator cycle failed", e);
+            LOG.error("Kurt2 simulator on {}: cycle failed: {}", bus.name(), e.toString());
+            LOG.debug("stack", e);
         }
     }
 

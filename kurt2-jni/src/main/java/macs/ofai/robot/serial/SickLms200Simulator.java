@@ -3,7 +3,9 @@ package macs.ofai.robot.serial;
 import java.nio.charset.StandardCharsets;
 import java.util.Arrays;
 import java.util.function.IntSupplier;
-import java.util.logging.Logger;
+
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
 
 /**
  * An LMS 200 at the other end of a serial port: it frames the host's telegrams (address 0x00),
@@ -18,7 +20,7 @@ import java.util.logging.Logger;
  * every byte is garbled both ways.
  */
 public final class SickLms200Simulator implements AutoCloseable {
-    private static final Logger LOG = Logger.getLogger(SickLms200Simulator.class.getName());
+    private static final Logger LOG = LoggerFactory.getLogger(SickLms200Simulator.class);
     public static final int STREAM_HZ = 25;
     public static final int STATUS_OK = 0x10;
     public static final byte[] VERSION = "LMS200;30106".getBytes(StandardCharsets.US_ASCII);
@@ -107,7 +109,7 @@ public final class SickLms200Simulator implements AutoCloseable {
                 // A truncated request is dropped: the host times out and retries.
             } catch (SerialDeviceException e) {
                 if (running) {
-                    LOG.info("LMS 200 simulator on " + link.name() + ": " + e.getMessage());
+                    LOG.info("LMS 200 simulator on {}: {}", link.name(), e.getMessage());
                 }
                 return;
             }

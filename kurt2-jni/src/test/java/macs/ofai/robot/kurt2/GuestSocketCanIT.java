@@ -3,7 +3,6 @@ package macs.ofai.robot.kurt2;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assertions.fail;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.io.File;
 import java.io.IOException;
@@ -17,43 +16,26 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import java.util.stream.Stream;
 
+import macs.ofai.robot.testing.RequiredTools;
 import org.junit.jupiter.api.Test;
 
 /**
  * Real SocketCAN: boots Debian's own kernel under qemu (ci/guest-run.sh, recipes/socketcan-qemu.md)
  * with vcan0 up and runs the guest-side tests of package {@code macs.ofai.robot.kurt2.guest} there
  * with the JUnit Platform Console Standalone runner; fails when any of them fails or none ran.
- * Needs qemu-system-x86 and busybox-static (and can-utils in the host root the guest shares):
- * skipped with a note when they are missing, a failure when CI=true.
+ * Needs qemu-system-x86 and busybox-static (and can-utils in the host root the guest shares), and the
+ * shim (gcc): skipped with the reason and the packages when they are missing, a failure when CI=true.
  */
 class GuestSocketCanIT {
 
-    private static boolean onPath(String tool) {
-        String path = System.getenv().getOrDefault("PATH", "/usr/bin:/bin");
-        for (String dir : path.split(File.pathSeparator)) {
-            if (Files.isExecutable(Path.of(dir, tool))) {
-                return true;
-            }
-        }
-        return false;
-    }
-
     private static void requireTools() {
-        List<String> missing = new ArrayList<>();
-        for (String[] t : new String[][] {{"qemu-system-x86_64", "qemu-system-x86"}, {"busybox", "busybox-static"},
-                {"candump", "can-utils"}, {"cansend", "can-utils"}, {"xz", "xz-utils"}, {"cpio", "cpio"},
-                {"apt-get", "apt"}, {"dpkg-deb", "dpkg"}, {"strings", "binutils"}}) {
-            if (!onPath(t[0])) {
-                missing.add(t[0] + " (Debian package " + t[1] + ")");
-            }
-        }
-        if (!missing.isEmpty()) {
-            String msg = "the SocketCAN guest test needs " + String.join(", ", missing);
-            if ("true".equals(System.getenv("CI"))) {
-                fail(msg);
-            }
-            assumeTrue(false, msg + "; install them (see kurt2-jni/ci/packages) to run it");
-        }
+        RequiredTools.require("the SocketCAN guest test",
+                new RequiredTools.Tool("qemu-system-x86_64", "qemu-system-x86"), new RequiredTools.Tool("busybox", "busybox-static"),
+                new RequiredTools.Tool("candump", "can-utils"), new RequiredTools.Tool("cansend", "can-utils"),
+                new RequiredTools.Tool("xz", "xz-utils"), new RequiredTools.Tool("cpio", "cpio"),
+                new RequiredTools.Tool("apt-get", "apt"), new RequiredTools.Tool("dpkg-deb", "dpkg"),
+                new RequiredTools.Tool("strings", "binutils"));
+        RequiredTools.requireShim();
     }
 
     private static Path prepareGuest(Path basedir, Path build) throws Exception {

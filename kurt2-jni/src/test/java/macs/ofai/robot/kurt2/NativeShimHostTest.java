@@ -7,6 +7,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
+import macs.ofai.robot.testing.RequiredTools;
+import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 
 /** The shim loads from the jar's resources; where the kernel has no CAN, opening says EAFNOSUPPORT. */
@@ -14,6 +16,11 @@ class NativeShimHostTest {
 
     private static boolean kernelHasCan() {
         return Files.exists(Path.of("/proc/net/can"));
+    }
+
+    @BeforeEach
+    void shimBuilt() {
+        RequiredTools.requireShim();
     }
 
     @Test

@@ -1,13 +1,13 @@
 package macs.ofai.robot.serial;
 
 import static org.junit.jupiter.api.Assertions.fail;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
-import java.io.File;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.TimeUnit;
+
+import macs.ofai.robot.testing.RequiredTools;
 
 /**
  * A pty pair made by socat ({@code socat pty,raw,echo=0,link=A pty,raw,echo=0,link=B}): bytes
@@ -28,16 +28,7 @@ final class PtyPair implements AutoCloseable {
     }
 
     static PtyPair open() throws IOException, InterruptedException {
-        boolean found = false;
-        for (String d : System.getenv().getOrDefault("PATH", "/usr/bin:/bin").split(File.pathSeparator)) {
-            found |= Files.isExecutable(Path.of(d, "socat"));
-        }
-        if (!found) {
-            if ("true".equals(System.getenv("CI"))) {
-                fail("the serial tests need socat (Debian package socat)");
-            }
-            assumeTrue(false, "the serial tests need socat: apt-get install socat");
-        }
+        RequiredTools.require("the serial tests (a pty pair)", new RequiredTools.Tool("socat", "socat"));
         Path dir = Files.createTempDirectory("ptypair");
         Process p = new ProcessBuilder("socat", "pty,raw,echo=0,link=" + dir.resolve("a") + ",mode=600",
                 "pty,raw,echo=0,link=" + dir.resolve("b") + ",mode=600")

@@ -28,11 +28,18 @@ class SickLms200SerialTest {
         sim = new SickLms200Simulator(JSerialCommLink.open(pty.b.toString(), 9600), host::baudRate);
     }
 
+    /** Closes what {@link #open} made; without socat it made nothing (the test was skipped). */
     @AfterEach
     void close() throws Exception {
-        sim.close();
-        lms.close();
-        pty.close();
+        if (sim != null) {
+            sim.close();
+        }
+        if (lms != null) {
+            lms.close();
+        }
+        if (pty != null) {
+            pty.close();
+        }
     }
 
     private static void checkScene(SickScan s) {
