@@ -8,31 +8,31 @@ import java.util.function.IntSupplier;
  * Get Errors. Servos move towards their targets every 10 ms at their speed limit (0.25 µs per
  * 10 ms; 0 = at once); a servo that was off (0) jumps to its first target. A data byte where a
  * command is expected, or a command byte inside a command, sets the serial protocol error bit and
- * the parser resynchronises on the next command byte, as the device does. Baud rate modelled as in
- * {@link SickLms200Simulator}.
+ * the parser resynchronises on the next command byte, as the device does. Port, baud model and
+ * faults: {@link SerialDeviceSimulator}.
  */
-public final class MaestroSimulator implements AutoCloseable {
+public final class MaestroSimulator extends SerialDeviceSimulator {
     public static final int CHANNELS = 6;
 
-    private final SerialLink link;
-    private final Thread thread;
-    private volatile boolean running = true;
     private final int[] target = new int[CHANNELS];
     private final int[] position = new int[CHANNELS];
     private final int[] speed = new int[CHANNELS];
+    private final byte[] cmd = new byte[4];
+    private final byte[] one = new byte[1];
+    private int have;
+    private int need;
+    private long nextStep = System.nanoTime();
     private int errors;
-    private volatile boolean truncateNextReply;
 
+    /** A Maestro on {@code port} at {@code baud}; {@code hostRate} as in {@link SerialDeviceSimulator}. */
     public MaestroSimulator(SerialLink port, int baud, IntSupplier hostRate) {
-        this.link = new GarbledLink(port, new BaudLineModel(hostRate, baud));
-        this.thread = new Thread(this::run, "maestro-sim-" + port.name());
-        this.thread.setDaemon(true);
-        this.thread.start();
+        super(port, hostRate, baud, "maestro-sim");
+        start();
     }
 
     /** The next reply loses its last byte. */
     public void truncateNextReply() {
-        truncateNextReply = true;
+        faultNextReply(b -> java.util.Arrays.copyOf(b, b.length - 1));
     }
 
     /** The position of {@code channel} in quarter-µs. */
@@ -63,69 +63,49 @@ public final class MaestroSimulator implements AutoCloseable {
         return false;
     }
 
-    private void reply(byte[] b) throws SerialDeviceException {
-        if (truncateNextReply) {
-            truncateNextReply = false;
-            b = java.util.Arrays.copyOf(b, b.length - 1);
+    /** One byte of the host (or a 5 ms timeout), and the servos' 10 ms clock. */
+    @Override
+    protected void serve() throws SerialDeviceException {
+        if (System.nanoTime() >= nextStep) {
+            step();
+            nextStep += 10_000_000L;
         }
-        link.write(b);
-    }
-
-    private void run() {
-        byte[] cmd = new byte[4];
-        int have = 0;
-        int need = 0;
-        long nextStep = System.nanoTime();
-        byte[] one = new byte[1];
-        while (running) {
-            try {
-                if (System.nanoTime() >= nextStep) {
-                    step();
-                    nextStep += 10_000_000L;
-                }
-                int n = link.read(one, 0, 1, 5);
-                if (n == 0) {
-                    continue;
-                }
-                int b = one[0] & 0xFF;
-                if (b >= 0x80) {
-                    if (have > 0) {
-                        synchronized (this) {
-                            errors |= MaestroServoController.ERROR_SERIAL_PROTOCOL;
-                        }
-                    }
-                    need = switch (b) {
-                        case MaestroServoController.SET_TARGET, MaestroServoController.SET_SPEED,
-                                MaestroServoController.SET_ACCELERATION -> 4;
-                        case MaestroServoController.GET_POSITION -> 2;
-                        case MaestroServoController.GET_MOVING_STATE, MaestroServoController.GET_ERRORS -> 1;
-                        default -> 0;
-                    };
-                    if (need == 0) {
-                        synchronized (this) {
-                            errors |= MaestroServoController.ERROR_SERIAL_PROTOCOL;
-                        }
-                        have = 0;
-                        continue;
-                    }
-                    cmd[0] = (byte) b;
-                    have = 1;
-                } else if (have == 0) {
-                    synchronized (this) {
-                        errors |= MaestroServoController.ERROR_SERIAL_PROTOCOL;
-                    }
-                    continue;
-                } else {
-                    cmd[have++] = (byte) b;
-                }
-                if (have == need) {
-                    have = 0;
-                    execute(cmd);
-                }
-            } catch (SerialDeviceException e) {
+        if (link.read(one, 0, 1, 5) == 0) {
+            return;
+        }
+        int b = one[0] & 0xFF;
+        if (b >= 0x80) {
+            if (have > 0) {
+                protocolError();
+            }
+            need = switch (b) {
+                case MaestroServoController.SET_TARGET, MaestroServoController.SET_SPEED,
+                        MaestroServoController.SET_ACCELERATION -> 4;
+                case MaestroServoController.GET_POSITION -> 2;
+                case MaestroServoController.GET_MOVING_STATE, MaestroServoController.GET_ERRORS -> 1;
+                default -> 0;
+            };
+            if (need == 0) {
+                protocolError();
+                have = 0;
                 return;
             }
+            cmd[0] = (byte) b;
+            have = 1;
+        } else if (have == 0) {
+            protocolError();
+            return;
+        } else {
+            cmd[have++] = (byte) b;
         }
+        if (have == need) {
+            have = 0;
+            execute(cmd);
+        }
+    }
+
+    private synchronized void protocolError() {
+        errors |= MaestroServoController.ERROR_SERIAL_PROTOCOL;
     }
 
     private void execute(byte[] c) throws SerialDeviceException {
@@ -166,16 +146,5 @@ public final class MaestroSimulator implements AutoCloseable {
             default -> {
             }
         }
-    }
-
-    @Override
-    public void close() {
-        running = false;
-        try {
-            thread.join(1000);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
-        link.close();
     }
 }

@@ -50,7 +50,7 @@ public final class PanTiltUnit implements AutoCloseable {
                 throw new SerialDeviceException("pan-tilt unit on " + maestro.link().name() + ": still moving after "
                         + timeoutMillis + " ms");
             }
-            SickLms200.sleep(10);
+            SerialIo.sleep(10);
         }
     }
 

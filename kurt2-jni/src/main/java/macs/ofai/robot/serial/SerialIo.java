@@ -1,6 +1,6 @@
 package macs.ofai.robot.serial;
 
-/** Reading exact replies with deadlines, shared by the servo drivers. */
+/** Reading exact replies with deadlines, and pauses, shared by the serial drivers and simulators. */
 final class SerialIo {
     private SerialIo() {
     }
@@ -30,5 +30,14 @@ final class SerialIo {
                     what, link.name(), got, n, timeoutMillis));
         }
         return b;
+    }
+
+    /** Sleeps {@code ms}; an interrupt ends the sleep early and stays set. */
+    static void sleep(long ms) {
+        try {
+            Thread.sleep(ms);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
     }
 }

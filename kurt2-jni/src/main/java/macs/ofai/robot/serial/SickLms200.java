@@ -134,7 +134,7 @@ public final class SickLms200 implements AutoCloseable {
                     "LMS 200 on %s: baud switch to %d refused (reply %s)", link.name(), baud, r));
         }
         link.setBaudRate(baud);
-        sleep(250);
+        SerialIo.sleep(250);
         link.discardInput();
         reader.reset();
     }
@@ -294,14 +294,6 @@ public final class SickLms200 implements AutoCloseable {
         System.arraycopy(a, 0, c, 0, a.length);
         System.arraycopy(b, 0, c, a.length, b.length);
         return c;
-    }
-
-    static void sleep(long ms) {
-        try {
-            Thread.sleep(ms);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
     }
 
     @Override

@@ -17,24 +17,18 @@ import org.slf4j.LoggerFactory;
  *
  * <p>Faults for tests: {@link #corruptNextCrc()}, {@link #truncateNext(int)}, {@link #nackNext()}.
  * The baud rate is modelled with the host's rate, when given (a pty has none): while they differ
- * every byte is garbled both ways.
+ * every byte is garbled both ways ({@link SerialDeviceSimulator}).
  */
-public final class SickLms200Simulator implements AutoCloseable {
+public final class SickLms200Simulator extends SerialDeviceSimulator {
     private static final Logger LOG = LoggerFactory.getLogger(SickLms200Simulator.class);
     public static final int STREAM_HZ = 25;
     public static final int STATUS_OK = 0x10;
     public static final byte[] VERSION = "LMS200;30106".getBytes(StandardCharsets.US_ASCII);
 
-    private final SerialLink link;
-    private final BaudLineModel line;
     private final SickTelegramReader reader;
-    private final Thread thread;
-    private volatile boolean running = true;
     private volatile int mode = SickLms200.MODE_ON_REQUEST;
     private volatile int angularRange = 180;
     private volatile int resolution = 100;
-    private volatile boolean corruptNext;
-    private volatile int truncateNext = -1;
     private volatile boolean nackNext;
     private long scans;
     private long lastStream;
@@ -46,37 +40,27 @@ public final class SickLms200Simulator implements AutoCloseable {
      * @param hostRate the host side's UART rate, for the baud model; null to take the line as always matched
      */
     public SickLms200Simulator(SerialLink port, IntSupplier hostRate) {
-        this.line = new BaudLineModel(hostRate, 9600);
-        this.link = new GarbledLink(port, line);
+        super(port, hostRate, 9600, "sick-lms200-sim");
         this.reader = new SickTelegramReader(link, SickTelegram.TO_SCANNER);
-        this.thread = new Thread(this::run, "sick-lms200-sim-" + port.name());
-        this.thread.setDaemon(true);
-        this.thread.start();
+        start();
     }
 
     /** The next telegram sent carries a wrong CRC. */
     public void corruptNextCrc() {
-        corruptNext = true;
+        faultNextReply(b -> {
+            b[b.length - 1] ^= 0x5A;
+            return b;
+        });
     }
 
     /** The next telegram sent stops after {@code bytes} bytes (the rest is never sent). */
     public void truncateNext(int bytes) {
-        truncateNext = bytes;
+        faultNextReply(b -> Arrays.copyOf(b, Math.min(bytes, b.length)));
     }
 
     /** The next request is answered NACK, whatever its CRC. */
     public void nackNext() {
         nackNext = true;
-    }
-
-    /** The scanner's current rate. */
-    public int baudRate() {
-        return line.deviceRate();
-    }
-
-    /** Sets the scanner's rate (as if it had been switched before). */
-    public void setBaudRate(int baud) {
-        line.setDeviceRate(baud);
     }
 
     public int mode() {
@@ -87,33 +71,29 @@ public final class SickLms200Simulator implements AutoCloseable {
         return requests;
     }
 
-    private void run() {
-        while (running) {
-            try {
-                SickTelegramReader.Item item = reader.next(mode == SickLms200.MODE_STREAM_ALL ? 5 : 50, false);
-                if (item instanceof SickTelegramReader.Telegram(SickTelegram t)) {
-                    handle(t);
-                }
-                if (mode == SickLms200.MODE_STREAM_ALL && System.nanoTime() - lastStream > 1_000_000_000L / STREAM_HZ) {
-                    lastStream = System.nanoTime();
-                    send(scanTelegram());
-                }
-            } catch (SickException e) {
-                if (e.kind() == SickException.Kind.CRC) {
-                    try {
-                        link.write(new byte[] {SickTelegram.NACK});
-                    } catch (SerialDeviceException ignored) {
-                        return;
-                    }
-                }
-                // A truncated request is dropped: the host times out and retries.
-            } catch (SerialDeviceException e) {
-                if (running) {
-                    LOG.info("LMS 200 simulator on {}: {}", link.name(), e.getMessage());
-                }
-                return;
+    /** One telegram of the host (or a short timeout), and the stream in mode 0x24. */
+    @Override
+    protected void serve() throws SerialDeviceException {
+        try {
+            SickTelegramReader.Item item = reader.next(mode == SickLms200.MODE_STREAM_ALL ? 5 : 50, false);
+            if (item instanceof SickTelegramReader.Telegram(SickTelegram t)) {
+                handle(t);
             }
+            if (mode == SickLms200.MODE_STREAM_ALL && System.nanoTime() - lastStream > 1_000_000_000L / STREAM_HZ) {
+                lastStream = System.nanoTime();
+                send(scanTelegram());
+            }
+        } catch (SickException e) {
+            if (e.kind() == SickException.Kind.CRC) {
+                link.write(new byte[] {SickTelegram.NACK});
+            }
+            // A truncated request is dropped: the host times out and retries.
         }
+    }
+
+    @Override
+    protected void portLost(SerialDeviceException e) {
+        LOG.info("LMS 200 simulator on {}: {}", link.name(), e.getMessage());
     }
 
     private void handle(SickTelegram t) throws SerialDeviceException {
@@ -154,8 +134,8 @@ public final class SickLms200Simulator implements AutoCloseable {
                 ack();
                 send(reply(0xA0, new byte[] {(byte) (ok ? 0 : 1)}));
                 if (ok && newRate != 0) {
-                    sleepQuietly(20); // the reply leaves at the old rate
-                    line.setDeviceRate(newRate);
+                    SerialIo.sleep(20); // the reply leaves at the old rate
+                    setBaudRate(newRate);
                 }
             }
             case SickLms200.CMD_MEASURED_VALUES -> {
@@ -224,35 +204,6 @@ public final class SickLms200Simulator implements AutoCloseable {
     }
 
     private void send(SickTelegram t) throws SerialDeviceException {
-        byte[] b = t.encode();
-        if (corruptNext) {
-            corruptNext = false;
-            b[b.length - 1] ^= 0x5A;
-        }
-        int cut = truncateNext;
-        if (cut >= 0) {
-            truncateNext = -1;
-            b = Arrays.copyOf(b, Math.min(cut, b.length));
-        }
-        link.write(b);
-    }
-
-    private static void sleepQuietly(long ms) {
-        try {
-            Thread.sleep(ms);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
-    }
-
-    @Override
-    public void close() {
-        running = false;
-        try {
-            thread.join(1000);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
-        link.close();
+        reply(t.encode());
     }
 }

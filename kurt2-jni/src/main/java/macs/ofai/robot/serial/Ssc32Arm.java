@@ -97,7 +97,7 @@ public final class Ssc32Arm implements AutoCloseable {
             if (System.nanoTime() > deadline) {
                 throw new SerialDeviceException("SSC-32 on " + link.name() + ": the move still runs after " + timeoutMillis + " ms");
             }
-            SickLms200.sleep(20);
+            SerialIo.sleep(20);
         }
     }
 

@@ -9,35 +9,37 @@ import java.util.function.IntSupplier;
  * A Lynxmotion SSC-32 at the other end of a serial port: group moves with P, S and T (every servo
  * of a group arrives at the same time: the slowest of T and the S limits, linear in time),
  * {@code Q} ({@code .} done, {@code +} moving), {@code QP} and {@code VER}. Lines it cannot parse
- * are ignored, as the controller does. Servos start at 1500 µs. Baud rate modelled as in
- * {@link SickLms200Simulator}.
+ * are ignored, as the controller does. Servos start at 1500 µs. Port, baud model and faults:
+ * {@link SerialDeviceSimulator}.
  */
-public final class Ssc32Simulator implements AutoCloseable {
+public final class Ssc32Simulator extends SerialDeviceSimulator {
     public static final String VERSION = "SSC32-V2.50USB";
     private static final int CHANNELS = 32;
 
-    private final SerialLink link;
-    private final Thread thread;
-    private volatile boolean running = true;
     private final double[] from = new double[CHANNELS];
     private final double[] to = new double[CHANNELS];
     private long moveStart;
     private long moveNanos;
-    private volatile boolean garbleNextReply;
     private long ignoredLines;
+    private final StringBuilder line = new StringBuilder();
+    private final byte[] one = new byte[1];
 
+    /** An SSC-32 on {@code port} at {@code baud}; {@code hostRate} as in {@link SerialDeviceSimulator}. */
     public Ssc32Simulator(SerialLink port, int baud, IntSupplier hostRate) {
-        this.link = new GarbledLink(port, new BaudLineModel(hostRate, baud));
+        super(port, hostRate, baud, "ssc32-sim");
         java.util.Arrays.fill(from, 1500);
         java.util.Arrays.fill(to, 1500);
-        this.thread = new Thread(this::run, "ssc32-sim-" + port.name());
-        this.thread.setDaemon(true);
-        this.thread.start();
+        start();
     }
 
-    /** The next reply byte is replaced by '?'. */
+    /** The first byte of the next reply is replaced by '?'. */
     public void garbleNextReply() {
-        garbleNextReply = true;
+        faultNextReply(b -> {
+            if (b.length > 0) {
+                b[0] = '?';
+            }
+            return b;
+        });
     }
 
     /** The pulse width of {@code channel} now, µs. */
@@ -54,34 +56,19 @@ public final class Ssc32Simulator implements AutoCloseable {
         return moveNanos > 0 && System.nanoTime() - moveStart < moveNanos;
     }
 
-    private void run() {
-        StringBuilder line = new StringBuilder();
-        byte[] one = new byte[1];
-        while (running) {
-            try {
-                if (link.read(one, 0, 1, 20) == 0) {
-                    continue;
-                }
-                char c = (char) (one[0] & 0xFF);
-                if (c == '\r') {
-                    execute(line.toString().trim());
-                    line.setLength(0);
-                } else if (line.length() < 1024) {
-                    line.append(c);
-                }
-            } catch (SerialDeviceException e) {
-                return;
-            }
+    /** One byte of the host (or a 20 ms timeout); a carriage return ends the line, which is executed. */
+    @Override
+    protected void serve() throws SerialDeviceException {
+        if (link.read(one, 0, 1, 20) == 0) {
+            return;
         }
-    }
-
-    private void reply(byte[] b) throws SerialDeviceException {
-        if (garbleNextReply && b.length > 0) {
-            garbleNextReply = false;
-            b = b.clone();
-            b[0] = '?';
+        char c = (char) (one[0] & 0xFF);
+        if (c == '\r') {
+            execute(line.toString().trim());
+            line.setLength(0);
+        } else if (line.length() < 1024) {
+            line.append(c);
         }
-        link.write(b);
     }
 
     private void execute(String cmd) throws SerialDeviceException {
@@ -177,16 +164,5 @@ public final class Ssc32Simulator implements AutoCloseable {
             moveStart = System.nanoTime();
             moveNanos = (long) (seconds * 1e9);
         }
-    }
-
-    @Override
-    public void close() {
-        running = false;
-        try {
-            thread.join(1000);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
-        link.close();
     }
 }
