@@ -1,7 +1,6 @@
 package macs.ofai.robot.kurt2;
 
 import java.util.HashMap;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.CopyOnWriteArrayList;
@@ -30,6 +29,13 @@ import org.slf4j.LoggerFactory;
  * {@value #CLOSE_DEADLINE_MS} ms).</li>
  * </ul>
  * The driver owns the bus it is given and closes it on {@link #close()}. Thread-safe.
+ *
+ * <p>Two ways to run: {@link #Kurt2(CanBus, Kurt2Geometry)} starts a sender thread (every
+ * {@value #COMMAND_PERIOD_MS} ms) and a receiver thread on the machine's clock, as on the robot;
+ * {@link #stepped} starts none, and a lockstep loop ({@link Kurt2Lockstep}) calls
+ * {@link #receiveFrames} and {@link #sendPeriod} as its {@link SimulatedClock} advances. The rules
+ * above are the same in both, read off the driver's {@link Kurt2Clock}: a simulated base runs faster
+ * than real time with the driver's timing unchanged.
  */
 public final class Kurt2 implements AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(Kurt2.class);
@@ -61,11 +67,17 @@ public final class Kurt2 implements AutoCloseable {
 
     private final CanBus bus;
     private final Kurt2Geometry geometry;
+    private final Kurt2Clock clock;
+    /** Null when stepped. */
     private final ScheduledExecutorService sender;
+    /** Null when stepped. */
     private final Thread receiver;
     private final Odometry odometry;
-    private final Map<String, GenericTrajectory<Double>> trajectories = new LinkedHashMap<>();
+    private final Kurt2Recording recording = new Kurt2Recording();
     private final Map<Class<?>, Kurt2Sensor> latest = new HashMap<>();
+    private final int[] adc = new int[16];
+    private long encoderLeft;
+    private long encoderRight;
     private final List<Consumer<Kurt2Sensor>> listeners = new CopyOnWriteArrayList<>();
 
     private final Object commandLock = new Object();
@@ -78,19 +90,36 @@ public final class Kurt2 implements AutoCloseable {
     private volatile long framesReceived;
     private volatile long malformedFrames;
     private volatile long commandsSent;
+    private final java.util.concurrent.atomic.AtomicLong framesSent = new java.util.concurrent.atomic.AtomicLong();
     private volatile long timeouts;
-    private volatile boolean recording = true;
 
     /**
-     * Starts the driver on {@code bus}: a sender thread (every 10 ms) and a receiver thread.
-     * Sets the bus's filters to the base's frames (IDs 0x004–0x01E).
+     * Starts the driver on {@code bus}: a sender thread (every 10 ms) and a receiver thread, on the
+     * machine's clock. Sets the bus's filters to the base's frames (IDs 0x004–0x01E).
      *
      * @throws CanException when the filters cannot be set
      */
     public Kurt2(CanBus bus, Kurt2Geometry geometry) throws CanException {
+        this(bus, geometry, Kurt2Clock.SYSTEM, true);
+    }
+
+    /**
+     * The driver on {@code bus} without threads of its own, on {@code clock}: the caller receives
+     * with {@link #receiveFrames} and calls {@link #sendPeriod} every {@value #COMMAND_PERIOD_MS} ms
+     * of that clock.
+     *
+     * @throws CanException when the filters cannot be set
+     */
+    public static Kurt2 stepped(CanBus bus, Kurt2Geometry geometry, Kurt2Clock clock) throws CanException {
+        return new Kurt2(bus, geometry, clock, false);
+    }
+
+    private Kurt2(CanBus bus, Kurt2Geometry geometry, Kurt2Clock clock, boolean threads) throws CanException {
         this.bus = bus;
         this.geometry = geometry;
+        this.clock = clock;
         this.odometry = new Odometry(geometry);
+        java.util.Arrays.fill(adc, -1);
         // 0x000-0x01F covers every base-to-host frame; the control frames of other hosts are not ours.
         bus.setFilters(List.of(CanFilter.standardMasked(0x000, 0x7E0)));
         // Room for a pause of the JVM: the base sends about 1100 frames a second.
@@ -100,8 +129,13 @@ public final class Kurt2 implements AutoCloseable {
             LOG.warn("Kurt2 on {}: cannot enlarge the receive buffer: {}", bus.name(), e.getMessage());
         }
         this.command = zero();
-        this.lastCommandNanos = System.nanoTime();
-        this.lastFrameNanos = System.nanoTime();
+        this.lastCommandNanos = clock.nanoTime();
+        this.lastFrameNanos = clock.nanoTime();
+        if (!threads) {
+            this.sender = null;
+            this.receiver = null;
+            return;
+        }
         this.sender = Executors.newSingleThreadScheduledExecutor(r -> {
             Thread t = new Thread(r, "kurt2-sender-" + bus.name());
             t.setDaemon(true);
@@ -193,7 +227,7 @@ public final class Kurt2 implements AutoCloseable {
         synchronized (commandLock) {
             command = c;
             commandIsZero = isZero;
-            lastCommandNanos = System.nanoTime();
+            lastCommandNanos = clock.nanoTime();
         }
     }
 
@@ -206,6 +240,7 @@ public final class Kurt2 implements AutoCloseable {
         checkOpen();
         try {
             bus.send(c.encode());
+            framesSent.incrementAndGet();
         } catch (CanException e) {
             fault("send of " + c + " failed", e);
             throw e;
@@ -238,12 +273,29 @@ public final class Kurt2 implements AutoCloseable {
         }
     }
 
+    /**
+     * Stepped mode: the work of one command period now (the command timeout, the fault's hard
+     * stop, the command sent).
+     *
+     * @throws IllegalStateException when the driver runs its own threads
+     */
+    public void sendPeriod() {
+        requireStepped("sendPeriod");
+        tick();
+    }
+
+    private void requireStepped(String what) {
+        if (sender != null) {
+            throw new IllegalStateException(what + ": the driver on " + bus.name() + " runs its own threads");
+        }
+    }
+
     private void tick() {
         try {
             if (state == State.CLOSED) {
                 return;
             }
-            long now = System.nanoTime();
+            long now = clock.nanoTime();
             if (now - lastFrameNanos > TimeUnit.MILLISECONDS.toNanos(BASE_SILENT_MS) && state == State.RUNNING) {
                 fault("no frame from the base for " + BASE_SILENT_MS + " ms (is it switched on?)", null);
                 lastFrameNanos = now; // one fault per silent period
@@ -252,6 +304,7 @@ public final class Kurt2 implements AutoCloseable {
                 try {
                     bus.send(Kurt2Command.Raw.hardStop().encode());
                     commandsSent++;
+                    framesSent.incrementAndGet();
                     synchronized (commandLock) {
                         command = zero();
                         commandIsZero = true;
@@ -276,6 +329,7 @@ public final class Kurt2 implements AutoCloseable {
             try {
                 bus.send(c.encode());
                 commandsSent++;
+                framesSent.incrementAndGet();
             } catch (CanException e) {
                 fault("command send failed", e);
             }
@@ -293,7 +347,7 @@ public final class Kurt2 implements AutoCloseable {
             command = zero();
             commandIsZero = true;
         }
-        lastFault = new Fault(System.currentTimeMillis(), reason, cause);
+        lastFault = new Fault(clock.millis(), reason, cause);
         if (state != State.FAULT) {
             LOG.warn("Kurt2 on {}: {}{}; sending the hard stop", bus.name(), reason,
                     cause == null ? "" : ": " + cause.getMessage());
@@ -316,22 +370,52 @@ public final class Kurt2 implements AutoCloseable {
                 sleepQuietly(COMMAND_PERIOD_MS);
                 continue;
             }
-            if (f == null) {
-                continue;
+            if (f != null) {
+                received(f);
             }
-            lastFrameNanos = System.nanoTime();
-            framesReceived++;
-            Kurt2Sensor s;
+        }
+    }
+
+    /**
+     * Stepped mode: receives frames until {@code expected} have come or none came for
+     * {@code timeoutMillis} (0: only what is waiting), decoding and integrating each.
+     *
+     * @return how many frames were received
+     * @throws IllegalStateException when the driver runs its own threads
+     */
+    public int receiveFrames(int expected, int timeoutMillis) {
+        requireStepped("receiveFrames");
+        int n = 0;
+        while (n < expected && state != State.CLOSED) {
+            CanFrame f;
             try {
-                s = Kurt2Protocol.decodeSensor(f);
-            } catch (Kurt2ProtocolException e) {
-                malformedFrames++;
-                LOG.warn("Kurt2 on {}: {}", bus.name(), e.getMessage());
-                continue;
+                f = bus.receive(timeoutMillis);
+            } catch (CanException e) {
+                fault("receive failed", e);
+                return n;
             }
-            if (s != null) {
-                accept(s, System.currentTimeMillis());
+            if (f == null) {
+                return n;
             }
+            received(f);
+            n++;
+        }
+        return n;
+    }
+
+    private void received(CanFrame f) {
+        lastFrameNanos = clock.nanoTime();
+        framesReceived++;
+        Kurt2Sensor s;
+        try {
+            s = Kurt2Protocol.decodeSensor(f);
+        } catch (Kurt2ProtocolException e) {
+            malformedFrames++;
+            LOG.warn("Kurt2 on {}: {}", bus.name(), e.getMessage());
+            return;
+        }
+        if (s != null) {
+            accept(s, clock.millis());
         }
     }
 
@@ -343,51 +427,25 @@ public final class Kurt2 implements AutoCloseable {
         }
     }
 
-    /** Integrates and records one decoded reading stamped {@code t} (ms). */
+    /** Integrates and records one decoded reading stamped {@code t} (ms), then tells the listeners. */
     private void accept(Kurt2Sensor s, long t) {
         synchronized (this) {
             latest.put(s.getClass(), s);
             switch (s) {
                 case Kurt2Sensor.Encoder e -> {
                     odometry.update(e.left(), e.right());
-                    record(Kurt2Channels.ENCODER_LEFT, t, e.left());
-                    record(Kurt2Channels.ENCODER_RIGHT, t, e.right());
-                    record(Kurt2Channels.ODOMETRY_X, t, odometry.x());
-                    record(Kurt2Channels.ODOMETRY_Y, t, odometry.y());
-                    record(Kurt2Channels.ODOMETRY_THETA, t, odometry.theta());
+                    encoderLeft += e.left();
+                    encoderRight += e.right();
                 }
                 case Kurt2Sensor.Adc a -> {
                     for (int i = 0; i < 4; i++) {
-                        int ch = a.bank() * 4 + i;
-                        record(Kurt2Channels.adc(ch), t, a.value(i));
-                        recordNamedAdc(ch, a.value(i), t);
+                        adc[a.bank() * 4 + i] = a.value(i);
                     }
                 }
-                case Kurt2Sensor.Bumpers b -> {
-                    record(Kurt2Channels.BUMPERS, t, b.bumpers());
-                    record(Kurt2Channels.REMOTE_CONTROL, t, b.remoteControl());
+                default -> {
                 }
-                case Kurt2Sensor.DeadReckoning d -> {
-                    record(Kurt2Channels.DEADRECK_X, t, d.x());
-                    record(Kurt2Channels.DEADRECK_Y, t, d.y());
-                    record(Kurt2Channels.DEADRECK_ORIENTATION, t, d.orientation());
-                }
-                case Kurt2Sensor.AccumulatedEncoders a -> {
-                    record(Kurt2Channels.ACCUMULATED_LEFT, t, a.left());
-                    record(Kurt2Channels.ACCUMULATED_RIGHT, t, a.right());
-                }
-                case Kurt2Sensor.Tilt tl -> {
-                    record(Kurt2Channels.TILT_ROLL, t, tl.roll());
-                    record(Kurt2Channels.TILT_PITCH, t, tl.pitch());
-                    record(Kurt2Channels.COMPASS, t, tl.compass());
-                }
-                case Kurt2Sensor.Gyro g -> {
-                    record(g.board() == 1 ? Kurt2Channels.GYRO_ANGLE : Kurt2Channels.GYRO2_ANGLE, t, g.angleDegrees());
-                    record(g.board() == 1 ? Kurt2Channels.GYRO_SIGMA : Kurt2Channels.GYRO2_SIGMA, t, g.sigmaDegrees());
-                }
-                case Kurt2Sensor.RotationUnit r -> record(Kurt2Channels.ROTATION_UNIT, t, r.angle());
-                case Kurt2Sensor.Info i -> record(Kurt2Channels.LOOP_COUNT, t, i.loopCount());
             }
+            recording.record(s, t, odometry);
         }
         for (Consumer<Kurt2Sensor> l : listeners) {
             try {
@@ -399,46 +457,6 @@ public final class Kurt2 implements AutoCloseable {
         }
     }
 
-    private void recordNamedAdc(int ch, int raw, long t) {
-        for (int k = 0; k < Kurt2Channels.INFRARED_CHANNELS.length; k++) {
-            if (Kurt2Channels.INFRARED_CHANNELS[k] == ch) {
-                String pos = Kurt2Channels.INFRARED_POSITIONS.get(k);
-                record(Kurt2Channels.infraredRaw(pos), t, raw);
-                double cm = Kurt2Protocol.infraredCm(raw);
-                if (!Double.isNaN(cm)) {
-                    record(Kurt2Channels.infrared(pos), t, cm);
-                }
-                return;
-            }
-        }
-        switch (ch) {
-            case Kurt2Channels.ULTRASOUND_CHANNEL -> {
-                record(Kurt2Channels.ULTRASOUND_FRONT_RAW, t, raw);
-                double cm = Kurt2Protocol.ultrasoundCm(raw);
-                if (!Double.isNaN(cm)) {
-                    record(Kurt2Channels.ULTRASOUND_FRONT, t, cm);
-                }
-            }
-            case 10 -> record(Kurt2Channels.TILT1_RAW, t, raw);
-            case 11 -> record(Kurt2Channels.TILT2_RAW, t, raw);
-            case 12 -> record(Kurt2Channels.CURRENT_LEFT, t, raw);
-            case 13 -> record(Kurt2Channels.CURRENT_RIGHT, t, raw);
-            case 15 -> record(Kurt2Channels.TEMPERATURE, t, raw);
-            default -> {
-            }
-        }
-    }
-
-    /** Appends to a channel; a second sample in the same millisecond is stamped one ms later. */
-    private void record(String id, long t, double value) {
-        if (!recording) {
-            return;
-        }
-        GenericTrajectory<Double> g = trajectories.computeIfAbsent(id, k -> new GenericTrajectory<>(k, Double.class, 256));
-        long stamp = g.isEmpty() ? t : Math.max(t, g.getAbsoluteEnd() + 1);
-        g.addDouble(stamp, value);
-    }
-
     // ------------------------------------------------------------------ state
 
     /**
@@ -446,14 +464,27 @@ public final class Kurt2 implements AutoCloseable {
      * driver starts new ones. The returned trajectories are no longer touched by the driver.
      */
     public synchronized Map<String, GenericTrajectory<Double>> drainTrajectories() {
-        Map<String, GenericTrajectory<Double>> out = new LinkedHashMap<>(trajectories);
-        trajectories.clear();
-        return out;
+        return recording.drain();
     }
 
     /** Whether sensor readings are recorded into trajectories (default on). */
-    public void setRecording(boolean on) {
-        recording = on;
+    public synchronized void setRecording(boolean on) {
+        recording.setOn(on);
+    }
+
+    /** The latest raw value of an ADC channel, or -1 when its frame has not come yet. */
+    public synchronized int adc(AdcChannel channel) {
+        return adc[channel.number()];
+    }
+
+    /** The sums of the encoder tick deltas received so far, left and right. */
+    public synchronized long[] encoderTicks() {
+        return new long[] {encoderLeft, encoderRight};
+    }
+
+    /** The driver's clock (the machine's, or the simulated one it was started with). */
+    public Kurt2Clock clock() {
+        return clock;
     }
 
     /** The latest reading of the given kind, or null when none came yet. */
@@ -506,6 +537,11 @@ public final class Kurt2 implements AutoCloseable {
         return commandsSent;
     }
 
+    /** Every frame the driver sent successfully: the periodic commands and those of {@link #send}. */
+    public long framesSent() {
+        return framesSent.get();
+    }
+
     /** How often the 0.6 s command timeout dropped the speed to zero. */
     public long commandTimeouts() {
         return timeouts;
@@ -523,11 +559,13 @@ public final class Kurt2 implements AutoCloseable {
             return;
         }
         state = State.CLOSED;
-        sender.shutdown();
-        try {
-            sender.awaitTermination(1, TimeUnit.SECONDS);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
+        if (sender != null) {
+            sender.shutdown();
+            try {
+                sender.awaitTermination(1, TimeUnit.SECONDS);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
         }
         CanException last = null;
         long deadline = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(CLOSE_DEADLINE_MS);
@@ -541,10 +579,12 @@ public final class Kurt2 implements AutoCloseable {
                 sleepQuietly(COMMAND_PERIOD_MS);
             }
         }
-        try {
-            receiver.join(500);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
+        if (receiver != null) {
+            try {
+                receiver.join(500);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
         }
         bus.close();
         if (!sent) {

@@ -39,12 +39,8 @@ public final class Kurt2Channels {
     public static final String TILT2_RAW = "Kurt2 tilt2 raw";                 // ADC ch11
     public static final String LOOP_COUNT = "Kurt2 loop count";
 
-    /** The infrared sensors in ADC channel order, by position. */
-    public static final List<String> INFRARED_POSITIONS = List.of(
-            "back", "right back", "right", "right front", "left front", "left", "left back");
-    /** The ADC channel of each entry of {@link #INFRARED_POSITIONS}. */
-    static final int[] INFRARED_CHANNELS = {0, 1, 2, 4, 6, 7, 9};
-    static final int ULTRASOUND_CHANNEL = 5;
+    /** The infrared sensors in ADC channel order, by position ({@link AdcChannel#infrared()}). */
+    public static final List<String> INFRARED_POSITIONS = AdcChannel.infrared().stream().map(AdcChannel::label).toList();
 
     /** "IR sensor &lt;position&gt;" in cm, e.g. "IR sensor left front". */
     public static String infrared(String position) {

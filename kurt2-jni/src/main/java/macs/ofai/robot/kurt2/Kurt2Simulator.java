@@ -3,6 +3,7 @@ package macs.ofai.robot.kurt2;
 import java.io.BufferedReader;
 import java.io.InputStreamReader;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
@@ -10,67 +11,68 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 
+import macs.ofai.robot.kurt2.world.Kurt2Body;
+import macs.ofai.robot.kurt2.world.Kurt2Physics;
+import macs.ofai.robot.kurt2.world.World;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
 /**
- * A Kurt2 motor/sensor board on a {@link CanBus}: it answers the control frames (RAW, SPEED,
- * SPEED_CM, reset, gyro commands, SETROTUNIT) and, every 10 ms, moves a kinematic model of the base
- * and sends what the board sends: ENCODER tick deltas of that model, the four ADC frames (infrared
- * and ultrasound distances to the walls of a square room, motor currents, temperature), BUMPERC,
- * DEADRECK, the accumulated encoders (GETSPEED), TILT_COMP, GYRO_MC1 and GETROTUNIT; INFO_1 once a
- * second.
+ * A Kurt2 motor/sensor board on a {@link CanBus}, driving a model of the base in a {@link World}:
+ * it answers the control frames (RAW, SPEED, SPEED_CM, reset, gyro commands, SETROTUNIT) and, every
+ * 10 ms, moves the model ({@link Kurt2Physics}: walls, obstacles and heavy boxes stop it, light boxes
+ * are pushed) and sends what the board sends: ENCODER tick deltas of the model, the four ADC frames
+ * (infrared and ultrasound from ray casts from the sensors' places on the hull, {@link Kurt2Body};
+ * motor currents; tilt and temperature), BUMPERC from contact, DEADRECK, the accumulated encoders
+ * (GETSPEED), TILT_COMP, GYRO_MC1 and GETROTUNIT; INFO_1 once a second.
  *
- * <p>The model: each wheel side follows its commanded speed with a bounded acceleration
- * ({@value #ACCELERATION} m/s²); the heading changes by (R − L) / axis · turning adaptation and the
- * base steps (L + R) / 2 along it (skid steer), integrated in 1 ms sub-steps, so the odometry of
- * the encoder ticks matches the model up to tick quantisation. RAW PWM maps linearly to
- * {@value #RAW_FULL_SPEED} m/s at PWM 0; the brake with PWM 1023 stops the side at once. The units
- * of SPEED mode are not documented: the simulator takes them as cm/s, like SPEED_CM. Sensor rates
- * beyond the encoder's documented 10 ms are not public: every sensor frame goes out once per 10 ms
- * cycle, as the firmware's single control loop would send them.
+ * <p>Sensor readings as the board would report them: an infrared sensor (Sharp GP2D12) with
+ * nothing within its reach (53.4 cm, raw 100) reads raw {@value #IR_NOTHING}, closer than 3.4 cm
+ * (raw 800) it reads 800; the ultrasound reads raw {@value #ULTRASOUND_NOTHING} when no echo comes
+ * from within 122.6 cm (raw 1000) and 100 (23 cm) for anything nearer than that.
  *
- * <p>Run on a CAN interface with {@link #main(String[])}.
+ * <p>Assumptions where the protocol notes are silent: SPEED mode is taken as cm/s, like SPEED_CM;
+ * RAW PWM maps linearly to {@value #RAW_FULL_SPEED} m/s at PWM 0, and the brake with PWM 1023
+ * stops the side at once; every sensor frame goes out once per 10 ms cycle, as the firmware's
+ * single control loop would send them; the board temperature and compass are constant; dead
+ * reckoning is sent in mm and mrad.
+ *
+ * <p>Two ways to run, as the driver ({@link Kurt2}): with threads of its own on the machine's clock
+ * (the constructors), or {@link #stepped} without threads, moved by a {@link Kurt2Lockstep}. Run on
+ * a CAN interface with {@link #main(String[])}.
  */
 public final class Kurt2Simulator implements AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(Kurt2Simulator.class);
 
-    /** m/s² each side may accelerate. */
-    public static final double ACCELERATION = 2.0;
     /** m/s at RAW PWM 0. */
     public static final double RAW_FULL_SPEED = 1.0;
-    /** Half the side of the square room the infrared sensors see, metres. */
+    /** Half the side of the empty square room the simulator uses without a world file, metres. */
     public static final double ROOM_HALF_SIZE = 2.5;
-    /** The distance from the base's centre to its hull, where the distance sensors sit. */
-    public static final double HULL = 0.22;
     /** Hardware id and firmware version sent in INFO_1. */
     public static final int HARDWARE_ID = 0x4B32;
     public static final int FIRMWARE_VERSION = 0x0107;
+    /** The raw infrared reading with nothing in reach. */
+    public static final int IR_NOTHING = 50;
+    /** The raw ultrasound reading with no echo in reach. */
+    public static final int ULTRASOUND_NOTHING = 1023;
+    /** The frames the board sends in one cycle without INFO_1. */
+    public static final int FRAMES_PER_CYCLE = 11;
 
-    /** A received command and when (ms of the wall clock). */
+    /** A received command and when (ms of the simulator's clock). */
     public record Received(long timeMillis, Kurt2Command command) {
     }
 
-    private static final double[] IR_DIRECTIONS = {
-        Math.PI, -3 * Math.PI / 4, -Math.PI / 2, -Math.PI / 4, Math.PI / 4, Math.PI / 2, 3 * Math.PI / 4};
-
     private final CanBus bus;
-    private final Kurt2Geometry geometry;
-    private final ScheduledExecutorService clock;
+    private final Kurt2Physics physics;
+    private final Kurt2Clock clock;
+    /** Null when stepped. */
+    private final ScheduledExecutorService cycler;
+    /** Null when stepped. */
     private final Thread receiver;
     private final List<Received> received = new ArrayList<>();
     private volatile boolean running = true;
 
-    // model state, guarded by this
-    private double targetLeft;
-    private double targetRight;
-    private double left;
-    private double right;
-    private double x;
-    private double y;
-    private double theta;
-    private double ticksLeft;   // fractional ticks not yet sent
-    private double ticksRight;
+    // board state beyond the model, guarded by this
     private long accumulatedLeft;
     private long accumulatedRight;
     private double gyroDegrees;
@@ -78,14 +80,40 @@ public final class Kurt2Simulator implements AutoCloseable {
     private double rotationUnitAngle;
     private long loopCount;
     private long sendFailures;
+    private long framesSent;
 
-    /** Starts the board on {@code bus}; it owns the bus and closes it on {@link #close()}. */
+    /** The board in the empty square room ({@link #ROOM_HALF_SIZE}), on its own threads; it owns the bus. */
     public Kurt2Simulator(CanBus bus, Kurt2Geometry geometry) throws CanException {
+        this(bus, geometry, World.emptyRoom(ROOM_HALF_SIZE));
+    }
+
+    /** The board in {@code world}, on its own threads and the machine's clock; it owns the bus. */
+    public Kurt2Simulator(CanBus bus, Kurt2Geometry geometry, World world) throws CanException {
+        this(bus, geometry, world, Kurt2Clock.SYSTEM, true);
+    }
+
+    /**
+     * The board in {@code world} without threads: the caller receives the host's frames with
+     * {@link #receiveCommands} and calls {@link #cycle()} every 10 ms of {@code clock}.
+     */
+    public static Kurt2Simulator stepped(CanBus bus, Kurt2Geometry geometry, World world, Kurt2Clock clock)
+            throws CanException {
+        return new Kurt2Simulator(bus, geometry, world, clock, false);
+    }
+
+    private Kurt2Simulator(CanBus bus, Kurt2Geometry geometry, World world, Kurt2Clock clock, boolean threads)
+            throws CanException {
         this.bus = bus;
-        this.geometry = geometry;
+        this.physics = new Kurt2Physics(world, geometry);
+        this.clock = clock;
         // Only the host-to-base frames.
         bus.setFilters(List.of(CanFilter.standard(Kurt2Protocol.ID_CONTROL), CanFilter.standard(Kurt2Protocol.ID_SETROTUNIT)));
-        this.clock = Executors.newSingleThreadScheduledExecutor(r -> {
+        if (!threads) {
+            this.cycler = null;
+            this.receiver = null;
+            return;
+        }
+        this.cycler = Executors.newSingleThreadScheduledExecutor(r -> {
             Thread t = new Thread(r, "kurt2-sim-clock-" + bus.name());
             t.setDaemon(true);
             return t;
@@ -93,7 +121,7 @@ public final class Kurt2Simulator implements AutoCloseable {
         this.receiver = new Thread(this::receiveLoop, "kurt2-sim-receiver-" + bus.name());
         this.receiver.setDaemon(true);
         this.receiver.start();
-        clock.scheduleAtFixedRate(this::cycle, 10, 10, TimeUnit.MILLISECONDS);
+        cycler.scheduleAtFixedRate(this::cycleQuietly, 10, 10, TimeUnit.MILLISECONDS);
     }
 
     private void receiveLoop() {
@@ -101,13 +129,8 @@ public final class Kurt2Simulator implements AutoCloseable {
             try {
                 CanFrame f = bus.receive(50);
                 if (f != null) {
-                    Kurt2Command c = Kurt2Protocol.decodeCommand(f);
-                    if (c != null) {
-                        apply(c);
-                    }
+                    received(f);
                 }
-            } catch (Kurt2ProtocolException e) {
-                LOG.warn("Kurt2 simulator on {}: {}", bus.name(), e.getMessage());
             } catch (CanException e) {
                 if (!running) {
                     return;
@@ -121,33 +144,68 @@ public final class Kurt2Simulator implements AutoCloseable {
         }
     }
 
+    /**
+     * Stepped mode: receives the host's frames until {@code expected} have come or none came for
+     * {@code timeoutMillis} (0: only what is waiting), applying each.
+     *
+     * @return how many frames were received
+     * @throws IllegalStateException when the simulator runs its own threads
+     */
+    public int receiveCommands(int expected, int timeoutMillis) {
+        requireStepped("receiveCommands");
+        int n = 0;
+        while (n < expected) {
+            CanFrame f;
+            try {
+                f = bus.receive(timeoutMillis);
+            } catch (CanException e) {
+                LOG.warn("Kurt2 simulator on {}: {}", bus.name(), e.getMessage());
+                return n;
+            }
+            if (f == null) {
+                return n;
+            }
+            received(f);
+            n++;
+        }
+        return n;
+    }
+
+    private void requireStepped(String what) {
+        if (cycler != null) {
+            throw new IllegalStateException(what + ": the simulator on " + bus.name() + " runs its own threads");
+        }
+    }
+
+    private void received(CanFrame f) {
+        try {
+            Kurt2Command c = Kurt2Protocol.decodeCommand(f);
+            if (c != null) {
+                apply(c);
+            }
+        } catch (Kurt2ProtocolException e) {
+            LOG.warn("Kurt2 simulator on {}: {}", bus.name(), e.getMessage());
+        }
+    }
+
     private synchronized void apply(Kurt2Command c) {
         if (received.size() < 1_000_000) {
-            received.add(new Received(System.currentTimeMillis(), c));
+            received.add(new Received(clock.millis(), c));
         }
         switch (c) {
-            case Kurt2Command.SpeedCm s -> {
-                targetLeft = s.leftCmPerS() / 100.0;
-                targetRight = s.rightCmPerS() / 100.0;
-            }
-            case Kurt2Command.Speed s -> {
-                targetLeft = s.left() / 100.0;
-                targetRight = s.right() / 100.0;
-            }
+            case Kurt2Command.SpeedCm s -> physics.command(s.leftCmPerS() / 100.0, s.rightCmPerS() / 100.0);
+            case Kurt2Command.Speed s -> physics.command(s.left() / 100.0, s.right() / 100.0);
             case Kurt2Command.Raw r -> {
-                targetLeft = rawSpeed(r.leftDirection(), r.leftPwm());
-                targetRight = rawSpeed(r.rightDirection(), r.rightPwm());
+                physics.command(rawSpeed(r.leftDirection(), r.leftPwm()), rawSpeed(r.rightDirection(), r.rightPwm()));
                 if (r.leftBrake() && r.leftPwm() == Kurt2Command.PWM_STOP) {
-                    left = 0;
-                    targetLeft = 0;
+                    physics.brake(true);
                 }
                 if (r.rightBrake() && r.rightPwm() == Kurt2Command.PWM_STOP) {
-                    right = 0;
-                    targetRight = 0;
+                    physics.brake(false);
                 }
             }
             case Kurt2Command.Reset r -> {
-                targetLeft = targetRight = left = right = 0;
+                physics.reset();
                 accumulatedLeft = accumulatedRight = 0;
                 gyroDegrees = 0;
                 rotationUnitSpeed = 0;
@@ -166,82 +224,71 @@ public final class Kurt2Simulator implements AutoCloseable {
         return (direction == 0 ? 1 : -1) * (Kurt2Command.PWM_STOP - pwm) / (double) Kurt2Command.PWM_STOP * RAW_FULL_SPEED;
     }
 
-    private void cycle() {
+    private void cycleQuietly() {
         try {
-            List<CanFrame> out;
-            synchronized (this) {
-                step(0.01);
-                out = frames();
-            }
-            for (CanFrame f : out) {
-                try {
-                    bus.send(f);
-                } catch (CanException e) {
-                    sendFailures++;
-                }
-            }
+            cycle();
         } catch (RuntimeException e) {
             LOG.error("Kurt2 simulator on {}: cycle failed: {}", bus.name(), e.toString());
             LOG.debug("stack", e);
         }
     }
 
-    private void step(double dt) {
-        int n = 10;
-        double h = dt / n;
-        double a = ACCELERATION * h;
-        for (int i = 0; i < n; i++) {
-            left += Math.max(-a, Math.min(a, targetLeft - left));
-            right += Math.max(-a, Math.min(a, targetRight - right));
-            double dl = left * h;
-            double dr = right * h;
-            theta += geometry.headingChange(dl, dr);
-            double s = (dl + dr) / 2;
-            x += s * Math.cos(theta);
-            y += s * Math.sin(theta);
-            ticksLeft += geometry.ticks(dl);
-            ticksRight += geometry.ticks(dr);
+    /**
+     * One 10 ms cycle of the board: the model moves on, and every sensor frame goes out. Called by
+     * the simulator's own clock thread, or by the caller in stepped mode.
+     *
+     * @return the number of frames sent
+     */
+    public int cycle() {
+        List<CanFrame> out;
+        synchronized (this) {
+            double before = physics.theta();
+            physics.step(0.01, clock.millis());
+            gyroDegrees += Math.toDegrees(physics.theta() - before);
+            rotationUnitAngle += rotationUnitSpeed * 0.01;
+            loopCount++;
+            out = frames();
         }
-        gyroDegrees += Math.toDegrees(geometry.headingChange(left * dt, right * dt));
-        rotationUnitAngle += rotationUnitSpeed * dt;
-        loopCount++;
+        int sent = 0;
+        for (CanFrame f : out) {
+            try {
+                bus.send(f);
+                sent++;
+            } catch (CanException e) {
+                synchronized (this) {
+                    sendFailures++;
+                }
+            }
+        }
+        synchronized (this) {
+            framesSent += sent;
+        }
+        return sent;
     }
 
     private List<CanFrame> frames() {
-        List<CanFrame> out = new ArrayList<>(12);
-        int l = (int) Math.round(ticksLeft);
-        int r = (int) Math.round(ticksRight);
-        ticksLeft -= l;
-        ticksRight -= r;
-        accumulatedLeft += l;
-        accumulatedRight += r;
-        out.add(new Kurt2Sensor.Encoder(l, r).encode());
+        List<CanFrame> out = new ArrayList<>(FRAMES_PER_CYCLE + 1);
+        int[] ticks = physics.takeTicks();
+        accumulatedLeft += ticks[0];
+        accumulatedRight += ticks[1];
+        out.add(new Kurt2Sensor.Encoder(ticks[0], ticks[1]).encode());
         int[] adc = new int[16];
-        for (int k = 0; k < IR_DIRECTIONS.length; k++) {
-            double cm = (wallDistance(theta + IR_DIRECTIONS[k]) - HULL) * 100;
-            // The conversion formula covers 3.4 cm (raw 800) to 53.4 cm (raw 100); beyond it the raw value is invalid.
-            adc[Kurt2Channels.INFRARED_CHANNELS[k]] = cm >= 3.5 && cm <= 53 ? Kurt2Protocol.infraredRaw(cm) : 50;
+        for (Kurt2Body.Mount m : Kurt2Body.SENSORS) {
+            double cm = physics.range(m) * 100;
+            adc[m.channel().number()] = m.channel() == AdcChannel.ULTRASOUND_FRONT ? ultrasoundRaw(cm) : infraredRaw(cm);
         }
-        double usCm = (wallDistance(theta) - HULL) * 100;
-        adc[Kurt2Channels.ULTRASOUND_CHANNEL] = usCm >= 23 && usCm <= 122 ? Kurt2Protocol.ultrasoundRaw(usCm) : 0;
-        adc[10] = 32768 >> 4;
-        adc[11] = 32768 >> 4;
-        adc[12] = (int) Math.round(150 + 900 * Math.abs(left));
-        adc[13] = (int) Math.round(150 + 900 * Math.abs(right));
-        adc[15] = 620;
+        adc[AdcChannel.TILT1.number()] = 32768 >> 4;
+        adc[AdcChannel.TILT2.number()] = 32768 >> 4;
+        double[] current = physics.currents();
+        adc[AdcChannel.CURRENT_LEFT.number()] = (int) Math.round(current[0]);
+        adc[AdcChannel.CURRENT_RIGHT.number()] = (int) Math.round(current[1]);
+        adc[AdcChannel.TEMPERATURE.number()] = 620;
         for (int b = 0; b < 4; b++) {
             out.add(new Kurt2Sensor.Adc(b, adc[4 * b], adc[4 * b + 1], adc[4 * b + 2], adc[4 * b + 3]).encode());
         }
-        int bumpers = 0;
-        if (wallDistance(theta) < HULL + 0.02) {
-            bumpers |= 1;
-        }
-        if (wallDistance(theta + Math.PI) < HULL + 0.02) {
-            bumpers |= 2;
-        }
-        out.add(new Kurt2Sensor.Bumpers(bumpers, 0).encode());
-        out.add(new Kurt2Sensor.DeadReckoning(clamp24(Math.round(x * 1000)), clamp24(Math.round(y * 1000)),
-                (short) Math.round(Math.IEEEremainder(theta, 2 * Math.PI) * 1000)).encode());
+        out.add(new Kurt2Sensor.Bumpers(physics.bumpers(), 0).encode());
+        out.add(new Kurt2Sensor.DeadReckoning(clamp24(Math.round(physics.x() * 1000)), clamp24(Math.round(physics.y() * 1000)),
+                (short) Math.round(Math.IEEEremainder(physics.theta(), 2 * Math.PI) * 1000)).encode());
         out.add(new Kurt2Sensor.AccumulatedEncoders((int) accumulatedLeft, (int) accumulatedRight).encode());
         out.add(new Kurt2Sensor.Tilt(32768, 32768, 0).encode());
         out.add(new Kurt2Sensor.Gyro(1, (int) Math.max(Integer.MIN_VALUE, Math.min(Integer.MAX_VALUE,
@@ -254,36 +301,54 @@ public final class Kurt2Simulator implements AutoCloseable {
         return out;
     }
 
+    /** The raw reading of a Sharp GP2D12 at {@code cm}: {@link #IR_NOTHING} beyond its reach, 800 nearer than 3.4 cm. */
+    static int infraredRaw(double cm) {
+        if (cm > Kurt2Protocol.infraredCm(100)) {
+            return IR_NOTHING;
+        }
+        return Math.min(800, Kurt2Protocol.infraredRaw(Math.max(cm, Kurt2Protocol.infraredCm(800))));
+    }
+
+    /** The raw ultrasound reading at {@code cm}: {@link #ULTRASOUND_NOTHING} beyond 122.6 cm, 100 nearer than 23 cm. */
+    static int ultrasoundRaw(double cm) {
+        if (cm > Kurt2Protocol.ultrasoundCm(1000)) {
+            return ULTRASOUND_NOTHING;
+        }
+        return Math.max(100, Kurt2Protocol.ultrasoundRaw(cm));
+    }
+
     private static int clamp24(long v) {
         return (int) Math.max(-(1 << 23), Math.min((1 << 23) - 1, v));
     }
 
-    /** Distance from the centre to the room's wall along {@code direction}. */
-    private double wallDistance(double direction) {
-        double c = Math.cos(direction);
-        double s = Math.sin(direction);
-        double best = Double.POSITIVE_INFINITY;
-        if (c > 1e-9) {
-            best = Math.min(best, (ROOM_HALF_SIZE - x) / c);
-        } else if (c < -1e-9) {
-            best = Math.min(best, (-ROOM_HALF_SIZE - x) / c);
-        }
-        if (s > 1e-9) {
-            best = Math.min(best, (ROOM_HALF_SIZE - y) / s);
-        } else if (s < -1e-9) {
-            best = Math.min(best, (-ROOM_HALF_SIZE - y) / s);
-        }
-        return Math.max(0, best);
-    }
-
     /** The model's true pose. */
     public synchronized Odometry.Pose pose() {
-        return new Odometry.Pose(x, y, theta);
+        return new Odometry.Pose(physics.x(), physics.y(), physics.theta());
     }
 
     /** The model's current wheel speeds (m/s), left and right. */
     public synchronized double[] wheelSpeeds() {
-        return new double[] {left, right};
+        return physics.wheelSpeeds();
+    }
+
+    /** The ground truth of an interval of the simulator's clock ({@link Kurt2Physics#outcome}). */
+    public synchronized Kurt2Physics.Outcome outcome(long fromMillis, long toMillis) {
+        return physics.outcome(fromMillis, toMillis);
+    }
+
+    /** What happened in the world so far: stalls, pushes, boxes put back (a copy). */
+    public synchronized List<Kurt2Physics.Event> events() {
+        return physics.events();
+    }
+
+    /** The world as it is now (boxes where they stand): read it only while the simulator is stepped or stopped. */
+    public World world() {
+        return physics.world();
+    }
+
+    /** The simulator's clock. */
+    public Kurt2Clock clock() {
+        return clock;
     }
 
     /** The commands received so far (a copy). */
@@ -296,15 +361,22 @@ public final class Kurt2Simulator implements AutoCloseable {
         return sendFailures;
     }
 
+    /** Frames the board sent. */
+    public synchronized long framesSent() {
+        return framesSent;
+    }
+
     @Override
     public void close() throws CanException {
         running = false;
-        clock.shutdownNow();
-        try {
-            clock.awaitTermination(1, TimeUnit.SECONDS);
-            receiver.join(500);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
+        if (cycler != null) {
+            cycler.shutdownNow();
+            try {
+                cycler.awaitTermination(1, TimeUnit.SECONDS);
+                receiver.join(500);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
         }
         bus.close();
     }
@@ -312,24 +384,27 @@ public final class Kurt2Simulator implements AutoCloseable {
     /**
      * Runs the board on a SocketCAN interface until stdin closes or says {@code quit}. The line
      * {@code pose} prints {@code pose <x> <y> <theta>} (the model's true pose).
-     * Usage: {@code Kurt2Simulator [--interface vcan0] [--geometry indoor|outdoor] [--seconds N]}.
+     * Usage: {@code Kurt2Simulator [--interface vcan0] [--geometry indoor|outdoor] [--world FILE] [--seconds N]}.
      */
     public static void main(String[] args) throws Exception {
         String iface = "vcan0";
         String geometry = "indoor";
+        World world = World.emptyRoom(ROOM_HALF_SIZE);
         double seconds = -1;
         for (int i = 0; i < args.length; i++) {
             switch (args[i]) {
                 case "--interface" -> iface = value(args, ++i);
                 case "--geometry" -> geometry = value(args, ++i);
+                case "--world" -> world = World.read(Path.of(value(args, ++i)));
                 case "--seconds" -> seconds = Double.parseDouble(value(args, ++i));
                 default -> {
-                    System.err.println("usage: Kurt2Simulator [--interface vcan0] [--geometry indoor|outdoor] [--seconds N]");
+                    System.err.println("usage: Kurt2Simulator [--interface vcan0] [--geometry indoor|outdoor] [--world FILE]"
+                            + " [--seconds N]");
                     System.exit(2);
                 }
             }
         }
-        try (Kurt2Simulator sim = new Kurt2Simulator(SocketCanBus.open(iface), Kurt2Geometry.named(geometry))) {
+        try (Kurt2Simulator sim = new Kurt2Simulator(SocketCanBus.open(iface), Kurt2Geometry.named(geometry), world)) {
             System.out.println("ready " + iface);
             System.out.flush();
             if (seconds >= 0) {

@@ -1,0 +1,440 @@
+package macs.ofai.robot.kurt2.world;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+import macs.ofai.robot.kurt2.Kurt2Geometry;
+
+/**
+ * The Kurt2 base moving in a {@link World}: the kinematic model of the simulator with contact.
+ *
+ * <p>Each wheel side follows its commanded speed with a bounded acceleration
+ * ({@value #ACCELERATION} m/s²); the heading changes by (R − L) / axis · turning adaptation and the
+ * base steps (L + R) / 2 along it (skid steer), in 1 ms sub-steps. A sub-step that would make the
+ * hull overlap a wall, an obstacle or a heavy box is not taken: the base is blocked, its wheels
+ * stand still (no encoder ticks) and the motor currents rise towards the stall current
+ * ({@value #STALL_CURRENT_MA} mA, time constant {@value #CURRENT_TIME_CONSTANT} s) while a speed is
+ * commanded. A light box in the way is pushed ahead of the hull (along the heading, just clear of
+ * it) unless it would then overlap something, which blocks the base as well; pushing loads each
+ * side with half the box's sliding friction ({@value #FRICTION} · m · g), which shows in the
+ * currents ({@value #CURRENT_PER_NEWTON} mA per N, on top of {@value #IDLE_CURRENT_MA} mA plus
+ * {@value #CURRENT_PER_SPEED} mA per m/s of wheel speed). A bumper (front: bit 0, back: bit 1) closes
+ * when the base has been blocked moving that way and the mean current has passed
+ * {@value #BUMPER_CURRENT_MA} mA (the switch needs more force than sliding a light box takes), and
+ * opens when the base moves again. A turn on the spot against something is blocked without a
+ * bumper.
+ *
+ * <p>What happened is logged as {@link Event}s on the caller's clock (stalls, pushes with the
+ * distance the box moved, boxes the experimenter put back), from which {@link #outcome} tells the
+ * ground truth of an interval. Not thread-safe: the simulator guards it.
+ */
+public final class Kurt2Physics {
+    /** m/s² each side may accelerate. */
+    public static final double ACCELERATION = 2.0;
+    /** Motor current at rest, mA. */
+    public static final double IDLE_CURRENT_MA = 150;
+    /** mA per m/s of the side's wheel speed. */
+    public static final double CURRENT_PER_SPEED = 900;
+    /** mA per newton of load on one side. */
+    public static final double CURRENT_PER_NEWTON = 80;
+    /** The current a blocked side rises to while a speed is commanded, mA. */
+    public static final double STALL_CURRENT_MA = 3000;
+    /** The motor current's time constant, s. */
+    public static final double CURRENT_TIME_CONSTANT = 0.05;
+    /** The mean current at which the bumper of a blocked base closes, mA. */
+    public static final double BUMPER_CURRENT_MA = 1200;
+    /** Sliding friction of a box on the floor. */
+    public static final double FRICTION = 0.5;
+    /** m/s². */
+    public static final double GRAVITY = 9.81;
+    /** A push that moved its box less than this (m) does not count as one in {@link #outcome}. */
+    public static final double PUSH_MINIMUM = 0.02;
+    /** How far an infrared ray is cast, m (the sensor reads nothing beyond). */
+    public static final double INFRARED_CAST = 0.8;
+    /** How far the ultrasound rays are cast, m. */
+    public static final double ULTRASOUND_CAST = 3.0;
+
+    private static final int SUB_STEPS = 10;
+    private static final double COMMANDED = 0.005;
+    /** Sub-steps (ms) a stall outlasts the last blocked one. */
+    private static final int STALL_HOLD = 50;
+    /** A contact ends once the base has moved this far (m) or turned this much (rad) from where it was blocked. */
+    private static final double CONTACT_RELEASE = 0.005;
+    private static final double CONTACT_RELEASE_ANGLE = 0.02;
+
+    /** The ground truth of an interval. */
+    public enum Outcome {
+        /** Nothing was touched. */
+        FREE,
+        /** The base stalled against something. */
+        BLOCKED,
+        /** A light box was pushed (at least {@value Kurt2Physics#PUSH_MINIMUM} m) and the base did not stall. */
+        PUSHED
+    }
+
+    /** What an event is. */
+    public enum EventKind {
+        /** The base began to stall against {@code what}. */
+        STALL,
+        /** The base pushed box {@code what} by {@code distance} m, from {@code millis} on. */
+        PUSH,
+        /** The experimenter put box {@code what} back on its mark (it had moved {@code distance} m). */
+        RESET
+    }
+
+    /** One event, stamped on the caller's clock. */
+    public record Event(long millis, EventKind kind, String what, double distance) {
+    }
+
+    private final World world;
+    private final Kurt2Geometry geometry;
+    private final List<Event> events = new ArrayList<>();
+    private final Map<World.Box, Push> pushes = new LinkedHashMap<>();
+
+    /** A push going on: since when, how far the box has moved, whether it moved in this step. */
+    private static final class Push {
+        long startMillis = -1;
+        double distance;
+        boolean movedThisStep;
+    }
+
+    private double x;
+    private double y;
+    private double theta;
+    private double targetLeft;
+    private double targetRight;
+    private double left;
+    private double right;
+    private double currentLeft = IDLE_CURRENT_MA;
+    private double currentRight = IDLE_CURRENT_MA;
+    private double ticksLeft;
+    private double ticksRight;
+    private boolean frontBlocked;
+    private boolean backBlocked;
+    private boolean frontBumper;
+    private boolean backBumper;
+    private boolean stalling;
+    /** Sub-steps since the base was last blocked. */
+    private int sinceBlocked = Integer.MAX_VALUE;
+    /** Where the base was last blocked: the contact holds until it has moved away from there. */
+    private double blockedX;
+    private double blockedY;
+    private double blockedTheta;
+    private long steps;
+    private String lastBlocker;
+
+    /** The base at the world's start pose, at rest. */
+    public Kurt2Physics(World world, Kurt2Geometry geometry) {
+        this.world = world;
+        this.geometry = geometry;
+        this.x = world.startX();
+        this.y = world.startY();
+        this.theta = world.startHeading();
+    }
+
+    /** Sets the speeds the wheel sides are commanded to, m/s. */
+    public void command(double leftSpeed, double rightSpeed) {
+        targetLeft = leftSpeed;
+        targetRight = rightSpeed;
+    }
+
+    /** Stops both sides at once (the brake). */
+    public void brake() {
+        targetLeft = targetRight = left = right = 0;
+    }
+
+    /** Stops the side at once (the brake of one side). */
+    public void brake(boolean leftSide) {
+        if (leftSide) {
+            targetLeft = left = 0;
+        } else {
+            targetRight = right = 0;
+        }
+    }
+
+    /**
+     * Moves the model on by {@code dt} seconds; {@code nowMillis} stamps what happens.
+     */
+    public void step(double dt, long nowMillis) {
+        double h = dt / SUB_STEPS;
+        double a = ACCELERATION * h;
+        for (int i = 0; i < SUB_STEPS; i++) {
+            left += Math.max(-a, Math.min(a, targetLeft - left));
+            right += Math.max(-a, Math.min(a, targetRight - right));
+            subStep(h, nowMillis);
+        }
+        steps++;
+        finishPushes(nowMillis);
+        experimenter(nowMillis);
+    }
+
+    private void subStep(double h, long now) {
+        double dl = left * h;
+        double dr = right * h;
+        double dTheta = geometry.headingChange(dl, dr);
+        double s = (dl + dr) / 2;
+        World.Box pushed = null;
+        boolean blocked = false;
+        String blocker = null;
+        if (Math.abs(s) > 1e-12 || Math.abs(dTheta) > 1e-12) {
+            double nt = theta + dTheta;
+            double nx = x + s * Math.cos(nt);
+            double ny = y + s * Math.sin(nt);
+            Polygon hull = Kurt2Body.hull(nx, ny, nt);
+            World.Fixed f = world.fixedOverlap(hull);
+            World.Box b = f == null ? world.boxOverlap(hull, null) : null;
+            if (f != null) {
+                blocked = true;
+                blocker = f.name();
+            } else if (b != null) {
+                if (b.heavy() || s == 0 || !push(b, hull, nt, s)) {
+                    blocked = true;
+                    blocker = "box " + b.name();
+                } else {
+                    pushed = b;
+                }
+            }
+            if (!blocked) {
+                x = nx;
+                y = ny;
+                theta = nt;
+                ticksLeft += geometry.ticks(dl);
+                ticksRight += geometry.ticks(dr);
+                if (Math.hypot(x - blockedX, y - blockedY) > CONTACT_RELEASE
+                        || Math.abs(theta - blockedTheta) > CONTACT_RELEASE_ANGLE) {
+                    frontBlocked = backBlocked = frontBumper = backBumper = false;
+                }
+            } else {
+                left = right = 0;
+                blockedX = x;
+                blockedY = y;
+                blockedTheta = theta;
+                sinceBlocked = 0;
+                if (s > 0) {
+                    frontBlocked = true;
+                } else if (s < 0) {
+                    backBlocked = true;
+                }
+            }
+        }
+        if (sinceBlocked < Integer.MAX_VALUE) {
+            sinceBlocked++;
+        }
+        boolean commanded = Math.abs(targetLeft) > COMMANDED || Math.abs(targetRight) > COMMANDED;
+        // Blocked in the last STALL_HOLD sub-steps: the wheels creeping up to the obstacle again in
+        // between do not end the stall.
+        boolean nowStalling = commanded && sinceBlocked <= STALL_HOLD;
+        if (nowStalling && !stalling) {
+            events.add(new Event(now, EventKind.STALL, blocker != null ? blocker : lastBlocker, 0));
+        }
+        if (blocker != null) {
+            lastBlocker = blocker;
+        }
+        stalling = nowStalling;
+        double load = pushed == null ? 0 : FRICTION * pushed.mass() * GRAVITY / 2 * CURRENT_PER_NEWTON;
+        currentLeft = follow(currentLeft, steady(left, targetLeft, load), h);
+        currentRight = follow(currentRight, steady(right, targetRight, load), h);
+        double mean = (currentLeft + currentRight) / 2;
+        if (frontBlocked && mean >= BUMPER_CURRENT_MA) {
+            frontBumper = true;
+        }
+        if (backBlocked && mean >= BUMPER_CURRENT_MA) {
+            backBumper = true;
+        }
+    }
+
+    private double steady(double speed, double target, double load) {
+        if (stalling && Math.abs(target) > COMMANDED) {
+            return STALL_CURRENT_MA;
+        }
+        return IDLE_CURRENT_MA + CURRENT_PER_SPEED * Math.abs(speed) + load;
+    }
+
+    private static double follow(double current, double steady, double h) {
+        return current + (steady - current) * Math.min(1, h / CURRENT_TIME_CONSTANT);
+    }
+
+    /**
+     * Pushes {@code b} ahead of the hull (along heading {@code heading}, the way the base moves by
+     * {@code s}): the smallest of a few growing shifts that clears the hull and hits nothing.
+     */
+    private boolean push(World.Box b, Polygon hull, double heading, double s) {
+        double ux = Math.cos(heading) * Math.signum(s);
+        double uy = Math.sin(heading) * Math.signum(s);
+        double bx = b.x();
+        double by = b.y();
+        for (double d = Math.abs(s); d <= Math.abs(s) + 0.01; d *= 2) {
+            if (b.shapeAt(bx + ux * d, by + uy * d).overlaps(hull)) {
+                continue;
+            }
+            if (world.tryMove(b, ux * d, uy * d)) {
+                Push p = pushes.computeIfAbsent(b, k -> new Push());
+                p.distance += d;
+                p.movedThisStep = true;
+                return true;
+            }
+            return false;
+        }
+        return false;
+    }
+
+    /** A push is stamped with the step it began in, and logged once a step passes without it. */
+    private void finishPushes(long now) {
+        for (var it = pushes.entrySet().iterator(); it.hasNext();) {
+            var e = it.next();
+            Push p = e.getValue();
+            if (p.startMillis < 0) {
+                p.startMillis = now;
+            }
+            if (!p.movedThisStep) {
+                events.add(new Event(p.startMillis, EventKind.PUSH, e.getKey().name(), p.distance));
+                it.remove();
+            } else {
+                p.movedThisStep = false;
+            }
+        }
+    }
+
+    private void experimenter(long now) {
+        double limit = world.experimenterDistance();
+        if (!Double.isFinite(limit)) {
+            return;
+        }
+        Polygon hull = Kurt2Body.hull(x, y, theta);
+        for (World.Box b : world.boxes()) {
+            if (b.heavy() || b.displacement() <= limit || pushes.containsKey(b)) {
+                continue;
+            }
+            if (Math.hypot(b.x() - x, b.y() - y) < World.EXPERIMENTER_CLEARANCE
+                    || Math.hypot(b.markX() - x, b.markY() - y) < World.EXPERIMENTER_CLEARANCE) {
+                continue;
+            }
+            double moved = b.displacement();
+            if (world.tryReset(b, hull)) {
+                events.add(new Event(now, EventKind.RESET, b.name(), moved));
+            }
+        }
+    }
+
+    /**
+     * The ground truth of [{@code fromMillis}, {@code toMillis}]: BLOCKED if the base began to stall
+     * in it, else PUSHED if a push of at least {@value #PUSH_MINIMUM} m began in it (one still going
+     * on counts with the distance so far), else FREE.
+     */
+    public Outcome outcome(long fromMillis, long toMillis) {
+        boolean pushedBox = false;
+        for (Event e : events) {
+            if (e.millis() < fromMillis || e.millis() > toMillis) {
+                continue;
+            }
+            if (e.kind() == EventKind.STALL) {
+                return Outcome.BLOCKED;
+            }
+            if (e.kind() == EventKind.PUSH && e.distance() >= PUSH_MINIMUM) {
+                pushedBox = true;
+            }
+        }
+        for (Push p : pushes.values()) {
+            if (p.startMillis >= fromMillis && p.startMillis <= toMillis && p.distance >= PUSH_MINIMUM) {
+                pushedBox = true;
+            }
+        }
+        return pushedBox ? Outcome.PUSHED : Outcome.FREE;
+    }
+
+    /**
+     * Takes the whole encoder ticks travelled since the last call (the fraction stays for the next).
+     *
+     * @return left and right ticks
+     */
+    public int[] takeTicks() {
+        int l = (int) Math.round(ticksLeft);
+        int r = (int) Math.round(ticksRight);
+        ticksLeft -= l;
+        ticksRight -= r;
+        return new int[] {l, r};
+    }
+
+    /**
+     * The distance (m) the sensor at {@code mount} measures: the nearest surface along its ray
+     * (infrared) or across its cone (ultrasound), {@link Double#POSITIVE_INFINITY} when nothing is
+     * within its cast.
+     */
+    public double range(Kurt2Body.Mount mount) {
+        double c = Math.cos(theta);
+        double s = Math.sin(theta);
+        double ox = x + mount.x() * c - mount.y() * s;
+        double oy = y + mount.x() * s + mount.y() * c;
+        double dir = theta + mount.direction();
+        if (mount.channel() != macs.ofai.robot.kurt2.AdcChannel.ULTRASOUND_FRONT) {
+            double d = world.raycast(ox, oy, dir);
+            return d <= INFRARED_CAST ? d : Double.POSITIVE_INFINITY;
+        }
+        double best = Double.POSITIVE_INFINITY;
+        int n = Kurt2Body.ULTRASOUND_RAYS;
+        for (int i = 0; i < n; i++) {
+            double off = -Kurt2Body.ULTRASOUND_HALF_CONE + 2 * Kurt2Body.ULTRASOUND_HALF_CONE * i / (n - 1);
+            best = Math.min(best, world.raycast(ox, oy, dir + off));
+        }
+        return best <= ULTRASOUND_CAST ? best : Double.POSITIVE_INFINITY;
+    }
+
+    /** The bumper bits: 1 front, 2 back. */
+    public int bumpers() {
+        return (frontBumper ? 1 : 0) | (backBumper ? 2 : 0);
+    }
+
+    /** Whether the base is stalling (blocked while a speed is commanded). */
+    public boolean stalling() {
+        return stalling;
+    }
+
+    public double x() {
+        return x;
+    }
+
+    public double y() {
+        return y;
+    }
+
+    /** Heading, radians counter-clockwise, not wrapped. */
+    public double theta() {
+        return theta;
+    }
+
+    /** The actual speeds of the wheel sides, m/s. */
+    public double[] wheelSpeeds() {
+        return new double[] {left, right};
+    }
+
+    /** The commanded speeds of the wheel sides, m/s. */
+    public double[] targets() {
+        return new double[] {targetLeft, targetRight};
+    }
+
+    /** The motor currents, mA, left and right. */
+    public double[] currents() {
+        return new double[] {currentLeft, currentRight};
+    }
+
+    /** Resets the model's counters as a microcontroller reset does: the wheels stop. */
+    public void reset() {
+        brake();
+    }
+
+    /** The events so far (a copy). */
+    public List<Event> events() {
+        return List.copyOf(events);
+    }
+
+    public World world() {
+        return world;
+    }
+
+    /** 10 ms steps taken. */
+    public long steps() {
+        return steps;
+    }
+}
