@@ -17,14 +17,16 @@ import macs.ofai.robot.kurt2.Kurt2Geometry;
  * stand still (no encoder ticks) and the motor currents rise towards the stall current
  * ({@value #STALL_CURRENT_MA} mA, time constant {@value #CURRENT_TIME_CONSTANT} s) while a speed is
  * commanded. A light box in the way is pushed ahead of the hull (along the heading, just clear of
- * it) unless it would then overlap something, which blocks the base as well; pushing loads each
+ * it; turning on the spot, the way the hull swings); where it would hit something it slides off to
+ * the side, and only a box that can go nowhere (in a corner, against a crate and the hull) blocks
+ * the base as well; pushing loads each
  * side with half the box's sliding friction ({@value #FRICTION} · m · g), which shows in the
  * currents ({@value #CURRENT_PER_NEWTON} mA per N, on top of {@value #IDLE_CURRENT_MA} mA plus
  * {@value #CURRENT_PER_SPEED} mA per m/s of wheel speed). A bumper (front: bit 0, back: bit 1) closes
  * when the base has been blocked moving that way and the mean current has passed
  * {@value #BUMPER_CURRENT_MA} mA (the switch needs more force than sliding a light box takes), and
- * opens when the base moves again. A turn on the spot against something is blocked without a
- * bumper.
+ * opens when the base moves again. A turn on the spot against something fixed is blocked without
+ * a bumper.
  *
  * <p>What happened is logged as {@link Event}s on the caller's clock (stalls, pushes with the
  * distance the box moved, boxes the experimenter put back), from which {@link #outcome} tells the
@@ -53,6 +55,8 @@ public final class Kurt2Physics {
     public static final double PUSH_MINIMUM = 0.02;
     /** How far an infrared ray is cast, m (the sensor reads nothing beyond). */
     public static final double INFRARED_CAST = 0.8;
+    /** The angles (degrees, either way) a pushed box that hits something slides off at. */
+    static final double[] SLIDE_ANGLES = {0, 30, 60, 85};
     /** How far the ultrasound rays are cast, m. */
     public static final double ULTRASOUND_CAST = 3.0;
 
@@ -189,7 +193,15 @@ public final class Kurt2Physics {
                 blocked = true;
                 blocker = f.name();
             } else if (b != null) {
-                if (b.heavy() || s == 0 || !push(b, hull, nt, s)) {
+                // Pushed the way the hull moves: along the heading, or, turning on the spot, the way
+                // the hull's point nearest the box swings.
+                double px = Math.cos(nt) * s;
+                double py = Math.sin(nt) * s;
+                if (Math.abs(s) < 1e-9) {
+                    px = -(b.y() - ny) * dTheta;
+                    py = (b.x() - nx) * dTheta;
+                }
+                if (b.heavy() || !push(b, hull, px, py)) {
                     blocked = true;
                     blocker = "box " + b.name();
                 } else {
@@ -257,27 +269,43 @@ public final class Kurt2Physics {
     }
 
     /**
-     * Pushes {@code b} ahead of the hull (along heading {@code heading}, the way the base moves by
-     * {@code s}): the smallest of a few growing shifts that clears the hull and hits nothing.
+     * Pushes {@code b} out of the hull's way in the direction (px, py), whose length is the hull's
+     * motion: the smallest of a few growing shifts that clears the hull and hits nothing. Where the
+     * box would hit something, it slides off to the side, as a small box does against a wall: the
+     * push is tried turned by {@link #SLIDE_ANGLES} either way. A box that can go nowhere is pinned.
      */
-    private boolean push(World.Box b, Polygon hull, double heading, double s) {
-        double ux = Math.cos(heading) * Math.signum(s);
-        double uy = Math.sin(heading) * Math.signum(s);
-        double bx = b.x();
-        double by = b.y();
-        for (double d = Math.abs(s); d <= Math.abs(s) + 0.01; d *= 2) {
-            if (b.shapeAt(bx + ux * d, by + uy * d).overlaps(hull)) {
-                continue;
-            }
-            if (world.tryMove(b, ux * d, uy * d)) {
-                Push p = pushes.computeIfAbsent(b, k -> new Push());
-                p.distance += d;
-                p.movedThisStep = true;
-                return true;
-            }
+    private boolean push(World.Box b, Polygon hull, double px, double py) {
+        double step = Math.hypot(px, py);
+        if (step < 1e-12) {
             return false;
         }
+        double ux = px / step;
+        double uy = py / step;
+        for (double degrees : SLIDE_ANGLES) {
+            for (int side : degrees == 0 ? new int[] {1} : new int[] {1, -1}) {
+                double a = Math.toRadians(degrees * side);
+                double vx = ux * Math.cos(a) - uy * Math.sin(a);
+                double vy = ux * Math.sin(a) + uy * Math.cos(a);
+                double d = shiftClearing(b, hull, vx, vy, step);
+                if (d > 0 && world.tryMove(b, vx * d, vy * d)) {
+                    Push p = pushes.computeIfAbsent(b, k -> new Push());
+                    p.distance += d;
+                    p.movedThisStep = true;
+                    return true;
+                }
+            }
+        }
         return false;
+    }
+
+    /** The smallest of step, 2 step, 4 step, … (up to step + 1 cm) moving b along (vx, vy) clear of the hull, or 0. */
+    private static double shiftClearing(World.Box b, Polygon hull, double vx, double vy, double step) {
+        for (double d = step; d <= step + 0.01; d *= 2) {
+            if (!b.shapeAt(b.x() + vx * d, b.y() + vy * d).overlaps(hull)) {
+                return d;
+            }
+        }
+        return 0;
     }
 
     /** A push is stamped with the step it began in, and logged once a step passes without it. */

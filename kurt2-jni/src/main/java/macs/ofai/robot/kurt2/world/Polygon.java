@@ -1,7 +1,5 @@
 package macs.ofai.robot.kurt2.world;
 
-import java.util.Arrays;
-
 /**
  * A convex polygon in the plane (metres), vertices counter-clockwise: the footprint of a wall, an
  * obstacle, a box or the robot's hull. Overlap is the separating-axis test; a ray meets the
@@ -13,10 +11,29 @@ public final class Polygon {
 
     private final double[] xs;
     private final double[] ys;
+    /** The circle around the vertices, for the quick rejections. */
+    private final double cx;
+    private final double cy;
+    private final double radius;
 
     private Polygon(double[] xs, double[] ys) {
         this.xs = xs;
         this.ys = ys;
+        double mx = 0;
+        double my = 0;
+        for (int i = 0; i < xs.length; i++) {
+            mx += xs[i];
+            my += ys[i];
+        }
+        mx /= xs.length;
+        my /= ys.length;
+        double r = 0;
+        for (int i = 0; i < xs.length; i++) {
+            r = Math.max(r, Math.hypot(xs[i] - mx, ys[i] - my));
+        }
+        this.cx = mx;
+        this.cy = my;
+        this.radius = r;
     }
 
     /**
@@ -39,6 +56,30 @@ public final class Polygon {
         for (int i = 0; i < 4; i++) {
             xs[i] = cx + local[i][0] * c - local[i][1] * s;
             ys[i] = cy + local[i][0] * s + local[i][1] * c;
+        }
+        return new Polygon(xs, ys);
+    }
+
+    /** Sides of the polygon that stands for a circle. */
+    public static final int CIRCLE_SIDES = 24;
+
+    /**
+     * The regular {@value #CIRCLE_SIDES}-gon around the circle of {@code diameter} centred on
+     * (cx, cy): a round obstacle (its faces touch the circle).
+     *
+     * @throws IllegalArgumentException when the diameter is not positive and finite
+     */
+    public static Polygon circle(double cx, double cy, double diameter) {
+        if (!(diameter > 0) || !Double.isFinite(diameter)) {
+            throw new IllegalArgumentException("a circle needs a positive diameter, not " + diameter);
+        }
+        double r = diameter / 2 / Math.cos(Math.PI / CIRCLE_SIDES);
+        double[] xs = new double[CIRCLE_SIDES];
+        double[] ys = new double[CIRCLE_SIDES];
+        for (int i = 0; i < CIRCLE_SIDES; i++) {
+            double a = 2 * Math.PI * i / CIRCLE_SIDES;
+            xs[i] = cx + r * Math.cos(a);
+            ys[i] = cy + r * Math.sin(a);
         }
         return new Polygon(xs, ys);
     }
@@ -76,11 +117,14 @@ public final class Polygon {
 
     /** The centre of the vertices. */
     public double[] centre() {
-        return new double[] {Arrays.stream(xs).average().orElse(0), Arrays.stream(ys).average().orElse(0)};
+        return new double[] {cx, cy};
     }
 
     /** Whether the two polygons share an area (touching edges do not count). */
     public boolean overlaps(Polygon o) {
+        if (Math.hypot(cx - o.cx, cy - o.cy) >= radius + o.radius) {
+            return false;
+        }
         return !separated(this, o) && !separated(o, this);
     }
 
@@ -133,6 +177,14 @@ public final class Polygon {
      * meets: 0 when the origin lies inside, {@link Double#POSITIVE_INFINITY} when it misses.
      */
     public double raycast(double ox, double oy, double dx, double dy) {
+        // The ray misses the bounding circle: it misses the polygon.
+        double wx = cx - ox;
+        double wy = cy - oy;
+        double along = wx * dx + wy * dy;
+        double across = wx * dy - wy * dx;
+        if (Math.abs(across) > radius || along < -radius) {
+            return Double.POSITIVE_INFINITY;
+        }
         if (contains(ox, oy)) {
             return 0;
         }
@@ -146,10 +198,10 @@ public final class Polygon {
             if (Math.abs(denom) < 1e-15) {
                 continue; // parallel to the edge
             }
-            double wx = xs[i] - ox;
-            double wy = ys[i] - oy;
-            double t = (wx * ey - wy * ex) / denom;
-            double u = (wx * dy - wy * dx) / denom;
+            double vx = xs[i] - ox;
+            double vy = ys[i] - oy;
+            double t = (vx * ey - vy * ex) / denom;
+            double u = (vx * dy - vy * dx) / denom;
             if (t >= 0 && u >= -1e-12 && u <= 1 + 1e-12) {
                 best = Math.min(best, t);
             }

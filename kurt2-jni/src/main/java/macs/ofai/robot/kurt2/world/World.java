@@ -21,9 +21,12 @@ import java.util.Set;
  * room X0 Y0 X1 Y1                       the four walls around that rectangle (their inner faces on it)
  * wall X0 Y0 X1 Y1                       a wall along the segment, 0.1 m thick, centred on it
  * obstacle NAME X Y WIDTH DEPTH [HEADING] a fixed obstacle: a WIDTH × DEPTH rectangle centred on X Y
+ * column NAME X Y DIAMETER               a fixed round obstacle
  * box NAME light|heavy X Y WIDTH DEPTH [HEADING [MASS]]
  *                                        a box on its mark X Y; light ones (MASS kg, default 1.5)
  *                                        move when pushed, heavy ones do not
+ * drum NAME light|heavy X Y DIAMETER [MASS]
+ *                                        a round one
  * start X Y HEADING                      the robot's pose at the start (default 0 0 0)
  * experimenter DISTANCE                  a light box more than DISTANCE m from its mark is put back
  *                                        on it once the robot is at least 1.5 m from box and mark
@@ -51,6 +54,7 @@ public final class World {
     public static final class Box {
         private final String name;
         private final boolean heavy;
+        private final boolean round;
         private final double width;
         private final double depth;
         private final double heading;
@@ -61,9 +65,11 @@ public final class World {
         private double y;
         private Polygon shape;
 
-        Box(String name, boolean heavy, double x, double y, double width, double depth, double heading, double mass) {
+        Box(String name, boolean heavy, boolean round, double x, double y, double width, double depth, double heading,
+                double mass) {
             this.name = name;
             this.heavy = heavy;
+            this.round = round;
             this.width = width;
             this.depth = depth;
             this.heading = heading;
@@ -74,19 +80,24 @@ public final class World {
         }
 
         Box(Box b) {
-            this(b.name, b.heavy, b.markX, b.markY, b.width, b.depth, b.heading, b.mass);
+            this(b.name, b.heavy, b.round, b.markX, b.markY, b.width, b.depth, b.heading, b.mass);
             moveTo(b.x, b.y);
         }
 
         void moveTo(double nx, double ny) {
             x = nx;
             y = ny;
-            shape = Polygon.rectangle(nx, ny, width, depth, heading);
+            shape = shapeAt(nx, ny);
         }
 
         /** The footprint if the box stood at (nx, ny). */
         Polygon shapeAt(double nx, double ny) {
-            return Polygon.rectangle(nx, ny, width, depth, heading);
+            return round ? Polygon.circle(nx, ny, width) : Polygon.rectangle(nx, ny, width, depth, heading);
+        }
+
+        /** Whether it is a drum (round) rather than a box. */
+        public boolean round() {
+            return round;
         }
 
         public String name() {
@@ -230,25 +241,23 @@ public final class World {
                 case "box" -> {
                     l.arity(7, 9);
                     String name = l.name(1, names);
-                    boolean heavy = switch (t[2]) {
-                        case "light" -> false;
-                        case "heavy" -> true;
-                        default -> throw l.error("box '" + name + "' is '" + t[2] + "', not light or heavy");
-                    };
+                    boolean heavy = l.kind(2, name);
                     double mass = t.length > 8 ? l.positive(8, "mass") : DEFAULT_LIGHT_MASS;
-                    Box b = new Box(name, heavy, l.num(3), l.num(4), l.positive(5, "width"), l.positive(6, "depth"),
-                            Math.toRadians(l.optional(7, 0)), mass);
-                    for (Fixed f : fixed) {
-                        if (f.shape().overlaps(b.shape())) {
-                            throw l.error("box '" + name + "' overlaps " + f.name());
-                        }
-                    }
-                    for (Box o : boxes) {
-                        if (o.shape().overlaps(b.shape())) {
-                            throw l.error("box '" + name + "' overlaps box '" + o.name() + "'");
-                        }
-                    }
-                    boxes.add(b);
+                    addBox(l, boxes, fixed, new Box(name, heavy, false, l.num(3), l.num(4), l.positive(5, "width"),
+                            l.positive(6, "depth"), Math.toRadians(l.optional(7, 0)), mass));
+                }
+                case "drum" -> {
+                    l.arity(6, 7);
+                    String name = l.name(1, names);
+                    boolean heavy = l.kind(2, name);
+                    double d = l.positive(5, "diameter");
+                    double mass = t.length > 6 ? l.positive(6, "mass") : DEFAULT_LIGHT_MASS;
+                    addBox(l, boxes, fixed, new Box(name, heavy, true, l.num(3), l.num(4), d, d, 0, mass));
+                }
+                case "column" -> {
+                    l.arity(5, 5);
+                    String name = l.name(1, names);
+                    fixed.add(new Fixed(name, Polygon.circle(l.num(2), l.num(3), l.positive(4, "diameter"))));
                 }
                 case "start" -> {
                     l.arity(4, 4);
@@ -262,10 +271,26 @@ public final class World {
                     l.arity(2, 2);
                     experimenter = l.positive(1, "distance");
                 }
-                default -> throw l.error("unknown item '" + t[0] + "' (room, wall, obstacle, box, start, experimenter)");
+                default -> throw l.error("unknown item '" + t[0]
+                        + "' (room, wall, obstacle, column, box, drum, start, experimenter)");
             }
         }
         return new World(source, fixed, boxes, start[0], start[1], start[2], experimenter);
+    }
+
+    /** Adds a box or drum on its mark, which must be free. */
+    private static void addBox(Line l, List<Box> boxes, List<Fixed> fixed, Box b) {
+        for (Fixed f : fixed) {
+            if (f.shape().overlaps(b.shape())) {
+                throw l.error(l.t[0] + " '" + b.name() + "' overlaps " + f.name());
+            }
+        }
+        for (Box o : boxes) {
+            if (o.shape().overlaps(b.shape())) {
+                throw l.error(l.t[0] + " '" + b.name() + "' overlaps " + o.name());
+            }
+        }
+        boxes.add(b);
     }
 
     /** One line's words, with the reading of numbers and names that names the line in errors. */
@@ -303,6 +328,15 @@ public final class World {
                 throw error("the " + what + " of '" + t[0] + "' must be > 0, not " + t[i]);
             }
             return v;
+        }
+
+        /** light (false) or heavy (true). */
+        boolean kind(int i, String item) {
+            return switch (t[i]) {
+                case "light" -> false;
+                case "heavy" -> true;
+                default -> throw error(t[0] + " '" + item + "' is '" + t[i] + "', not light or heavy");
+            };
         }
 
         String name(int i, Set<String> names) {
@@ -404,18 +438,42 @@ public final class World {
     }
 
     /**
-     * Moves a light box by (dx, dy) if it then overlaps no fixed item and no other box (the pusher
-     * is the caller's to check).
+     * Moves a light box by (dx, dy) if it then overlaps no fixed item; a light box in its way is
+     * pushed along by the same shift (a short chain of them, at most {@value #CHAIN} boxes), a heavy
+     * one stops it. The pusher itself is the caller's to check.
      *
      * @return whether the box moved
      */
     boolean tryMove(Box b, double dx, double dy) {
-        if (b.heavy) {
+        return tryMove(b, dx, dy, CHAIN);
+    }
+
+    private static final int CHAIN = 3;
+
+    private boolean tryMove(Box b, double dx, double dy, int chain) {
+        if (b.heavy || chain == 0) {
             return false;
         }
         Polygon moved = b.shapeAt(b.x + dx, b.y + dy);
-        if (fixedOverlap(moved) != null || boxOverlap(moved, b) != null) {
+        if (fixedOverlap(moved) != null) {
             return false;
+        }
+        List<Box> inTheWay = new ArrayList<>();
+        for (Box o : boxes) {
+            if (o != b && o.shape.overlaps(moved)) {
+                inTheWay.add(o);
+            }
+        }
+        double[][] before = new double[inTheWay.size()][];
+        for (int i = 0; i < inTheWay.size(); i++) {
+            Box o = inTheWay.get(i);
+            before[i] = new double[] {o.x, o.y};
+            if (!tryMove(o, dx, dy, chain - 1)) {
+                for (int j = 0; j < i; j++) {
+                    inTheWay.get(j).moveTo(before[j][0], before[j][1]);
+                }
+                return false;
+            }
         }
         b.moveTo(b.x + dx, b.y + dy);
         return true;

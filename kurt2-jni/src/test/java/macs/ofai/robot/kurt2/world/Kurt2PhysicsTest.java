@@ -32,17 +32,26 @@ class Kurt2PhysicsTest {
         Kurt2Physics p = new Kurt2Physics(World.parse("room -2.5 -2.5 2.5 2.5\nstart 2 0 0", "room"), Kurt2Geometry.INDOOR);
         // The ultrasound at the front (2.22, 0) facing the east wall at 2.5: 0.28 m straight ahead.
         assertEquals(0.28, p.range(mount(AdcChannel.ULTRASOUND_FRONT)), 1e-12);
-        // The left-front infrared at (2.22, 0.13) looking 30° left: 0.28 / cos 30°.
-        assertEquals(0.28 / Math.cos(Math.toRadians(30)), p.range(mount(AdcChannel.IR_LEFT_FRONT)), 1e-12);
-        assertEquals(0.28 / Math.cos(Math.toRadians(30)), p.range(mount(AdcChannel.IR_RIGHT_FRONT)), 1e-12);
+        // The left-front infrared at the hull's corner (2.22, 0.17) looking 10° left: 0.28 / cos 10°.
+        assertEquals(0.28 / Math.cos(Math.toRadians(10)), p.range(mount(AdcChannel.IR_LEFT_FRONT)), 1e-12);
+        assertEquals(0.28 / Math.cos(Math.toRadians(10)), p.range(mount(AdcChannel.IR_RIGHT_FRONT)), 1e-12);
         // The left one at (2, 0.17) looking north: 2.33 m, beyond its 0.8 m: nothing.
         assertEquals(Double.POSITIVE_INFINITY, p.range(mount(AdcChannel.IR_LEFT)));
         // The back one at (1.78, 0) looking west: 4.28 m: nothing.
         assertEquals(Double.POSITIVE_INFINITY, p.range(mount(AdcChannel.IR_BACK)));
-        // Turned to face north-east at (0, 2): the ultrasound cone's nearest echo.
+        // Facing north at (0, 2): the central ray of the ultrasound cone meets the north wall after
+        // 0.28 m, the others later.
         Kurt2Physics q = new Kurt2Physics(World.parse("room -2.5 -2.5 2.5 2.5\nstart 0 2 90", "room"), Kurt2Geometry.INDOOR);
-        // Front at (0, 2.22); the central ray meets the north wall after 0.28 m, the others later.
         assertEquals(0.28, q.range(mount(AdcChannel.ULTRASOUND_FRONT)), 1e-12);
+        // A narrow carton ahead on the left (x 0.62..0.78, y 0.17..0.33): the cone's outermost ray,
+        // from (0.22, 0) at 20°, reaches y = 0.17 at x = 0.22 + 0.17 / tan 20° = 0.687, on the
+        // carton's near side; the inner rays meet it later.
+        Kurt2Physics r = new Kurt2Physics(World.parse("room -2.5 -2.5 2.5 2.5\nbox c light 0.7 0.25 0.16 0.16\nstart 0 0 0",
+                "room"), Kurt2Geometry.INDOOR);
+        assertEquals(0.17 / Math.sin(Math.toRadians(20)), r.range(mount(AdcChannel.ULTRASOUND_FRONT)), 1e-9);
+        // The left corner (0.22, 0.17) at 10°: at the carton's face x = 0.62, y = 0.17 + 0.40 tan 10° = 0.24.
+        assertEquals(0.40 / Math.cos(Math.toRadians(10)), r.range(mount(AdcChannel.IR_LEFT_FRONT)), 1e-9);
+        assertEquals(Double.POSITIVE_INFINITY, r.range(mount(AdcChannel.IR_RIGHT_FRONT)), "the wall is 2.28 m away");
     }
 
     @Test

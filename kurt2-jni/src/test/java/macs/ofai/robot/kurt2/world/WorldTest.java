@@ -76,7 +76,7 @@ class WorldTest {
 
     @Test
     void badLinesAreNamedWithFileAndLine() {
-        assertEquals("w.world:2: unknown item 'tree' (room, wall, obstacle, box, start, experimenter)",
+        assertEquals("w.world:2: unknown item 'tree' (room, wall, obstacle, column, box, drum, start, experimenter)",
                 assertThrows(WorldFileException.class, () -> World.parse("room 0 0 5 5\ntree 1 1", "w.world")).getMessage());
         assertEquals("w.world:1: value 3 of 'box' is not a number: 'x'", assertThrows(WorldFileException.class,
                 () -> World.parse("box b light x 1 1 1 0", "w.world")).getMessage());
