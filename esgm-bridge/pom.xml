@@ -44,8 +44,8 @@
       <version>${jboss-rmi-api.version}</version>
       <scope>runtime</scope>
     </dependency>
-    <!-- The commands' log binding (src/main/resources/simplelogger.properties: JacORB at warn, the
-         bridge at info); the tests' own simplelogger.properties puts everything at warn. -->
+    <!-- The commands' log binding (learning-modules' simplelogger.properties: JacORB at warn, the
+         project at info); the tests' own simplelogger.properties puts everything at warn. -->
     <dependency>
       <groupId>org.slf4j</groupId>
       <artifactId>slf4j-simple</artifactId>

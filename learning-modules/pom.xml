@@ -18,6 +18,23 @@
       <groupId>macs.ofai</groupId>
       <artifactId>learning-core</artifactId>
     </dependency>
+    <!-- One logging facade: SLF4J; learning-core's System.Logger lines reach it through the JDK
+         platform-logging bridge; slf4j-simple writes one line per event to stderr
+         (src/main/resources/simplelogger.properties). -->
+    <dependency>
+      <groupId>org.slf4j</groupId>
+      <artifactId>slf4j-api</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.slf4j</groupId>
+      <artifactId>slf4j-simple</artifactId>
+      <scope>runtime</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.slf4j</groupId>
+      <artifactId>slf4j-jdk-platform-logging</artifactId>
+      <scope>runtime</scope>
+    </dependency>
     <dependency>
       <groupId>macs.ofai</groupId>
       <artifactId>learning-core</artifactId>

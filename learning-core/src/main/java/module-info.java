@@ -23,6 +23,7 @@ module macs.learning.core {
     exports macs.ofai.learning.io.partitioner;
     exports macs.ofai.learning.io.trajectory;
     exports macs.ofai.learning.io.xml;
+    exports macs.ofai.learning.parameters;
     exports macs.ofai.learning.partitioning;
 
     uses macs.ofai.learning.comparison.Comparator;

@@ -35,7 +35,8 @@ class ModuleDescriptorTest {
             "macs.ofai.learning.data.types", "macs.ofai.learning.io", "macs.ofai.learning.io.applicationSpace",
             "macs.ofai.learning.io.applicationSpacesModule", "macs.ofai.learning.io.channelExtractor",
             "macs.ofai.learning.io.eventCharacteriser", "macs.ofai.learning.io.partitioner",
-            "macs.ofai.learning.io.trajectory", "macs.ofai.learning.io.xml", "macs.ofai.learning.partitioning");
+            "macs.ofai.learning.io.trajectory", "macs.ofai.learning.io.xml", "macs.ofai.learning.parameters",
+            "macs.ofai.learning.partitioning");
 
     private static ModuleReference core() throws URISyntaxException {
         Path classes = Path.of(GenericTrajectory.class.getProtectionDomain().getCodeSource().getLocation().toURI());

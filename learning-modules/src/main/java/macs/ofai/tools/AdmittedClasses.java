@@ -18,21 +18,18 @@ public final class AdmittedClasses {
     public static List<String> admittedPrefixes(ParameterProvider p) {
         List<String> out = new ArrayList<>();
         out.add("macs.ofai.");
-        p.getOptionalString(ModuleParameters.ADMITTED_PACKAGES).ifPresent(s -> {
-            for (String pkg : s.split("[,\\s]+")) {
-                if (pkg.isBlank()) {
-                    continue;
-                }
+        for (String item : ModuleParameters.ADMITTED_PACKAGES.find(p).orElse(List.of())) {
+            for (String pkg : item.split("\\s+")) {
                 String q = pkg.endsWith(".*") ? pkg.substring(0, pkg.length() - 2) : pkg;
                 if (!q.matches("[A-Za-z_$][\\w$]*(\\.[A-Za-z_$][\\w$]*)*") || q.startsWith("java.")
                         || q.startsWith("javax.") || q.startsWith("jdk.") || q.startsWith("sun.")
                         || q.startsWith("com.sun.")) {
-                    throw p.error(ModuleParameters.ADMITTED_PACKAGES, "'" + pkg
+                    throw p.error(ModuleParameters.ADMITTED_PACKAGES.name(), "'" + pkg
                             + "' is not a package that can be admitted (the JDK's cannot)");
                 }
                 out.add(q + ".");
             }
-        });
+        }
         return out;
     }
 
@@ -58,7 +55,7 @@ public final class AdmittedClasses {
         String name = className.strip();
         if (!isAdmitted(name, p)) {
             throw p.error(parameter, "class " + name + " is outside the project's packages (macs.ofai) and"
-                    + " those admitted by parameter " + ModuleParameters.ADMITTED_PACKAGES);
+                    + " those admitted by parameter " + ModuleParameters.ADMITTED_PACKAGES.name());
         }
         Class<?> c;
         try {

@@ -1,8 +1,11 @@
 package macs.ofai.tools;
 
-import java.util.Set;
+import java.util.List;
 
-/** Parameter names every module accepts, read by ModuleManager rather than by the module. */
+import macs.ofai.learning.parameters.Parameter;
+import macs.ofai.learning.parameters.ParameterGroup;
+
+/** The parameters every module accepts, read by ModuleManager rather than by the module. */
 public final class ModuleParameters {
 
     /**
@@ -10,10 +13,13 @@ public final class ModuleParameters {
      * ({@code macs.ofai}) whose classes this config may name (as Type, Partitioner, …) and whose
      * objects may cross RMI into this module's JVM.
      */
-    public static final String ADMITTED_PACKAGES = "AdmittedPackages";
+    public static final Parameter<List<String>> ADMITTED_PACKAGES = Parameter.list("AdmittedPackages")
+            .absentMeans("macs.ofai only")
+            .description("packages beyond macs.ofai whose classes the file may name and whose objects may cross "
+                    + "RMI into the module's JVM");
 
-    /** The reserved names. */
-    public static final Set<String> RESERVED = Set.of(ADMITTED_PACKAGES);
+    /** The parameters of every module. */
+    public static final ParameterGroup COMMON = ParameterGroup.of("Every module", ADMITTED_PACKAGES);
 
     private ModuleParameters() {
     }

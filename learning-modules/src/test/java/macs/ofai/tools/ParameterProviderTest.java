@@ -14,8 +14,9 @@ import java.util.Set;
 import org.junit.jupiter.api.Test;
 
 import macs.ofai.learning.data.TrajectorySet;
+import macs.ofai.learning.parameters.Parameter;
 
-/** Typed parameters whose every error names file, line and parameter; the filter's admissions. */
+/** Parameters read through their declarations, every error naming file, line and parameter; the filter's admissions. */
 class ParameterProviderTest {
 
     static ParameterProvider fromFile() {
@@ -28,16 +29,22 @@ class ParameterProviderTest {
         return new ParameterProvider(v, Path.of("/x/config/m.xml"), "T", "M", "127.0.0.1", 6);
     }
 
+    static final Parameter<Integer> THRESHOLD = Parameter.integer("Threshold");
+    static final Parameter<Long> THRESHOLD_LONG = Parameter.longInteger("Threshold");
+    static final Parameter<Double> RATE = Parameter.decimal("Rate");
+    static final Parameter<Boolean> FLAG = Parameter.flag("Flag");
+    static final Parameter<Path> WHERE = Parameter.path("Where");
+
     @Test
-    void typedGetters() {
+    void typedDeclarationsReadTheValues() {
         ParameterProvider p = fromFile();
-        assertEquals(4, p.getInt("Threshold"));
-        assertEquals(4L, p.getLong("Threshold"));
-        assertEquals(0.5, p.getDouble("Rate"));
-        assertTrue(p.getBoolean("Flag"));
-        assertEquals(Path.of("/x/data"), p.getPath("Where"), "relative to the config file's folder");
-        assertEquals(Optional.empty(), p.getOptionalInt("None"));
-        assertEquals(9, p.getInt("None", 9));
+        assertEquals(4, THRESHOLD.get(p));
+        assertEquals(4L, THRESHOLD_LONG.get(p));
+        assertEquals(0.5, RATE.get(p));
+        assertTrue(FLAG.get(p));
+        assertEquals(Path.of("/x/data"), WHERE.get(p), "relative to the config file's folder");
+        assertEquals(Optional.empty(), Parameter.integer("None").find(p));
+        assertEquals(9, Parameter.integer("None").withDefault(9).get(p));
         assertEquals(Set.of("Threshold", "Rate", "Bad", "Flag", "Where"), p.names());
         assertEquals(java.util.List.of("Threshold", "Rate", "Bad", "Flag", "Where"), java.util.List.copyOf(p.names()));
     }
@@ -45,17 +52,19 @@ class ParameterProviderTest {
     @Test
     void errorsNameFileLineAndParameter() {
         ParameterProvider p = fromFile();
-        ParameterException e = assertThrows(ParameterException.class, () -> p.getInt("Bad"));
+        ParameterException e = assertThrows(ParameterException.class, () -> Parameter.integer("Bad").get(p));
         assertEquals("/x/config/m.xml line 9: parameter Bad: 'four' is not an integer", e.getMessage());
         assertEquals("Bad", e.getParameter());
-        e = assertThrows(ParameterException.class, () -> p.getString("Missing"));
+        e = assertThrows(ParameterException.class, () -> Parameter.string("Missing").required().get(p));
         assertEquals("/x/config/m.xml line 6: parameter Missing is missing from Parameters", e.getMessage());
-        e = assertThrows(ParameterException.class, () -> p.getBoolean("Rate"));
+        e = assertThrows(ParameterException.class, () -> Parameter.flag("Rate").get(p));
         assertTrue(e.getMessage().contains("line 8: parameter Rate: '0.5' is not true or false"), e.getMessage());
-        e = assertThrows(ParameterException.class, () -> p.getDouble("Bad"));
+        e = assertThrows(ParameterException.class, () -> Parameter.decimal("Bad").get(p));
         assertTrue(e.getMessage().contains("parameter Bad"), e.getMessage());
+        e = assertThrows(ParameterException.class, () -> Parameter.integer("Threshold", 5, 10).get(p));
+        assertEquals("/x/config/m.xml line 7: parameter Threshold: 4 outside 5..10", e.getMessage());
         ParameterProvider code = ParameterProvider.of(Map.of("A", "x"), "Mod");
-        e = assertThrows(ParameterException.class, () -> code.getLong("A"));
+        e = assertThrows(ParameterException.class, () -> Parameter.longInteger("A").get(code));
         assertEquals("module Mod: parameter A: 'x' is not an integer", e.getMessage());
     }
 

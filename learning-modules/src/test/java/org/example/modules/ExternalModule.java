@@ -7,6 +7,6 @@ import macs.ofai.tools.ParameterProvider;
 /** A module outside the project's packages, for the AdmittedPackages tests. */
 public class ExternalModule implements Remote {
     public ExternalModule(ParameterProvider p) {
-        p.getOptionalString("Anything");
+        p.value("Anything");
     }
 }

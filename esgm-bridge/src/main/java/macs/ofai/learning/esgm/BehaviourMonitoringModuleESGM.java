@@ -11,7 +11,9 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import java.util.concurrent.Executors;
 import java.util.concurrent.LinkedBlockingDeque;
+import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
 
@@ -26,10 +28,12 @@ import macs.ofai.esgm.UnknownStream;
 import macs.ofai.learning.modules.management.RmiEndpoints;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.BehaviourMonitoringModule;
+import macs.ofai.learning.parameters.Parameter;
+import macs.ofai.learning.parameters.ParameterType;
+import macs.ofai.tools.OutageReport;
 import macs.ofai.tools.ParameterException;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
-import macs.ofai.tools.ParameterSchema.Kind;
 
 /**
  * The BehaviourMonitoringModule of spec 3.1/4.1 for an ESGM: it pulls the ESGM's streams at a fixed
@@ -39,26 +43,9 @@ import macs.ofai.tools.ParameterSchema.Kind;
  * GenericTrajectory per stream, into the ApplicationSpace of its behaviour through the
  * ApplicationSpacesModule's RMI interface.
  *
- * <p>Started by ModuleManager from {@code config/BehaviourMonitoringModuleESGM.xml}. Parameters
- * (all optional; times in milliseconds):
- * <ul>
- * <li>{@code ESGM}: corbaloc, corbaname or IOR URL of the ESGM (default
- *     {@code corbaloc::127.0.0.1:20570/ESGM}); or instead {@code NamingService} (corbaloc URL of a
- *     naming service) and {@code ESGMName} (the name there, default "ESGM");</li>
- * <li>{@code ApplicationSpacesModuleInterface}: {@code //host[:port]/ID} of the
- *     ApplicationSpacesModule (default //127.0.0.1/ApplicationSpacesModule);</li>
- * <li>{@code BehaviourStateStream} (default "behaviour state"), {@code Streams} (comma-separated
- *     stream names to record, or ALL, the default), {@code StartAt} (OLDEST, the default:
- *     everything the ESGM still holds, so that nothing is missed when the module starts late or
- *     again; LATEST: what arrives from now on);</li>
- * <li>{@code PullInterval} (50), {@code PreApplicationLength} (1000), {@code PostApplicationLength}
- *     (1000), {@code MaximumApplicationLength} (60000), {@code ChannelGrace} (2000),
- *     {@code MaximumFramesPerPull} (1000);</li>
- * <li>{@code ConnectTimeout} (2000) and {@code ReplyTimeout} (2000) bound every CORBA call;
- *     {@code ReconnectDelay} (100) doubling up to {@code MaximumReconnectDelay} (5000) is the
- *     back-off after a failure, for the ESGM and the ApplicationSpacesModule alike;</li>
- * <li>{@code StartMonitoring} (true).</li>
- * </ul>
+ * <p>Started by ModuleManager from {@code config/BehaviourMonitoringModuleESGM.xml}. Its parameters
+ * are declared below, each with its default and range (all optional, times in milliseconds); the
+ * table in esgm-bridge/README.md is generated from them.
  * An unknown parameter is an error that names it ({@link #PARAMETERS}).
  *
  * <p>Bad input never stops the module: a frame that cannot be converted, of another entity than
@@ -78,37 +65,91 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
     private static final long STREAM_REFRESH_MILLIS = 1000;
     private static final int CATCH_UP_PULLS = 20;
 
-    /** The parameters this module accepts (ModuleManager -r checks config files against it). */
-    public static final ParameterSchema PARAMETERS = new ParameterSchema()
-            .optional("ESGM", Kind.STRING, "corbaloc:, corbaname: or IOR: URL of the ESGM "
-                    + "(default corbaloc::127.0.0.1:20570/ESGM)")
-            .optional("NamingService", Kind.STRING, "corbaloc URL of a naming service holding the ESGM, instead of ESGM")
-            .optional("ESGMName", Kind.STRING, "the ESGM's name in NamingService (default ESGM)")
-            .optional("ApplicationSpacesModuleInterface", Kind.MODULE_URL,
-                    "//host[:port]/ID of the ApplicationSpacesModule (default //127.0.0.1/ApplicationSpacesModule)")
-            .optional("BehaviourStateStream", Kind.STRING, "the stream of BehaviourState frames (default behaviour state)")
-            .optional("Streams", Kind.STRING, "comma-separated streams to record, or ALL (default)")
-            .choice("StartAt", false, "OLDEST (default): all the ESGM holds; LATEST: frames from now on",
-                    "OLDEST", "LATEST")
-            .optional("PullInterval", Kind.POSITIVE_INT, "ms between pulls (default 50)")
-            .optional("PreApplicationLength", Kind.LONG, "ms recorded before each application (default 1000)")
-            .optional("PostApplicationLength", Kind.LONG, "ms recorded after each application (default 1000)")
-            .optional("MaximumApplicationLength", Kind.POSITIVE_INT, "longest application kept, ms (default 60000)")
-            .optional("ChannelGrace", Kind.LONG, "ms to wait for lagging streams (default 2000)")
-            .optional("MaximumFramesPerPull", Kind.POSITIVE_INT, "frames asked for per pull (default 1000)")
-            .optional("ConnectTimeout", Kind.POSITIVE_INT, "ms a CORBA connect may take (default 2000)")
-            .optional("ReplyTimeout", Kind.POSITIVE_INT, "ms a CORBA reply may take (default 2000)")
-            .optional("ReconnectDelay", Kind.POSITIVE_INT, "first back-off after a failure, ms (default 100)")
-            .optional("MaximumReconnectDelay", Kind.POSITIVE_INT, "longest back-off, ms (default 5000)")
-            .optional("StoreTimeout", Kind.POSITIVE_INT, "ms an ApplicationSpacesModule may take to acknowledge a "
-                    + "TrajectorySet before the store is retried (default 30000)")
-            .optional("StartMonitoring", Kind.BOOLEAN, "whether to monitor from the start (default true)")
-            .rule(p -> {
-                if (p.has("ESGM") && p.has("NamingService")) {
-                    throw p.error("NamingService", "give either ESGM (a URL) or NamingService (with ESGMName), not both");
+    /** {@code ESGM}: the ESGM's URL. */
+    public static final Parameter<String> ESGM = Parameter.of("ESGM", ParameterType.of(
+            "corbaloc:, corbaname: or IOR: URL", (u, n, source) -> {
+                if (u.startsWith("corbaloc:") || u.startsWith("corbaname:") || u.startsWith("IOR:")) {
+                    return u;
                 }
-                if (p.has("ESGMName") && !p.has("NamingService")) {
-                    throw p.error("ESGMName", "needs NamingService");
+                throw source.error(n, "'" + u + "' is not a corbaloc:, corbaname: or IOR: URL");
+            })).withDefault("corbaloc::127.0.0.1:20570/ESGM").description("URL of the ESGM");
+    /** {@code NamingService}: a naming service holding the ESGM, instead of ESGM. */
+    public static final Parameter<String> NAMING_SERVICE = Parameter.string("NamingService").absentMeans("use ESGM")
+            .description("corbaloc URL of a naming service holding the ESGM, instead of ESGM");
+    /** {@code ESGMName}: the ESGM's name in NamingService. */
+    public static final Parameter<String> ESGM_NAME = Parameter.string("ESGMName").withDefault("ESGM")
+            .description("the ESGM's name in NamingService");
+    /** {@code ApplicationSpacesModuleInterface}: where TrajectorySets go. */
+    public static final Parameter<RmiEndpoints.ModuleURL> APPLICATION_SPACES_MODULE = RmiEndpoints.ModuleURL
+            .parameter("ApplicationSpacesModuleInterface").withDefaultText("//127.0.0.1/ApplicationSpacesModule")
+            .description("the ApplicationSpacesModule the TrajectorySets are stored into");
+    /** {@code BehaviourStateStream}: the stream of BehaviourState frames. */
+    public static final Parameter<String> BEHAVIOUR_STATE_STREAM = Parameter.string("BehaviourStateStream")
+            .withDefault("behaviour state").description("the stream of BehaviourState frames");
+    /** {@code Streams}: the streams to record. */
+    public static final Parameter<List<String>> STREAMS = Parameter.of("Streams", new ParameterType<List<String>>(
+            "ALL, or stream names, comma-separated", (t, n, source) -> {
+                List<String> l = ParameterType.list().parse(t, n, source);
+                if (l.isEmpty()) {
+                    throw source.error(n, "names no stream (give ALL or a comma-separated list)");
+                }
+                return l.size() == 1 && l.get(0).equalsIgnoreCase("ALL") ? List.of() : l;
+            }, l -> l.isEmpty() ? "ALL" : String.join(", ", l))).withDefaultText("ALL")
+            .description("the streams to record (the behaviour state is always recorded)");
+    /** {@code StartAt}: where pulling starts. */
+    public static final Parameter<String> START_AT = Parameter.choice("StartAt", "OLDEST", "LATEST").withDefault("OLDEST")
+            .description("OLDEST: all the ESGM still holds; LATEST: frames from now on");
+    /** {@code PullInterval}: ms between pulls. */
+    public static final Parameter<Long> PULL_INTERVAL = Parameter.longInteger("PullInterval", 1, 60_000)
+            .withDefault(50L).description("ms between pulls");
+    /** {@code PreApplicationLength}: ms recorded before each application. */
+    public static final Parameter<Long> PRE_APPLICATION_LENGTH = Parameter.longInteger("PreApplicationLength", 0,
+            3_600_000).withDefault(1000L).description("ms recorded before the begin of each application");
+    /** {@code PostApplicationLength}: ms recorded after each application. */
+    public static final Parameter<Long> POST_APPLICATION_LENGTH = Parameter.longInteger("PostApplicationLength", 0,
+            3_600_000).withDefault(1000L).description("ms recorded after the end of each application");
+    /** {@code MaximumApplicationLength}: the longest application kept. */
+    public static final Parameter<Long> MAXIMUM_APPLICATION_LENGTH = Parameter.longInteger("MaximumApplicationLength",
+            1, 86_400_000).withDefault(60_000L).description("ms; a longer application is dropped with a warning");
+    /** {@code ChannelGrace}: how long to wait for lagging streams. */
+    public static final Parameter<Long> CHANNEL_GRACE = Parameter.longInteger("ChannelGrace", 0, 3_600_000)
+            .withDefault(2000L).description("wall-clock ms to wait for streams lagging behind the behaviour state");
+    /** {@code MaximumFramesPerPull}: frames asked for per pull. */
+    public static final Parameter<Integer> MAXIMUM_FRAMES_PER_PULL = Parameter.integer("MaximumFramesPerPull", 1,
+            1_000_000).withDefault(1000).description("frames asked for per pull");
+    /** {@code ConnectTimeout}: ms a CORBA connect may take. */
+    public static final Parameter<Long> CONNECT_TIMEOUT = Parameter.longInteger("ConnectTimeout", 1, 600_000)
+            .withDefault(2000L).description("ms a CORBA connect may take (JacORB connect_timeout)");
+    /** {@code ReplyTimeout}: ms a CORBA reply may take. */
+    public static final Parameter<Long> REPLY_TIMEOUT = Parameter.longInteger("ReplyTimeout", 1, 600_000)
+            .withDefault(2000L).description("ms a CORBA reply may take (JacORB pending_reply_timeout)");
+    /** {@code ReconnectDelay}: the first back-off after a failure. */
+    public static final Parameter<Long> RECONNECT_DELAY = Parameter.longInteger("ReconnectDelay", 1, 600_000)
+            .withDefault(100L).description("first back-off after a failure, ms, doubling; for the ESGM and the store");
+    /** {@code MaximumReconnectDelay}: the longest back-off. */
+    public static final Parameter<Long> MAXIMUM_RECONNECT_DELAY = Parameter.longInteger("MaximumReconnectDelay", 1,
+            3_600_000).withDefault(5000L).description("longest back-off, ms");
+    /** {@code StoreTimeout}: ms the ApplicationSpacesModule may take to acknowledge a set. */
+    public static final Parameter<Long> STORE_TIMEOUT = Parameter.longInteger("StoreTimeout", 1, 3_600_000)
+            .withDefault(30_000L).description("ms the ApplicationSpacesModule may take to acknowledge a TrajectorySet "
+                    + "before the call is abandoned and the set stored again (set IDs make that idempotent)");
+    /** {@code StartMonitoring}: whether to monitor from the start. */
+    public static final Parameter<Boolean> START_MONITORING = Parameter.flag("StartMonitoring").withDefault(true)
+            .description("monitor from the start");
+
+    /** The parameters this module accepts (ModuleManager -r checks config files against it). */
+    public static final ParameterSchema PARAMETERS = ParameterSchema.of("BehaviourMonitoringModuleESGM", ESGM,
+            NAMING_SERVICE, ESGM_NAME, APPLICATION_SPACES_MODULE, BEHAVIOUR_STATE_STREAM, STREAMS, START_AT,
+            PULL_INTERVAL, PRE_APPLICATION_LENGTH, POST_APPLICATION_LENGTH, MAXIMUM_APPLICATION_LENGTH, CHANNEL_GRACE,
+            MAXIMUM_FRAMES_PER_PULL, CONNECT_TIMEOUT, REPLY_TIMEOUT, RECONNECT_DELAY, MAXIMUM_RECONNECT_DELAY,
+            STORE_TIMEOUT, START_MONITORING)
+            .rule(p -> {
+                if (ESGM.isGiven(p) && NAMING_SERVICE.isGiven(p)) {
+                    throw p.error(NAMING_SERVICE.name(),
+                            "give either ESGM (a URL) or NamingService (with ESGMName), not both");
+                }
+                if (ESGM_NAME.isGiven(p) && !NAMING_SERVICE.isGiven(p)) {
+                    throw p.error(ESGM_NAME.name(), "needs NamingService");
                 }
             });
 
@@ -149,8 +190,12 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
     private volatile boolean running = true;
     private volatile boolean resetRequested;
     private volatile ApplicationSpacesModuleInterface asm;
-    private final Thread poller;
+    /** Runs {@link #pollTick} again and again, each run scheduling the next. */
+    private final ScheduledExecutorService poller;
     private final Thread storer;
+    private long pollBackoff;
+    private final OutageReport esgmOutage;
+    private final OutageReport storeOutage;
 
     /**
      * Reads the parameters, creates the CORBA client and starts monitoring (unless
@@ -162,130 +207,118 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
     public BehaviourMonitoringModuleESGM(ParameterProvider p) {
         PARAMETERS.check(p);
         id = p.getModuleID() != null ? p.getModuleID() : "BehaviourMonitoringModule";
-        asmUrl = p.getString("ApplicationSpacesModuleInterface", "//127.0.0.1/ApplicationSpacesModule");
-        try {
-            asmLocation = RmiEndpoints.ModuleURL.parse(asmUrl);
-        } catch (IllegalArgumentException e) {
-            throw p.error("ApplicationSpacesModuleInterface", e.getMessage(), e);
-        }
-        stateStream = nonBlank(p, "BehaviourStateStream", "behaviour state");
-        String streams = p.getString("Streams", "ALL");
-        if (streams.equalsIgnoreCase("ALL")) {
+        asmLocation = APPLICATION_SPACES_MODULE.get(p);
+        asmUrl = asmLocation.toString();
+        stateStream = BEHAVIOUR_STATE_STREAM.get(p);
+        List<String> streams = STREAMS.get(p);
+        if (streams.isEmpty()) {
             wantedStreams = null;
         } else {
-            Set<String> s = new LinkedHashSet<>();
-            for (String n : streams.split(",")) {
-                if (!n.isBlank()) {
-                    s.add(n.strip());
-                }
-            }
-            if (s.isEmpty()) {
-                throw p.error("Streams", "names no stream (give ALL or a comma-separated list)");
-            }
+            Set<String> s = new LinkedHashSet<>(streams);
             s.add(stateStream);
             wantedStreams = s;
         }
-        startAtOldest = !p.has("StartAt") || p.getChoice("StartAt", "OLDEST", "LATEST").equals("OLDEST");
-        pullInterval = positive(p, "PullInterval", 50);
-        long pre = nonNegative(p, "PreApplicationLength", 1000);
-        long post = nonNegative(p, "PostApplicationLength", 1000);
-        long max = positive(p, "MaximumApplicationLength", 60_000);
-        long grace = nonNegative(p, "ChannelGrace", 2000);
-        maxFramesPerPull = (int) Math.min(Integer.MAX_VALUE, positive(p, "MaximumFramesPerPull", 1000));
-        long connectTimeout = positive(p, "ConnectTimeout", 2000);
-        replyTimeout = positive(p, "ReplyTimeout", 2000);
-        reconnectDelay = positive(p, "ReconnectDelay", 100);
-        maxReconnectDelay = Math.max(reconnectDelay, positive(p, "MaximumReconnectDelay", 5000));
-        storeTimeout = positive(p, "StoreTimeout", 30_000);
-        boolean start = p.getBoolean("StartMonitoring", true);
-
-        String esgmUrl = p.getString("ESGM", "corbaloc::127.0.0.1:20570/ESGM");
-        if (!p.has("NamingService") && !(esgmUrl.startsWith("corbaloc:") || esgmUrl.startsWith("corbaname:")
-                || esgmUrl.startsWith("IOR:"))) {
-            throw p.error("ESGM", "'" + esgmUrl + "' is not a corbaloc:, corbaname: or IOR: URL");
-        }
+        startAtOldest = START_AT.get(p).equals("OLDEST");
+        pullInterval = PULL_INTERVAL.get(p);
+        long pre = PRE_APPLICATION_LENGTH.get(p);
+        long post = POST_APPLICATION_LENGTH.get(p);
+        long max = MAXIMUM_APPLICATION_LENGTH.get(p);
+        long grace = CHANNEL_GRACE.get(p);
+        maxFramesPerPull = MAXIMUM_FRAMES_PER_PULL.get(p);
+        long connectTimeout = CONNECT_TIMEOUT.get(p);
+        replyTimeout = REPLY_TIMEOUT.get(p);
+        reconnectDelay = RECONNECT_DELAY.get(p);
+        maxReconnectDelay = Math.max(reconnectDelay, MAXIMUM_RECONNECT_DELAY.get(p));
+        storeTimeout = STORE_TIMEOUT.get(p);
+        boolean start = START_MONITORING.get(p);
         recorder = new ApplicationRecorder(stateStream, pre, post, max, grace, this::warn);
         orb = EsgmOrbs.newClientOrb(connectTimeout, replyTimeout);
-        esgm = p.has("NamingService")
-                ? EsgmConnection.inNamingService(orb, p.getString("NamingService"), nonBlank(p, "ESGMName", "ESGM"))
-                : EsgmConnection.atUrl(orb, esgmUrl);
+        esgm = NAMING_SERVICE.isGiven(p)
+                ? EsgmConnection.inNamingService(orb, NAMING_SERVICE.get(p), ESGM_NAME.get(p))
+                : EsgmConnection.atUrl(orb, ESGM.get(p));
         monitoring = start;
         storeCalls = java.util.concurrent.Executors.newCachedThreadPool(r -> {
             Thread t = new Thread(r, id + " store call");
             t.setDaemon(true);
             return t;
         });
-        poller = new Thread(this::pollLoop, id + " ESGM poller");
+        esgmOutage = new OutageReport(LOG, id + ": ESGM " + esgm.location());
+        storeOutage = new OutageReport(LOG, id + ": ApplicationSpacesModule " + asmUrl);
+        pollBackoff = reconnectDelay;
+        poller = Executors.newSingleThreadScheduledExecutor(r -> {
+            Thread t = new Thread(r, id + " ESGM poller");
+            t.setDaemon(true);
+            return t;
+        });
         storer = new Thread(this::storeLoop, id + " TrajectorySet storer");
-        poller.setDaemon(true);
         storer.setDaemon(true);
-        poller.start();
+        poller.execute(this::pollTick);
         storer.start();
         LOG.info("{}: monitoring ESGM {} (behaviour state: '{}'), storing into {}", id, esgm.location(), stateStream,
                 asmUrl);
     }
 
-    private static String nonBlank(ParameterProvider p, String name, String fallback) {
-        String s = p.getString(name, fallback);
-        if (s.isBlank()) {
-            throw p.error(name, "must not be blank");
-        }
-        return s;
-    }
-
-    private static long positive(ParameterProvider p, String name, long fallback) {
-        long v = p.getLong(name, fallback);
-        if (v <= 0) {
-            throw p.error(name, v + " is not > 0");
-        }
-        return v;
-    }
-
-    private static long nonNegative(ParameterProvider p, String name, long fallback) {
-        long v = p.getLong(name, fallback);
-        if (v < 0) {
-            throw p.error(name, v + " is not >= 0");
-        }
-        return v;
-    }
-
     // ------------------------------------------------------------------ pulling
 
-    private void pollLoop() {
-        long backoff = reconnectDelay;
-        while (running) {
-            long t0 = System.currentTimeMillis();
-            if (resetRequested) {
-                recorder.reset();
-                resetRequested = false;
-            }
-            if (monitoring) {
-                try {
-                    pullOnce();
-                    if (disconnected) {
-                        LOG.info("{}: ESGM {} answers again; pulling resumes where it stopped", id, esgm.location());
-                        disconnected = false;
-                    }
-                    backoff = reconnectDelay;
-                } catch (EsgmUnavailableException e) {
-                    warn(e.getMessage() + "; retrying in " + backoff + " ms");
-                    disconnected = true;
-                    sleep(backoff);
-                    backoff = Math.min(backoff * 2, maxReconnectDelay);
-                    continue;
-                } catch (RuntimeException e) {
-                    // A bug or a broken frame that slipped through: say so and go on pulling.
-                    warn("pulling from ESGM " + esgm.location() + " failed unexpectedly: " + e);
-                    LOG.debug("stack", e);
-                }
-                if (!resetRequested) {
-                    for (ApplicationRecorder.Recorded r : recorder.poll(System.currentTimeMillis())) {
-                        toStore.add(r);
-                    }
-                }
-            }
-            sleep(pullInterval - (System.currentTimeMillis() - t0));
+    /**
+     * One pull of every stream, on the poller: then the next run is scheduled, PullInterval after
+     * this one began, or after the back-off where the ESGM did not answer.
+     */
+    private void pollTick() {
+        if (!running) {
+            return;
         }
+        long t0 = System.currentTimeMillis();
+        long next = pullInterval;
+        try {
+            next = pollOnce(t0);
+        } finally {
+            if (running) {
+                try {
+                    poller.schedule(this::pollTick, next, TimeUnit.MILLISECONDS);
+                } catch (java.util.concurrent.RejectedExecutionException e) {
+                    // shut down meanwhile
+                }
+            }
+        }
+    }
+
+    /** Returns the milliseconds until the next run. */
+    private long pollOnce(long t0) {
+        if (resetRequested) {
+            recorder.reset();
+            resetRequested = false;
+        }
+        if (monitoring) {
+            try {
+                pullOnce();
+                if (disconnected) {
+                    esgmOutage.recovered();
+                    LOG.info("{}: pulling resumes where it stopped", id);
+                    disconnected = false;
+                }
+                pollBackoff = reconnectDelay;
+            } catch (EsgmUnavailableException e) {
+                long wait = pollBackoff;
+                record(e.getMessage() + "; retrying in " + wait + " ms");
+                String prefix = "ESGM " + esgm.location() + ": ";
+                esgmOutage.failed(e.getMessage().startsWith(prefix) ? e.getMessage().substring(prefix.length())
+                        : e.getMessage());
+                disconnected = true;
+                pollBackoff = Math.min(pollBackoff * 2, maxReconnectDelay);
+                return wait;
+            } catch (RuntimeException e) {
+                // A bug or a broken frame that slipped through: say so and go on pulling.
+                warn("pulling from ESGM " + esgm.location() + " failed unexpectedly: " + e);
+                LOG.debug("stack", e);
+            }
+            if (!resetRequested) {
+                for (ApplicationRecorder.Recorded r : recorder.poll(System.currentTimeMillis())) {
+                    toStore.add(r);
+                }
+            }
+        }
+        return Math.max(0, pullInterval - (System.currentTimeMillis() - t0));
     }
 
     private void pullOnce() throws EsgmUnavailableException {
@@ -436,6 +469,7 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
                 store(a, r);
                 stored.incrementAndGet();
                 backoff = reconnectDelay;
+                storeOutage.recovered();
                 LOG.info("{}: stored TrajectorySet {} into ApplicationSpace '{}'", id, r.set().getID(), r.behaviour());
             } catch (InterruptedException e) {
                 // stopped while a store call was under way: the set stays to be stored
@@ -447,8 +481,10 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
                 if (!running) {
                     return;
                 }
-                warn("TrajectorySet " + r.set().getID() + " of '" + r.behaviour() + "' could not be stored into "
-                        + asmUrl + " (" + e + "); retrying in " + backoff + " ms");
+                String m = "TrajectorySet " + r.set().getID() + " of '" + r.behaviour() + "' could not be stored into "
+                        + asmUrl + " (" + e + ")";
+                record(m + "; retrying in " + backoff + " ms");
+                storeOutage.failed(m);
                 sleep(backoff);
                 backoff = Math.min(backoff * 2, maxReconnectDelay);
             }
@@ -543,14 +579,14 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
     }
 
     private synchronized void shutdown(boolean flush) {
-        if (!running && !poller.isAlive() && !storer.isAlive()) {
+        if (!running && poller.isTerminated() && !storer.isAlive()) {
             return;
         }
         monitoring = false;
         running = false;
-        poller.interrupt();
-        join(poller, replyTimeout + 1000);
-        if (flush && !poller.isAlive()) {
+        poller.shutdown();
+        boolean pollerDone = awaitTermination(poller, replyTimeout + 1000);
+        if (flush && pollerDone) {
             List<String> pending = recorder.describePending();
             if (!pending.isEmpty()) {
                 warn("stopped while recording: applications " + pending + " are not complete and not stored");
@@ -605,8 +641,13 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
     }
 
     private void warn(String message) {
+        LOG.warn("{}: {}", id, message);
+        record(message);
+    }
+
+    /** Keeps {@code message} as the last error and among the warnings, without logging it. */
+    private void record(String message) {
         String m = id + ": " + message;
-        LOG.warn(m);
         lastError = m;
         synchronized (warnings) {
             warnings.addLast(m);
@@ -624,6 +665,15 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
             Thread.sleep(millis);
         } catch (InterruptedException e) {
             // stopModule: the loop checks running
+        }
+    }
+
+    private static boolean awaitTermination(ScheduledExecutorService e, long millis) {
+        try {
+            return e.awaitTermination(millis, TimeUnit.MILLISECONDS);
+        } catch (InterruptedException x) {
+            Thread.currentThread().interrupt();
+            return e.isTerminated();
         }
     }
 

@@ -14,7 +14,6 @@ import java.util.OptionalDouble;
 import java.util.Set;
 import java.util.TreeMap;
 import java.util.TreeSet;
-import java.util.function.Function;
 
 import macs.ofai.learning.channelExtraction.ChannelExtractor;
 import macs.ofai.learning.data.ApplicationSpace;
@@ -55,263 +54,29 @@ import macs.ofai.learning.partitioning.Partitioner;
  * cross-entropy is below {@code TargetLoss}. Everything is deterministic: the same space, partitioner
  * and settings give the same network bit for bit. Cost: O(epochs · sets · hidden · inputs).
  *
- * <p>Config parameters: see {@link Settings#parse}. Not thread-safe while {@link #characterise}
+ * <p>Config parameters: see {@link NeuralNetworkSettings}. Not thread-safe while {@link #characterise}
  * runs; a trained instance may be queried ({@link #predict}) from many threads.
  */
 public final class NeuralNetworkEventCharacteriser implements EventCharacteriser {
     @Serial
     private static final long serialVersionUID = 1L;
 
-    /**
-     * The settings, by the parameter names a module config uses.
-     *
-     * @param resolution   {@code Resolution}: points per channel on the relative time axis (default 16)
-     * @param hiddenUnits  {@code HiddenUnits}: tanh units in the hidden layer (default 8)
-     * @param epochs       {@code Epochs}: the most passes over the training sets (default 200)
-     * @param batchSize    {@code BatchSize}: sets per gradient step (default 16)
-     * @param learningRate {@code LearningRate} (default 0.05)
-     * @param momentum     {@code Momentum}, in [0, 1) (default 0.9)
-     * @param weightDecay  {@code WeightDecay}: L2 penalty on the weights (default 10⁻⁴)
-     * @param targetLoss   {@code TargetLoss}: training stops below this cross-entropy (default 0.01)
-     * @param testFraction {@code TestFraction}: the share of each partition's sets held out, in [0, 1)
-     *                     (default 0.25)
-     * @param seed         {@code Seed}: of the initial weights and the shuffling (default 1)
-     * @param cueChannels  {@code CueChannels}: the input channels, comma-separated in a config; empty
-     *                     (default) = from the ChannelExtractor or every numeric channel
-     */
-    public record Settings(int resolution, int hiddenUnits, int epochs, int batchSize, double learningRate,
-            double momentum, double weightDecay, double targetLoss, double testFraction, long seed,
-            List<String> cueChannels) implements Serializable {
-        @Serial
-        private static final long serialVersionUID = 1L;
-
-        /** Every setting at its default. */
-        public static final Settings DEFAULT = new Settings(16, 8, 200, 16, 0.05, 0.9, 1e-4, 0.01, 0.25, 1L, List.of());
-
-        /** @throws IllegalArgumentException naming the parameter that is out of range */
-        public Settings {
-            require(resolution >= 2 && resolution <= RelativeTimeResampler.MAX_POINTS, "Resolution", resolution,
-                    "2.." + RelativeTimeResampler.MAX_POINTS);
-            require(hiddenUnits >= 1 && hiddenUnits <= 4096, "HiddenUnits", hiddenUnits, "1..4096");
-            require(epochs >= 1 && epochs <= 1_000_000, "Epochs", epochs, "1..1000000");
-            require(batchSize >= 1, "BatchSize", batchSize, ">= 1");
-            require(learningRate > 0 && Double.isFinite(learningRate), "LearningRate", learningRate, "> 0");
-            require(momentum >= 0 && momentum < 1, "Momentum", momentum, "[0, 1)");
-            require(weightDecay >= 0 && Double.isFinite(weightDecay), "WeightDecay", weightDecay, ">= 0");
-            require(targetLoss >= 0 && Double.isFinite(targetLoss), "TargetLoss", targetLoss, ">= 0");
-            require(testFraction >= 0 && testFraction < 1, "TestFraction", testFraction, "[0, 1)");
-            cueChannels = List.copyOf(new TreeSet<>(cueChannels));
-            for (String c : cueChannels) {
-                if (c.isBlank()) {
-                    throw new IllegalArgumentException("parameter CueChannels: a blank channel ID");
-                }
-            }
-        }
-
-        private static void require(boolean ok, String parameter, Object value, String range) {
-            if (!ok) {
-                throw new IllegalArgumentException("parameter " + parameter + ": " + value + " outside " + range);
-            }
-        }
-
-        /**
-         * Settings from named parameters ({@code parameter.apply("HiddenUnits")}, null where not
-         * given, which keeps the default).
-         *
-         * @throws IllegalArgumentException naming a parameter that is malformed or out of range
-         */
-        public static Settings parse(Function<String, String> parameter) {
-            Settings d = DEFAULT;
-            String cues = parameter.apply("CueChannels");
-            List<String> cueList = new ArrayList<>();
-            if (cues != null) {
-                for (String c : cues.split(",")) {
-                    if (!c.isBlank()) {
-                        cueList.add(c.strip());
-                    }
-                }
-            }
-            return new Settings(integer(parameter, "Resolution", d.resolution),
-                    integer(parameter, "HiddenUnits", d.hiddenUnits), integer(parameter, "Epochs", d.epochs),
-                    integer(parameter, "BatchSize", d.batchSize), real(parameter, "LearningRate", d.learningRate),
-                    real(parameter, "Momentum", d.momentum), real(parameter, "WeightDecay", d.weightDecay),
-                    real(parameter, "TargetLoss", d.targetLoss), real(parameter, "TestFraction", d.testFraction),
-                    longValue(parameter, "Seed", d.seed),
-                    cueList);
-        }
-
-        private static int integer(Function<String, String> parameter, String name, int dflt) {
-            String v = parameter.apply(name);
-            if (v == null) {
-                return dflt;
-            }
-            try {
-                return Integer.parseInt(v.strip());
-            } catch (NumberFormatException e) {
-                throw new IllegalArgumentException("parameter " + name + ": '" + v + "' is not an integer");
-            }
-        }
-
-        private static long longValue(Function<String, String> parameter, String name, long dflt) {
-            String v = parameter.apply(name);
-            if (v == null) {
-                return dflt;
-            }
-            try {
-                return Long.parseLong(v.strip());
-            } catch (NumberFormatException e) {
-                throw new IllegalArgumentException("parameter " + name + ": '" + v + "' is not an integer");
-            }
-        }
-
-        private static double real(Function<String, String> parameter, String name, double dflt) {
-            String v = parameter.apply(name);
-            if (v == null) {
-                return dflt;
-            }
-            try {
-                return Double.parseDouble(v.strip());
-            } catch (NumberFormatException e) {
-                throw new IllegalArgumentException("parameter " + name + ": '" + v + "' is not a number");
-            }
-        }
-
-        /** These settings with other cue channels. */
-        public Settings withCueChannels(List<String> channels) {
-            return new Settings(resolution, hiddenUnits, epochs, batchSize, learningRate, momentum, weightDecay,
-                    targetLoss, testFraction, seed, channels);
-        }
-
-        /** These settings with another seed. */
-        public Settings withSeed(long newSeed) {
-            return new Settings(resolution, hiddenUnits, epochs, batchSize, learningRate, momentum, weightDecay,
-                    targetLoss, testFraction, newSeed, cueChannels);
-        }
-
-        /** These settings with another share of held-out sets. */
-        public Settings withTestFraction(double fraction) {
-            return new Settings(resolution, hiddenUnits, epochs, batchSize, learningRate, momentum, weightDecay,
-                    targetLoss, fraction, seed, cueChannels);
-        }
-
-        MultilayerPerceptron.Training training() {
-            return new MultilayerPerceptron.Training(epochs, batchSize, learningRate, momentum, weightDecay,
-                    targetLoss, seed);
-        }
-    }
-
-    /**
-     * What training learned, and how well it does.
-     *
-     * @param inputChannels   the cue channels, in ID order
-     * @param inputTypes      the canonical name of each one's data type
-     * @param featureMean     the training mean of each feature (channel, component, point order)
-     * @param featureScale    the training standard deviation of each feature (1 where it was 0)
-     * @param network         the trained network
-     * @param trainingSize    the number of training sets
-     * @param trainingCorrect how many of them the network puts in their partition
-     * @param testSetIDs      the held-out sets, in ID order
-     * @param testCorrect     how many of them the network puts in their partition
-     * @param testMajority    the size of the largest partition among the held-out sets
-     * @param epochs          the passes training made
-     * @param trainingLoss    the training cross-entropy after them
-     */
-    public record Model(List<String> inputChannels, List<String> inputTypes, double[] featureMean,
-            double[] featureScale, MultilayerPerceptron network, int trainingSize, int trainingCorrect,
-            List<String> testSetIDs, int testCorrect, int testMajority, int epochs, double trainingLoss)
-            implements Serializable {
-        @Serial
-        private static final long serialVersionUID = 1L;
-
-        /** @throws IllegalArgumentException if the parts do not fit each other */
-        public Model {
-            inputChannels = List.copyOf(inputChannels);
-            inputTypes = List.copyOf(inputTypes);
-            featureMean = featureMean.clone();
-            featureScale = featureScale.clone();
-            testSetIDs = List.copyOf(testSetIDs);
-            Objects.requireNonNull(network, "network");
-            network = copy(network); // the model is immutable: training the caller's network must not change it
-            if (inputChannels.isEmpty() || inputChannels.size() != inputTypes.size()) {
-                throw new IllegalArgumentException("model: " + inputChannels.size() + " input channels, "
-                        + inputTypes.size() + " types");
-            }
-            if (featureMean.length != network.getInputs() || featureScale.length != network.getInputs()) {
-                throw new IllegalArgumentException("model: " + featureMean.length + " means and " + featureScale.length
-                        + " scales for a network of " + network.getInputs() + " inputs");
-            }
-            for (int i = 0; i < featureMean.length; i++) {
-                if (!Double.isFinite(featureMean[i]) || !(featureScale[i] > 0) || !Double.isFinite(featureScale[i])) {
-                    throw new IllegalArgumentException("model: feature " + i + " has mean " + featureMean[i]
-                            + " and scale " + featureScale[i]);
-                }
-            }
-            if (trainingSize < 1 || trainingCorrect < 0 || trainingCorrect > trainingSize || testCorrect < 0
-                    || testCorrect > testSetIDs.size() || testMajority < 0 || testMajority > testSetIDs.size()
-                    || (testMajority == 0) != testSetIDs.isEmpty() || epochs < 0 || !(trainingLoss >= 0)) {
-                throw new IllegalArgumentException("model: inconsistent counts " + trainingCorrect + "/" + trainingSize
-                        + ", " + testCorrect + "/" + testSetIDs.size() + " (majority " + testMajority + "), loss "
-                        + trainingLoss);
-            }
-        }
-
-        private static MultilayerPerceptron copy(MultilayerPerceptron n) {
-            return MultilayerPerceptron.of(n.getInputs(), n.getHidden(), n.getOutputs(), n.getParameters());
-        }
-
-        /** The trained network (a copy). */
-        @Override
-        public MultilayerPerceptron network() {
-            return copy(network);
-        }
-
-        @Override
-        public double[] featureMean() {
-            return featureMean.clone();
-        }
-
-        @Override
-        public double[] featureScale() {
-            return featureScale.clone();
-        }
-
-        @Override
-        public boolean equals(Object o) {
-            return o instanceof Model m && inputChannels.equals(m.inputChannels) && inputTypes.equals(m.inputTypes)
-                    && Arrays.equals(featureMean, m.featureMean) && Arrays.equals(featureScale, m.featureScale)
-                    && network.equals(m.network) && trainingSize == m.trainingSize
-                    && trainingCorrect == m.trainingCorrect && testSetIDs.equals(m.testSetIDs)
-                    && testCorrect == m.testCorrect && testMajority == m.testMajority && epochs == m.epochs
-                    && Double.compare(trainingLoss, m.trainingLoss) == 0;
-        }
-
-        @Override
-        public int hashCode() {
-            return inputChannels.hashCode() * 31 + network.hashCode();
-        }
-
-        @Override
-        public String toString() {
-            return "Model[" + inputChannels + ", " + network + ", test " + testCorrect + "/" + testSetIDs.size() + "]";
-        }
-    }
-
-    private final Settings settings;
+    private final NeuralNetworkSettings settings;
     private Provenance provenance;
-    private Model model;
+    private NeuralNetworkModel model;
     private ArrayList<String> notes = new ArrayList<>();
 
     /** A characteriser with the default settings. */
     public NeuralNetworkEventCharacteriser() {
-        this(Settings.DEFAULT);
+        this(NeuralNetworkSettings.DEFAULT);
     }
 
-    public NeuralNetworkEventCharacteriser(Settings settings) {
+    public NeuralNetworkEventCharacteriser(NeuralNetworkSettings settings) {
         this.settings = Objects.requireNonNull(settings, "settings");
     }
 
     /** A characterisation made before (for readers). */
-    public static NeuralNetworkEventCharacteriser of(Settings settings, Provenance provenance, Model model,
+    public static NeuralNetworkEventCharacteriser of(NeuralNetworkSettings settings, Provenance provenance, NeuralNetworkModel model,
             List<String> notes) {
         NeuralNetworkEventCharacteriser c = new NeuralNetworkEventCharacteriser(settings);
         c.provenance = Objects.requireNonNull(provenance, "provenance");
@@ -321,7 +86,7 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
         return c;
     }
 
-    private static void checkModel(Settings settings, Model model, int partitions) {
+    private static void checkModel(NeuralNetworkSettings settings, NeuralNetworkModel model, int partitions) {
         int features = 0;
         for (int i = 0; i < model.inputTypes().size(); i++) {
             String name = model.inputTypes().get(i);
@@ -333,17 +98,17 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
             }
             features += RelativeTimeResampler.components(type).size() * settings.resolution();
         }
-        if (features != model.network.getInputs()) {
+        if (features != model.sharedNetwork().getInputs()) {
             throw new IllegalArgumentException("model: its channels give " + features + " features at resolution "
-                    + settings.resolution() + " but the network has " + model.network.getInputs() + " inputs");
+                    + settings.resolution() + " but the network has " + model.sharedNetwork().getInputs() + " inputs");
         }
-        if (model.network.getOutputs() != partitions) {
-            throw new IllegalArgumentException("model: " + model.network.getOutputs() + " outputs for "
+        if (model.sharedNetwork().getOutputs() != partitions) {
+            throw new IllegalArgumentException("model: " + model.sharedNetwork().getOutputs() + " outputs for "
                     + partitions + " partitions");
         }
     }
 
-    public Settings getSettings() {
+    public NeuralNetworkSettings getSettings() {
         return settings;
     }
 
@@ -358,13 +123,33 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
         Objects.requireNonNull(space, "ApplicationSpace");
         Objects.requireNonNull(partitioner, "Partitioner");
         String where = "ApplicationSpace '" + space.getID() + "'";
+        ArrayList<String> skipped = new ArrayList<>();
+        Labelled labelled = label(where, space, partitioner, skipped);
+        List<String> inputs = new ArrayList<>();
+        List<String> types = new ArrayList<>();
+        chooseInputs(where, channels, labelled.sets(), inputs, types, skipped);
+        boolean[] test = split(labelled.sets(), labelled.labels());
+        Examples examples = standardise(labelled, inputs, types, test);
+        MultilayerPerceptron net = new MultilayerPerceptron(examples.features(), settings.hiddenUnits(),
+                labelled.partitions(), settings.seed());
+        MultilayerPerceptron.TrainingResult result = net.train(examples.trainX(), examples.trainY(), settings.training());
+        model = evaluate(net, result, examples, inputs, types, labelled.partitions());
+        provenance = Provenance.of(space, partitioner, channels);
+        notes = skipped;
+    }
+
+    /** The TrajectorySets of a partition, in the space's ID order, with their partitions. */
+    private record Labelled(List<TrajectorySet> sets, List<Integer> labels, int partitions) {
+    }
+
+    /** The sets the partitioner puts in a partition (the others are noted in {@code skipped}). */
+    private static Labelled label(String where, ApplicationSpace space, Partitioner partitioner, List<String> skipped) {
         int partitions = partitioner.getNumberOfPartitions();
         if (partitions < 2) {
             throw new EventCharacterisationException(where + ": the Partitioner has " + partitions
                     + " partition(s); predicting the outcome needs at least two");
         }
-        ArrayList<String> skipped = new ArrayList<>();
-        List<TrajectorySet> labelled = new ArrayList<>();
+        List<TrajectorySet> sets = new ArrayList<>();
         List<Integer> labels = new ArrayList<>();
         int unknown = 0;
         for (TrajectorySet s : space.getTrajectorySets()) {
@@ -375,7 +160,7 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
                 throw new EventCharacterisationException(where + ": the Partitioner puts TrajectorySet '" + s.getID()
                         + "' in partition " + p + " of " + partitions);
             } else {
-                labelled.add(s);
+                sets.add(s);
                 labels.add(p);
             }
         }
@@ -384,19 +169,31 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
         }
         long classes = labels.stream().distinct().count();
         if (classes < 2) {
-            throw new EventCharacterisationException(where + ": " + labelled.size() + " TrajectorySets in "
+            throw new EventCharacterisationException(where + ": " + sets.size() + " TrajectorySets in "
                     + classes + " partition(s); predicting the outcome needs sets of at least two partitions");
         }
-        List<String> inputs = new ArrayList<>();
-        List<String> types = new ArrayList<>();
-        chooseInputs(where, channels, labelled, inputs, types, skipped);
+        return new Labelled(sets, labels, partitions);
+    }
 
-        int n = labelled.size();
+    /**
+     * The standardised examples: training rows and labels, the held-out rows and labels and IDs,
+     * and the training mean and scale of every feature.
+     */
+    private record Examples(int features, double[] mean, double[] scale, double[][] trainX, int[] trainY,
+            List<double[]> testX, List<Integer> testY, List<String> testIDs) {
+    }
+
+    /**
+     * The features of every labelled set, standardised by the mean and standard deviation over the
+     * training sets (a constant feature is left unscaled), split by {@code test}.
+     */
+    private Examples standardise(Labelled labelled, List<String> inputs, List<String> types, boolean[] test) {
+        List<TrajectorySet> sets = labelled.sets();
+        int n = sets.size();
         double[][] x = new double[n][];
         for (int e = 0; e < n; e++) {
-            x[e] = rawFeatures(labelled.get(e), inputs, types, settings.resolution());
+            x[e] = rawFeatures(sets.get(e), inputs, types, settings.resolution());
         }
-        boolean[] test = split(labelled, labels);
         int trainSize = 0;
         for (boolean t : test) {
             trainSize += t ? 0 : 1;
@@ -436,32 +233,33 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
             double[] z = standardise(x[e], mean, scale);
             if (test[e]) {
                 testX.add(z);
-                testY.add(labels.get(e));
-                testIDs.add(labelled.get(e).getID());
+                testY.add(labelled.labels().get(e));
+                testIDs.add(sets.get(e).getID());
             } else {
                 trainX[t] = z;
-                trainY[t++] = labels.get(e);
+                trainY[t++] = labelled.labels().get(e);
             }
         }
-        MultilayerPerceptron net = new MultilayerPerceptron(d, settings.hiddenUnits(), partitions, settings.seed());
-        MultilayerPerceptron.TrainingResult result = net.train(trainX, trainY, settings.training());
+        return new Examples(d, mean, scale, trainX, trainY, testX, testY, testIDs);
+    }
+
+    /** The model of the trained {@code net}, with its accuracy on the training and held-out sets. */
+    private static NeuralNetworkModel evaluate(MultilayerPerceptron net, MultilayerPerceptron.TrainingResult result,
+            Examples ex, List<String> inputs, List<String> types, int partitions) {
         int trainCorrect = 0;
-        for (int e = 0; e < trainSize; e++) {
-            trainCorrect += net.classify(trainX[e]) == trainY[e] ? 1 : 0;
+        for (int e = 0; e < ex.trainX().length; e++) {
+            trainCorrect += net.classify(ex.trainX()[e]) == ex.trainY()[e] ? 1 : 0;
         }
         int testCorrect = 0;
         int[] testCounts = new int[partitions];
-        for (int e = 0; e < testX.size(); e++) {
-            testCorrect += net.classify(testX.get(e)) == testY.get(e) ? 1 : 0;
-            testCounts[testY.get(e)]++;
+        for (int e = 0; e < ex.testX().size(); e++) {
+            testCorrect += net.classify(ex.testX().get(e)) == ex.testY().get(e) ? 1 : 0;
+            testCounts[ex.testY().get(e)]++;
         }
         int majority = Arrays.stream(testCounts).max().orElse(0);
-        List<String> sortedTestIDs = new ArrayList<>(new TreeSet<>(testIDs));
-        Model m = new Model(inputs, types, mean, scale, net, trainSize, trainCorrect, sortedTestIDs, testCorrect,
-                majority, result.epochs(), result.loss());
-        provenance = Provenance.of(space, partitioner, channels);
-        model = m;
-        notes = skipped;
+        List<String> sortedTestIDs = new ArrayList<>(new TreeSet<>(ex.testIDs()));
+        return new NeuralNetworkModel(inputs, types, ex.mean(), ex.scale(), net, ex.trainX().length, trainCorrect,
+                sortedTestIDs, testCorrect, majority, result.epochs(), result.loss());
     }
 
     private void chooseInputs(String where, ChannelExtractor channels, List<TrajectorySet> labelled,
@@ -596,7 +394,7 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
         return z;
     }
 
-    private Model requireModel() {
+    private NeuralNetworkModel requireModel() {
         if (model == null) {
             throw new IllegalStateException("NeuralNetworkEventCharacteriser: nothing characterised yet");
         }
@@ -613,15 +411,15 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
      *                                        not finite
      */
     public Prediction predict(TrajectorySet set) {
-        Model m = requireModel();
+        NeuralNetworkModel m = requireModel();
         double[] z = standardise(rawFeatures(set, m.inputChannels(), m.inputTypes(), settings.resolution()),
-                m.featureMean, m.featureScale);
-        double[] p = m.network.probabilities(z);
+                m.sharedMean(), m.sharedScale());
+        double[] p = m.sharedNetwork().probabilities(z);
         return new Prediction(MultilayerPerceptron.argmax(p), p);
     }
 
     /** What training learned (for writers and inspection). */
-    public Model getModel() {
+    public NeuralNetworkModel getModel() {
         return requireModel();
     }
 
@@ -632,7 +430,7 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
 
     /** The fraction of held-out sets put in their partition; empty where none was held out. */
     public OptionalDouble getTestAccuracy() {
-        Model m = requireModel();
+        NeuralNetworkModel m = requireModel();
         return m.testSetIDs().isEmpty() ? OptionalDouble.empty()
                 : OptionalDouble.of((double) m.testCorrect() / m.testSetIDs().size());
     }
@@ -642,14 +440,14 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
      * level {@link #getTestAccuracy()} is to be read against; empty where none was held out.
      */
     public OptionalDouble getMajorityRate() {
-        Model m = requireModel();
+        NeuralNetworkModel m = requireModel();
         return m.testSetIDs().isEmpty() ? OptionalDouble.empty()
                 : OptionalDouble.of((double) m.testMajority() / m.testSetIDs().size());
     }
 
     /** The fraction of training sets put in their partition. */
     public double getTrainingAccuracy() {
-        Model m = requireModel();
+        NeuralNetworkModel m = requireModel();
         return (double) m.trainingCorrect() / m.trainingSize();
     }
 

@@ -19,6 +19,9 @@ import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.GenericTrajectory;
 import macs.ofai.learning.data.Part;
 import macs.ofai.learning.data.TrajectorySet;
+import macs.ofai.learning.parameters.Parameter;
+import macs.ofai.learning.parameters.ParameterGroup;
+import macs.ofai.learning.parameters.ParameterSource;
 import macs.ofai.learning.partitioning.Partitioner;
 
 /**
@@ -42,15 +45,22 @@ import macs.ofai.learning.partitioning.Partitioner;
  * not hold, a channel whose data type changes between sets, and a value that is not finite are
  * errors. Cost: O(members · samples + members · resolution) per (partition, channel, part).
  *
- * <p>Config parameter ({@link #fromParameters}): {@code Resolution}. Not thread-safe while
+ * <p>Config parameter ({@link #from}): {@link #RESOLUTION}. Not thread-safe while
  * {@link #characterise} runs; a characterised instance may be queried from many threads.
  */
 public final class PrototypeEventCharacteriser implements EventCharacteriser {
     @Serial
     private static final long serialVersionUID = 1L;
 
+    /** {@code Resolution}: the number of points of each prototype on the relative time axis. */
+    public static final Parameter<Integer> RESOLUTION = Parameter.integer("Resolution", 2, RelativeTimeResampler.MAX_POINTS)
+            .withDefault(32).description("points of each prototype on the relative time axis");
+
+    /** The parameters of the PrototypeEventCharacteriser. */
+    public static final ParameterGroup PARAMETERS = ParameterGroup.of("PrototypeEventCharacteriser", RESOLUTION);
+
     /** The number of points on the relative time axis unless the constructor says otherwise. */
-    public static final int DEFAULT_RESOLUTION = 32;
+    public static final int DEFAULT_RESOLUTION = RESOLUTION.defaultValue().orElseThrow();
 
     /** The parts described: the cue and the outcome. */
     private static final Part[] PARTS = {Part.PRE, Part.POST};
@@ -71,33 +81,18 @@ public final class PrototypeEventCharacteriser implements EventCharacteriser {
      * @throws IllegalArgumentException outside 2 … {@link RelativeTimeResampler#MAX_POINTS}
      */
     public PrototypeEventCharacteriser(int resolution) {
-        checkResolution(resolution);
+        RESOLUTION.require(resolution);
         this.resolution = resolution;
     }
 
     /**
-     * A characteriser configured by named parameters ({@code parameter.apply("Resolution")}, null
-     * where not given, which keeps {@link #DEFAULT_RESOLUTION}).
+     * Returns a characteriser configured by {@code source} ({@link #RESOLUTION}).
      *
-     * @throws IllegalArgumentException naming the parameter that is malformed or out of range
+     * @throws IllegalArgumentException from the source, naming the parameter that is malformed or
+     *         out of range
      */
-    public static PrototypeEventCharacteriser fromParameters(java.util.function.Function<String, String> parameter) {
-        String v = parameter.apply("Resolution");
-        if (v == null) {
-            return new PrototypeEventCharacteriser();
-        }
-        try {
-            return new PrototypeEventCharacteriser(Integer.parseInt(v.strip()));
-        } catch (NumberFormatException e) {
-            throw new IllegalArgumentException("parameter Resolution: '" + v + "' is not an integer");
-        }
-    }
-
-    private static void checkResolution(int resolution) {
-        if (resolution < 2 || resolution > RelativeTimeResampler.MAX_POINTS) {
-            throw new IllegalArgumentException("parameter Resolution: " + resolution + " outside 2.."
-                    + RelativeTimeResampler.MAX_POINTS);
-        }
+    public static PrototypeEventCharacteriser from(ParameterSource source) {
+        return new PrototypeEventCharacteriser(RESOLUTION.get(source));
     }
 
     /**
@@ -387,7 +382,7 @@ public final class PrototypeEventCharacteriser implements EventCharacteriser {
     private void readObject(ObjectInputStream in) throws IOException, ClassNotFoundException {
         in.defaultReadObject();
         try {
-            checkResolution(resolution);
+            RESOLUTION.require(resolution);
             if (prototypes == null || notes == null || (provenance == null && !prototypes.isEmpty())) {
                 throw new IllegalArgumentException("missing fields");
             }

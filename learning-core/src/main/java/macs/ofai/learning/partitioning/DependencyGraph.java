@@ -19,8 +19,13 @@ import macs.ofai.learning.clustering.Clusterer;
  * <p>A node is (trajectory ID, comparator, clusters); its <em>extension</em> is the set of
  * TrajectorySets whose trajectory falls in one of its clusters. Clusterers with a single cluster
  * take no part (rule 1). An edge a → b joins nodes of different trajectory IDs iff some set is in
- * both and no set is in b while falling in another cluster of a's Clusterer (rule 3), that is iff
- * ext(b) ⊆ ext(a). Summarising (rule 4) makes, for a node a with edges to several clusters of one
+ * both and every set in b is in a, i.e. ext(b) ⊆ ext(a) (rule 3). Rule 3 is worded "no set is in
+ * b while falling in another cluster of a's Clusterer"; that is the same condition only where
+ * every set has a's trajectory. A set that lacks a's trajectory falls in none of a's clusters,
+ * and this class counts it as outside a's clusters — "x2 occurs iff x1 occurs" (spec 5.2) cannot
+ * be shown for a set where x1 was not observed — so such a set in b forbids the edge. Worded
+ * literally, the rule would let a DSG join nodes that describe different sets
+ * ({@code MissingTrajectoryRuleTest} shows the case). Summarising (rule 4) makes, for a node a with edges to several clusters of one
  * Clusterer B, the node of their union, kept iff it correlates back to a, i.e. iff the union equals
  * ext(a); the summarised nodes stay. Deleting one-way edges (rule 5) leaves exactly the edges
  * between nodes of equal extension and different IDs.

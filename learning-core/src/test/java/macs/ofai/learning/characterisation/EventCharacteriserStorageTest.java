@@ -85,7 +85,7 @@ class EventCharacteriserStorageTest {
         LabelPartitioner p = NeuralNetworkEventCharacteriserTest.labels(space);
         space.addPartitioner("PartitioningModule", p);
         NeuralNetworkEventCharacteriser c = new NeuralNetworkEventCharacteriser(
-                NeuralNetworkEventCharacteriser.Settings.DEFAULT.withCueChannels(List.of("Cue", "Distractor")));
+                NeuralNetworkSettings.DEFAULT.withCueChannels(List.of("Cue", "Distractor")));
         c.characterise(space, p, null);
         assertInstanceOf(NeuralNetworkEventCharacteriserWriter.class,
                 EventCharacteriserWriterFactory.getWriter(c, MediaType.FILESYSTEM));
@@ -140,7 +140,7 @@ class EventCharacteriserStorageTest {
     void corruptStoredNetworksAreRefusedNamingFileAndLine() throws IOException {
         ApplicationSpace space = SyntheticBehaviour.generate(42, 40, true);
         NeuralNetworkEventCharacteriser c = new NeuralNetworkEventCharacteriser(
-                NeuralNetworkEventCharacteriser.Settings.DEFAULT.withCueChannels(List.of("Cue")));
+                NeuralNetworkSettings.DEFAULT.withCueChannels(List.of("Cue")));
         c.characterise(space, NeuralNetworkEventCharacteriserTest.labels(space), null);
         assertTrue(corrupted(c, space, "<HiddenUnits>8</HiddenUnits>", "<HiddenUnits>0</HiddenUnits>").getMessage()
                 .contains("parameter HiddenUnits"));

@@ -16,6 +16,7 @@ import java.util.Set;
 
 import org.junit.jupiter.api.Test;
 
+import macs.ofai.learning.parameters.ParameterSource;
 import macs.ofai.learning.channelExtraction.ChannelExtractor;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.GenericTrajectory;
@@ -98,7 +99,7 @@ class NeuralNetworkEventCharacteriserTest {
         // outcome depends on "Cue", but the network is only given "Distractor"
         ApplicationSpace space = SyntheticBehaviour.generate(42, 800, true);
         NeuralNetworkEventCharacteriser c = new NeuralNetworkEventCharacteriser(
-                NeuralNetworkEventCharacteriser.Settings.DEFAULT.withCueChannels(List.of(SyntheticBehaviour.DISTRACTOR)));
+                NeuralNetworkSettings.DEFAULT.withCueChannels(List.of(SyntheticBehaviour.DISTRACTOR)));
         c.characterise(space, labels(space), null);
         double accuracy = c.getTestAccuracy().orElseThrow();
         assertTrue(accuracy >= 0.35 && accuracy <= 0.65, "held-out accuracy " + accuracy);
@@ -116,7 +117,7 @@ class NeuralNetworkEventCharacteriserTest {
         assertEquals(a.getModel().testSetIDs(), b.getModel().testSetIDs());
         // the split is stratified by ID order: within each partition positions 3, 7, 11, ... are held out
         NeuralNetworkEventCharacteriser other = new NeuralNetworkEventCharacteriser(
-                NeuralNetworkEventCharacteriser.Settings.DEFAULT.withSeed(2));
+                NeuralNetworkSettings.DEFAULT.withSeed(2));
         other.characterise(space, p, null);
         assertEquals(a.getModel().testSetIDs(), other.getModel().testSetIDs());
         assertFalse(a.getModel().network().equals(other.getModel().network()));
@@ -170,14 +171,14 @@ class NeuralNetworkEventCharacteriserTest {
         LabelPartitioner p = labels(space);
         // a categorical channel named explicitly
         NeuralNetworkEventCharacteriser categorical = new NeuralNetworkEventCharacteriser(
-                NeuralNetworkEventCharacteriser.Settings.DEFAULT.withCueChannels(List.of(SyntheticBehaviour.LABEL)));
+                NeuralNetworkSettings.DEFAULT.withCueChannels(List.of(SyntheticBehaviour.LABEL)));
         String msg = assertThrows(EventCharacterisationException.class,
                 () -> categorical.characterise(space, p, null)).getMessage();
         assertTrue(msg.contains("CueChannels") && msg.contains("'Outcome Index'") && msg.contains("categorical"), msg);
         assertFalse(categorical.isCharacterised());
         // no usable channel at all
         NeuralNetworkEventCharacteriser none = new NeuralNetworkEventCharacteriser(
-                NeuralNetworkEventCharacteriser.Settings.DEFAULT.withCueChannels(List.of("No such channel")));
+                NeuralNetworkSettings.DEFAULT.withCueChannels(List.of("No such channel")));
         msg = assertThrows(EventCharacterisationException.class, () -> none.characterise(space, p, null)).getMessage();
         assertTrue(msg.contains("no usable cue channel"), msg);
         // every labelled set in one partition
@@ -205,7 +206,7 @@ class NeuralNetworkEventCharacteriserTest {
         // three partitions, the third without a member: the network still has an output for it
         LabelPartitioner p = new LabelPartitioner(SyntheticBehaviour.LABEL, 3, RELEVANT);
         p.partition(space);
-        NeuralNetworkEventCharacteriser c = new NeuralNetworkEventCharacteriser(NeuralNetworkEventCharacteriser.Settings
+        NeuralNetworkEventCharacteriser c = new NeuralNetworkEventCharacteriser(NeuralNetworkSettings
                 .DEFAULT.withCueChannels(List.of(SyntheticBehaviour.CUE, "Constant")));
         c.characterise(space, p, null);
         assertEquals(3, c.getModel().network().getOutputs());
@@ -250,17 +251,17 @@ class NeuralNetworkEventCharacteriserTest {
     void settingsAreParsedByParameterName() {
         Map<String, String> config = Map.of("HiddenUnits", " 4 ", "CueChannels", "Cue, Distractor", "Seed", "9",
                 "TestFraction", "0.5");
-        NeuralNetworkEventCharacteriser.Settings s = NeuralNetworkEventCharacteriser.Settings.parse(config::get);
+        NeuralNetworkSettings s = NeuralNetworkSettings.from(ParameterSource.of(config));
         assertEquals(4, s.hiddenUnits());
         assertEquals(List.of("Cue", "Distractor"), s.cueChannels());
         assertEquals(9, s.seed());
         assertEquals(0.5, s.testFraction());
-        assertEquals(NeuralNetworkEventCharacteriser.Settings.DEFAULT.resolution(), s.resolution());
+        assertEquals(NeuralNetworkSettings.DEFAULT.resolution(), s.resolution());
         String msg = assertThrows(IllegalArgumentException.class,
-                () -> NeuralNetworkEventCharacteriser.Settings.parse(Map.of("Epochs", "many")::get)).getMessage();
+                () -> NeuralNetworkSettings.from(ParameterSource.of(Map.of("Epochs", "many")))).getMessage();
         assertEquals("parameter Epochs: 'many' is not an integer", msg);
         msg = assertThrows(IllegalArgumentException.class,
-                () -> NeuralNetworkEventCharacteriser.Settings.parse(Map.of("TestFraction", "1")::get)).getMessage();
+                () -> NeuralNetworkSettings.from(ParameterSource.of(Map.of("TestFraction", "1")))).getMessage();
         assertTrue(msg.startsWith("parameter TestFraction"), msg);
     }
 

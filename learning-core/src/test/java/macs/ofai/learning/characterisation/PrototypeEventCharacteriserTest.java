@@ -16,6 +16,7 @@ import java.util.Set;
 
 import org.junit.jupiter.api.Test;
 
+import macs.ofai.learning.parameters.ParameterSource;
 import macs.ofai.learning.channelExtraction.ChannelExtractor;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.GenericTrajectory;
@@ -217,13 +218,13 @@ class PrototypeEventCharacteriserTest {
 
     @Test
     void resolutionIsAParameter() {
-        assertEquals(8, PrototypeEventCharacteriser.fromParameters(Map.of("Resolution", " 8")::get).getResolution());
+        assertEquals(8, PrototypeEventCharacteriser.from(ParameterSource.of(Map.of("Resolution", " 8"))).getResolution());
         assertEquals(PrototypeEventCharacteriser.DEFAULT_RESOLUTION,
-                PrototypeEventCharacteriser.fromParameters(name -> null).getResolution());
+                PrototypeEventCharacteriser.from(ParameterSource.of(Map.of())).getResolution());
         assertEquals("parameter Resolution: 'x' is not an integer", assertThrows(IllegalArgumentException.class,
-                () -> PrototypeEventCharacteriser.fromParameters(Map.of("Resolution", "x")::get)).getMessage());
+                () -> PrototypeEventCharacteriser.from(ParameterSource.of(Map.of("Resolution", "x")))).getMessage());
         assertTrue(assertThrows(IllegalArgumentException.class,
-                () -> PrototypeEventCharacteriser.fromParameters(Map.of("Resolution", "1")::get)).getMessage()
+                () -> PrototypeEventCharacteriser.from(ParameterSource.of(Map.of("Resolution", "1")))).getMessage()
                 .startsWith("parameter Resolution: 1 outside"));
     }
 

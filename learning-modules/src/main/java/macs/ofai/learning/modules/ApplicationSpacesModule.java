@@ -7,6 +7,7 @@ import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
 import java.rmi.RemoteException;
 import java.util.HashMap;
+import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import java.util.TreeMap;
@@ -23,10 +24,10 @@ import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleWrit
 import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleWriterFactory;
 import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
+import macs.ofai.learning.parameters.Parameter;
 import macs.ofai.learning.partitioning.Partitioner;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
-import macs.ofai.tools.ParameterSchema.Kind;
 
 /**
  * The Application Spaces Module (spec 3.3.1): holds the ApplicationSpaces the learning works on
@@ -54,50 +55,62 @@ import macs.ofai.tools.ParameterSchema.Kind;
  */
 public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface, AutoCloseable {
 
-    /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = new ParameterSchema()
-            .optional("ID", Kind.STRING, "the ID of a new, empty module")
-            .optional("ModuleLocationReader", Kind.PATH, "where the module is read from")
-            .optional("MediatypeReader", Kind.STRING, "the medium read from (filesystem)")
-            .optional("ApplicationSpacesModuleReaderPackage", Kind.STRING, "the reader package (DEFAULT)")
-            .optional("ModuleLocationWriter", Kind.PATH, "where the module is written to")
-            .optional("MediatypeWriter", Kind.STRING, "the medium written to (filesystem)")
-            .optional("ApplicationSpacesModuleWriterPackage", Kind.STRING, "the writer package (DEFAULT)")
-            .optional("PersistEachTrajectorySet", Kind.BOOLEAN, "write each added set at once (default true)")
-            .rule(ApplicationSpacesModule::checkTrios);
+    /** {@code ID}: the ID of a new, empty module. */
+    public static final Parameter<String> ID = Parameter.string("ID").absentMeans("read the module")
+            .description("the ID of a new, empty module (instead of the reader parameters)");
+    /** {@code ModuleLocationReader}: the folder the module is read from. */
+    public static final Parameter<Path> LOCATION_READER = Parameter.path("ModuleLocationReader")
+            .absentMeans("a new module").description("the folder the module is read from");
+    /** {@code MediatypeReader}: the medium read from. */
+    public static final Parameter<String> MEDIUM_READER = Parameter.string("MediatypeReader")
+            .description("the medium read from (filesystem)");
+    /** {@code ApplicationSpacesModuleReaderPackage}: the reader package. */
+    public static final Parameter<String> PACKAGE_READER = Parameter.string("ApplicationSpacesModuleReaderPackage")
+            .description("the reader package (DEFAULT: the built-in readers)");
+    /** {@code ModuleLocationWriter}: the folder the module is written to. */
+    public static final Parameter<Path> LOCATION_WRITER = Parameter.path("ModuleLocationWriter")
+            .absentMeans("nothing is saved").description("the folder the module is written to");
+    /** {@code MediatypeWriter}: the medium written to. */
+    public static final Parameter<String> MEDIUM_WRITER = Parameter.string("MediatypeWriter")
+            .description("the medium written to (filesystem)");
+    /** {@code ApplicationSpacesModuleWriterPackage}: the writer package. */
+    public static final Parameter<String> PACKAGE_WRITER = Parameter.string("ApplicationSpacesModuleWriterPackage")
+            .description("the writer package (DEFAULT: the built-in writers)");
+    /** {@code PersistEachTrajectorySet}: write each added set before acknowledging it. */
+    public static final Parameter<Boolean> PERSIST_EACH = Parameter.flag("PersistEachTrajectorySet").withDefault(true)
+            .description("write every added TrajectorySet to ModuleLocationWriter before acknowledging it");
 
-    private static final String[] READER = {"ModuleLocationReader", "MediatypeReader",
-        "ApplicationSpacesModuleReaderPackage"};
-    private static final String[] WRITER = {"ModuleLocationWriter", "MediatypeWriter",
-        "ApplicationSpacesModuleWriterPackage"};
+    private static final List<Parameter<?>> READER = List.of(LOCATION_READER, MEDIUM_READER, PACKAGE_READER);
+    private static final List<Parameter<?>> WRITER = List.of(LOCATION_WRITER, MEDIUM_WRITER, PACKAGE_WRITER);
+
+    /** The accepted parameters. */
+    public static final ParameterSchema PARAMETERS = ParameterSchema.of("ApplicationSpacesModule", ID,
+            LOCATION_READER, MEDIUM_READER, PACKAGE_READER, LOCATION_WRITER, MEDIUM_WRITER, PACKAGE_WRITER,
+            PERSIST_EACH).rule(ApplicationSpacesModule::checkTrios);
 
     private static void checkTrios(ParameterProvider p) {
-        int readers = count(p, READER);
-        if (p.has("ID") && readers > 0) {
-            throw p.error("ID", "give ID (a new module) or the reader parameters "
-                    + String.join(", ", READER) + ", not both");
+        long readers = READER.stream().filter(x -> x.isGiven(p)).count();
+        String readerNames = names(READER);
+        if (ID.isGiven(p) && readers > 0) {
+            throw p.error(ID.name(), "give ID (a new module) or the reader parameters " + readerNames + ", not both");
         }
-        if (!p.has("ID") && readers == 0) {
-            throw p.error("ID", "is missing: give ID (a new module) or " + String.join(", ", READER));
+        if (!ID.isGiven(p) && readers == 0) {
+            throw p.error(ID.name(), "is missing: give ID (a new module) or " + readerNames);
         }
-        for (String[] trio : new String[][] {READER, WRITER}) {
-            int n = count(p, trio);
+        for (List<Parameter<?>> trio : List.of(READER, WRITER)) {
+            long n = trio.stream().filter(x -> x.isGiven(p)).count();
             if (n > 0 && n < 3) {
-                for (String name : trio) {
-                    if (!p.has(name)) {
-                        throw p.error(name, "is missing (" + String.join(", ", trio) + " go together)");
+                for (Parameter<?> x : trio) {
+                    if (!x.isGiven(p)) {
+                        throw p.error(x.name(), "is missing (" + names(trio) + " go together)");
                     }
                 }
             }
         }
     }
 
-    private static int count(ParameterProvider p, String[] names) {
-        int n = 0;
-        for (String s : names) {
-            n += p.has(s) ? 1 : 0;
-        }
-        return n;
+    private static String names(List<Parameter<?>> ps) {
+        return String.join(", ", ps.stream().map(Parameter::name).toList());
     }
 
     private final macs.ofai.learning.data.ApplicationSpacesModule data;
@@ -122,15 +135,14 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
      */
     public ApplicationSpacesModule(ParameterProvider p) {
         PARAMETERS.check(p);
-        this.persistEach = p.getBoolean("PersistEachTrajectorySet", true);
-        if (p.has("ModuleLocationWriter")) {
+        this.persistEach = PERSIST_EACH.get(p);
+        Path w = LOCATION_WRITER.get(p);
+        if (w != null) {
             try {
-                this.writer = ApplicationSpacesModuleWriterFactory.getWriter(p.getString("MediatypeWriter"),
-                        p.getString("ApplicationSpacesModuleWriterPackage"));
+                this.writer = ApplicationSpacesModuleWriterFactory.getWriter(MEDIUM_WRITER.get(p), PACKAGE_WRITER.get(p));
             } catch (IOException e) {
-                throw p.error("MediatypeWriter", e.getMessage(), e);
+                throw p.error(MEDIUM_WRITER.name(), e.getMessage(), e);
             }
-            Path w = p.getPath("ModuleLocationWriter");
             this.writerLocation = w.toString();
             this.marker = w.resolveSibling(w.getFileName() + ".open");
         } else {
@@ -140,20 +152,19 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         }
         boolean recovering = marker != null && Files.exists(marker);
         if (recovering) {
-            this.data = read(p, "ModuleLocationWriter", "MediatypeWriter", "ApplicationSpacesModuleWriterPackage");
+            this.data = read(p, LOCATION_WRITER, MEDIUM_WRITER, PACKAGE_WRITER);
             System.err.println(p.getSource() + ": ApplicationSpacesModule recovered from " + writerLocation
                     + " (the last run did not stop cleanly)");
-        } else if (p.has("ID")) {
-            this.data = new macs.ofai.learning.data.ApplicationSpacesModule(p.getString("ID"));
+        } else if (ID.isGiven(p)) {
+            this.data = new macs.ofai.learning.data.ApplicationSpacesModule(ID.get(p));
         } else {
-            this.data = read(p, READER[0], READER[1], READER[2]);
+            this.data = read(p, LOCATION_READER, MEDIUM_READER, PACKAGE_READER);
         }
         // where the writer location is not the reader location, it must hold the whole module before
         // the first set is written there incrementally; done at the first add, so that a create
         // test (ModuleManager -c) writes nothing
         this.writerInitialised = writer == null || !persistEach || recovering
-                || p.has("ModuleLocationReader")
-                        && p.getPath("ModuleLocationReader").equals(p.getPath("ModuleLocationWriter"));
+                || LOCATION_READER.isGiven(p) && LOCATION_READER.get(p).equals(w);
         for (ApplicationSpace s : data.getApplicationSpaces()) {
             adds.put(s.getID(), 0L);
             s.getPartitioners().keySet().forEach(n -> revisions(partitionerRevisions, s.getID()).put(n, 1L));
@@ -162,20 +173,20 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         }
     }
 
-    private static macs.ofai.learning.data.ApplicationSpacesModule read(ParameterProvider p, String location,
-            String medium, String pkg) {
+    /** Reads the module from {@code location} by the reader of {@code medium} in {@code pkg}. */
+    private static macs.ofai.learning.data.ApplicationSpacesModule read(ParameterProvider p, Parameter<Path> location,
+            Parameter<String> medium, Parameter<String> pkg) {
         ApplicationSpacesModuleReader reader;
         try {
-            reader = p.has(medium) ? ApplicationSpacesModuleReaderFactory.getReader(p.getString(medium), p.getString(pkg))
-                    : ApplicationSpacesModuleReaderFactory.getReader("filesystem");
+            reader = ApplicationSpacesModuleReaderFactory.getReader(medium.get(p), pkg.get(p));
         } catch (IOException e) {
-            throw p.error(medium, e.getMessage(), e);
+            throw p.error(medium.name(), e.getMessage(), e);
         }
-        Path where = p.getPath(location);
+        Path where = location.get(p);
         try {
             return reader.read(where.toString());
         } catch (IOException e) {
-            throw p.error(location, "cannot read the ApplicationSpacesModule at " + where + ": " + e.getMessage(), e);
+            throw p.error(location.name(), "cannot read the ApplicationSpacesModule at " + where + ": " + e.getMessage(), e);
         }
     }
 

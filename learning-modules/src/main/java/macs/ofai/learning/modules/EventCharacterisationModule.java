@@ -1,18 +1,23 @@
 package macs.ofai.learning.modules;
 
 import java.rmi.RemoteException;
+import java.util.Map;
+import java.util.Optional;
 
 import macs.ofai.learning.channelExtraction.ChannelExtractor;
 import macs.ofai.learning.characterisation.EventCharacteriser;
 import macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser;
+import macs.ofai.learning.characterisation.NeuralNetworkSettings;
 import macs.ofai.learning.characterisation.PrototypeEventCharacteriser;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.EventCharacterisationModuleInterface;
+import macs.ofai.learning.parameters.Parameter;
+import macs.ofai.learning.parameters.ParameterGroup;
 import macs.ofai.tools.AdmittedClasses;
+import macs.ofai.tools.ModuleParameter;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
-import macs.ofai.tools.ParameterSchema.Kind;
 
 /**
  * The Event Characterisation Module (spec 3.1): creates EventCharacterisers of the configured
@@ -22,32 +27,38 @@ import macs.ofai.tools.ParameterSchema.Kind;
  * <p>Parameter {@code EventCharacteriser}: the class (default
  * {@code macs.ofai.learning.characterisation.PrototypeEventCharacteriser}, trajectory prototypes;
  * {@code macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser} is the other one the
- * project has). The two project characterisers take their settings from the config too:
- * {@code Resolution} (points on the relative time axis, both); for the neural network
- * {@code HiddenUnits}, {@code Epochs}, {@code BatchSize}, {@code LearningRate}, {@code Momentum},
- * {@code WeightDecay}, {@code TargetLoss}, {@code TestFraction}, {@code Seed} and
- * {@code CueChannels} (see {@link NeuralNetworkEventCharacteriser.Settings}). Another class is
+ * project has). The two project characterisers take their settings from the config too
+ * ({@link PrototypeEventCharacteriser#PARAMETERS}, {@link NeuralNetworkSettings#PARAMETERS}); a
+ * setting of the other one is an error. Another class is
  * created through its no-argument constructor.
  */
 public class EventCharacterisationModule implements EventCharacterisationModuleInterface {
 
-    /** The default characteriser class. */
-    public static final String DEFAULT_CHARACTERISER = "macs.ofai.learning.characterisation.PrototypeEventCharacteriser";
+    /** {@code EventCharacteriser}: the EventCharacteriser class. */
+    public static final Parameter<Class<? extends EventCharacteriser>> EVENT_CHARACTERISER = ModuleParameter
+            .className("EventCharacteriser", EventCharacteriser.class).withDefault(PrototypeEventCharacteriser.class)
+            .description("the EventCharacteriser class");
 
-    /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = new ParameterSchema()
-            .optional("EventCharacteriser", Kind.CLASS_NAME, "the EventCharacteriser class")
-            .optional("Resolution", Kind.POSITIVE_INT, "points of the relative time axis")
-            .optional("HiddenUnits", Kind.POSITIVE_INT, "neural network: hidden units")
-            .optional("Epochs", Kind.POSITIVE_INT, "neural network: most training epochs")
-            .optional("BatchSize", Kind.POSITIVE_INT, "neural network: mini-batch size")
-            .optional("LearningRate", Kind.POSITIVE_DOUBLE, "neural network: learning rate")
-            .optional("Momentum", Kind.DOUBLE, "neural network: momentum")
-            .optional("WeightDecay", Kind.DOUBLE, "neural network: L2 weight decay")
-            .optional("TargetLoss", Kind.DOUBLE, "neural network: training stops below this loss")
-            .optional("TestFraction", Kind.DOUBLE, "neural network: fraction of sets held out")
-            .optional("Seed", Kind.LONG, "neural network: random seed")
-            .optional("CueChannels", Kind.STRING, "neural network: the cue channels (comma-separated)");
+    /** The accepted parameters: the module's, and those of the two project characterisers. */
+    public static final ParameterSchema PARAMETERS = ParameterSchema.of("EventCharacterisationModule",
+            EVENT_CHARACTERISER).with(PrototypeEventCharacteriser.PARAMETERS).with(NeuralNetworkSettings.PARAMETERS)
+            .rule(EventCharacterisationModule::onlyTheChosenCharacterisersSettings);
+
+    /** The settings each project characteriser takes. */
+    private static final Map<Class<?>, ParameterGroup> SETTINGS = Map.of(
+            PrototypeEventCharacteriser.class, PrototypeEventCharacteriser.PARAMETERS,
+            NeuralNetworkEventCharacteriser.class, NeuralNetworkSettings.PARAMETERS);
+
+    private static void onlyTheChosenCharacterisersSettings(ParameterProvider p) {
+        Class<?> chosen = EVENT_CHARACTERISER.get(p);
+        ParameterGroup own = SETTINGS.get(chosen);
+        for (ParameterGroup g : SETTINGS.values()) {
+            Optional<String> given = g.firstGiven(p).filter(n -> own == null || !own.declares(n));
+            if (given.isPresent()) {
+                throw p.error(given.get(), "only the " + g.title() + " takes this setting, not " + chosen.getName());
+            }
+        }
+    }
 
     private final String id;
     private final Class<? extends EventCharacteriser> characteriserClass;
@@ -58,24 +69,18 @@ public class EventCharacterisationModule implements EventCharacterisationModuleI
         PARAMETERS.check(p);
         this.parameters = p;
         this.id = ModuleSupport.moduleID(p, "EventCharacteriserModule");
-        this.characteriserClass = AdmittedClasses.load(p.getString("EventCharacteriser", DEFAULT_CHARACTERISER),
-                EventCharacteriser.class, p, "EventCharacteriser");
+        this.characteriserClass = EVENT_CHARACTERISER.get(p);
         newCharacteriser();
     }
 
     private EventCharacteriser newCharacteriser() {
-        java.util.function.Function<String, String> setting = name -> parameters.getString(name, null);
-        try {
-            if (characteriserClass == PrototypeEventCharacteriser.class) {
-                return PrototypeEventCharacteriser.fromParameters(setting);
-            }
-            if (characteriserClass == NeuralNetworkEventCharacteriser.class) {
-                return new NeuralNetworkEventCharacteriser(NeuralNetworkEventCharacteriser.Settings.parse(setting));
-            }
-        } catch (IllegalArgumentException e) {
-            throw parameters.error("EventCharacteriser", e.getMessage(), e);
+        if (characteriserClass == PrototypeEventCharacteriser.class) {
+            return PrototypeEventCharacteriser.from(parameters);
         }
-        return AdmittedClasses.instantiate(characteriserClass, null, null, parameters, "EventCharacteriser");
+        if (characteriserClass == NeuralNetworkEventCharacteriser.class) {
+            return new NeuralNetworkEventCharacteriser(NeuralNetworkSettings.from(parameters));
+        }
+        return AdmittedClasses.instantiate(characteriserClass, null, null, parameters, EVENT_CHARACTERISER.name());
     }
 
     @Override

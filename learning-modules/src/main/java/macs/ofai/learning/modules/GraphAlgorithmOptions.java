@@ -1,73 +1,55 @@
 package macs.ofai.learning.modules;
 
-import java.util.Arrays;
 import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
 import java.util.Set;
 
 import macs.ofai.learning.clustering.ClusteringThresholds;
 import macs.ofai.learning.comparison.Comparator;
 import macs.ofai.learning.comparison.ComparatorFactory;
+import macs.ofai.learning.parameters.Parameter;
+import macs.ofai.learning.parameters.ParameterFamily;
+import macs.ofai.learning.parameters.ParameterGroup;
+import macs.ofai.learning.parameters.ParameterType;
 import macs.ofai.learning.partitioning.GraphPartitioner;
 import macs.ofai.tools.ParameterProvider;
-import macs.ofai.tools.ParameterSchema;
-import macs.ofai.tools.ParameterSchema.Kind;
 
 /**
  * The config options of the clustering of spec section 5 (DESIGN 5, 6), shared by the
  * PartitioningModule (GraphPartitioner) and the RelevantSensorChannelExtractionModule
- * (GraphChannelExtractor):
- * <ul>
- * <li>{@code MinimumSupport}: the least number of TrajectorySets a DSG must describe (default 2);</li>
- * <li>{@code ActionRelatedChannels}: comma-separated trajectory IDs; DSGs without one are erased
- *     (default: none, keep all);</li>
- * <li>{@code ComparatorPackages}: comma-separated packages whose comparators are used besides
- *     the built-ins;</li>
- * <li>{@code Threshold:<comparator>}: the threshold of every Clusterer using that comparator,
- *     e.g. {@code Threshold:java.lang.Double-Area}, and {@code Threshold:<comparator>:<channel>}
- *     for one channel's, e.g. {@code Threshold:java.lang.Double-Area:IR sensor 6}.</li>
- * </ul>
+ * (GraphChannelExtractor); each is declared once below.
  *
- * @param thresholds            the thresholds
- * @param minimumSupport        MinimumSupport
- * @param actionRelatedChannels ActionRelatedChannels
- * @param comparatorPackages    ComparatorPackages
+ * @param thresholds            the thresholds ({@link #THRESHOLD})
+ * @param minimumSupport        {@link #MINIMUM_SUPPORT}
+ * @param actionRelatedChannels {@link #ACTION_RELATED_CHANNELS}
+ * @param comparatorPackages    {@link #COMPARATOR_PACKAGES}
  */
 record GraphAlgorithmOptions(ClusteringThresholds thresholds, int minimumSupport, Set<String> actionRelatedChannels,
                              Set<String> comparatorPackages) {
 
-    static final String THRESHOLD = "Threshold:";
-
+    /** {@code MinimumSupport}: the least number of TrajectorySets a DSG must describe. */
+    static final Parameter<Integer> MINIMUM_SUPPORT = Parameter.integer("MinimumSupport", 1, Integer.MAX_VALUE)
+            .withDefault(GraphPartitioner.DEFAULT_MINIMUM_SUPPORT)
+            .description("the least number of TrajectorySets a DSG must describe");
+    /** {@code ActionRelatedChannels}: DSGs without one of these trajectory IDs are erased. */
+    static final Parameter<List<String>> ACTION_RELATED_CHANNELS = Parameter.list("ActionRelatedChannels")
+            .absentMeans("none: keep every DSG").description("trajectory IDs; DSGs without one of them are erased");
+    /** {@code ComparatorPackages}: packages whose comparators are used besides the built-ins. */
+    static final Parameter<List<String>> COMPARATOR_PACKAGES = Parameter.list("ComparatorPackages")
+            .absentMeans("the built-ins only").description("packages of further comparators");
     /**
-     * Adds the options to a module's schema: all of them for a partitioner, MinimumSupport and the
-     * thresholds for a channel extractor.
+     * {@code Threshold:<comparator>} (every Clusterer using that comparator) and
+     * {@code Threshold:<comparator>:<channel>} (one channel's), e.g.
+     * {@code Threshold:java.lang.Double-Area:IR sensor 6}.
      */
-    static ParameterSchema addTo(ParameterSchema schema, boolean forPartitioner) {
-        schema.optional("MinimumSupport", Kind.POSITIVE_INT, "least TrajectorySets a DSG must describe (default 2)")
-                .optionalPrefix(THRESHOLD, Kind.DOUBLE,
-                        "Threshold:<comparator>[:<channel>], the clustering threshold in [0, 1]");
-        if (forPartitioner) {
-            schema.optional("ActionRelatedChannels", Kind.STRING,
-                    "comma-separated trajectory IDs; DSGs without one of them are erased")
-                    .optional("ComparatorPackages", Kind.STRING, "comma-separated packages of further comparators");
-        }
-        return schema;
-    }
+    static final ParameterFamily<Double> THRESHOLD = ParameterFamily.of("Threshold:", "Threshold:<comparator>[:<channel>]",
+            ParameterType.decimal()).within(v -> v >= 0 && v <= 1, "[0, 1]")
+            .description("the clustering threshold of a comparator (of one channel)");
 
-    /** Whether {@code p} sets any of the options. */
-    static boolean given(ParameterProvider p) {
-        return p.has("MinimumSupport") || p.has("ComparatorPackages") || p.has("ActionRelatedChannels")
-                || p.has("CueMethod") || !ParameterSchema.namesWithPrefix(p, THRESHOLD).isEmpty();
-    }
-
-    /** The name of the first option {@code p} sets, for errors. */
-    static String firstGiven(ParameterProvider p) {
-        for (String n : new String[] {"MinimumSupport", "ComparatorPackages", "ActionRelatedChannels", "CueMethod"}) {
-            if (p.has(n)) {
-                return n;
-            }
-        }
-        return ParameterSchema.namesWithPrefix(p, THRESHOLD).get(0);
-    }
+    /** The options of the GraphPartitioner. */
+    static final ParameterGroup PARTITIONER = new ParameterGroup("GraphPartitioner",
+            List.of(MINIMUM_SUPPORT, ACTION_RELATED_CHANNELS, COMPARATOR_PACKAGES), List.of(THRESHOLD));
 
     /**
      * Reads the options.
@@ -76,14 +58,15 @@ record GraphAlgorithmOptions(ClusteringThresholds thresholds, int minimumSupport
      *         comparator, a threshold outside [0, 1])
      */
     static GraphAlgorithmOptions read(ParameterProvider p) {
-        int minimumSupport = p.getInt("MinimumSupport", GraphPartitioner.DEFAULT_MINIMUM_SUPPORT);
-        Set<String> actionRelated = list(p, "ActionRelatedChannels");
-        Set<String> packages = list(p, "ComparatorPackages");
+        int minimumSupport = MINIMUM_SUPPORT.get(p);
+        Set<String> actionRelated = new LinkedHashSet<>(ACTION_RELATED_CHANNELS.find(p).orElse(List.of()));
+        Set<String> packages = new LinkedHashSet<>(COMPARATOR_PACKAGES.find(p).orElse(List.of()));
         ComparatorFactory comparators = packages.isEmpty() ? ComparatorFactory.getDefault()
                 : new ComparatorFactory(GraphAlgorithmOptions.class.getClassLoader(), packages);
         ClusteringThresholds thresholds = ClusteringThresholds.defaults();
-        for (String name : ParameterSchema.namesWithPrefix(p, THRESHOLD)) {
-            String rest = name.substring(THRESHOLD.length());
+        for (Map.Entry<String, Double> e : THRESHOLD.read(p).entrySet()) {
+            String name = THRESHOLD.prefix() + e.getKey();
+            String rest = e.getKey();
             int colon = rest.indexOf(':');
             String comparator = colon < 0 ? rest : rest.substring(0, colon);
             String channel = colon < 0 ? null : rest.substring(colon + 1);
@@ -91,24 +74,16 @@ record GraphAlgorithmOptions(ClusteringThresholds thresholds, int minimumSupport
                     "no comparator named '" + comparator + "' (known: " + comparators.all().keySet() + ")"));
             try {
                 if (channel == null) {
-                    thresholds.forComparator(c.getName(), p.getDouble(name));
+                    thresholds.forComparator(c.getName(), e.getValue());
                 } else if (channel.isBlank()) {
                     throw p.error(name, "no channel after the comparator");
                 } else {
-                    thresholds.forChannel(channel, c.getName(), p.getDouble(name));
+                    thresholds.forChannel(channel, c.getName(), e.getValue());
                 }
-            } catch (IllegalArgumentException e) {
-                throw p.error(name, e.getMessage());
+            } catch (IllegalArgumentException x) {
+                throw p.error(name, x.getMessage());
             }
         }
         return new GraphAlgorithmOptions(thresholds, minimumSupport, actionRelated, packages);
-    }
-
-    private static Set<String> list(ParameterProvider p, String name) {
-        Set<String> out = new LinkedHashSet<>();
-        if (p.has(name)) {
-            Arrays.stream(p.getString(name).split(",")).map(String::strip).filter(x -> !x.isEmpty()).forEach(out::add);
-        }
-        return out;
     }
 }

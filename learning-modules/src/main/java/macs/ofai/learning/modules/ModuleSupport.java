@@ -12,13 +12,10 @@ final class ModuleSupport {
     private ModuleSupport() {
     }
 
-    /** The module's ID: the LAModule ID, or parameter ID where the provider has no LAModule. */
+    /** The module's ID: the LAModule ID, or {@code fallback} where the provider has none. */
     static String moduleID(ParameterProvider p, String fallback) {
         String id = p.getModuleID();
-        if (id == null || id.isBlank()) {
-            id = p.getOptionalString("ModuleID").orElse(fallback);
-        }
-        return id;
+        return id == null || id.isBlank() ? fallback : id;
     }
 
     /**

@@ -6,12 +6,13 @@ import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.Part;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.PartitioningModuleInterface;
+import macs.ofai.learning.parameters.Parameter;
 import macs.ofai.learning.partitioning.GraphPartitioner;
 import macs.ofai.learning.partitioning.Partitioner;
 import macs.ofai.tools.AdmittedClasses;
+import macs.ofai.tools.ModuleParameter;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
-import macs.ofai.tools.ParameterSchema.Kind;
 
 /**
  * The Partitioning Module (spec 3.3.2): learns a Partitioner of the configured class on an
@@ -30,10 +31,16 @@ import macs.ofai.tools.ParameterSchema.Kind;
  */
 public class PartitioningModule implements PartitioningModuleInterface {
 
+    /** {@code Part}: the phase of the trajectories the Partitioner uses. */
+    public static final Parameter<Part> PART = Parameter.choice("Part", Part.class).required()
+            .description("the phase of the trajectories the Partitioner uses");
+    /** {@code Partitioner}: the Partitioner class. */
+    public static final Parameter<Class<? extends Partitioner>> PARTITIONER = ModuleParameter
+            .className("Partitioner", Partitioner.class).required().description("the Partitioner class");
+
     /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = GraphAlgorithmOptions.addTo(new ParameterSchema()
-            .choice("Part", true, "the phase of the trajectories used", "PRE", "POST", "DURING", "COMPLETE")
-            .required("Partitioner", Kind.CLASS_NAME, "the Partitioner class"), true);
+    public static final ParameterSchema PARAMETERS = ParameterSchema.of("PartitioningModule", PART, PARTITIONER)
+            .with(GraphAlgorithmOptions.PARTITIONER);
 
     private final String id;
     private final Part part;
@@ -46,19 +53,19 @@ public class PartitioningModule implements PartitioningModuleInterface {
         PARAMETERS.check(p);
         this.parameters = p;
         this.id = ModuleSupport.moduleID(p, "PartitioningModule");
-        this.part = Part.parse(p.getString("Part"), "Part");
-        this.partitionerClass = AdmittedClasses.load(p.getString("Partitioner"), Partitioner.class, p, "Partitioner");
+        this.part = PART.get(p);
+        this.partitionerClass = PARTITIONER.get(p);
         if (partitionerClass == GraphPartitioner.class) {
             options = GraphAlgorithmOptions.read(p);
-        } else if (GraphAlgorithmOptions.given(p)) {
-            throw p.error(GraphAlgorithmOptions.firstGiven(p), "only the GraphPartitioner takes this option, not "
-                    + partitionerClass.getName());
+        } else if (GraphAlgorithmOptions.PARTITIONER.firstGiven(p).isPresent()) {
+            throw p.error(GraphAlgorithmOptions.PARTITIONER.firstGiven(p).get(),
+                    "only the GraphPartitioner takes this option, not " + partitionerClass.getName());
         } else {
             options = null;
         }
         Partitioner probe = newPartitioner(); // fails now, not at the first partitioning
         if (probe.getPart() != part) {
-            throw p.error("Partitioner", partitionerClass.getName() + " works on part " + probe.getPart()
+            throw p.error(PARTITIONER.name(), partitionerClass.getName() + " works on part " + probe.getPart()
                     + " and has no (Part) constructor to make it work on " + part);
         }
     }
@@ -68,7 +75,7 @@ public class PartitioningModule implements PartitioningModuleInterface {
             return new GraphPartitioner(part, options.thresholds(), options.actionRelatedChannels(),
                     options.minimumSupport(), options.comparatorPackages());
         }
-        return AdmittedClasses.instantiate(partitionerClass, Part.class, part, parameters, "Partitioner");
+        return AdmittedClasses.instantiate(partitionerClass, Part.class, part, parameters, PARTITIONER.name());
     }
 
     @Override

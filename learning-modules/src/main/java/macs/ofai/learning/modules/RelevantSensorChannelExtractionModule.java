@@ -1,6 +1,7 @@
 package macs.ofai.learning.modules;
 
 import java.rmi.RemoteException;
+import java.util.List;
 import java.util.Set;
 import java.util.TreeSet;
 
@@ -9,11 +10,13 @@ import macs.ofai.learning.channelExtraction.GraphChannelExtractor;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.RelevantSensorChannelExtractionModuleInterface;
+import macs.ofai.learning.parameters.Parameter;
+import macs.ofai.learning.parameters.ParameterGroup;
 import macs.ofai.learning.partitioning.Partitioner;
 import macs.ofai.tools.AdmittedClasses;
+import macs.ofai.tools.ModuleParameter;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
-import macs.ofai.tools.ParameterSchema.Kind;
 
 /**
  * The Relevant Sensor Channel Extraction Module (spec 3.3.4): creates a ChannelExtractor of the
@@ -30,17 +33,35 @@ import macs.ofai.tools.ParameterSchema.Kind;
  */
 public class RelevantSensorChannelExtractionModule implements RelevantSensorChannelExtractionModuleInterface {
 
+    /** {@code Type}: what the channels are relevant for. */
+    public static final Parameter<ChannelExtractor.Type> TYPE = Parameter.choice("Type", ChannelExtractor.Type.class)
+            .required().description("what the channels are relevant for");
+    /** {@code ChannelExtractor}: the ChannelExtractor class. */
+    public static final Parameter<Class<? extends ChannelExtractor>> CHANNEL_EXTRACTOR = ModuleParameter
+            .className("ChannelExtractor", ChannelExtractor.class).absentMeans("ChannelExtractorType")
+            .description("the ChannelExtractor class");
+    /** {@code ChannelExtractorType}: the same, as the spec's prose names it. */
+    public static final Parameter<Class<? extends ChannelExtractor>> CHANNEL_EXTRACTOR_TYPE = ModuleParameter
+            .className("ChannelExtractorType", ChannelExtractor.class).absentMeans("ChannelExtractor")
+            .description("the same as ChannelExtractor (the spec's prose names it so); give one of the two");
+    /** {@code Partitioner}: the name of the space's Partitioner to use. */
+    public static final Parameter<String> PARTITIONER = Parameter.string("Partitioner")
+            .absentMeans("the space's only one").description("the name of the space's Partitioner to use");
+    /** {@code CueMethod}: how the GraphChannelExtractor finds CUE channels. */
+    public static final Parameter<GraphChannelExtractor.CueMethod> CUE_METHOD = Parameter
+            .choice("CueMethod", GraphChannelExtractor.CueMethod.class).withDefault(GraphChannelExtractor.CueMethod.PREDICTIVE)
+            .description("CUE channels: PREDICTIVE, or WITHIN_PARTITION (spec 5.5 to the letter)");
+
+    /** The options of the GraphChannelExtractor. */
+    static final ParameterGroup GRAPH_OPTIONS = new ParameterGroup("GraphChannelExtractor",
+            List.of(CUE_METHOD, GraphAlgorithmOptions.MINIMUM_SUPPORT), List.of(GraphAlgorithmOptions.THRESHOLD));
+
     /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = GraphAlgorithmOptions.addTo(new ParameterSchema(), false)
-            .choice("CueMethod", false, "GraphChannelExtractor, CUE: PREDICTIVE (default) or WITHIN_PARTITION "
-                    + "(spec 5.5 to the letter)", "PREDICTIVE", "WITHIN_PARTITION")
-            .choice("Type", true, "what the channels are relevant for", "OUTCOME", "CUE")
-            .optional("ChannelExtractor", Kind.CLASS_NAME, "the ChannelExtractor class")
-            .optional("ChannelExtractorType", Kind.CLASS_NAME, "the same (the spec's prose names it so)")
-            .optional("Partitioner", Kind.STRING, "the name of the space's Partitioner to use")
+    public static final ParameterSchema PARAMETERS = ParameterSchema.of("RelevantSensorChannelExtractionModule", TYPE,
+            CHANNEL_EXTRACTOR, CHANNEL_EXTRACTOR_TYPE, PARTITIONER).with(GRAPH_OPTIONS)
             .rule(p -> {
-                if (p.has("ChannelExtractor") == p.has("ChannelExtractorType")) {
-                    throw p.error("ChannelExtractor", p.has("ChannelExtractor")
+                if (CHANNEL_EXTRACTOR.isGiven(p) == CHANNEL_EXTRACTOR_TYPE.isGiven(p)) {
+                    throw p.error(CHANNEL_EXTRACTOR.name(), CHANNEL_EXTRACTOR.isGiven(p)
                             ? "give ChannelExtractor or ChannelExtractorType, not both" : "is missing");
                 }
             });
@@ -59,17 +80,17 @@ public class RelevantSensorChannelExtractionModule implements RelevantSensorChan
         PARAMETERS.check(p);
         this.parameters = p;
         this.id = ModuleSupport.moduleID(p, "RelevantSensorChannelExtractionModule");
-        this.type = ChannelExtractor.Type.parse(p.getString("Type"), "Type");
-        this.classParameter = p.has("ChannelExtractor") ? "ChannelExtractor" : "ChannelExtractorType";
-        this.extractorClass = AdmittedClasses.load(p.getString(classParameter), ChannelExtractor.class, p,
-                classParameter);
-        this.partitionerName = p.getOptionalString("Partitioner").orElse(null);
+        this.type = TYPE.get(p);
+        Parameter<Class<? extends ChannelExtractor>> classParam = CHANNEL_EXTRACTOR.isGiven(p) ? CHANNEL_EXTRACTOR
+                : CHANNEL_EXTRACTOR_TYPE;
+        this.classParameter = classParam.name();
+        this.extractorClass = classParam.get(p);
+        this.partitionerName = PARTITIONER.get(p);
         if (extractorClass == GraphChannelExtractor.class) {
             options = GraphAlgorithmOptions.read(p);
-            cueMethod = p.has("CueMethod") ? GraphChannelExtractor.CueMethod.parse(p.getString("CueMethod"), "CueMethod")
-                    : GraphChannelExtractor.CueMethod.PREDICTIVE;
-        } else if (GraphAlgorithmOptions.given(p)) {
-            throw p.error(GraphAlgorithmOptions.firstGiven(p), "only the GraphChannelExtractor takes this option, not "
+            cueMethod = CUE_METHOD.get(p);
+        } else if (GRAPH_OPTIONS.firstGiven(p).isPresent()) {
+            throw p.error(GRAPH_OPTIONS.firstGiven(p).get(), "only the GraphChannelExtractor takes this option, not "
                     + extractorClass.getName());
         } else {
             options = null;

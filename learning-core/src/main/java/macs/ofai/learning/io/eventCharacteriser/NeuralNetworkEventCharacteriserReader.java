@@ -7,15 +7,15 @@ import java.util.Set;
 import macs.ofai.learning.characterisation.EventCharacteriser;
 import macs.ofai.learning.characterisation.MultilayerPerceptron;
 import macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser;
-import macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser.Model;
-import macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser.Settings;
+import macs.ofai.learning.characterisation.NeuralNetworkModel;
+import macs.ofai.learning.characterisation.NeuralNetworkSettings;
 import macs.ofai.learning.characterisation.Provenance;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.io.StorageException;
 import macs.ofai.learning.io.xml.XmlInput;
 
 /**
- * Reads what {@link NeuralNetworkEventCharacteriserWriter} stored (see its format). Settings are
+ * Reads what {@link NeuralNetworkEventCharacteriserWriter} stored (see its format). NeuralNetworkSettings are
  * checked as the constructor checks them, the model's shapes against each other (features =
  * Σ components · resolution = network inputs; outputs = partitions), data types against the
  * registry. Faults name file and line.
@@ -30,7 +30,7 @@ public final class NeuralNetworkEventCharacteriserReader implements EventCharact
     @Override
     public EventCharacteriser read(String className, XmlInput in, ApplicationSpace space) throws StorageException {
         in.requireChild("Settings");
-        Settings settings = readSettings(in);
+        NeuralNetworkSettings settings = readSettings(in);
         in.requireChild("Notes");
         List<String> notes = CharacteriserXml.readNotes(in);
         if (!in.nextChild()) {
@@ -45,7 +45,7 @@ public final class NeuralNetworkEventCharacteriserReader implements EventCharact
         Provenance provenance = CharacteriserXml.readProvenance(in);
         in.requireChild("Model");
         int modelLine = in.line();
-        Model model = readModel(in);
+        NeuralNetworkModel model = readModel(in);
         in.requireEnd();
         try {
             return NeuralNetworkEventCharacteriser.of(settings, provenance, model, notes);
@@ -54,7 +54,7 @@ public final class NeuralNetworkEventCharacteriserReader implements EventCharact
         }
     }
 
-    private static Settings readSettings(XmlInput in) throws StorageException {
+    private static NeuralNetworkSettings readSettings(XmlInput in) throws StorageException {
         int line = in.line();
         in.requireChild("Resolution");
         int resolution = in.intText();
@@ -86,13 +86,13 @@ public final class NeuralNetworkEventCharacteriserReader implements EventCharact
         }
         in.requireEnd();
         try {
-            return new Settings(resolution, hidden, epochs, batch, rate, momentum, decay, target, testFraction, seed, cues);
+            return new NeuralNetworkSettings(resolution, hidden, epochs, batch, rate, momentum, decay, target, testFraction, seed, cues);
         } catch (IllegalArgumentException e) {
             throw new StorageException(in.file(), line, "<Settings>: " + e.getMessage());
         }
     }
 
-    private static Model readModel(XmlInput in) throws StorageException {
+    private static NeuralNetworkModel readModel(XmlInput in) throws StorageException {
         int line = in.line();
         in.requireChild("Inputs");
         List<String> channels = new ArrayList<>();
@@ -144,7 +144,7 @@ public final class NeuralNetworkEventCharacteriserReader implements EventCharact
         double loss = in.doubleText();
         in.requireEnd();
         try {
-            return new Model(channels, types, mean, scale, net, trainingSize, trainingCorrect, testSets, testCorrect,
+            return new NeuralNetworkModel(channels, types, mean, scale, net, trainingSize, trainingCorrect, testSets, testCorrect,
                     testMajority, epochs, loss);
         } catch (IllegalArgumentException e) {
             throw new StorageException(in.file(), line, "<Model>: " + e.getMessage());

@@ -6,8 +6,8 @@ import java.util.Set;
 import macs.ofai.learning.characterisation.EventCharacteriser;
 import macs.ofai.learning.characterisation.MultilayerPerceptron;
 import macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser;
-import macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser.Model;
-import macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser.Settings;
+import macs.ofai.learning.characterisation.NeuralNetworkModel;
+import macs.ofai.learning.characterisation.NeuralNetworkSettings;
 import macs.ofai.learning.io.xml.XmlOutput;
 
 /**
@@ -44,7 +44,7 @@ public final class NeuralNetworkEventCharacteriserWriter implements EventCharact
     @Override
     public void write(EventCharacteriser object, XmlOutput out) throws IOException {
         NeuralNetworkEventCharacteriser c = (NeuralNetworkEventCharacteriser) object;
-        Settings s = c.getSettings();
+        NeuralNetworkSettings s = c.getSettings();
         out.start("Settings");
         out.element("Resolution", s.resolution());
         out.element("HiddenUnits", s.hiddenUnits());
@@ -67,7 +67,7 @@ public final class NeuralNetworkEventCharacteriserWriter implements EventCharact
             return;
         }
         CharacteriserXml.writeProvenance(c.getProvenance(), out);
-        Model m = c.getModel();
+        NeuralNetworkModel m = c.getModel();
         out.start("Model");
         out.start("Inputs");
         for (int i = 0; i < m.inputChannels().size(); i++) {

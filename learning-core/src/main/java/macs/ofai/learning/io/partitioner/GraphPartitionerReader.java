@@ -36,8 +36,38 @@ public final class GraphPartitionerReader implements PartitionerReader {
         return Set.of(GraphPartitioner.class);
     }
 
+    /** The settings a GraphPartitioner is made with, as stored. */
+    private record Settings(Part part, int minimumSupport, Set<String> actionRelated, Set<String> packages,
+            ClusteringThresholds thresholds) {
+    }
+
     @Override
     public Partitioner read(String className, XmlInput in, ApplicationSpace space) throws StorageException {
+        Settings settings = readSettings(in);
+        GraphPartitioner.Provenance provenance = readProvenance(in);
+        List<String> sets = readSets(in, space);
+        GraphPartitioner g;
+        try {
+            g = new GraphPartitioner(settings.part(), settings.thresholds(), settings.actionRelated(),
+                    settings.minimumSupport(), settings.packages());
+        } catch (IllegalArgumentException e) {
+            throw in.error(e.getMessage());
+        }
+        ComparatorFactory comparators = settings.packages().isEmpty() ? ComparatorFactory.getDefault()
+                : new ComparatorFactory(GraphPartitionerReader.class.getClassLoader(), settings.packages());
+        List<ThresholdClusterer> clusterers = readClusterers(in, space, sets, settings.part(), comparators);
+        List<DependencySubGraph> dsgs = readDsgs(in, clusterers);
+        in.requireEnd();
+        try {
+            g.restore(clusterers, dsgs, provenance);
+        } catch (IllegalArgumentException e) {
+            throw in.error(e.getMessage());
+        }
+        return g;
+    }
+
+    /** Reads {@code <Part>}, {@code <MinimumSupport>}, the channel and package lists and the thresholds. */
+    private static Settings readSettings(XmlInput in) throws StorageException {
         in.requireChild("Part");
         Part part;
         try {
@@ -59,23 +89,32 @@ public final class GraphPartitionerReader implements PartitionerReader {
             expect(in, "Package");
             packages.add(in.text().strip());
         }
-        ClusteringThresholds thresholds = ThresholdsXml.read(in);
+        return new Settings(part, minimumSupport, actionRelated, packages, ThresholdsXml.read(in));
+    }
+
+    /** Reads the optional {@code <Provenance>}; leaves the reader on {@code <Sets>}. */
+    private static GraphPartitioner.Provenance readProvenance(XmlInput in) throws StorageException {
         if (!in.nextChild()) {
             throw in.error("missing <Sets>");
         }
-        GraphPartitioner.Provenance provenance = null;
-        if (in.name().equals("Provenance")) {
-            try {
-                provenance = new GraphPartitioner.Provenance(in.attribute("space"),
-                        Integer.parseInt(in.attribute("sets").strip()), Instant.parse(in.attribute("created").strip()));
-            } catch (NumberFormatException | DateTimeParseException e) {
-                throw in.error("bad <Provenance>: " + e.getMessage());
-            }
-            in.requireEnd();
-            in.requireChild("Sets");
-        } else {
+        if (!in.name().equals("Provenance")) {
             expect(in, "Sets");
+            return null;
         }
+        GraphPartitioner.Provenance provenance;
+        try {
+            provenance = new GraphPartitioner.Provenance(in.attribute("space"),
+                    Integer.parseInt(in.attribute("sets").strip()), Instant.parse(in.attribute("created").strip()));
+        } catch (NumberFormatException | DateTimeParseException e) {
+            throw in.error("bad <Provenance>: " + e.getMessage());
+        }
+        in.requireEnd();
+        in.requireChild("Sets");
+        return provenance;
+    }
+
+    /** Reads the {@code <Set>} IDs (the reader is on {@code <Sets>}): each in the space, strictly ascending. */
+    private static List<String> readSets(XmlInput in, ApplicationSpace space) throws StorageException {
         List<String> sets = new ArrayList<>();
         while (in.nextChild()) {
             expect(in, "Set");
@@ -88,58 +127,67 @@ public final class GraphPartitionerReader implements PartitionerReader {
             }
             sets.add(id);
         }
-        GraphPartitioner g;
-        try {
-            g = new GraphPartitioner(part, thresholds, actionRelated, minimumSupport, packages);
-        } catch (IllegalArgumentException e) {
-            throw in.error(e.getMessage());
-        }
-        ComparatorFactory comparators = packages.isEmpty() ? ComparatorFactory.getDefault()
-                : new ComparatorFactory(GraphPartitionerReader.class.getClassLoader(), packages);
+        return sets;
+    }
+
+    /** Reads {@code <Clusterers>}: each restored over the space's member trajectories. */
+    private static List<ThresholdClusterer> readClusterers(XmlInput in, ApplicationSpace space, List<String> sets,
+            Part part, ComparatorFactory comparators) throws StorageException {
         in.requireChild("Clusterers");
         List<ThresholdClusterer> clusterers = new ArrayList<>();
         while (in.nextChild()) {
             expect(in, "Clusterer");
-            String trajectory = in.attribute("trajectory");
-            String comparatorName = in.attribute("comparator");
-            double threshold = in.parseDouble(in.attribute("threshold"), "threshold");
-            Comparator<?> comparator = comparators.forName(comparatorName).orElseThrow(() ->
-                    in.error("no comparator named '" + comparatorName + "' is registered"));
-            String[] tokens = in.text().strip().split("\\s+");
-            if (tokens.length != sets.size() || sets.isEmpty()) {
-                throw in.error("Clusterer " + trajectory + " (" + comparatorName + ") has " + tokens.length
-                        + " labels for " + sets.size() + " sets");
-            }
-            List<String> ids = new ArrayList<>();
-            List<GenericTrajectory<?>> members = new ArrayList<>();
-            List<Integer> labels = new ArrayList<>();
-            for (int i = 0; i < tokens.length; i++) {
-                int label;
-                try {
-                    label = Integer.parseInt(tokens[i]);
-                } catch (NumberFormatException e) {
-                    throw in.error("Clusterer " + trajectory + ": label '" + tokens[i] + "' is not an integer");
-                }
-                if (label < 0) {
-                    continue;
-                }
-                TrajectorySet s = space.getTrajectorySet(sets.get(i));
-                GenericTrajectory<?> t = s.trajectory(trajectory);
-                if (t == null || t.getType() != comparator.getType()) {
-                    throw in.error("Clusterer " + trajectory + " (" + comparatorName + "): TrajectorySet '"
-                            + sets.get(i) + "' has no such trajectory of " + comparator.getType().getName());
-                }
-                ids.add(sets.get(i));
-                members.add(t);
-                labels.add(label);
-            }
-            try {
-                clusterers.add(ThresholdClusterer.restore(trajectory, comparator, part, threshold, ids, members,
-                        labels.stream().mapToInt(Integer::intValue).toArray()));
-            } catch (IllegalArgumentException e) {
-                throw in.error(e.getMessage());
-            }
+            clusterers.add(readClusterer(in, space, sets, part, comparators));
         }
+        return clusterers;
+    }
+
+    private static ThresholdClusterer readClusterer(XmlInput in, ApplicationSpace space, List<String> sets, Part part,
+            ComparatorFactory comparators) throws StorageException {
+        String trajectory = in.attribute("trajectory");
+        String comparatorName = in.attribute("comparator");
+        double threshold = in.parseDouble(in.attribute("threshold"), "threshold");
+        Comparator<?> comparator = comparators.forName(comparatorName).orElseThrow(() ->
+                in.error("no comparator named '" + comparatorName + "' is registered"));
+        String[] tokens = in.text().strip().split("\\s+");
+        if (tokens.length != sets.size() || sets.isEmpty()) {
+            throw in.error("Clusterer " + trajectory + " (" + comparatorName + ") has " + tokens.length
+                    + " labels for " + sets.size() + " sets");
+        }
+        List<String> ids = new ArrayList<>();
+        List<GenericTrajectory<?>> members = new ArrayList<>();
+        List<Integer> labels = new ArrayList<>();
+        for (int i = 0; i < tokens.length; i++) {
+            int label;
+            try {
+                label = Integer.parseInt(tokens[i]);
+            } catch (NumberFormatException e) {
+                throw in.error("Clusterer " + trajectory + ": label '" + tokens[i] + "' is not an integer");
+            }
+            if (label < 0) {
+                continue;
+            }
+            TrajectorySet s = space.getTrajectorySet(sets.get(i));
+            GenericTrajectory<?> t = s.trajectory(trajectory);
+            if (t == null || t.getType() != comparator.getType()) {
+                throw in.error("Clusterer " + trajectory + " (" + comparatorName + "): TrajectorySet '"
+                        + sets.get(i) + "' has no such trajectory of " + comparator.getType().getName());
+            }
+            ids.add(sets.get(i));
+            members.add(t);
+            labels.add(label);
+        }
+        try {
+            return ThresholdClusterer.restore(trajectory, comparator, part, threshold, ids, members,
+                    labels.stream().mapToInt(Integer::intValue).toArray());
+        } catch (IllegalArgumentException e) {
+            throw in.error(e.getMessage());
+        }
+    }
+
+    /** Reads {@code <DSGs>}: numbered in order, every node's extension the same. */
+    private static List<DependencySubGraph> readDsgs(XmlInput in, List<ThresholdClusterer> clusterers)
+            throws StorageException {
         in.requireChild("DSGs");
         List<DependencySubGraph> dsgs = new ArrayList<>();
         while (in.nextChild()) {
@@ -148,50 +196,49 @@ public final class GraphPartitionerReader implements PartitionerReader {
             if (number != dsgs.size()) {
                 throw in.error("DSG number " + number + " where " + dsgs.size() + " was expected");
             }
-            List<DependencyNode> nodes = new ArrayList<>();
-            Set<String> extension = null;
-            while (in.nextChild()) {
-                expect(in, "Node");
-                String trajectory = in.attribute("trajectory");
-                String comparatorName = in.attribute("comparator");
-                TreeSet<Integer> cs = new TreeSet<>();
-                for (String tok : in.text().strip().split("\\s+")) {
-                    try {
-                        cs.add(Integer.parseInt(tok));
-                    } catch (NumberFormatException e) {
-                        throw in.error("DSG " + number + ": cluster '" + tok + "' is not an integer");
-                    }
-                }
-                DependencyNode node = new DependencyNode(trajectory, comparatorName, cs);
-                ThresholdClusterer c = clusterers.stream().filter(x -> x.getTrajectoryID().equals(trajectory)
-                        && x.getComparatorName().equals(comparatorName)).findFirst().orElseThrow(() ->
-                        in.error("DSG " + number + " names Clusterer " + trajectory + " (" + comparatorName
-                                + ") which is not stored"));
-                Set<String> ext = new LinkedHashSet<>();
-                c.getAssignments().forEach((set, label) -> {
-                    if (cs.contains(label)) {
-                        ext.add(set);
-                    }
-                });
-                if (extension == null) {
-                    extension = ext;
-                } else if (!extension.equals(ext)) {
-                    throw in.error("DSG " + number + ": node " + node + " describes other TrajectorySets than the first node");
-                }
-                nodes.add(node);
-            }
-            if (nodes.size() < 2 || extension == null) {
-                throw in.error("DSG " + number + " has fewer than two nodes");
-            }
-            dsgs.add(new DependencySubGraph(number, nodes, new TreeSet<>(extension)));
+            dsgs.add(readDsg(in, number, clusterers));
         }
-        in.requireEnd();
-        try {
-            g.restore(clusterers, dsgs, provenance);
-        } catch (IllegalArgumentException e) {
-            throw in.error(e.getMessage());
+        return dsgs;
+    }
+
+    private static DependencySubGraph readDsg(XmlInput in, int number, List<ThresholdClusterer> clusterers)
+            throws StorageException {
+        List<DependencyNode> nodes = new ArrayList<>();
+        Set<String> extension = null;
+        while (in.nextChild()) {
+            expect(in, "Node");
+            String trajectory = in.attribute("trajectory");
+            String comparatorName = in.attribute("comparator");
+            TreeSet<Integer> cs = new TreeSet<>();
+            for (String tok : in.text().strip().split("\\s+")) {
+                try {
+                    cs.add(Integer.parseInt(tok));
+                } catch (NumberFormatException e) {
+                    throw in.error("DSG " + number + ": cluster '" + tok + "' is not an integer");
+                }
+            }
+            DependencyNode node = new DependencyNode(trajectory, comparatorName, cs);
+            ThresholdClusterer c = clusterers.stream().filter(x -> x.getTrajectoryID().equals(trajectory)
+                    && x.getComparatorName().equals(comparatorName)).findFirst().orElseThrow(() ->
+                    in.error("DSG " + number + " names Clusterer " + trajectory + " (" + comparatorName
+                            + ") which is not stored"));
+            Set<String> ext = new LinkedHashSet<>();
+            c.getAssignments().forEach((set, label) -> {
+                if (cs.contains(label)) {
+                    ext.add(set);
+                }
+            });
+            if (extension == null) {
+                extension = ext;
+            } else if (!extension.equals(ext)) {
+                throw in.error("DSG " + number + ": node " + node + " describes other TrajectorySets than the first node");
+            }
+            nodes.add(node);
         }
-        return g;
+        if (nodes.size() < 2 || extension == null) {
+            throw in.error("DSG " + number + " has fewer than two nodes");
+        }
+        return new DependencySubGraph(number, nodes, new TreeSet<>(extension));
     }
 
     private static void expect(XmlInput in, String name) throws StorageException {

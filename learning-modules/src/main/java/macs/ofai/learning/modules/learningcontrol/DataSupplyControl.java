@@ -21,6 +21,7 @@ import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterfac
 import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.DataSupplyControlModule;
+import macs.ofai.learning.parameters.Parameter;
 import macs.ofai.learning.partitioning.Partitioner;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
@@ -45,16 +46,20 @@ import macs.ofai.tools.ParameterSchema;
 public final class DataSupplyControl extends PollingControlModule implements DataSupplyControlModule {
 
     /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = followingSchema()
-            .required("AffordanceRepresentationRepositoryInterface", ParameterSchema.Kind.MODULE_URL,
-                    "the repository to write to");
+    /** {@code AffordanceRepresentationRepositoryInterface}: the repository the affordances go to. */
+    public static final Parameter<RmiEndpoints.ModuleURL> REPOSITORY = RmiEndpoints.ModuleURL
+            .parameter("AffordanceRepresentationRepositoryInterface").required()
+            .description("the AffordanceRepresentationRepository the affordances go to");
+
+    /** The accepted parameters. */
+    public static final ParameterSchema PARAMETERS = followingSchema("DataSupplyControl").and(REPOSITORY);
 
     private final RmiEndpoints.ModuleURL repositoryURL;
     private final Map<String, String> transferred = new ConcurrentHashMap<>();
 
     public DataSupplyControl(ParameterProvider p) {
         super(p, PARAMETERS, "DataSupplyControlModule");
-        this.repositoryURL = url(p, "AffordanceRepresentationRepositoryInterface");
+        this.repositoryURL = REPOSITORY.get(p);
         startChecking();
     }
 

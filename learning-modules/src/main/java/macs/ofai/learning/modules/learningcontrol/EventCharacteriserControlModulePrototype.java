@@ -12,6 +12,7 @@ import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.EventCharacterisationModuleInterface;
 import macs.ofai.learning.modules.rmi.EventCharacteriserControlModule;
+import macs.ofai.learning.parameters.Parameter;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
 
@@ -27,16 +28,21 @@ public final class EventCharacteriserControlModulePrototype extends PollingContr
         implements EventCharacteriserControlModule {
 
     /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = followingSchema()
-            .required("EventCharacterisationModuleInterface", ParameterSchema.Kind.MODULE_URL,
-                    "the characterisation module to invoke");
+    /** {@code EventCharacterisationModuleInterface}: the EventCharacterisationModule to invoke. */
+    public static final Parameter<RmiEndpoints.ModuleURL> CHARACTERISATION_MODULE = RmiEndpoints.ModuleURL
+            .parameter("EventCharacterisationModuleInterface").required()
+            .description("the EventCharacterisationModule to invoke");
+
+    /** The accepted parameters. */
+    public static final ParameterSchema PARAMETERS = followingSchema("EventCharacteriserControlModulePrototype")
+            .and(CHARACTERISATION_MODULE);
 
     private final RmiEndpoints.ModuleURL characterisation;
     private final Map<String, Long> done = new ConcurrentHashMap<>();
 
     public EventCharacteriserControlModulePrototype(ParameterProvider p) {
         super(p, PARAMETERS, "EventCharacteriserControlModule");
-        this.characterisation = url(p, "EventCharacterisationModuleInterface");
+        this.characterisation = CHARACTERISATION_MODULE.get(p);
         startChecking();
     }
 

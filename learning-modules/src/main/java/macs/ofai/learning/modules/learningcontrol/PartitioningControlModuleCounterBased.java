@@ -13,6 +13,7 @@ import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.PartitioningControlModule;
 import macs.ofai.learning.modules.rmi.PartitioningModuleInterface;
+import macs.ofai.learning.parameters.Parameter;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
 
@@ -32,9 +33,16 @@ import macs.ofai.tools.ParameterSchema;
 public final class PartitioningControlModuleCounterBased extends PollingControlModule implements PartitioningControlModule {
 
     /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = baseSchema()
-            .required("Threshold", ParameterSchema.Kind.POSITIVE_INT, "new TrajectorySets that trigger a partitioning")
-            .required("PartitioningModuleInterface", ParameterSchema.Kind.MODULE_URL, "the PartitioningModule to invoke");
+    /** {@code Threshold}: new TrajectorySets of a space that trigger its partitioning. */
+    public static final Parameter<Integer> THRESHOLD = Parameter.integer("Threshold", 1, Integer.MAX_VALUE).required()
+            .description("new TrajectorySets of a space that trigger its partitioning");
+    /** {@code PartitioningModuleInterface}: the PartitioningModule to invoke. */
+    public static final Parameter<RmiEndpoints.ModuleURL> PARTITIONING_MODULE = RmiEndpoints.ModuleURL
+            .parameter("PartitioningModuleInterface").required().description("the PartitioningModule to invoke");
+
+    /** The accepted parameters. */
+    public static final ParameterSchema PARAMETERS = baseSchema("PartitioningControlModuleCounterBased")
+            .and(THRESHOLD, PARTITIONING_MODULE);
 
     private final int threshold;
     private final RmiEndpoints.ModuleURL partitioningURL;
@@ -44,8 +52,8 @@ public final class PartitioningControlModuleCounterBased extends PollingControlM
     /** @throws macs.ofai.tools.ParameterException naming the parameter at fault */
     public PartitioningControlModuleCounterBased(ParameterProvider p) {
         super(p, PARAMETERS, "PartitioningControlModule");
-        this.threshold = p.getInt("Threshold");
-        this.partitioningURL = url(p, "PartitioningModuleInterface");
+        this.threshold = THRESHOLD.get(p);
+        this.partitioningURL = PARTITIONING_MODULE.get(p);
         startChecking();
     }
 

@@ -15,6 +15,7 @@ import java.util.concurrent.locks.ReentrantLock;
 import macs.ofai.learning.modules.management.RmiEndpoints;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.ControlModule;
+import macs.ofai.learning.parameters.Parameter;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
 
@@ -29,25 +30,24 @@ import macs.ofai.tools.ParameterSchema;
  */
 public abstract class PollingControlModule implements ControlModule, AutoCloseable {
 
-    /** Parameter: seconds between two checks. */
-    public static final String UPDATE_INTERVAL = "UpdateInterval";
-    /** Parameter: {@code //host[:port]/ID} of the observed ApplicationSpacesModule. */
-    public static final String APPLICATION_SPACES_MODULE = "ApplicationSpacesModuleInterface";
+    /** {@code UpdateInterval}: seconds between two checks (a decimal fraction is allowed). */
+    public static final Parameter<Double> UPDATE_INTERVAL = Parameter.decimal("UpdateInterval")
+            .within(v -> v > 0 && v <= 86_400, "(0, 86400]").required().description("seconds between two checks");
+    /** {@code ApplicationSpacesModuleInterface}: {@code //host[:port]/ID} of the observed ApplicationSpacesModule. */
+    public static final Parameter<RmiEndpoints.ModuleURL> APPLICATION_SPACES_MODULE = RmiEndpoints.ModuleURL
+            .parameter("ApplicationSpacesModuleInterface").required().description("the observed ApplicationSpacesModule");
+    /** {@code Partitioner}: the name of the Partitioner a following module follows. */
+    public static final Parameter<String> PARTITIONER = Parameter.string("Partitioner")
+            .absentMeans("each space's only one").description("the name of the Partitioner to follow");
 
-    /** The schema every control module starts from. */
-    protected static ParameterSchema baseSchema() {
-        return new ParameterSchema()
-                .required(UPDATE_INTERVAL, ParameterSchema.Kind.POSITIVE_DOUBLE, "seconds between two checks")
-                .required(APPLICATION_SPACES_MODULE, ParameterSchema.Kind.MODULE_URL,
-                        "the observed ApplicationSpacesModule");
+    /** The schema every control module starts from ({@code module}: its class's simple name). */
+    protected static ParameterSchema baseSchema(String module) {
+        return ParameterSchema.of(module, UPDATE_INTERVAL, APPLICATION_SPACES_MODULE);
     }
 
-    /** Parameter of the modules that follow a Partitioner: its name in the space. */
-    public static final String PARTITIONER = "Partitioner";
-
     /** The schema of the control modules that follow a space's Partitioner. */
-    protected static ParameterSchema followingSchema() {
-        return baseSchema().optional(PARTITIONER, ParameterSchema.Kind.STRING, "the name of the Partitioner to follow");
+    protected static ParameterSchema followingSchema(String module) {
+        return baseSchema(module).and(PARTITIONER);
     }
 
     private final String id;
@@ -65,10 +65,9 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
         schema.check(p);
         String mid = p.getModuleID();
         this.id = mid == null || mid.isBlank() ? defaultID : mid;
-        double seconds = p.getDouble(UPDATE_INTERVAL);
-        this.intervalMillis = Math.max(1L, Math.round(seconds * 1000.0));
-        this.appModuleURL = url(p, APPLICATION_SPACES_MODULE);
-        this.followedPartitioner = p.getOptionalString(PARTITIONER).orElse(null);
+        this.intervalMillis = Math.max(1L, Math.round(UPDATE_INTERVAL.get(p) * 1000.0));
+        this.appModuleURL = APPLICATION_SPACES_MODULE.get(p);
+        this.followedPartitioner = PARTITIONER.get(p);
         this.timer = Executors.newSingleThreadScheduledExecutor(r -> {
             Thread t = new Thread(r, id + "-check");
             t.setDaemon(true);
@@ -79,23 +78,6 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
     /** Starts the periodic checks; subclasses call it last in their constructor. */
     protected final void startChecking() {
         timer.scheduleWithFixedDelay(this::periodicCheck, intervalMillis, intervalMillis, TimeUnit.MILLISECONDS);
-    }
-
-    /** The URL of parameter {@code name} (the first where it lists several). */
-    protected static RmiEndpoints.ModuleURL url(ParameterProvider p, String name) {
-        return urls(p, name).iterator().next();
-    }
-
-    /** The URLs of parameter {@code name}. */
-    protected static java.util.List<RmiEndpoints.ModuleURL> urls(ParameterProvider p, String name) {
-        try {
-            return ParameterSchema.moduleURLs(p, name).stream().map(RmiEndpoints.ModuleURL::parse).toList();
-        } catch (IllegalArgumentException e) {
-            if (e instanceof macs.ofai.tools.ParameterException pe) {
-                throw pe;
-            }
-            throw p.error(name, e.getMessage());
-        }
     }
 
     private void periodicCheck() {

@@ -13,6 +13,7 @@ import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.RelevantSensorChannelExtractionControlModule;
 import macs.ofai.learning.modules.rmi.RelevantSensorChannelExtractionModuleInterface;
+import macs.ofai.learning.parameters.Parameter;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
 
@@ -28,9 +29,14 @@ public final class RelevantSensorChannelExtractionControlModuleBasic extends Pol
         implements RelevantSensorChannelExtractionControlModule {
 
     /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = followingSchema()
-            .required("RelevantSensorChannelExtractionModuleInterface", ParameterSchema.Kind.MODULE_URL,
-                    "the extraction module(s) to invoke");
+    /** {@code RelevantSensorChannelExtractionModuleInterface}: the extraction modules to invoke. */
+    public static final Parameter<List<RmiEndpoints.ModuleURL>> EXTRACTION_MODULES = RmiEndpoints.ModuleURL
+            .listParameter("RelevantSensorChannelExtractionModuleInterface").required()
+            .description("the RelevantSensorChannelExtractionModules to invoke (e.g. an OUTCOME and a CUE one)");
+
+    /** The accepted parameters. */
+    public static final ParameterSchema PARAMETERS = followingSchema("RelevantSensorChannelExtractionControlModuleBasic")
+            .and(EXTRACTION_MODULES);
 
     private final List<RmiEndpoints.ModuleURL> extractors;
     /** (space, extractor URL) to the Partitioner revision extracted for. */
@@ -38,7 +44,7 @@ public final class RelevantSensorChannelExtractionControlModuleBasic extends Pol
 
     public RelevantSensorChannelExtractionControlModuleBasic(ParameterProvider p) {
         super(p, PARAMETERS, "RelevantSensorExtractionControlModule");
-        this.extractors = urls(p, "RelevantSensorChannelExtractionModuleInterface");
+        this.extractors = EXTRACTION_MODULES.get(p);
         startChecking();
     }
 

@@ -16,6 +16,11 @@ import java.rmi.registry.Registry;
 import java.rmi.server.RMIClientSocketFactory;
 import java.rmi.server.RMIServerSocketFactory;
 import java.rmi.server.UnicastRemoteObject;
+import java.util.ArrayList;
+import java.util.List;
+
+import macs.ofai.learning.parameters.Parameter;
+import macs.ofai.learning.parameters.ParameterType;
 
 /**
  * Where the modules meet (spec 3.2, DESIGN.md section 9): registry addresses ({@code host} or
@@ -124,6 +129,41 @@ public final class RmiEndpoints {
                 throw new IllegalArgumentException("'" + text + "' is not a module URL //host[:port]/ID");
             }
             return new ModuleURL(RegistryAddress.parse(s.substring(2, slash)), s.substring(slash + 1));
+        }
+
+        /** Returns a declaration of parameter {@code name} holding one module URL. */
+        public static Parameter<ModuleURL> parameter(String name) {
+            return Parameter.of(name, new ParameterType<>("module URL //host[:port]/ID", (text, n, source) -> {
+                try {
+                    return parse(text);
+                } catch (IllegalArgumentException e) {
+                    throw source.error(n, e.getMessage(), e);
+                }
+            }, ModuleURL::toString));
+        }
+
+        /**
+         * Returns a declaration of parameter {@code name} holding one or more module URLs,
+         * separated by commas or white space (IDs with spaces need a parameter of one URL).
+         */
+        public static Parameter<List<ModuleURL>> listParameter(String name) {
+            return Parameter.of(name, new ParameterType<>("module URLs //host[:port]/ID, comma- or space-separated",
+                    (text, n, source) -> {
+                        List<ModuleURL> out = new ArrayList<>();
+                        for (String u : text.split("[,\\s]+")) {
+                            if (!u.isEmpty()) {
+                                try {
+                                    out.add(parse(u));
+                                } catch (IllegalArgumentException e) {
+                                    throw source.error(n, e.getMessage(), e);
+                                }
+                            }
+                        }
+                        if (out.isEmpty()) {
+                            throw source.error(n, "names no module URL //host[:port]/ID");
+                        }
+                        return List.copyOf(out);
+                    }, v -> String.join(" ", v.stream().map(ModuleURL::toString).toList())));
         }
 
         /** Looks the module up. @throws RemoteException if the registry cannot be reached */

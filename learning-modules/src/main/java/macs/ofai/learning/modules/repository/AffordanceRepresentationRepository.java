@@ -9,6 +9,7 @@ import java.util.Set;
 
 import macs.ofai.learning.characterisation.EventCharacteriser;
 import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterface;
+import macs.ofai.learning.parameters.Parameter;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
 
@@ -21,9 +22,12 @@ import macs.ofai.tools.ParameterSchema;
 public class AffordanceRepresentationRepository implements AffordanceRepresentationRepositoryInterface,
         AutoCloseable {
 
+    /** {@code RepositoryLocation}: the folder of the store. */
+    public static final Parameter<Path> LOCATION = Parameter.path("RepositoryLocation").required()
+            .description("the folder of the affordance store");
+
     /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = new ParameterSchema()
-            .required("RepositoryLocation", ParameterSchema.Kind.PATH, "the folder of the store");
+    public static final ParameterSchema PARAMETERS = ParameterSchema.of("AffordanceRepresentationRepository", LOCATION);
 
     private final String id;
     private final AffordanceStore store;
@@ -37,11 +41,11 @@ public class AffordanceRepresentationRepository implements AffordanceRepresentat
         PARAMETERS.check(p);
         String mid = p.getModuleID();
         this.id = mid == null ? "AffordanceRepresentationRepository" : mid;
-        Path dir = p.getPath("RepositoryLocation");
+        Path dir = LOCATION.get(p);
         try {
             this.store = AffordanceStore.open(dir);
         } catch (IOException e) {
-            throw p.error("RepositoryLocation", "cannot open the affordance store " + dir + ": " + e.getMessage(), e);
+            throw p.error(LOCATION.name(), "cannot open the affordance store " + dir + ": " + e.getMessage(), e);
         }
         store.recoveryNotes().forEach(n -> System.err.println(id + ": " + n));
     }
