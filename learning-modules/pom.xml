@@ -48,12 +48,14 @@
       <resource>
         <directory>src/main/resources</directory>
       </resource>
-      <!-- the LAModule DTD (annex A.2) is packaged beside the reader so that it never has to be fetched -->
+      <!-- the LAModule DTD (annex A.2) and the deployment DTD are packaged beside their readers so
+           that they never have to be fetched -->
       <resource>
         <directory>${project.basedir}/../dtd</directory>
         <targetPath>macs/ofai/learning/modules/management</targetPath>
         <includes>
           <include>moduleConfig.dtd</include>
+          <include>deployment.dtd</include>
         </includes>
       </resource>
     </resources>

@@ -6,6 +6,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
 import java.rmi.RemoteException;
+import java.time.Instant;
+import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
@@ -16,6 +18,7 @@ import java.util.concurrent.locks.ReentrantReadWriteLock;
 
 import macs.ofai.learning.channelExtraction.ChannelExtractor;
 import macs.ofai.learning.characterisation.EventCharacteriser;
+import macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.TrajectorySet;
 import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleReader;
@@ -25,6 +28,7 @@ import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleWrit
 import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.parameters.Parameter;
+import macs.ofai.learning.partitioning.GraphPartitioner;
 import macs.ofai.learning.partitioning.Partitioner;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
@@ -123,6 +127,8 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
     private final Map<String, Map<String, Long>> partitionerRevisions = new HashMap<>();
     private final Map<String, Map<String, Long>> extractorRevisions = new HashMap<>();
     private final Map<String, Map<String, Long>> characteriserRevisions = new HashMap<>();
+    /** When each derived object ("kind/space/name") was stored by this process. */
+    private final Map<String, Instant> storedAt = new HashMap<>();
     private boolean closed;
     private boolean writerInitialised;
 
@@ -359,6 +365,7 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
             }
             store.into(s);
             revisions(revisions, spaceID).merge(name, 1L, Long::sum);
+            storedAt.put(kind + "/" + spaceID + "/" + name, Instant.now());
         } finally {
             lock.writeLock().unlock();
         }
@@ -427,10 +434,47 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
             }
             return new ApplicationSpaceStatus(s.getID(), s.size(), adds.getOrDefault(s.getID(), 0L),
                     new TreeSet<>(s.getTrajectorySetIDs()), revisions(partitionerRevisions, s.getID()),
-                    revisions(extractorRevisions, s.getID()), revisions(characteriserRevisions, s.getID()));
+                    revisions(extractorRevisions, s.getID()), revisions(characteriserRevisions, s.getID()),
+                    learned(s));
         } finally {
             lock.readLock().unlock();
         }
+    }
+
+    /** What the space's derived objects learned, and when (under the read lock). */
+    private List<ApplicationSpaceStatus.Learned> learned(ApplicationSpace s) {
+        List<ApplicationSpaceStatus.Learned> out = new ArrayList<>();
+        s.getPartitioners().forEach((name, p) -> {
+            Instant when = storedAt.get("Partitioner/" + s.getID() + "/" + name);
+            int sets = -1;
+            if (p instanceof GraphPartitioner g && g.getProvenance() != null) {
+                when = when != null ? when : g.getProvenance().created();
+                sets = g.getProvenance().trajectorySets();
+            }
+            out.add(new ApplicationSpaceStatus.Learned(ApplicationSpaceStatus.Kind.PARTITIONER, name,
+                    revisions(partitionerRevisions, s.getID()).getOrDefault(name, 0L), when, p.getClass().getName(),
+                    p.getNumberOfPartitions(), Set.of(), null, sets));
+        });
+        s.getChannelExtractors().forEach((name, e) -> {
+            Set<String> channels = new TreeSet<>();
+            for (int k = 0; k < e.getNumberOfPartitions(); k++) {
+                channels.addAll(e.getRelevantChannels(k));
+            }
+            out.add(new ApplicationSpaceStatus.Learned(ApplicationSpaceStatus.Kind.CHANNEL_EXTRACTOR, name,
+                    revisions(extractorRevisions, s.getID()).getOrDefault(name, 0L),
+                    storedAt.get("ChannelExtractor/" + s.getID() + "/" + name), e.getClass().getName(),
+                    e.getNumberOfPartitions(), channels, null, -1));
+        });
+        s.getEventCharacterisers().forEach((name, c) -> {
+            Double accuracy = c instanceof NeuralNetworkEventCharacteriser n && n.isCharacterised()
+                    && n.getTestAccuracy().isPresent() ? n.getTestAccuracy().getAsDouble() : null;
+            int partitions = c.isCharacterised() ? c.getProvenance().numberOfPartitions() : 0;
+            out.add(new ApplicationSpaceStatus.Learned(ApplicationSpaceStatus.Kind.EVENT_CHARACTERISER, name,
+                    revisions(characteriserRevisions, s.getID()).getOrDefault(name, 0L),
+                    storedAt.get("EventCharacteriser/" + s.getID() + "/" + name), c.getClass().getName(), partitions,
+                    c.getCharacterisedChannels(), accuracy, -1));
+        });
+        return out;
     }
 
     @Override

@@ -188,6 +188,20 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
         return set;
     }
 
+    /**
+     * Returns the ID a stored folder (of an ApplicationSpace, a TrajectorySet or a trajectory)
+     * stands for: its name, decoded.
+     *
+     * @throws StorageException naming the folder if its name is no encoded ID
+     */
+    public static String idOfFolder(Path folder) throws StorageException {
+        Path name = folder.toAbsolutePath().normalize().getFileName();
+        if (name == null) {
+            throw new StorageException(folder, "is not a stored folder");
+        }
+        return decode(name.toString(), folder);
+    }
+
     private static void requireFolder(Path folder, String what) throws StorageException {
         if (!Files.isDirectory(folder)) {
             throw new StorageException(folder, Files.exists(folder) ? "is not a folder (" + what + ")"

@@ -1,28 +1,11 @@
 package macs.ofai.learning.modules.management;
 
-import java.io.ByteArrayInputStream;
-import java.io.IOException;
-import java.io.InputStream;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.LinkedHashMap;
-import java.util.List;
 import java.util.Map;
 
-import javax.xml.XMLConstants;
-import javax.xml.parsers.ParserConfigurationException;
-import javax.xml.parsers.SAXParser;
-import javax.xml.parsers.SAXParserFactory;
-
 import org.xml.sax.Attributes;
-import org.xml.sax.InputSource;
-import org.xml.sax.Locator;
-import org.xml.sax.SAXException;
 import org.xml.sax.SAXParseException;
-import org.xml.sax.ext.DefaultHandler2;
 
 import macs.ofai.tools.ParameterProvider;
 
@@ -39,19 +22,8 @@ import macs.ofai.tools.ParameterProvider;
 public final class ModuleConfigReader {
 
     static final String DTD_RESOURCE = "moduleConfig.dtd";
-    private static final String DTD_SYSTEM_ID = "moduleConfig.dtd";
 
     private ModuleConfigReader() {
-    }
-
-    /** The DTD's text, as packaged. */
-    static byte[] dtd() throws IOException {
-        try (InputStream in = ModuleConfigReader.class.getResourceAsStream(DTD_RESOURCE)) {
-            if (in == null) {
-                throw new IOException("the DTD " + DTD_RESOURCE + " is missing from the class path");
-            }
-            return in.readAllBytes();
-        }
     }
 
     /**
@@ -60,81 +32,12 @@ public final class ModuleConfigReader {
      * @throws ModuleConfigException naming file and line for anything unreadable, malformed or invalid
      */
     public static ModuleConfig read(Path file) throws ModuleConfigException {
-        byte[] bytes;
-        try {
-            bytes = Files.readAllBytes(file);
-        } catch (NoSuchFileException e) {
-            throw new ModuleConfigException(file + ": no such config file");
-        } catch (IOException e) {
-            throw new ModuleConfigException(file + ": cannot be read: " + e.getMessage(), e);
-        }
-        byte[] withDoctype = withDoctype(bytes, file);
         Handler h = new Handler(file);
-        try {
-            SAXParser parser = newParser();
-            InputSource src = new InputSource(new ByteArrayInputStream(withDoctype));
-            src.setSystemId(file.toAbsolutePath().toUri().toString());
-            parser.setProperty("http://xml.org/sax/properties/lexical-handler", h);
-            parser.setProperty("http://xml.org/sax/properties/declaration-handler", h);
-            parser.getXMLReader().setEntityResolver(h);
-            parser.getXMLReader().setErrorHandler(h);
-            parser.getXMLReader().setContentHandler(h);
-            parser.getXMLReader().setDTDHandler(h);
-            parser.getXMLReader().parse(src);
-        } catch (SAXParseException e) {
-            throw new ModuleConfigException(h.describe(e), e);
-        } catch (SAXException e) {
-            throw new ModuleConfigException(file + ": " + e.getMessage(), e);
-        } catch (IOException e) {
-            throw new ModuleConfigException(file + ": cannot be read: " + e.getMessage(), e);
-        } catch (ParserConfigurationException e) {
-            throw new IllegalStateException("the JDK's SAX parser cannot be configured", e);
-        }
-        if (!h.errors.isEmpty()) {
-            throw new ModuleConfigException(String.join("\n", h.errors));
-        }
+        ValidatingHandler.parse(h);
         return h.result();
     }
 
-    private static SAXParser newParser() throws ParserConfigurationException, SAXException {
-        SAXParserFactory f = SAXParserFactory.newInstance();
-        f.setValidating(true);
-        f.setNamespaceAware(false);
-        f.setXIncludeAware(false);
-        f.setFeature(XMLConstants.FEATURE_SECURE_PROCESSING, true);
-        f.setFeature("http://xml.org/sax/features/external-general-entities", false);
-        return f.newSAXParser();
-    }
-
-    /**
-     * The file with {@code <!DOCTYPE LAModule SYSTEM "moduleConfig.dtd">} added on its first line
-     * (after the XML declaration) where it has no DOCTYPE.
-     */
-    private static byte[] withDoctype(byte[] bytes, Path file) throws ModuleConfigException {
-        String s = new String(bytes, StandardCharsets.UTF_8);
-        if (s.startsWith("\uFEFF")) {
-            s = s.substring(1);
-        }
-        if (s.contains("<!DOCTYPE")) {
-            return s.getBytes(StandardCharsets.UTF_8);
-        }
-        String doctype = "<!DOCTYPE LAModule SYSTEM \"" + DTD_SYSTEM_ID + "\">";
-        if (s.startsWith("<?xml")) {
-            int end = s.indexOf("?>");
-            if (end < 0) {
-                throw new ModuleConfigException(file + " line 1: unterminated XML declaration");
-            }
-            s = s.substring(0, end + 2) + doctype + s.substring(end + 2);
-        } else {
-            s = doctype + s;
-        }
-        return s.getBytes(StandardCharsets.UTF_8);
-    }
-
-    private static final class Handler extends DefaultHandler2 {
-        private final Path file;
-        private Locator locator;
-        final List<String> errors = new ArrayList<>();
+    private static final class Handler extends ValidatingHandler {
         private final Map<String, ParameterProvider.Value> params = new LinkedHashMap<>();
         private final StringBuilder text = new StringBuilder();
         private String type;
@@ -147,86 +50,10 @@ public final class ModuleConfigReader {
         private int parametersLine;
         private String currentParameter;
         private int parameterLine;
-        private boolean inExternalSubset;
         private String lastParameterName;
 
         Handler(Path file) {
-            this.file = file;
-        }
-
-        @Override
-        public void setDocumentLocator(Locator l) {
-            locator = l;
-        }
-
-        @Override
-        public InputSource resolveEntity(String name, String publicId, String baseURI, String systemId)
-                throws SAXException, IOException {
-            if (systemId != null && (systemId.equals(DTD_SYSTEM_ID) || systemId.endsWith("/" + DTD_SYSTEM_ID))) {
-                InputSource s = new InputSource(new ByteArrayInputStream(dtd()));
-                s.setSystemId(DTD_SYSTEM_ID);
-                return s;
-            }
-            throw new SAXParseException("refusing external entity '" + systemId
-                    + "': a config file may only name moduleConfig.dtd", locator);
-        }
-
-        @Override
-        public InputSource resolveEntity(String publicId, String systemId) throws SAXException, IOException {
-            return resolveEntity(null, publicId, null, systemId);
-        }
-
-        @Override
-        public void startDTD(String name, String publicId, String systemId) throws SAXException {
-            if (!"LAModule".equals(name)) {
-                throw new SAXParseException("the DOCTYPE must be LAModule, not " + name, locator);
-            }
-        }
-
-        @Override
-        public void startEntity(String name) {
-            if ("[dtd]".equals(name)) {
-                inExternalSubset = true;
-            }
-        }
-
-        @Override
-        public void endEntity(String name) {
-            if ("[dtd]".equals(name)) {
-                inExternalSubset = false;
-            }
-        }
-
-        private void declaration() throws SAXException {
-            if (!inExternalSubset) {
-                throw new SAXParseException("a config file may not declare its own DTD (internal subset)", locator);
-            }
-        }
-
-        @Override
-        public void elementDecl(String name, String model) throws SAXException {
-            declaration();
-        }
-
-        @Override
-        public void attributeDecl(String e, String a, String t, String mode, String value) throws SAXException {
-            declaration();
-        }
-
-        @Override
-        public void internalEntityDecl(String name, String value) throws SAXException {
-            throw new SAXParseException("a config file may not declare entities (" + name + ")", locator);
-        }
-
-        @Override
-        public void externalEntityDecl(String name, String publicId, String systemId) throws SAXException {
-            throw new SAXParseException("a config file may not declare entities (" + name + ")", locator);
-        }
-
-        @Override
-        public void unparsedEntityDecl(String name, String publicId, String systemId, String notation)
-                throws SAXException {
-            throw new SAXParseException("a config file may not declare entities (" + name + ")", locator);
+            super(file, "config file", "LAModule", DTD_RESOURCE);
         }
 
         @Override
@@ -286,23 +113,8 @@ public final class ModuleConfigReader {
         }
 
         @Override
-        public void error(SAXParseException e) {
-            errors.add(describe(e));
-        }
-
-        @Override
-        public void fatalError(SAXParseException e) throws SAXException {
-            throw e;
-        }
-
-        @Override
-        public void warning(SAXParseException e) {
-            // warnings (e.g. about the DTD) do not make a config invalid
-        }
-
-        String describe(SAXParseException e) {
-            int line = e.getLineNumber();
-            String msg = file + (line > 0 ? " line " + line : "") + ": " + e.getMessage();
+        protected String describe(SAXParseException e) {
+            String msg = super.describe(e);
             if (lastParameterName != null && e.getMessage() != null
                     && (e.getMessage().contains("Partameter") || e.getMessage().contains("Parameter")
                             || e.getMessage().contains("must be declared") || e.getMessage().contains("end-tag"))) {

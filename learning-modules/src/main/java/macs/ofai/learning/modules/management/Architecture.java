@@ -1,0 +1,240 @@
+package macs.ofai.learning.modules.management;
+
+import java.io.BufferedReader;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.InputStreamReader;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.rmi.NotBoundException;
+import java.rmi.RemoteException;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+
+import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
+import macs.ofai.tools.Json;
+import macs.ofai.tools.SerialFilter;
+
+/**
+ * The learning architecture as one operable system (DESIGN 9), behind {@code bin/architecture}:
+ *
+ * <pre>
+ * architecture up     &lt;deployment.xml&gt; [--host NAME]   start it, watch it, stay in the foreground
+ * architecture down   &lt;deployment.xml&gt;                 stop the one running (from another shell)
+ * architecture status &lt;deployment.xml&gt; [--json]        ask every module
+ * architecture add    &lt;deployment.xml&gt; [--to //host/ID] &lt;ApplicationSpace&gt; &lt;folder&gt;
+ *                                                         feed TrajectorySets to its ApplicationSpacesModule
+ * </pre>
+ *
+ * <p>{@code up} starts the registry and the deployment's processes in dependency order
+ * ({@link Supervisor}), prints a status table, and stops everything in reverse order on ENTER,
+ * Ctrl-C, SIGTERM or {@code down}. Exit status: 0 success, 1 a bad deployment or config file (the
+ * message names file and line), 2 wrong usage, 3 a failure at run time (a process that did not
+ * come up, a module that does not answer), 4 some TrajectorySets of {@code add} did not read or were
+ * refused (the others were added).
+ */
+public final class Architecture {
+
+    static final int OK = 0;
+    static final int CONFIG_ERROR = 1;
+    static final int USAGE = 2;
+    static final int RUNTIME_ERROR = 3;
+    static final int SOME_FAILED = 4;
+
+    private static final String USAGE_TEXT = """
+            usage: architecture up     <deployment.xml> [--host NAME]
+                   architecture down   <deployment.xml>
+                   architecture status <deployment.xml> [--json]
+                   architecture add    <deployment.xml> [--to //host/ID] <ApplicationSpace> <folder>""";
+
+    private Architecture() {
+    }
+
+    public static void main(String[] args) {
+        SerialFilter.install();
+        System.exit(run(args, System.in, System.out, System.err, System.console() != null));
+    }
+
+    /** Runs as {@link #main} does and returns the exit status. */
+    static int run(String[] args, InputStream in, PrintStream out, PrintStream err, boolean terminal) {
+        if (args.length == 0 || args[0].equals("-h") || args[0].equals("--help")) {
+            (args.length == 0 ? err : out).println(USAGE_TEXT);
+            return args.length == 0 ? USAGE : OK;
+        }
+        List<String> rest = new ArrayList<>(List.of(args).subList(1, args.length));
+        String command = args[0];
+        if (!List.of("up", "down", "status", "add").contains(command) || rest.isEmpty()) {
+            err.println(USAGE_TEXT);
+            return USAGE;
+        }
+        Deployment d;
+        try {
+            d = DeploymentReader.read(Path.of(rest.remove(0)));
+        } catch (ModuleConfigException e) {
+            err.println(e.getMessage());
+            return CONFIG_ERROR;
+        }
+        return switch (command) {
+            case "up" -> up(d, rest, in, out, err);
+            case "down" -> rest.isEmpty() ? down(d, out, err) : usage(err);
+            case "status" -> status(d, rest, out, err);
+            default -> add(d, rest, out, err, terminal);
+        };
+    }
+
+    private static int usage(PrintStream err) {
+        err.println(USAGE_TEXT);
+        return USAGE;
+    }
+
+    private static int up(Deployment d, List<String> options, InputStream in, PrintStream out, PrintStream err) {
+        String host = null;
+        if (options.size() == 2 && options.get(0).equals("--host")) {
+            host = options.get(1);
+            if (!d.hosts().containsKey(host)) {
+                err.println(d.file() + ": no host '" + host + "' (hosts: " + d.hosts().keySet() + ")");
+                return CONFIG_ERROR;
+            }
+        } else if (!options.isEmpty()) {
+            return usage(err);
+        }
+        Supervisor s = new Supervisor(d, host, Supervisor.Launch.ofThisJvm(), out);
+        out.println("starting deployment " + d.name() + " (" + d.file() + ")" + (host == null ? "" : " on host " + host)
+                + "; logs in " + d.logs());
+        CountDownLatch stopped = new CountDownLatch(1);
+        Thread hook = new Thread(() -> {
+            s.stop();
+            stopped.countDown();
+        }, "architecture-stop");
+        Runtime.getRuntime().addShutdownHook(hook);
+        try {
+            s.start();
+        } catch (Supervisor.StartException | IOException e) {
+            err.println("up failed: " + e.getMessage());
+            removeHook(hook);
+            return RUNTIME_ERROR;
+        }
+        out.println();
+        out.print(StatusReport.text(StatusReport.collect(d, Supervisor.readState(d))));
+        out.println("\ndeployment " + d.name() + " is up; ENTER, Ctrl-C or `bin/architecture down " + d.file()
+                + "` stops it");
+        out.flush();
+        waitForEnter(in);
+        removeHook(hook);
+        s.stop();
+        out.println("deployment " + d.name() + " stopped");
+        return OK;
+    }
+
+    private static void removeHook(Thread hook) {
+        try {
+            Runtime.getRuntime().removeShutdownHook(hook);
+        } catch (IllegalStateException e) {
+            // shutting down already: the hook stops the deployment
+        }
+    }
+
+    /** Blocks until a line is read; where input ends (no console), until the JVM is told to stop. */
+    private static void waitForEnter(InputStream in) {
+        try {
+            BufferedReader r = new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8));
+            if (r.readLine() != null) {
+                return;
+            }
+        } catch (IOException e) {
+            // no usable console: wait for a signal
+        }
+        try {
+            new CountDownLatch(1).await();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    private static int down(Deployment d, PrintStream out, PrintStream err) {
+        Map<String, Object> state = Supervisor.readState(d);
+        Long pid = state == null ? null : (Long) state.get("pid");
+        ProcessHandle up = pid == null ? null : ProcessHandle.of(pid).orElse(null);
+        if (up == null || !up.isAlive()) {
+            out.println("deployment " + d.name() + " is not up");
+            return OK;
+        }
+        out.println("stopping deployment " + d.name() + " (supervisor process " + pid + ")");
+        up.destroy();
+        try {
+            up.onExit().get(10, TimeUnit.MINUTES);
+        } catch (Exception e) {
+            err.println("the supervisor (process " + pid + ") did not end within 10 minutes: " + e);
+            return RUNTIME_ERROR;
+        }
+        out.println("deployment " + d.name() + " stopped");
+        return OK;
+    }
+
+    private static int status(Deployment d, List<String> options, PrintStream out, PrintStream err) {
+        boolean json = options.equals(List.of("--json"));
+        if (!json && !options.isEmpty()) {
+            return usage(err);
+        }
+        Map<String, Object> report = StatusReport.collect(d, Supervisor.readState(d));
+        out.print(json ? Json.write(report) : StatusReport.text(report));
+        out.flush();
+        return OK;
+    }
+
+    private static int add(Deployment d, List<String> options, PrintStream out, PrintStream err, boolean terminal) {
+        RmiEndpoints.ModuleURL to = null;
+        if (options.size() >= 2 && options.get(0).equals("--to")) {
+            try {
+                to = RmiEndpoints.ModuleURL.parse(options.get(1));
+            } catch (IllegalArgumentException e) {
+                err.println("--to: " + e.getMessage());
+                return USAGE;
+            }
+            options = options.subList(2, options.size());
+        }
+        if (options.size() != 2) {
+            return usage(err);
+        }
+        String space = options.get(0);
+        Path folder = Path.of(options.get(1));
+        if (to == null) {
+            var asm = d.moduleOfType("macs.ofai.learning.modules.ApplicationSpacesModule");
+            if (asm.isEmpty()) {
+                err.println(d.file() + ": the deployment has no ApplicationSpacesModule; name one with --to //host/ID");
+                return USAGE;
+            }
+            to = d.urlOf(asm.get().id());
+        }
+        List<Path> sets;
+        try {
+            sets = SetFeeder.setFolders(folder, space);
+        } catch (IOException | IllegalArgumentException e) {
+            err.println(e.getMessage());
+            return CONFIG_ERROR;
+        }
+        ApplicationSpacesModuleInterface module;
+        try {
+            module = to.lookup(ApplicationSpacesModuleInterface.class);
+        } catch (RemoteException | NotBoundException e) {
+            err.println("no ApplicationSpacesModule answers at " + to + " (is the deployment up? bin/architecture up "
+                    + d.file() + "): " + e.getMessage());
+            return RUNTIME_ERROR;
+        }
+        out.println("adding " + sets.size() + " TrajectorySets from " + folder + " to ApplicationSpace '" + space
+                + "' of " + to);
+        SetFeeder.Result r;
+        try {
+            r = new SetFeeder(module, to.toString(), out, err, terminal).add(space, sets);
+        } catch (SetFeeder.LostConnection e) {
+            err.println(e.getMessage() + "; run the same command again to add the rest");
+            return RUNTIME_ERROR;
+        }
+        out.println(r.added() + " added, " + r.skipped() + " already there, " + r.failed() + " failed");
+        return r.failed() > 0 ? SOME_FAILED : OK;
+    }
+}

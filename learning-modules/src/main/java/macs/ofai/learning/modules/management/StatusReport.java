@@ -1,0 +1,294 @@
+package macs.ofai.learning.modules.management;
+
+import java.rmi.NotBoundException;
+import java.rmi.Remote;
+import java.rmi.RemoteException;
+import java.time.Instant;
+import java.time.ZoneId;
+import java.time.format.DateTimeFormatter;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Set;
+
+import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterface;
+import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
+import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
+import macs.ofai.learning.modules.rmi.BehaviourMonitoringModule;
+import macs.ofai.learning.modules.rmi.ControlModule;
+
+/**
+ * What {@code bin/architecture status} reports: every module of a deployment asked over RMI (its
+ * ID, type, endpoint, up or down, the supervisor's process ID and restarts), every ApplicationSpace
+ * of its ApplicationSpacesModules (TrajectorySets; the Partitioners, ChannelExtractors and
+ * EventCharacterisers learned, what and when) and the affordances of its repositories. The JSON
+ * form is documented in learning-modules/README.md ("status --json") and kept stable: fields are
+ * only ever added.
+ */
+final class StatusReport {
+
+    /** The version of the JSON form; grows when fields are added. */
+    static final int FORMAT = 1;
+
+    private StatusReport() {
+    }
+
+    /** Asks every module of {@code d} (and reads {@code state}, the supervisor's, if it runs) into the JSON form. */
+    static Map<String, Object> collect(Deployment d, Map<String, Object> state) {
+        Map<String, Object> out = new LinkedHashMap<>();
+        out.put("format", (long) FORMAT);
+        out.put("time", Instant.now().toString());
+        Map<String, Object> dep = new LinkedHashMap<>();
+        dep.put("name", d.name());
+        dep.put("file", d.file().toAbsolutePath().toString());
+        dep.put("registry", d.registry().toString());
+        Long supervisor = state == null ? null : (Long) state.get("pid");
+        boolean running = supervisor != null && ProcessHandle.of(supervisor).map(ProcessHandle::isAlive).orElse(false);
+        dep.put("supervisor", running ? supervisor : null);
+        out.put("deployment", dep);
+        Map<String, Map<String, Object>> processes = new LinkedHashMap<>();
+        if (running && state.get("processes") instanceof List<?> l) {
+            for (Object o : l) {
+                if (o instanceof Map<?, ?> m && m.get("id") instanceof String id) {
+                    @SuppressWarnings("unchecked")
+                    Map<String, Object> pm = (Map<String, Object>) m;
+                    processes.put(id, pm);
+                }
+            }
+        }
+        Set<String> bound = bound(d);
+        List<Object> modules = new ArrayList<>();
+        List<Object> spaces = new ArrayList<>();
+        List<Object> repositories = new ArrayList<>();
+        for (Deployment.Process p : d.processes()) {
+            Map<String, Object> m = new LinkedHashMap<>();
+            m.put("id", p.id());
+            Map<String, Object> proc = processes.get(p.id());
+            if (p instanceof Deployment.Module mod) {
+                m.put("type", mod.config().type());
+                m.put("endpoint", d.urlOf(p.id()).toString());
+                m.put("host", p.host());
+                boolean up = bound.contains(p.id());
+                m.put("state", up ? "up" : "down");
+                if (up) {
+                    ask(d, mod, m, spaces, repositories);
+                }
+            } else {
+                Deployment.Program pr = (Deployment.Program) p;
+                m.put("type", "program " + pr.main());
+                m.put("endpoint", pr.ready() != null && pr.ready().startsWith("port:") ? pr.ready() : null);
+                m.put("host", p.host());
+                boolean alive = proc != null && proc.get("pid") instanceof Long pid
+                        && ProcessHandle.of(pid).map(ProcessHandle::isAlive).orElse(false);
+                m.put("state", alive ? "up" : proc != null && "finished".equals(proc.get("state")) ? "finished" : "down");
+            }
+            m.put("pid", proc == null ? null : proc.get("pid"));
+            m.put("restarts", proc == null ? 0L : proc.get("restarts"));
+            m.put("supervised", proc == null ? null : proc.get("state"));
+            modules.add(m);
+        }
+        out.put("modules", modules);
+        out.put("applicationSpaces", spaces);
+        out.put("repositories", repositories);
+        return out;
+    }
+
+    private static Set<String> bound(Deployment d) {
+        try {
+            if (!RmiEndpoints.registryAnswers(d.registry(), 1000)) {
+                return Set.of();
+            }
+            return Set.of(RmiEndpoints.registryAt(d.registry()).list());
+        } catch (RemoteException e) {
+            return Set.of();
+        }
+    }
+
+    private static void ask(Deployment d, Deployment.Module mod, Map<String, Object> m, List<Object> spaces,
+            List<Object> repositories) {
+        Remote r;
+        try {
+            r = d.urlOf(mod.id()).lookup();
+        } catch (RemoteException | NotBoundException e) {
+            m.put("state", "down");
+            m.put("error", e.toString());
+            return;
+        }
+        try {
+            if (r instanceof ControlModule c) {
+                m.put("running", c.isRunning());
+                m.put("invocations", c.getNumberOfInvocations());
+                m.put("lastError", c.getLastError());
+                if (r instanceof BehaviourMonitoringModule b) {
+                    m.put("monitoring", b.isMonitoring());
+                }
+            }
+            if (r instanceof ApplicationSpacesModuleInterface a) {
+                m.put("applicationSpacesModule", a.getID());
+                for (String id : a.getApplicationSpaceIDs()) {
+                    ApplicationSpaceStatus s = a.getStatus(id);
+                    if (s != null) {
+                        spaces.add(space(mod.id(), s));
+                    }
+                }
+            }
+            if (r instanceof AffordanceRepresentationRepositoryInterface rep) {
+                Map<String, Object> x = new LinkedHashMap<>();
+                x.put("module", mod.id());
+                x.put("revision", rep.getRevision());
+                List<Object> behaviours = new ArrayList<>();
+                for (String b : rep.getBehaviours()) {
+                    Map<String, Object> bm = new LinkedHashMap<>();
+                    bm.put("behaviour", b);
+                    bm.put("affordances", (long) rep.getAffordances(b).size());
+                    behaviours.add(bm);
+                }
+                x.put("behaviours", behaviours);
+                repositories.add(x);
+            }
+        } catch (RemoteException | RuntimeException e) {
+            m.put("error", e.toString());
+        }
+    }
+
+    private static Map<String, Object> space(String module, ApplicationSpaceStatus s) {
+        Map<String, Object> x = new LinkedHashMap<>();
+        x.put("module", module);
+        x.put("space", s.applicationSpaceID());
+        x.put("trajectorySets", (long) s.trajectorySets());
+        x.put("adds", s.trajectorySetAdds());
+        List<Object> partitioners = new ArrayList<>();
+        List<Object> extractors = new ArrayList<>();
+        List<Object> characterisers = new ArrayList<>();
+        for (ApplicationSpaceStatus.Learned l : s.learned()) {
+            Map<String, Object> o = new LinkedHashMap<>();
+            o.put("name", l.name());
+            o.put("class", l.className());
+            o.put("revision", l.revision());
+            o.put("learned", l.learned() == null ? null : l.learned().toString());
+            switch (l.kind()) {
+                case PARTITIONER -> {
+                    o.put("dsgs", (long) l.partitions());
+                    o.put("sets", l.sets() < 0 ? null : (long) l.sets());
+                    partitioners.add(o);
+                }
+                case CHANNEL_EXTRACTOR -> {
+                    o.put("partitions", (long) l.partitions());
+                    o.put("channels", List.copyOf(new java.util.TreeSet<>(l.channels())));
+                    extractors.add(o);
+                }
+                case EVENT_CHARACTERISER -> {
+                    o.put("partitions", (long) l.partitions());
+                    o.put("channels", List.copyOf(new java.util.TreeSet<>(l.channels())));
+                    o.put("accuracy", l.accuracy());
+                    characterisers.add(o);
+                }
+            }
+        }
+        x.put("partitioners", partitioners);
+        x.put("channelExtractors", extractors);
+        x.put("eventCharacterisers", characterisers);
+        return x;
+    }
+
+    private static final DateTimeFormatter TIME = DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm:ss")
+            .withZone(ZoneId.systemDefault());
+
+    /** The report as a table and lines, for a terminal. */
+    @SuppressWarnings("unchecked")
+    static String text(Map<String, Object> r) {
+        StringBuilder b = new StringBuilder();
+        Map<String, Object> dep = (Map<String, Object>) r.get("deployment");
+        b.append("deployment ").append(dep.get("name")).append(" (").append(dep.get("file")).append("), registry ")
+                .append(dep.get("registry")).append(dep.get("supervisor") == null ? ", not supervised here\n"
+                        : ", supervised by process " + dep.get("supervisor") + "\n");
+        List<String[]> rows = new ArrayList<>();
+        rows.add(new String[] {"ID", "type", "endpoint", "state", "pid", "restarts", "note"});
+        for (Object o : (List<Object>) r.get("modules")) {
+            Map<String, Object> m = (Map<String, Object>) o;
+            String type = String.valueOf(m.get("type"));
+            type = type.substring(type.lastIndexOf('.') + 1);
+            String note = m.get("error") != null ? String.valueOf(m.get("error"))
+                    : m.get("lastError") != null ? "last error: " + m.get("lastError")
+                    : m.get("invocations") != null ? m.get("invocations") + " invocations" : "";
+            rows.add(new String[] {str(m.get("id")), type, str(m.get("endpoint")), str(m.get("state")),
+                str(m.get("pid")), str(m.get("restarts")), note});
+        }
+        table(rows, b);
+        for (Object o : (List<Object>) r.get("applicationSpaces")) {
+            Map<String, Object> s = (Map<String, Object>) o;
+            b.append("\nApplicationSpace '").append(s.get("space")).append("' (").append(s.get("module")).append("): ")
+                    .append(s.get("trajectorySets")).append(" TrajectorySets\n");
+            for (Object p : (List<Object>) s.get("partitioners")) {
+                Map<String, Object> x = (Map<String, Object>) p;
+                b.append("  Partitioner ").append(x.get("name")).append(": ").append(plural((Long) x.get("dsgs"), "DSG"))
+                        .append(x.get("sets") == null ? "" : " from " + x.get("sets") + " TrajectorySets")
+                        .append(when(x)).append('\n');
+            }
+            for (Object p : (List<Object>) s.get("channelExtractors")) {
+                Map<String, Object> x = (Map<String, Object>) p;
+                b.append("  ChannelExtractor ").append(x.get("name")).append(": channels ").append(x.get("channels"))
+                        .append(when(x)).append('\n');
+            }
+            for (Object p : (List<Object>) s.get("eventCharacterisers")) {
+                Map<String, Object> x = (Map<String, Object>) p;
+                b.append("  EventCharacteriser ").append(x.get("name")).append(": ")
+                        .append(plural((Long) x.get("partitions"), "partition")).append(" on ").append(x.get("channels"))
+                        .append(x.get("accuracy") == null ? ""
+                                : String.format(Locale.ROOT, ", accuracy %.2f", (Double) x.get("accuracy")))
+                        .append(when(x)).append('\n');
+            }
+        }
+        for (Object o : (List<Object>) r.get("repositories")) {
+            Map<String, Object> x = (Map<String, Object>) o;
+            b.append("\nRepository ").append(x.get("module")).append(":");
+            List<Object> bs = (List<Object>) x.get("behaviours");
+            if (bs.isEmpty()) {
+                b.append(" no affordances yet");
+            }
+            for (Object y : bs) {
+                Map<String, Object> bm = (Map<String, Object>) y;
+                b.append("\n  behaviour '").append(bm.get("behaviour")).append("': ")
+                        .append(plural((Long) bm.get("affordances"), "affordance"));
+            }
+            b.append('\n');
+        }
+        return b.toString();
+    }
+
+    /** "1 DSG", "2 DSGs". */
+    static String plural(long n, String word) {
+        return n + " " + word + (n == 1 ? "" : "s");
+    }
+
+    private static String when(Map<String, Object> x) {
+        Object t = x.get("learned");
+        return t == null ? "" : ", learned " + TIME.format(Instant.parse((String) t)) + " (revision " + x.get("revision") + ")";
+    }
+
+    private static String str(Object o) {
+        return o == null ? "-" : o.toString();
+    }
+
+    private static void table(List<String[]> rows, StringBuilder b) {
+        int[] w = new int[rows.get(0).length];
+        for (String[] r : rows) {
+            for (int i = 0; i < r.length; i++) {
+                w[i] = Math.max(w[i], r[i].length());
+            }
+        }
+        for (String[] r : rows) {
+            StringBuilder line = new StringBuilder();
+            for (int i = 0; i < r.length; i++) {
+                line.append(r[i]);
+                if (i < r.length - 1) {
+                    line.append(" ".repeat(w[i] - r[i].length() + 2));
+                }
+            }
+            b.append(line.toString().stripTrailing()).append('\n');
+        }
+    }
+
+}

@@ -1,0 +1,457 @@
+package macs.ofai.learning.modules.management;
+
+import java.io.IOException;
+import java.io.PrintStream;
+import java.io.RandomAccessFile;
+import java.lang.management.ManagementFactory;
+import java.net.InetSocketAddress;
+import java.net.Socket;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.rmi.RemoteException;
+import java.time.Instant;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.concurrent.TimeUnit;
+
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+import macs.ofai.tools.Json;
+
+/**
+ * Starts, watches and stops the processes of a {@link Deployment} (DESIGN 9, {@code bin/architecture
+ * up}): the registry, then every module and program as a JVM of its own, in dependency order,
+ * each after the one before has come up (a module once it is bound in the registry); each writes to
+ * {@code <logs>/<ID>.log}. A process that does not come up within its bound fails the start: it is
+ * named with the tail of its log and everything started is stopped again. A process that dies
+ * later is reported with its exit status and log tail and restarted with back-off (1, 2, 4 … 30 s)
+ * at most {@code restarts} times; the ApplicationSpacesModule restarts from its durable store.
+ * {@link #stop} stops them in reverse order, each by SIGTERM (a module unbinds and saves as under
+ * ModuleManager), forcibly only after its bound.
+ *
+ * <p>The state (process IDs, states, restarts) is kept in {@code <logs>/../run/<name>.json}, read by
+ * {@code status} and {@code down}. Every process runs under {@link Supervised}, so none outlives
+ * the supervisor.
+ */
+final class Supervisor implements AutoCloseable {
+
+    private static final Logger LOG = LoggerFactory.getLogger(Supervisor.class);
+    private static final int TAIL_LINES = 15;
+    static final String REGISTRY_ID = "registry";
+
+    /** How a JVM of the deployment is started: the java command, class path and options. */
+    record Launch(Path java, String classPath, List<String> jvmOptions) {
+        Launch {
+            jvmOptions = List.copyOf(jvmOptions);
+        }
+
+        /** The launch of this JVM's own java, class path and the options that must carry over. */
+        static Launch ofThisJvm() {
+            Path javaExe = Path.of(System.getProperty("java.home"), "bin", "java");
+            List<String> opts = new ArrayList<>();
+            for (String a : ManagementFactory.getRuntimeMXBean().getInputArguments()) {
+                if (a.startsWith("--add-modules") || a.startsWith("--enable-native-access")
+                        || a.startsWith("--sun-misc-unsafe") || a.startsWith("-Djava.library.path")) {
+                    opts.add(a);
+                }
+            }
+            return new Launch(javaExe, System.getProperty("java.class.path"), opts);
+        }
+    }
+
+    /** What a process is doing. */
+    enum State { STARTING, UP, RESTARTING, FINISHED, FAILED, STOPPING, STOPPED }
+
+    /** One process of the deployment under supervision. */
+    private final class Child {
+        final String id;
+        final Deployment.Process spec; // null for the registry
+        final Path log;
+        volatile java.lang.Process process;
+        volatile State state = State.STARTING;
+        volatile int restarts;
+        volatile Integer lastExit;
+
+        Child(String id, Deployment.Process spec) {
+            this.id = id;
+            this.spec = spec;
+            this.log = deployment.logs().resolve(id + ".log");
+        }
+
+        String kind() {
+            return spec == null ? "registry" : spec instanceof Deployment.Module m ? m.config().type() : "program "
+                    + ((Deployment.Program) spec).main();
+        }
+
+        int waitSeconds() {
+            return spec == null ? Deployment.DEFAULT_WAIT_SECONDS : spec.waitSeconds();
+        }
+
+        int maxRestarts() {
+            return spec == null ? Deployment.DEFAULT_RESTARTS : spec.restarts();
+        }
+    }
+
+    /** A process did not come up. */
+    static final class StartException extends Exception {
+        private static final long serialVersionUID = 1L;
+
+        StartException(String message) {
+            super(message);
+        }
+    }
+
+    private final Deployment deployment;
+    private final String host;
+    private final Launch launch;
+    private final PrintStream out;
+    private final List<Child> children = new ArrayList<>();
+    private final Path stateFile;
+    private volatile boolean stopping;
+    private final Instant started = Instant.now();
+
+    /**
+     * A supervisor of the processes of {@code deployment} that run on {@code host} (null: those
+     * without a host, i.e. this machine), writing its messages to {@code out}.
+     */
+    Supervisor(Deployment deployment, String host, Launch launch, PrintStream out) {
+        this.deployment = Objects.requireNonNull(deployment, "deployment");
+        this.host = host;
+        this.launch = Objects.requireNonNull(launch, "launch");
+        this.out = Objects.requireNonNull(out, "out");
+        this.stateFile = stateFile(deployment);
+    }
+
+    /** The state file of {@code d}'s running supervisor. */
+    static Path stateFile(Deployment d) {
+        return d.logs().resolveSibling("run").resolve(d.name() + ".json");
+    }
+
+    /**
+     * Starts the registry (where it runs on this host) and every process of this host, each after
+     * the one before it came up.
+     *
+     * @throws StartException naming the process that did not come up, with its log tail; what was
+     *                        started is stopped again
+     */
+    void start() throws StartException, IOException {
+        Files.createDirectories(deployment.logs());
+        Files.createDirectories(stateFile.getParent());
+        refuseSecondSupervisor();
+        try {
+            if (startsRegistry()) {
+                Child r = new Child(REGISTRY_ID, null);
+                children.add(r);
+                launch(r);
+            }
+            for (Deployment.Process p : deployment.processes()) {
+                if (Objects.equals(p.host(), host)) {
+                    Child c = new Child(p.id(), p);
+                    children.add(c);
+                    launch(c);
+                }
+            }
+        } catch (StartException | IOException | RuntimeException e) {
+            stop();
+            throw e;
+        }
+        writeState();
+    }
+
+    private boolean startsRegistry() {
+        String registryHost = deployment.registry().host();
+        try {
+            return RmiEndpoints.isLocal(registryHost) && !RmiEndpoints.registryAnswers(deployment.registry(), 500);
+        } catch (java.net.UnknownHostException e) {
+            return false;
+        }
+    }
+
+    private void refuseSecondSupervisor() throws StartException {
+        Map<String, Object> state = readState(deployment);
+        if (state != null && state.get("pid") instanceof Long pid && pid != ProcessHandle.current().pid()
+                && ProcessHandle.of(pid).map(ProcessHandle::isAlive).orElse(false)) {
+            throw new StartException("deployment '" + deployment.name() + "' is already up (process " + pid
+                    + ", state " + stateFile + "); stop it with bin/architecture down " + deployment.file());
+        }
+    }
+
+    /** Starts {@code c} and waits until it is up. */
+    private void launch(Child c) throws StartException, IOException {
+        c.state = State.STARTING;
+        long offset = Files.exists(c.log) ? Files.size(c.log) : 0;
+        Files.writeString(c.log, "---- " + Instant.now() + " starting " + c.id + " (" + c.kind() + ")\n",
+                StandardCharsets.UTF_8, java.nio.file.StandardOpenOption.CREATE, java.nio.file.StandardOpenOption.APPEND);
+        ProcessBuilder b = new ProcessBuilder(command(c));
+        b.directory(deployment.file().toAbsolutePath().getParent().toFile());
+        b.redirectErrorStream(true);
+        b.redirectOutput(ProcessBuilder.Redirect.appendTo(c.log.toFile()));
+        java.lang.Process p = b.start();
+        p.getOutputStream().close(); // no console: ENTER never comes; the process stops on SIGTERM
+        c.process = p;
+        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(c.waitSeconds());
+        while (!isUp(c, offset)) {
+            if (!p.isAlive()) {
+                c.lastExit = p.exitValue();
+                c.state = State.FAILED;
+                throw new StartException(c.id + " (" + c.kind() + ") exited with status " + p.exitValue()
+                        + " before it came up; the end of " + c.log + ":\n" + tail(c.log));
+            }
+            if (System.nanoTime() > deadline) {
+                c.state = State.FAILED;
+                throw new StartException(c.id + " (" + c.kind() + ") did not come up within " + c.waitSeconds()
+                        + " s; the end of " + c.log + ":\n" + tail(c.log));
+            }
+            sleep(100);
+        }
+        c.state = State.UP;
+        out.println("  up  " + c.id + " (" + c.kind() + ", process " + p.pid() + ")");
+        out.flush();
+        p.onExit().thenRun(() -> exited(c, p));
+    }
+
+    private List<String> command(Child c) {
+        List<String> cmd = new ArrayList<>();
+        cmd.add(launch.java().toString());
+        cmd.addAll(launch.jvmOptions());
+        cmd.add("-Djdk.serialFilterFactory=macs.ofai.tools.SerialFilter$Factory");
+        cmd.add("-D" + RmiEndpoints.PORT_PROPERTY + "=" + deployment.registry().port());
+        cmd.add("-D" + Supervised.SUPERVISOR + "=" + ProcessHandle.current().pid());
+        String address = host == null ? null : deployment.hosts().get(host);
+        if (address != null) {
+            cmd.add("-Djava.rmi.server.hostname=" + address);
+        }
+        cmd.add("-cp");
+        cmd.add(launch.classPath());
+        cmd.add(Supervised.class.getName());
+        if (c.spec == null) {
+            cmd.addAll(List.of(ModuleManager.class.getName(), "--registry", deployment.registry().toString()));
+        } else if (c.spec instanceof Deployment.Module m) {
+            cmd.add(ModuleManager.class.getName());
+            cmd.add(m.config().file().toAbsolutePath().toString());
+        } else if (c.spec instanceof Deployment.Program pr) {
+            cmd.add(pr.main());
+            cmd.addAll(pr.args());
+        }
+        return cmd;
+    }
+
+    private boolean isUp(Child c, long logOffset) throws IOException {
+        if (c.spec == null) {
+            return RmiEndpoints.registryAnswers(deployment.registry(), 200);
+        }
+        if (c.spec instanceof Deployment.Module m) {
+            try {
+                return Arrays.asList(RmiEndpoints.registryAt(deployment.registry()).list()).contains(m.id());
+            } catch (RemoteException e) {
+                return false;
+            }
+        }
+        Deployment.Program pr = (Deployment.Program) c.spec;
+        if (pr.ready() == null) {
+            return c.process.isAlive() && c.process.info().startInstant()
+                    .map(t -> t.plusSeconds(1).isBefore(Instant.now())).orElse(true);
+        }
+        if (pr.ready().startsWith("port:")) {
+            int port = Integer.parseInt(pr.ready().substring(5));
+            String h = host == null ? "127.0.0.1" : deployment.hosts().getOrDefault(host, "127.0.0.1");
+            try (Socket s = new Socket()) {
+                s.connect(new InetSocketAddress(h, port), 200);
+                return true;
+            } catch (IOException e) {
+                return false;
+            }
+        }
+        String text = pr.ready().substring(4);
+        try (RandomAccessFile f = new RandomAccessFile(c.log.toFile(), "r")) {
+            if (f.length() <= logOffset) {
+                return false;
+            }
+            f.seek(logOffset);
+            byte[] b = new byte[(int) Math.min(f.length() - logOffset, 1 << 20)];
+            f.readFully(b);
+            return new String(b, StandardCharsets.UTF_8).contains(text);
+        }
+    }
+
+    /** A process ended: reported, and restarted with back-off unless the deployment is stopping. */
+    private void exited(Child c, java.lang.Process p) {
+        if (c.process != p) {
+            return;
+        }
+        c.lastExit = p.exitValue();
+        if (stopping || c.state == State.STOPPING || c.state == State.STOPPED) {
+            return;
+        }
+        boolean program = c.spec instanceof Deployment.Program;
+        if (program && p.exitValue() == 0) {
+            c.state = State.FINISHED;
+            LOG.info("{} finished (status 0)", c.id);
+            out.println("  " + c.id + " finished (status 0)");
+            writeStateQuietly();
+            return;
+        }
+        String tail = tail(c.log);
+        LOG.warn("{} died with status {}; the end of {}:\n{}", c.id, p.exitValue(), c.log, tail);
+        out.println("  " + c.id + " died with status " + p.exitValue() + "; the end of " + c.log + ":\n" + tail);
+        if (c.restarts >= c.maxRestarts()) {
+            c.state = State.FAILED;
+            out.println("  " + c.id + " is not restarted again (restarted " + c.restarts + " times)");
+            writeStateQuietly();
+            return;
+        }
+        c.state = State.RESTARTING;
+        writeStateQuietly();
+        long backoff = Math.min(30_000L, 1000L << Math.min(c.restarts, 5));
+        c.restarts++;
+        Thread t = new Thread(() -> {
+            sleep(backoff);
+            if (stopping) {
+                return;
+            }
+            try {
+                out.println("  restarting " + c.id + " (restart " + c.restarts + " of at most " + c.maxRestarts()
+                        + ", after " + backoff / 1000 + " s)");
+                launch(c);
+                writeState();
+            } catch (StartException | IOException e) {
+                c.state = State.FAILED;
+                out.println("  restarting " + c.id + " failed: " + e.getMessage());
+                writeStateQuietly();
+            }
+        }, "restart " + c.id);
+        t.setDaemon(true);
+        t.start();
+    }
+
+    /** Stops every process, in reverse start order; returns once all have ended. */
+    synchronized void stop() {
+        stopping = true;
+        List<Child> reverse = new ArrayList<>(children);
+        java.util.Collections.reverse(reverse);
+        for (Child c : reverse) {
+            java.lang.Process p = c.process;
+            if (p == null || !p.isAlive()) {
+                if (c.state != State.FAILED && c.state != State.FINISHED) {
+                    c.state = State.STOPPED;
+                }
+                continue;
+            }
+            c.state = State.STOPPING;
+            p.destroy(); // SIGTERM: ModuleManager unbinds and saves
+            try {
+                if (!p.waitFor(Math.max(30, c.waitSeconds()), TimeUnit.SECONDS)) {
+                    out.println("  " + c.id + " did not stop within " + Math.max(30, c.waitSeconds())
+                            + " s; killing it");
+                    p.destroyForcibly().waitFor(10, TimeUnit.SECONDS);
+                }
+            } catch (InterruptedException e) {
+                p.destroyForcibly();
+                Thread.currentThread().interrupt();
+            }
+            c.state = State.STOPPED;
+            c.lastExit = p.isAlive() ? null : p.exitValue();
+            out.println("  stopped " + c.id + (c.lastExit == null ? "" : " (status " + c.lastExit + ")"));
+            out.flush();
+        }
+        try {
+            Files.deleteIfExists(stateFile);
+        } catch (IOException e) {
+            LOG.warn("cannot remove the state file {}: {}", stateFile, e.toString());
+        }
+    }
+
+    @Override
+    public void close() {
+        stop();
+    }
+
+    /** The processes: ID, kind, process ID, state, restarts, last exit status, log. */
+    List<Map<String, Object>> processes() {
+        List<Map<String, Object>> out = new ArrayList<>();
+        for (Child c : children) {
+            Map<String, Object> m = new LinkedHashMap<>();
+            m.put("id", c.id);
+            m.put("kind", c.kind());
+            java.lang.Process p = c.process;
+            m.put("pid", p == null ? null : p.pid());
+            m.put("state", c.state.name().toLowerCase(java.util.Locale.ROOT));
+            m.put("restarts", c.restarts);
+            m.put("lastExit", c.lastExit);
+            m.put("log", c.log.toString());
+            out.add(m);
+        }
+        return out;
+    }
+
+    private void writeStateQuietly() {
+        try {
+            writeState();
+        } catch (IOException e) {
+            LOG.warn("cannot write the state file {}: {}", stateFile, e.toString());
+        }
+    }
+
+    /** Writes the state file whole (a temporary file renamed over it). */
+    private synchronized void writeState() throws IOException {
+        if (stopping) {
+            return;
+        }
+        Map<String, Object> s = new LinkedHashMap<>();
+        s.put("deployment", deployment.file().toAbsolutePath().toString());
+        s.put("name", deployment.name());
+        s.put("pid", ProcessHandle.current().pid());
+        s.put("host", host);
+        s.put("registry", deployment.registry().toString());
+        s.put("started", started.toString());
+        s.put("processes", processes());
+        Path tmp = stateFile.resolveSibling("." + stateFile.getFileName() + ".tmp");
+        Files.writeString(tmp, Json.write(s), StandardCharsets.UTF_8);
+        Files.move(tmp, stateFile, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+    }
+
+    /** The state file of {@code d}'s supervisor, or null where there is none (or it does not read). */
+    @SuppressWarnings("unchecked")
+    static Map<String, Object> readState(Deployment d) {
+        Path f = stateFile(d);
+        try {
+            return (Map<String, Object>) Json.parse(Files.readString(f, StandardCharsets.UTF_8));
+        } catch (IOException | IllegalArgumentException | ClassCastException e) {
+            return null;
+        }
+    }
+
+    /** The last lines of {@code log}. */
+    static String tail(Path log) {
+        try (RandomAccessFile f = new RandomAccessFile(log.toFile(), "r")) {
+            long from = Math.max(0, f.length() - 8192);
+            f.seek(from);
+            byte[] b = new byte[(int) (f.length() - from)];
+            f.readFully(b);
+            String[] lines = new String(b, StandardCharsets.UTF_8).split("\n");
+            int first = Math.max(0, lines.length - TAIL_LINES);
+            StringBuilder s = new StringBuilder();
+            for (int i = first; i < lines.length; i++) {
+                s.append("    | ").append(lines[i]).append('\n');
+            }
+            return s.toString();
+        } catch (IOException e) {
+            return "    (no log: " + e.getMessage() + ")\n";
+        }
+    }
+
+    private static void sleep(long millis) {
+        try {
+            Thread.sleep(millis);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+}
