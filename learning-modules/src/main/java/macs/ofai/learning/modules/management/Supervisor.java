@@ -45,6 +45,8 @@ final class Supervisor implements AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(Supervisor.class);
     private static final int TAIL_LINES = 15;
     static final String REGISTRY_ID = "registry";
+    /** System property: JVM options (comma-separated) for every process started, e.g. -Xmx512m. */
+    static final String CHILD_OPTIONS = "macs.child.jvmOptions";
 
     /** How a JVM of the deployment is started: the java command, class path and options. */
     record Launch(Path java, String classPath, List<String> jvmOptions) {
@@ -61,6 +63,10 @@ final class Supervisor implements AutoCloseable {
                         || a.startsWith("--sun-misc-unsafe") || a.startsWith("-Djava.library.path")) {
                     opts.add(a);
                 }
+            }
+            String more = System.getProperty(CHILD_OPTIONS);
+            if (more != null && !more.isBlank()) {
+                opts.addAll(List.of(more.strip().split("\\s*,\\s*")));
             }
             return new Launch(javaExe, System.getProperty("java.class.path"), opts);
         }
