@@ -16,6 +16,9 @@ import java.util.TreeMap;
 import java.util.TreeSet;
 import java.util.concurrent.locks.ReentrantReadWriteLock;
 
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
 import macs.ofai.learning.channelExtraction.ChannelExtractor;
 import macs.ofai.learning.characterisation.EventCharacteriser;
 import macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser;
@@ -58,6 +61,8 @@ import macs.ofai.tools.ParameterSchema;
  * <p>Thread-safe: any number of clients may add and read at once; adds are serialised.
  */
 public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface, AutoCloseable {
+
+    private static final Logger LOG = LoggerFactory.getLogger(ApplicationSpacesModule.class);
 
     /** {@code ID}: the ID of a new, empty module. */
     public static final Parameter<String> ID = Parameter.string("ID").absentMeans("read the module")
@@ -159,8 +164,8 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         boolean recovering = marker != null && Files.exists(marker);
         if (recovering) {
             this.data = read(p, LOCATION_WRITER, MEDIUM_WRITER, PACKAGE_WRITER);
-            System.err.println(p.getSource() + ": ApplicationSpacesModule recovered from " + writerLocation
-                    + " (the last run did not stop cleanly)");
+            LOG.info("{}: ApplicationSpacesModule {} recovered from {} (the last run did not stop cleanly): {}",
+                    p.getSource(), data.getID(), writerLocation, summary(data));
         } else if (ID.isGiven(p)) {
             this.data = new macs.ofai.learning.data.ApplicationSpacesModule(ID.get(p));
         } else {
@@ -180,6 +185,15 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
     }
 
     /** Reads the module from {@code location} by the reader of {@code medium} in {@code pkg}. */
+    /** "2 ApplicationSpaces, 40 TrajectorySets", for the log. */
+    private static String summary(macs.ofai.learning.data.ApplicationSpacesModule m) {
+        int sets = 0;
+        for (ApplicationSpace s : m.getApplicationSpaces()) {
+            sets += s.size();
+        }
+        return m.getApplicationSpaces().size() + " ApplicationSpaces, " + sets + " TrajectorySets";
+    }
+
     private static macs.ofai.learning.data.ApplicationSpacesModule read(ParameterProvider p, Parameter<Path> location,
             Parameter<String> medium, Parameter<String> pkg) {
         ApplicationSpacesModuleReader reader;

@@ -76,6 +76,7 @@ public final class DataSupplyControl extends PollingControlModule implements Dat
             if (fingerprint.equals(transferred.get(spaceID))) {
                 continue;
             }
+            String task = "transferring '" + spaceID + "'";
             try {
                 ApplicationSpace space = asm.getApplicationSpace(spaceID);
                 if (space == null || space.getPartitioner(name) == null) {
@@ -86,8 +87,13 @@ public final class DataSupplyControl extends PollingControlModule implements Dat
                 transferred.put(spaceID, fingerprint);
                 invoked();
                 acted.add(spaceID);
+                succeeded(task);
+                log.info("{}: pushed the affordances of '{}' (Partitioner {}, revision {}) to {}: {}, {} events, {} "
+                        + "characterisers, from {} TrajectorySets", getID(), spaceID, name, status.partitioners().get(name),
+                        repositoryURL, plural(a.relations().size(), "relation"), a.events().size(),
+                        a.characterisers().size(), a.trajectorySets());
             } catch (RemoteException | NotBoundException | RuntimeException e) {
-                failed("transferring '" + spaceID + "'", e);
+                failed(task, e);
             }
         }
         return acted;

@@ -7,6 +7,8 @@ import java.util.Set;
 import java.util.TreeSet;
 import java.util.concurrent.ConcurrentHashMap;
 
+import macs.ofai.learning.characterisation.EventCharacteriser;
+import macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser;
 import macs.ofai.learning.modules.management.RmiEndpoints;
 import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
@@ -59,14 +61,25 @@ public final class EventCharacteriserControlModulePrototype extends PollingContr
                 if (done.getOrDefault(key, 0L).equals(e.getValue())) {
                     continue;
                 }
+                String task = "characterising '" + spaceID + "' on " + e.getKey();
                 try {
-                    lookup(characterisation, EventCharacterisationModuleInterface.class)
+                    long t0 = System.nanoTime();
+                    EventCharacteriser c = lookup(characterisation, EventCharacterisationModuleInterface.class)
                             .characteriseEvents(asm, spaceID, name, e.getKey());
+                    long ms = (System.nanoTime() - t0) / 1_000_000;
                     done.put(key, e.getValue());
                     invoked();
                     acted.add(spaceID);
+                    succeeded(task);
+                    String accuracy = c instanceof NeuralNetworkEventCharacteriser n && n.getTestAccuracy().isPresent()
+                            ? String.format(java.util.Locale.ROOT, ", accuracy %.2f on %d held-out sets",
+                                    n.getTestAccuracy().getAsDouble(), n.getTestSize()) : "";
+                    log.info("{}: characterised '{}' on ChannelExtractor {} with {} in {} ms: {} on channels {}{}",
+                            getID(), spaceID, e.getKey(), c.getClass().getSimpleName(), ms,
+                            plural(c.getProvenance().numberOfPartitions(), "partition"), c.getCharacterisedChannels(),
+                            accuracy);
                 } catch (RemoteException | NotBoundException | RuntimeException x) {
-                    failed("characterising '" + spaceID + "' on " + e.getKey(), x);
+                    failed(task, x);
                 }
             }
         }

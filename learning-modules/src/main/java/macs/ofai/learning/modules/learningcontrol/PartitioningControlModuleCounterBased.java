@@ -14,6 +14,7 @@ import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.PartitioningControlModule;
 import macs.ofai.learning.modules.rmi.PartitioningModuleInterface;
 import macs.ofai.learning.parameters.Parameter;
+import macs.ofai.learning.partitioning.Partitioner;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
 
@@ -79,14 +80,22 @@ public final class PartitioningControlModuleCounterBased extends PollingControlM
             if (fresh < threshold) {
                 continue;
             }
+            String task = "partitioning '" + spaceID + "'";
             try {
-                pm.partition(asm, spaceID);
+                log.info("{}: partitioning '{}' ({} TrajectorySets, {} new) with {}", getID(), spaceID,
+                        status.trajectorySets(), fresh, partitioningURL);
+                long t0 = System.nanoTime();
+                Partitioner result = pm.partition(asm, spaceID);
+                long ms = (System.nanoTime() - t0) / 1_000_000;
                 included.put(spaceID, new HashSet<>(status.trajectorySetIDs()));
                 partitionings.merge(spaceID, 1L, Long::sum);
                 invoked();
                 acted.add(spaceID);
+                succeeded(task);
+                log.info("{}: partitioned '{}': {} from {} TrajectorySets in {} ms", getID(), spaceID,
+                        plural(result.getNumberOfPartitions(), "DSG"), status.trajectorySets(), ms);
             } catch (RemoteException | RuntimeException e) {
-                failed("partitioning '" + spaceID + "'", e);
+                failed(task, e);
             }
         }
         return acted;

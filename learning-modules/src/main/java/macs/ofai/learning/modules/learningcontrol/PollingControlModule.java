@@ -12,10 +12,14 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.concurrent.locks.ReentrantLock;
 
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
 import macs.ofai.learning.modules.management.RmiEndpoints;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.ControlModule;
 import macs.ofai.learning.parameters.Parameter;
+import macs.ofai.tools.OutageReport;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
 
@@ -60,6 +64,10 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
     private final AtomicLong invocations = new AtomicLong();
     private volatile String lastError;
     private volatile boolean running = true;
+    /** The modules this one cannot reach, or whose invocation fails, by URL or task. */
+    private final Map<String, OutageReport> outages = new ConcurrentHashMap<>();
+    /** The log of the concrete control module. */
+    protected final Logger log = LoggerFactory.getLogger(getClass());
 
     protected PollingControlModule(ParameterProvider p, ParameterSchema schema, String defaultID) {
         schema.check(p);
@@ -100,6 +108,7 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
         } catch (RemoteException | NotBoundException e) {
             stubs.clear(); // look everything up again next time: a module may have been restarted
             lastError = e.toString();
+            outage(appModuleURL.toString()).failed(e.toString());
             return Set.of();
         } catch (RuntimeException e) {
             lastError = e.toString();
@@ -116,9 +125,12 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
      */
     protected abstract Set<String> check() throws RemoteException, NotBoundException;
 
-    /** The observed ApplicationSpacesModule. */
+    /** The observed ApplicationSpacesModule (it answers: its outage, if any, has ended). */
     protected final ApplicationSpacesModuleInterface appModule() throws RemoteException, NotBoundException {
-        return lookup(appModuleURL, ApplicationSpacesModuleInterface.class);
+        ApplicationSpacesModuleInterface a = lookup(appModuleURL, ApplicationSpacesModuleInterface.class);
+        a.getID();
+        recovered(appModuleURL.toString());
+        return a;
     }
 
     /** The module at {@code url}, looked up once and kept until a check fails. */
@@ -132,17 +144,43 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
         return type.cast(r);
     }
 
+    private OutageReport outage(String what) {
+        return outages.computeIfAbsent(what, w -> new OutageReport(log, id + ": " + w));
+    }
+
+    /** Says (once) that {@code what} (a module's URL, a task) works again, where it did not. */
+    protected final void recovered(String what) {
+        OutageReport o = outages.get(what);
+        if (o != null) {
+            o.recovered();
+        }
+    }
+
     /** Counts one invocation of the controlled module. */
     protected final void invoked() {
         invocations.incrementAndGet();
     }
 
-    /** Records a failure of one space's invocation without stopping the others. */
+    /**
+     * Records a failure of one space's invocation without stopping the others; it is logged once,
+     * then at growing intervals while it lasts ({@link OutageReport}).
+     */
     protected final void failed(String what, Exception e) {
         lastError = what + ": " + e;
         if (e instanceof RemoteException) {
             stubs.clear();
         }
+        outage(what).failed(e.toString());
+    }
+
+    /** "1 DSG", "2 DSGs": for the log lines. */
+    protected static String plural(long n, String word) {
+        return n + " " + word + (n == 1 ? "" : "s");
+    }
+
+    /** Records that {@code what} succeeded (ending the report of its failures, if any). */
+    protected final void succeeded(String what) {
+        recovered(what);
     }
 
     @Override

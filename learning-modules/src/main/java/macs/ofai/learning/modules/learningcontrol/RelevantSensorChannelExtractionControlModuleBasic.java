@@ -2,12 +2,14 @@ package macs.ofai.learning.modules.learningcontrol;
 
 import java.rmi.NotBoundException;
 import java.rmi.RemoteException;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import java.util.TreeSet;
 import java.util.concurrent.ConcurrentHashMap;
 
+import macs.ofai.learning.channelExtraction.ChannelExtractor;
 import macs.ofai.learning.modules.management.RmiEndpoints;
 import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
@@ -62,14 +64,24 @@ public final class RelevantSensorChannelExtractionControlModuleBasic extends Pol
                 if (done.getOrDefault(key, 0L) == revision) {
                     continue;
                 }
+                String task = "extracting channels of '" + spaceID + "' with " + url;
                 try {
-                    lookup(url, RelevantSensorChannelExtractionModuleInterface.class)
+                    long t0 = System.nanoTime();
+                    ChannelExtractor e = lookup(url, RelevantSensorChannelExtractionModuleInterface.class)
                             .extractRelevantSensorChannels(asm, spaceID, name);
+                    long ms = (System.nanoTime() - t0) / 1_000_000;
                     done.put(key, revision);
                     invoked();
                     acted.add(spaceID);
+                    succeeded(task);
+                    List<String> per = new ArrayList<>();
+                    for (int k = 0; k < e.getNumberOfPartitions(); k++) {
+                        per.add(k + ": " + e.getRelevantChannels(k));
+                    }
+                    log.info("{}: extracted the {} channels of '{}' (Partitioner {}, revision {}) with {} in {} ms: {}",
+                            getID(), e.getType(), spaceID, name, revision, url, ms, per.isEmpty() ? "no partition" : per);
                 } catch (RemoteException | NotBoundException | RuntimeException e) {
-                    failed("extracting channels of '" + spaceID + "' with " + url, e);
+                    failed(task, e);
                 }
             }
         }
