@@ -16,6 +16,7 @@
     <module>learning-modules</module>
     <module>esgm-bridge</module>
     <module>kurt2-jni</module>
+    <module>system-tests</module>
     <module>bench</module>
   </modules>
 

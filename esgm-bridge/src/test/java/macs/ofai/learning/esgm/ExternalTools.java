@@ -31,7 +31,7 @@ final class ExternalTools {
         if (present) {
             return;
         }
-        String m = what + " is missing: install " + install + " (esgm-bridge/ci/packages lists them)";
+        String m = what + " is missing (Debian package " + install + "; esgm-bridge/ci/packages lists them all)";
         if ("true".equals(System.getenv("CI"))) {
             fail(m);
         }

@@ -30,7 +30,7 @@ public final class Xmllint {
             if ("true".equals(System.getenv("CI"))) {
                 fail("xmllint is missing (CI=true): install the Debian package libxml2-utils");
             }
-            assumeTrue(false, "xmllint is missing: install libxml2-utils (apt-get install libxml2-utils)");
+            assumeTrue(false, "xmllint is missing (Debian package libxml2-utils)");
         }
     }
 
