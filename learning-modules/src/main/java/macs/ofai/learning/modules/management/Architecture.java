@@ -25,8 +25,9 @@ import macs.ofai.tools.SerialFilter;
  * <pre>
  * architecture up     &lt;deployment.xml&gt; [--host NAME]   start it, watch it, stay in the foreground
  * architecture down   &lt;deployment.xml&gt;                 stop the one running (from another shell)
- * architecture status &lt;deployment.xml&gt; [--json]        ask every module
- * architecture add    &lt;deployment.xml&gt; [--to //host/ID] &lt;ApplicationSpace&gt; &lt;folder&gt;
+ * architecture status &lt;deployment.xml&gt; [--json] [--until &lt;space&gt;] [--timeout S]
+ *                                                         ask every module (after the space's affordances are stored)
+ * architecture add    &lt;deployment.xml&gt; [--to //host/ID] [--wait S] &lt;ApplicationSpace&gt; &lt;folder&gt;
  *                                                         feed TrajectorySets to its ApplicationSpacesModule
  * </pre>
  *
@@ -48,8 +49,8 @@ public final class Architecture {
     private static final String USAGE_TEXT = """
             usage: architecture up     <deployment.xml> [--host NAME]
                    architecture down   <deployment.xml>
-                   architecture status <deployment.xml> [--json]
-                   architecture add    <deployment.xml> [--to //host/ID] <ApplicationSpace> <folder>""";
+                   architecture status <deployment.xml> [--json] [--until <ApplicationSpace>] [--timeout S]
+                   architecture add    <deployment.xml> [--to //host/ID] [--wait S] <ApplicationSpace> <folder>""";
 
     private Architecture() {
     }
@@ -176,24 +177,70 @@ public final class Architecture {
     }
 
     private static int status(Deployment d, List<String> options, PrintStream out, PrintStream err) {
-        boolean json = options.equals(List.of("--json"));
-        if (!json && !options.isEmpty()) {
-            return usage(err);
+        boolean json = false;
+        String until = null;
+        long timeout = 300;
+        for (int i = 0; i < options.size(); i++) {
+            switch (options.get(i)) {
+                case "--json" -> json = true;
+                case "--until" -> {
+                    if (++i >= options.size()) {
+                        return usage(err);
+                    }
+                    until = options.get(i);
+                }
+                case "--timeout" -> {
+                    if (++i >= options.size() || !options.get(i).matches("[0-9]{1,6}")) {
+                        return usage(err);
+                    }
+                    timeout = Long.parseLong(options.get(i));
+                }
+                default -> {
+                    return usage(err);
+                }
+            }
         }
         Map<String, Object> report = StatusReport.collect(d, Supervisor.readState(d));
+        if (until != null) {
+            long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(timeout);
+            while (!StatusReport.learned(report, until)) {
+                if (System.nanoTime() > end) {
+                    out.print(json ? Json.write(report) : StatusReport.text(report));
+                    err.println("the affordances of '" + until + "' are not in the repository after " + timeout + " s");
+                    return RUNTIME_ERROR;
+                }
+                sleep(500);
+                report = StatusReport.collect(d, Supervisor.readState(d));
+            }
+        }
         out.print(json ? Json.write(report) : StatusReport.text(report));
         out.flush();
         return OK;
     }
 
+    private static void sleep(long millis) {
+        try {
+            Thread.sleep(millis);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
     private static int add(Deployment d, List<String> options, PrintStream out, PrintStream err, boolean terminal) {
         RmiEndpoints.ModuleURL to = null;
-        if (options.size() >= 2 && options.get(0).equals("--to")) {
-            try {
-                to = RmiEndpoints.ModuleURL.parse(options.get(1));
-            } catch (IllegalArgumentException e) {
-                err.println("--to: " + e.getMessage());
-                return USAGE;
+        long wait = 120;
+        while (options.size() >= 2 && (options.get(0).equals("--to") || options.get(0).equals("--wait"))) {
+            if (options.get(0).equals("--to")) {
+                try {
+                    to = RmiEndpoints.ModuleURL.parse(options.get(1));
+                } catch (IllegalArgumentException e) {
+                    err.println("--to: " + e.getMessage());
+                    return USAGE;
+                }
+            } else if (options.get(1).matches("[0-9]{1,6}")) {
+                wait = Long.parseLong(options.get(1));
+            } else {
+                return usage(err);
             }
             options = options.subList(2, options.size());
         }
@@ -217,13 +264,24 @@ public final class Architecture {
             err.println(e.getMessage());
             return CONFIG_ERROR;
         }
-        ApplicationSpacesModuleInterface module;
-        try {
-            module = to.lookup(ApplicationSpacesModuleInterface.class);
-        } catch (RemoteException | NotBoundException e) {
-            err.println("no ApplicationSpacesModule answers at " + to + " (is the deployment up? bin/architecture up "
-                    + d.file() + "): " + e.getMessage());
-            return RUNTIME_ERROR;
+        ApplicationSpacesModuleInterface module = null;
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(wait);
+        boolean said = false;
+        while (module == null) {
+            try {
+                module = to.lookup(ApplicationSpacesModuleInterface.class);
+            } catch (RemoteException | NotBoundException e) {
+                if (System.nanoTime() > end) {
+                    err.println("no ApplicationSpacesModule answers at " + to + " after " + wait
+                            + " s (is the deployment up? bin/architecture up " + d.file() + "): " + e.getMessage());
+                    return RUNTIME_ERROR;
+                }
+                if (!said) {
+                    out.println("waiting for the ApplicationSpacesModule at " + to + " (at most " + wait + " s)");
+                    said = true;
+                }
+                sleep(500);
+            }
         }
         out.println("adding " + sets.size() + " TrajectorySets from " + folder + " to ApplicationSpace '" + space
                 + "' of " + to);

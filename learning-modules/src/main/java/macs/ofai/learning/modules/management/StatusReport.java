@@ -258,6 +258,30 @@ final class StatusReport {
         return b.toString();
     }
 
+    /**
+     * Returns whether, in {@code report}, the space {@code spaceID} has a Partitioner and a
+     * repository holds affordances of that behaviour.
+     */
+    @SuppressWarnings("unchecked")
+    static boolean learned(Map<String, Object> report, String spaceID) {
+        boolean partitioned = false;
+        for (Object o : (List<Object>) report.get("applicationSpaces")) {
+            Map<String, Object> s = (Map<String, Object>) o;
+            if (spaceID.equals(s.get("space")) && !((List<Object>) s.get("partitioners")).isEmpty()) {
+                partitioned = true;
+            }
+        }
+        for (Object o : (List<Object>) report.get("repositories")) {
+            for (Object b : (List<Object>) ((Map<String, Object>) o).get("behaviours")) {
+                Map<String, Object> bm = (Map<String, Object>) b;
+                if (partitioned && spaceID.equals(bm.get("behaviour")) && (Long) bm.get("affordances") > 0) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
     /** "1 DSG", "2 DSGs". */
     static String plural(long n, String word) {
         return n + " " + word + (n == 1 ? "" : "s");
