@@ -18,6 +18,23 @@
       <groupId>macs.ofai</groupId>
       <artifactId>learning-core</artifactId>
     </dependency>
+    <!-- One logging facade: SLF4J; learning-core's System.Logger lines reach it through the JDK
+         platform-logging bridge; slf4j-simple writes one line per event to stderr
+         (src/main/resources/simplelogger.properties). -->
+    <dependency>
+      <groupId>org.slf4j</groupId>
+      <artifactId>slf4j-api</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.slf4j</groupId>
+      <artifactId>slf4j-simple</artifactId>
+      <scope>runtime</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.slf4j</groupId>
+      <artifactId>slf4j-jdk-platform-logging</artifactId>
+      <scope>runtime</scope>
+    </dependency>
     <dependency>
       <groupId>macs.ofai</groupId>
       <artifactId>learning-core</artifactId>
@@ -31,12 +48,14 @@
       <resource>
         <directory>src/main/resources</directory>
       </resource>
-      <!-- the LAModule DTD (annex A.2) is packaged beside the reader so that it never has to be fetched -->
+      <!-- the LAModule DTD (annex A.2) and the deployment DTD are packaged beside their readers so
+           that they never have to be fetched -->
       <resource>
         <directory>${project.basedir}/../dtd</directory>
         <targetPath>macs/ofai/learning/modules/management</targetPath>
         <includes>
           <include>moduleConfig.dtd</include>
+          <include>deployment.dtd</include>
         </includes>
       </resource>
     </resources>

@@ -21,6 +21,7 @@ import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterfac
 import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.DataSupplyControlModule;
+import macs.ofai.learning.parameters.Parameter;
 import macs.ofai.learning.partitioning.Partitioner;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
@@ -45,16 +46,20 @@ import macs.ofai.tools.ParameterSchema;
 public final class DataSupplyControl extends PollingControlModule implements DataSupplyControlModule {
 
     /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = followingSchema()
-            .required("AffordanceRepresentationRepositoryInterface", ParameterSchema.Kind.MODULE_URL,
-                    "the repository to write to");
+    /** {@code AffordanceRepresentationRepositoryInterface}: the repository the affordances go to. */
+    public static final Parameter<RmiEndpoints.ModuleURL> REPOSITORY = RmiEndpoints.ModuleURL
+            .parameter("AffordanceRepresentationRepositoryInterface").required()
+            .description("the AffordanceRepresentationRepository the affordances go to");
+
+    /** The accepted parameters. */
+    public static final ParameterSchema PARAMETERS = followingSchema("DataSupplyControl").and(REPOSITORY);
 
     private final RmiEndpoints.ModuleURL repositoryURL;
     private final Map<String, String> transferred = new ConcurrentHashMap<>();
 
     public DataSupplyControl(ParameterProvider p) {
         super(p, PARAMETERS, "DataSupplyControlModule");
-        this.repositoryURL = url(p, "AffordanceRepresentationRepositoryInterface");
+        this.repositoryURL = REPOSITORY.get(p);
         startChecking();
     }
 
@@ -71,6 +76,7 @@ public final class DataSupplyControl extends PollingControlModule implements Dat
             if (fingerprint.equals(transferred.get(spaceID))) {
                 continue;
             }
+            String task = "transferring '" + spaceID + "'";
             try {
                 ApplicationSpace space = asm.getApplicationSpace(spaceID);
                 if (space == null || space.getPartitioner(name) == null) {
@@ -81,8 +87,13 @@ public final class DataSupplyControl extends PollingControlModule implements Dat
                 transferred.put(spaceID, fingerprint);
                 invoked();
                 acted.add(spaceID);
+                succeeded(task);
+                log.info("{}: pushed the affordances of '{}' (Partitioner {}, revision {}) to {}: {}, {} events, {} "
+                        + "characterisers, from {} TrajectorySets", getID(), spaceID, name, status.partitioners().get(name),
+                        repositoryURL, plural(a.relations().size(), "relation"), a.events().size(),
+                        a.characterisers().size(), a.trajectorySets());
             } catch (RemoteException | NotBoundException | RuntimeException e) {
-                failed("transferring '" + spaceID + "'", e);
+                failed(task, e);
             }
         }
         return acted;
