@@ -16,6 +16,7 @@
     <module>learning-modules</module>
     <module>esgm-bridge</module>
     <module>kurt2-jni</module>
+    <module>kurt2-esgm</module>
     <module>system-tests</module>
     <module>bench</module>
   </modules>
@@ -56,6 +57,16 @@
       <dependency>
         <groupId>macs.ofai</groupId>
         <artifactId>learning-modules</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>macs.ofai</groupId>
+        <artifactId>esgm-bridge</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>macs.ofai</groupId>
+        <artifactId>kurt2-jni</artifactId>
         <version>${project.version}</version>
       </dependency>
       <dependency>

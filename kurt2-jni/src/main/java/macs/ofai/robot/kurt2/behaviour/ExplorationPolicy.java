@@ -48,12 +48,12 @@ public final class ExplorationPolicy {
      */
     public record Settings(double driveDistance, double driveSpeed, double backOff, double backSpeed, double turnRate,
             long pauseMillis, double clearCm, double closeCm) {
-        /** 0.6 m at 0.3 m/s, back 0.25 m at 0.2 m/s, turns at 0.8 rad/s, 1.5 s pauses, clear beyond 75 cm, close within 40 cm. */
-        public static final Settings DEFAULT = new Settings(0.6, 0.3, 0.25, 0.2, 0.8, 1500, 75, 40);
+        /** 0.6 m at 0.3 m/s, back 0.25 m at 0.2 m/s, turns at 0.8 rad/s, 1.5 s pauses, clear beyond 75 cm, close within 35 cm. */
+        public static final Settings DEFAULT = new Settings(0.6, 0.3, 0.25, 0.2, 0.8, 1500, 75, 35);
     }
 
     /** A front corner sees what the ultrasound hears when it sees it at most this much farther, cm. */
-    static final double SAME_OBJECT_CM = 15;
+    static final double SAME_OBJECT_CM = 8;
     /** After this many applications in a row that ended short, the base is taken as wedged. */
     static final int STUCK = 4;
 

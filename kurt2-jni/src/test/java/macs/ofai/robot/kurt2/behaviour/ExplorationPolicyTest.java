@@ -1,0 +1,98 @@
+package macs.ofai.robot.kurt2.behaviour;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
+
+import macs.ofai.robot.kurt2.AdcChannel;
+import macs.ofai.robot.kurt2.Kurt2;
+import macs.ofai.robot.kurt2.Kurt2Geometry;
+import macs.ofai.robot.kurt2.Kurt2Lockstep;
+import macs.ofai.robot.kurt2.world.Kurt2Physics;
+import macs.ofai.robot.kurt2.world.World;
+import org.junit.jupiter.api.Test;
+
+/**
+ * The exploration in the traversability world (kurt2-jni/worlds/traversability.world), in
+ * simulated time: the base explores on its own, every outcome of drive-forward occurs, and what
+ * its front sensors showed before each drive-forward goes with what the drive did (a clear or far
+ * view: free; something close that both front corners see: blocked; something close neither sees:
+ * a carton pushed), which is what makes traversability learnable from the recordings.
+ */
+class ExplorationPolicyTest {
+    static final Path WORLD = Path.of(System.getProperty("macs.root", "..")).resolve("kurt2-jni/worlds/traversability.world");
+
+    /** What the front sensors show, in the policy's terms: "clear", "far", "close wide", "close narrow", else "other". */
+    private static String view(Kurt2 base) {
+        int us = base.adc(AdcChannel.ULTRASOUND_FRONT);
+        boolean left = base.adc(AdcChannel.IR_LEFT_FRONT) >= 100;
+        boolean right = base.adc(AdcChannel.IR_RIGHT_FRONT) >= 100;
+        if (us > 1000) {
+            return left || right ? "other" : "clear";
+        }
+        double cm = macs.ofai.robot.kurt2.Kurt2Protocol.ultrasoundCm(Math.max(100, us));
+        if (cm >= ExplorationPolicy.Settings.DEFAULT.clearCm()) {
+            return left || right ? "other" : "far";
+        }
+        if (cm <= ExplorationPolicy.Settings.DEFAULT.closeCm()) {
+            return left && right ? "close wide" : !left && !right ? "close narrow" : "other";
+        }
+        return "other";
+    }
+
+    @Test
+    void theViewBeforeADriveTellsItsOutcome() throws Exception {
+        int wanted = 200;
+        try (Kurt2Lockstep loop = Kurt2Lockstep.inProcess(World.read(WORLD), Kurt2Geometry.INDOOR, 1_700_000_000_000L)) {
+            Kurt2 base = loop.driver();
+            base.setRecording(false);
+            BehaviourRunner runner = new BehaviourRunner(base);
+            ExplorationPolicy policy = new ExplorationPolicy(runner, ExplorationPolicy.Settings.DEFAULT, 2);
+            Map<Long, String> views = new HashMap<>();
+            List<BehaviourRunner.Application> drives = new ArrayList<>();
+            runner.addListener(a -> {
+                if (a.behaviour() instanceof Behaviour.DriveForward) {
+                    drives.add(a);
+                }
+            });
+            loop.every(BehaviourRunner.CONTROL_PERIOD_MS, t -> {
+                boolean idle = runner.idle();
+                runner.update();
+                policy.update();
+                if (idle && Behaviour.DriveForward.NAME.equals(runner.activeBehaviour())) {
+                    views.put(t, view(base));
+                }
+            });
+            assertTrue(loop.runPaced(0, () -> drives.size() >= wanted, 3 * 3600_000L),
+                    "only " + drives.size() + " drive-forward applications in 3 hours of simulated time");
+            Map<String, Integer> table = new TreeMap<>();
+            for (BehaviourRunner.Application a : drives) {
+                Kurt2Physics.Outcome o = loop.simulator().outcome(a.beginMillis(), a.endMillis());
+                table.merge(views.get(a.beginMillis()) + " -> " + o, 1, Integer::sum);
+            }
+            System.out.println("view before drive-forward -> outcome, " + wanted + " drives: " + table + "; escapes "
+                    + policy.escapes() + "; " + runner.applications() + " applications in " + loop.steps() / 100 + " s");
+            for (String k : table.keySet()) {
+                String view = k.substring(0, k.indexOf(" -> "));
+                String outcome = k.substring(k.indexOf(" -> ") + 4);
+                String expected = switch (view) {
+                    case "clear", "far" -> "FREE";
+                    case "close wide" -> "BLOCKED";
+                    case "close narrow" -> "PUSHED";
+                    default -> "a plain view";
+                };
+                assertEquals(expected, outcome, "drives from a '" + view + "' view: " + table);
+            }
+            for (Kurt2Physics.Outcome o : Kurt2Physics.Outcome.values()) {
+                assertTrue(table.keySet().stream().anyMatch(k -> k.endsWith(" " + o)), "no drive ended " + o + ": " + table);
+            }
+            assertEquals(0, loop.lostFrames());
+        }
+    }
+}
