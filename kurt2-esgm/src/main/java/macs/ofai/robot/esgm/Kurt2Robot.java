@@ -1,0 +1,238 @@
+package macs.ofai.robot.esgm;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardOpenOption;
+import java.util.Locale;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.Executors;
+import java.util.concurrent.ScheduledExecutorService;
+import java.util.concurrent.TimeUnit;
+
+import macs.ofai.robot.kurt2.Kurt2;
+import macs.ofai.robot.kurt2.Kurt2Geometry;
+import macs.ofai.robot.kurt2.behaviour.Behaviour;
+import macs.ofai.robot.kurt2.behaviour.BehaviourRunner;
+import macs.ofai.robot.kurt2.behaviour.ExplorationPolicy;
+import macs.ofai.robot.kurt2.world.World;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * The robot as a program: the Kurt2 exploring with its behaviours and its ESGM serving what it
+ * senses, for the learning architecture's BehaviourMonitoringModuleESGM to record.
+ *
+ * <pre>
+ * Kurt2Robot --world FILE [--interface vcan0] [--speed 20] [--seed 1] [--drives N] [--host 127.0.0.1]
+ *            [--port 20571] [--history 100000] [--log-applications FILE]
+ * Kurt2Robot --base can0 [--seed 1] [--drives N] [--host 127.0.0.1] [--port 20571] [--log-applications FILE]
+ * </pre>
+ * With {@code --world} the base is simulated in that world, in simulated time ({@link SimulatedRobot}):
+ * board and driver over the in-process bus, or over the SocketCAN interface {@code --interface}; at
+ * {@code --speed} times real time (0: as fast as the host can, never more than a minute of frames
+ * ahead of a reader that is pulling). With {@code --base} it drives the real base on that interface
+ * in real time. Either way it explores until {@code --drives} drive-forward applications have ended
+ * (default: until stopped), then stands still and serves on until ENTER, end of input or SIGTERM.
+ * It prints {@code ESGM <corbaloc>} once serving, and a line per 10 drive-forward applications;
+ * {@code --log-applications} appends a line per application (behaviour, begin and end ms, result,
+ * and with a world the ground truth and the true pose) to FILE.
+ */
+public final class Kurt2Robot {
+    private static final Logger LOG = LoggerFactory.getLogger(Kurt2Robot.class);
+
+    private Kurt2Robot() {
+    }
+
+    /** Runs the robot; see the class comment. */
+    public static void main(String[] args) throws Exception {
+        Path world = null;
+        String iface = null;
+        String base = null;
+        double speed = 20;
+        long seed = 1;
+        long drives = Long.MAX_VALUE;
+        String host = "127.0.0.1";
+        int port = RobotEsgmServer.DEFAULT_PORT;
+        int history = 100_000;
+        Path log = null;
+        for (int i = 0; i < args.length; i++) {
+            String a = args[i];
+            switch (a) {
+                case "--world" -> world = Path.of(value(args, ++i, a));
+                case "--interface" -> iface = value(args, ++i, a);
+                case "--base" -> base = value(args, ++i, a);
+                case "--speed" -> speed = number(args, ++i, a);
+                case "--seed" -> seed = (long) number(args, ++i, a);
+                case "--drives" -> drives = (long) number(args, ++i, a);
+                case "--host" -> host = value(args, ++i, a);
+                case "--port" -> port = (int) number(args, ++i, a);
+                case "--history" -> history = (int) number(args, ++i, a);
+                case "--log-applications" -> log = Path.of(value(args, ++i, a));
+                case "-h", "--help" -> {
+                    System.out.println(usage());
+                    return;
+                }
+                default -> fail("unknown option '" + a + "'");
+            }
+        }
+        if ((world == null) == (base == null)) {
+            fail("give either --world FILE (a simulated base) or --base INTERFACE (the real one)");
+        }
+        try (PrintWriter out = log == null ? null : new PrintWriter(Files.newBufferedWriter(log, StandardCharsets.UTF_8,
+                StandardOpenOption.CREATE, StandardOpenOption.APPEND), true)) {
+            if (world != null) {
+                simulated(World.read(world), iface, speed, seed, drives, host, port, history, out);
+            } else {
+                real(base, seed, drives, host, port, out);
+            }
+        }
+    }
+
+    private static void simulated(World world, String iface, double speed, long seed, long drives, String host, int port,
+            int history, PrintWriter out) throws Exception {
+        try (SimulatedRobot robot = (iface == null
+                ? SimulatedRobot.inProcess(world, seed, history, System.currentTimeMillis())
+                : SimulatedRobot.onInterface(iface, world, seed, history, System.currentTimeMillis())).maxBacklog(3000);
+                RobotEsgmServer server = RobotEsgmServer.start(robot.esgm(), host, port)) {
+            announce(server, "simulated in " + world.name() + (iface == null ? "" : " over " + iface) + " at speed " + speed);
+            robot.runner().addListener(a -> report(a, out, robot));
+            CountDownLatch stop = stopSignal();
+            robot.run(() -> robot.applied(Behaviour.DriveForward.NAME) >= drives || stop.getCount() == 0, Long.MAX_VALUE / 4,
+                    speed);
+            if (stop.getCount() > 0) {
+                LOG.info("Kurt2Robot: {} drive-forward applications done; the base stands, the ESGM serves on", drives);
+                // The last post-application phase, then the ESGM keeps serving what it holds.
+                robot.runFor(5000, speed);
+                stop.await();
+            }
+        }
+    }
+
+    private static void real(String iface, long seed, long drives, String host, int port, PrintWriter out)
+            throws Exception {
+        try (Kurt2 kurt2 = Kurt2.open(iface, Kurt2Geometry.INDOOR)) {
+            BehaviourRunner runner = new BehaviourRunner(kurt2);
+            ExplorationPolicy policy = new ExplorationPolicy(runner, ExplorationPolicy.Settings.DEFAULT, seed);
+            RobotEsgm esgm = new RobotEsgm(kurt2, runner, 100_000);
+            long[] done = {0};
+            runner.addListener(a -> {
+                report(a, out, null);
+                if (a.behaviour() instanceof Behaviour.DriveForward) {
+                    done[0]++;
+                }
+            });
+            ScheduledExecutorService control = Executors.newSingleThreadScheduledExecutor(r -> {
+                Thread t = new Thread(r, "kurt2-robot-control");
+                t.setDaemon(true);
+                return t;
+            });
+            long[] last = {Long.MIN_VALUE};
+            control.scheduleAtFixedRate(() -> {
+                try {
+                    runner.update();
+                    if (done[0] < drives) {
+                        policy.update();
+                    }
+                    long now = kurt2.clock().millis();
+                    if (now > last[0]) {
+                        esgm.sample(now);
+                        last[0] = now;
+                    }
+                } catch (RuntimeException e) {
+                    LOG.error("Kurt2Robot: control step failed: {}", e.toString());
+                }
+            }, 0, BehaviourRunner.CONTROL_PERIOD_MS, TimeUnit.MILLISECONDS);
+            try (RobotEsgmServer server = RobotEsgmServer.start(esgm, host, port)) {
+                announce(server, "the base on " + iface + " in real time");
+                stopSignal().await();
+            } finally {
+                control.shutdownNow();
+            }
+        }
+    }
+
+    private static void announce(RobotEsgmServer server, String what) {
+        System.out.println("ESGM " + server.corbaloc());
+        System.out.flush();
+        LOG.info("Kurt2Robot: {}; ESGM at {}", what, server.corbaloc());
+    }
+
+    private static void report(BehaviourRunner.Application a, PrintWriter out, SimulatedRobot robot) {
+        String truth = "";
+        if (robot != null) {
+            var applied = robot.applied();
+            SimulatedRobot.Applied last = applied.isEmpty() ? null : applied.get(applied.size() - 1);
+            if (last != null && last.application() == a && last.truePose() != null) {
+                truth = String.format(Locale.ROOT, "\t%s\t%.3f\t%.3f\t%.4f", last.truth(), last.truePose().x(),
+                        last.truePose().y(), last.truePose().theta());
+            }
+        }
+        if (out != null) {
+            out.println(a.behaviour().name() + "\t" + a.beginMillis() + "\t" + a.endMillis() + "\t" + a.result() + truth);
+        }
+        if (a.behaviour() instanceof Behaviour.DriveForward && robot != null) {
+            long n = robot.applied(Behaviour.DriveForward.NAME);
+            if (n % 10 == 0) {
+                LOG.info("Kurt2Robot: {} drive-forward applications", n);
+            }
+        }
+    }
+
+    /** Counts down on ENTER, end of input with a terminal, or SIGTERM (the shutdown hook). */
+    private static CountDownLatch stopSignal() {
+        CountDownLatch stop = new CountDownLatch(1);
+        Runtime.getRuntime().addShutdownHook(new Thread(stop::countDown, "kurt2-robot-stop"));
+        Thread stdin = new Thread(() -> {
+            try {
+                int c;
+                while ((c = System.in.read()) >= 0) {
+                    if (c == '\n') {
+                        stop.countDown();
+                        return;
+                    }
+                }
+                if (System.console() != null) {
+                    stop.countDown();
+                }
+            } catch (IOException e) {
+                // no usable input: wait for the signal
+            }
+        }, "kurt2-robot-stdin");
+        stdin.setDaemon(true);
+        stdin.start();
+        return stop;
+    }
+
+    private static String value(String[] args, int i, String option) {
+        if (i >= args.length) {
+            fail(option + " needs a value");
+        }
+        return args[i];
+    }
+
+    private static double number(String[] args, int i, String option) {
+        String v = value(args, i, option);
+        try {
+            return Double.parseDouble(v);
+        } catch (NumberFormatException e) {
+            fail(option + " takes a number, not '" + v + "'");
+            return 0;
+        }
+    }
+
+    private static void fail(String message) {
+        System.err.println("Kurt2Robot: " + message + "\n" + usage());
+        System.exit(2);
+    }
+
+    private static String usage() {
+        return "usage: Kurt2Robot --world FILE [--interface vcan0] [--speed 20 (0 = as fast as possible)] [--seed 1]\n"
+                + "                  [--drives N] [--host 127.0.0.1] [--port " + RobotEsgmServer.DEFAULT_PORT
+                + "] [--history 100000] [--log-applications FILE]\n"
+                + "       Kurt2Robot --base can0 [--seed 1] [--drives N] [--host 127.0.0.1] [--port "
+                + RobotEsgmServer.DEFAULT_PORT + "] [--log-applications FILE]";
+    }
+}

@@ -1,0 +1,229 @@
+package macs.ofai.robot.esgm;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Path;
+import java.rmi.registry.Registry;
+import java.rmi.server.UnicastRemoteObject;
+import java.util.ArrayList;
+import java.util.EnumMap;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeMap;
+
+import macs.ofai.learning.channelExtraction.ChannelExtractor;
+import macs.ofai.learning.data.ApplicationSpace;
+import macs.ofai.learning.data.TrajectorySet;
+import macs.ofai.learning.esgm.BehaviourMonitoringModuleESGM;
+import macs.ofai.learning.esgm.simulator.EsgmSimulator;
+import macs.ofai.learning.modules.ApplicationSpacesModule;
+import macs.ofai.learning.modules.PartitioningModule;
+import macs.ofai.learning.modules.RelevantSensorChannelExtractionModule;
+import macs.ofai.learning.modules.management.RmiEndpoints;
+import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
+import macs.ofai.learning.partitioning.GraphPartitioner;
+import macs.ofai.learning.partitioning.Partitioner;
+import macs.ofai.robot.kurt2.behaviour.Behaviour;
+import macs.ofai.robot.kurt2.world.Kurt2Physics;
+import macs.ofai.robot.kurt2.world.World;
+import macs.ofai.tools.ParameterProvider;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * The robot learns traversability by itself: the simulated Kurt2 explores the traversability
+ * world in simulated time; the robot's ESGM serves its sensor streams and behaviour state over
+ * IIOP; the real BehaviourMonitoringModuleESGM records every application as a TrajectorySet into a
+ * real ApplicationSpacesModule over RMI; the real PartitioningModule (GraphPartitioner, POST)
+ * partitions the drive-forward applications, the real RelevantSensorChannelExtractionModule (CUE)
+ * names the cue channels, and held-out applications are predicted from their cue trajectories.
+ * Learned partitions and predictions are checked against the simulator's ground truth (free,
+ * blocked, pushed a carton), which the learning never sees.
+ */
+class RobotLearnsTraversabilityTest {
+    static final Path WORLD = Path.of(System.getProperty("macs.root", "..")).resolve("kurt2-jni/worlds/traversability.world");
+    static final int TRAINING = 300;
+    static final int HELD_OUT = 60;
+    static final long SEED = 2;
+    static final String SPACE = Behaviour.DriveForward.NAME;
+    static final String TRAINING_SPACE = "drive-forward-training";
+    /** Free or pushed: the base got through. */
+    static final String TRAVERSABLE = "TRAVERSABLE";
+    /** The channels of the base's own action: DSGs without one (a wall beside the path, the pose) are not outcomes. */
+    static final String ACTION_CHANNELS = String.join(", ", RobotStreams.BUMPERS, RobotStreams.CURRENT_LEFT,
+            RobotStreams.CURRENT_RIGHT, RobotStreams.WHEEL_SPEED_LEFT, RobotStreams.WHEEL_SPEED_RIGHT);
+
+    @Test
+    @Timeout(1800)
+    void partitionsCuesAndPredictionsAgreeWithTheWorld(@TempDir Path dir) throws Exception {
+        int port = EsgmSimulator.freePort("127.0.0.1");
+        Registry registry = RmiEndpoints.createRegistry(new RmiEndpoints.RegistryAddress("127.0.0.1", port));
+        // kurt2.recording=DIR keeps what the robot recorded (an ApplicationSpacesModule) for a look afterwards.
+        Path store = Path.of(System.getProperty("kurt2.recording", dir.resolve("asm").toString()));
+        ApplicationSpacesModule asm = new ApplicationSpacesModule(ParameterProvider.of(Map.of("ID", "robot",
+                "ModuleLocationWriter", store.toString(), "MediatypeWriter", "filesystem",
+                "ApplicationSpacesModuleWriterPackage", "DEFAULT"), "ApplicationSpacesModule"));
+        registry.rebind("ApplicationSpacesModule", RmiEndpoints.export(asm, "127.0.0.1"));
+        String asmUrl = "//127.0.0.1:" + port + "/ApplicationSpacesModule";
+        try {
+            learn(RmiEndpoints.ModuleURL.parse(asmUrl).lookup(ApplicationSpacesModuleInterface.class), asmUrl);
+        } finally {
+            UnicastRemoteObject.unexportObject(asm, true);
+            asm.stopModule();
+            UnicastRemoteObject.unexportObject(registry, true);
+        }
+    }
+
+    private static void learn(ApplicationSpacesModuleInterface stub, String asmUrl) throws Exception {
+        List<SimulatedRobot.Applied> drives;
+        long wall0 = System.nanoTime();
+        long simulated;
+        try (SimulatedRobot robot = SimulatedRobot.inProcess(World.read(WORLD), SEED, 30_000, System.currentTimeMillis())
+                .maxBacklog(2_000);
+                RobotEsgmServer server = RobotEsgmServer.start(robot.esgm(), "127.0.0.1", 0)) {
+            Map<String, String> p = new HashMap<>();
+            p.put("ESGM", server.corbaloc());
+            p.put("ApplicationSpacesModuleInterface", asmUrl);
+            p.put("PreApplicationLength", "1000");
+            p.put("PostApplicationLength", "1000");
+            p.put("PullInterval", "20");
+            p.put("StartAt", "OLDEST");
+            BehaviourMonitoringModuleESGM monitor = new BehaviourMonitoringModuleESGM(ParameterProvider.of(p,
+                    "BehaviourMonitoringModule"));
+            try {
+                assertTrue(robot.run(() -> robot.applied(SPACE) >= TRAINING + HELD_OUT, 6 * 3600_000L, 0),
+                        "the robot did not apply drive-forward " + (TRAINING + HELD_OUT) + " times in 6 h");
+                robot.runFor(3000, 0); // the last post-application phase
+                simulated = robot.loop().steps() * 10;
+                long deadline = System.currentTimeMillis() + 300_000;
+                while (stub.getNumberOfTrajectorySets(SPACE) < TRAINING + HELD_OUT && System.currentTimeMillis() < deadline) {
+                    Thread.sleep(100);
+                }
+                assertEquals(List.of(), monitor.getWarnings(), "the monitor's warnings");
+            } finally {
+                monitor.stopModule();
+            }
+            drives = robot.applied().stream().filter(a -> a.application().behaviour() instanceof Behaviour.DriveForward)
+                    .toList();
+            System.out.printf(Locale.ROOT, "robot: %d applications, %d of drive-forward, %.0f s simulated in %.0f s (%.0fx), "
+                    + "%d ESGM frames a stream, escapes %d%n", robot.applied().size(), drives.size(), simulated / 1000.0,
+                    (System.nanoTime() - wall0) / 1e9, simulated / ((System.nanoTime() - wall0) / 1e6), robot.esgm().frames(),
+                    robot.policy().escapes());
+        }
+        ApplicationSpace recorded = stub.getApplicationSpace(SPACE);
+        assertTrue(recorded.size() >= TRAINING + HELD_OUT, recorded.size() + " drive-forward sets recorded");
+        // The ground truth of every recorded set, by its begin and end of application (the driver's clock).
+        Map<String, Kurt2Physics.Outcome> truth = new HashMap<>();
+        for (TrajectorySet s : recorded.getTrajectorySets()) {
+            SimulatedRobot.Applied a = drives.stream().filter(d -> Math.abs(d.application().beginMillis()
+                    - s.getBeginOfApplication()) <= RobotStreams.PERIOD_MS).findFirst().orElseThrow(
+                    () -> new AssertionError("no drive-forward began at " + s.getBeginOfApplication()));
+            truth.put(s.getID(), a.truth());
+        }
+        List<TrajectorySet> ordered = new ArrayList<>(recorded.getTrajectorySets());
+        ordered.sort(java.util.Comparator.comparing(TrajectorySet::getID));
+        List<TrajectorySet> training = ordered.subList(0, TRAINING);
+        List<TrajectorySet> heldOut = ordered.subList(TRAINING, TRAINING + HELD_OUT);
+        for (TrajectorySet s : training) {
+            stub.addTrajectorySet(TRAINING_SPACE, s);
+        }
+
+        // Partitioning over RMI, as the PartitioningControlModule would ask for it.
+        PartitioningModule partitioning = new PartitioningModule(ParameterProvider.of(Map.of("Part", "POST",
+                "Partitioner", GraphPartitioner.class.getName(), "ActionRelatedChannels", ACTION_CHANNELS), "GraphPartitioner"));
+        Partitioner partitioner = partitioning.partition(stub, TRAINING_SPACE);
+        ApplicationSpace trainingSpace = stub.getApplicationSpace(TRAINING_SPACE);
+        Map<Integer, Map<Kurt2Physics.Outcome, Integer>> byPartition = new TreeMap<>();
+        for (TrajectorySet s : trainingSpace.getTrajectorySets()) {
+            byPartition.computeIfAbsent(partitioner.partitionOf(s), k -> new EnumMap<>(Kurt2Physics.Outcome.class))
+                    .merge(truth.get(s.getID()), 1, Integer::sum);
+        }
+        // Each set's partition (the smallest DSG it fulfils, DESIGN 7) stands for the outcome most of
+        // its sets had; the agreement is the share of sets whose partition stands for their own outcome.
+        Map<Integer, Kurt2Physics.Outcome> label = new HashMap<>();
+        int agree = 0;
+        for (var e : byPartition.entrySet()) {
+            var majority = e.getValue().entrySet().stream().max(Map.Entry.comparingByValue()).orElseThrow();
+            label.put(e.getKey(), majority.getKey());
+            if (e.getKey() >= 0) {
+                agree += majority.getValue();
+            }
+        }
+        double agreement = agree / (double) TRAINING;
+        System.out.printf(Locale.ROOT, "partitions (learned partition: ground truth counts): %s; agreement %.3f%n",
+                byPartition, agreement);
+        assertTrue(agreement >= 0.95, "learned partitions agree with the ground truth on " + agreement + ": " + byPartition);
+        // Every outcome, and traversable (free or pushed), is a DSG of its own: the DSG closest to its
+        // sets (Jaccard index) shares at least 95 % of their union.
+        Map<String, Set<String>> truthSets = new TreeMap<>();
+        for (TrajectorySet s : trainingSpace.getTrajectorySets()) {
+            Kurt2Physics.Outcome o = truth.get(s.getID());
+            truthSets.computeIfAbsent(o.name(), k -> new java.util.TreeSet<>()).add(s.getID());
+            if (o != Kurt2Physics.Outcome.BLOCKED) {
+                truthSets.computeIfAbsent(TRAVERSABLE, k -> new java.util.TreeSet<>()).add(s.getID());
+            }
+        }
+        Map<String, Integer> dsgOf = new TreeMap<>();
+        for (var t : truthSets.entrySet()) {
+            double best = -1;
+            for (int q = 0; q < partitioner.getNumberOfPartitions(); q++) {
+                Set<String> members = partitioner.getMembers(q);
+                long both = members.stream().filter(t.getValue()::contains).count();
+                double jaccard = both / (double) (members.size() + t.getValue().size() - both);
+                if (jaccard > best) {
+                    best = jaccard;
+                    dsgOf.put(t.getKey(), q);
+                }
+            }
+            assertTrue(best >= 0.95, "no DSG stands for " + t.getKey() + " (" + t.getValue().size() + " sets): the closest, "
+                    + dsgOf.get(t.getKey()) + ", has Jaccard index " + best);
+        }
+        for (int q = 0; q < partitioner.getNumberOfPartitions(); q++) {
+            int dsg = q;
+            String what = dsgOf.entrySet().stream().filter(e -> e.getValue() == dsg).map(Map.Entry::getKey).toList().toString();
+            System.out.println("DSG " + q + ": " + partitioner.getMembers(q).size() + " sets " + what + ", channels "
+                    + partitioner.getRelevantChannels(q));
+        }
+
+        // The cue channels, by the real RelevantSensorChannelExtractionModule (CUE, PREDICTIVE).
+        RelevantSensorChannelExtractionModule extraction = new RelevantSensorChannelExtractionModule(ParameterProvider.of(
+                Map.of("Type", "CUE", "ChannelExtractor", "macs.ofai.learning.channelExtraction.GraphChannelExtractor"),
+                "RelevantSensorChannelExtractionModuleCue"));
+        ChannelExtractor cues = extraction.extractRelevantSensorChannels(stub, TRAINING_SPACE, "GraphPartitioner");
+        Map<String, Set<String>> cueChannels = new TreeMap<>();
+        Set<String> named = new java.util.TreeSet<>();
+        for (int q = 0; q < cues.getNumberOfPartitions(); q++) {
+            named.addAll(cues.getRelevantChannels(q));
+        }
+        dsgOf.forEach((o, q) -> cueChannels.put(o, cues.getRelevantChannels(q)));
+        System.out.println("cue channels of the outcomes' DSGs: " + cueChannels + "; named for any DSG: " + named);
+        Set<String> front = Set.of(RobotStreams.ULTRASOUND_FRONT, "IR left front", "IR right front");
+        assertTrue(named.containsAll(front), "the cue extraction names " + named + ", not all front range sensors " + front);
+        assertTrue(cueChannels.get(Kurt2Physics.Outcome.FREE.name()).contains(RobotStreams.ULTRASOUND_FRONT),
+                "the free DSG's cues " + cueChannels);
+        assertTrue(cueChannels.get(TRAVERSABLE).containsAll(Set.of("IR left front", "IR right front")),
+                "the traversable DSG's cues " + cueChannels);
+
+        // Held-out applications predicted from their cue trajectories.
+        CuePredictor predictor = new CuePredictor(trainingSpace, partitioner, cues);
+        Map<String, Integer> confusion = new TreeMap<>();
+        int right = 0;
+        for (TrajectorySet s : heldOut) {
+            int q = predictor.predict(s);
+            Kurt2Physics.Outcome predicted = label.get(q);
+            confusion.merge(truth.get(s.getID()) + " as " + (predicted == null ? "unknown" : predicted), 1, Integer::sum);
+            if (predicted == truth.get(s.getID())) {
+                right++;
+            }
+        }
+        double accuracy = right / (double) HELD_OUT;
+        System.out.printf(Locale.ROOT, "held-out predictions from %s: %s; right %.3f%n", predictor.signatureChannels(),
+                confusion, accuracy);
+        assertTrue(accuracy >= 0.90, "held-out predictions right on " + accuracy + ": " + confusion);
+    }
+}
