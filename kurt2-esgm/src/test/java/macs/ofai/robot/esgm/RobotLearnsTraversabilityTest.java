@@ -48,7 +48,7 @@ import org.junit.jupiter.api.io.TempDir;
 class RobotLearnsTraversabilityTest {
     static final Path WORLD = Path.of(System.getProperty("macs.root", "..")).resolve("kurt2-jni/worlds/traversability.world");
     static final int TRAINING = 300;
-    static final int HELD_OUT = 60;
+    static final int HELD_OUT = 100;
     static final long SEED = 2;
     static final String SPACE = Behaviour.DriveForward.NAME;
     static final String TRAINING_SPACE = "drive-forward-training";
@@ -225,5 +225,30 @@ class RobotLearnsTraversabilityTest {
         System.out.printf(Locale.ROOT, "held-out predictions from %s: %s; right %.3f%n", predictor.signatureChannels(),
                 confusion, accuracy);
         assertTrue(accuracy >= 0.90, "held-out predictions right on " + accuracy + ": " + confusion);
+
+        // The picture: where each training application began, coloured by its learned partition.
+        WorldPicture picture = new WorldPicture(World.read(WORLD));
+        Map<String, SimulatedRobot.Applied> byID = new HashMap<>();
+        for (TrajectorySet s : training) {
+            byID.put(s.getID(), drives.stream().filter(d -> Math.abs(d.application().beginMillis()
+                    - s.getBeginOfApplication()) <= RobotStreams.PERIOD_MS).findFirst().orElseThrow());
+        }
+        Map<Kurt2Physics.Outcome, List<Integer>> partitionsOf = new EnumMap<>(Kurt2Physics.Outcome.class);
+        label.forEach((q, o) -> {
+            if (q >= 0) {
+                partitionsOf.computeIfAbsent(o, k -> new ArrayList<>()).add(q);
+            }
+        });
+        for (TrajectorySet s : trainingSpace.getTrajectorySets()) {
+            int q = partitioner.partitionOf(s);
+            SimulatedRobot.Applied a = byID.get(s.getID());
+            Kurt2Physics.Outcome o = label.get(q);
+            picture.mark(a.truePose().x(), a.truePose().y(), a.truePose().theta(), q < 0 ? "in no partition"
+                    : o.name().toLowerCase(Locale.ROOT) + ": learned partition" + (partitionsOf.get(o).size() > 1 ? "s " : " ")
+                    + partitionsOf.get(o).stream().sorted().map(String::valueOf).collect(java.util.stream.Collectors.joining(", ")));
+        }
+        Path png = Path.of(System.getProperty("kurt2.picture", "target/traversability-partitions.png"));
+        picture.write(png, 60);
+        System.out.println("picture of the learned partitions: " + png.toAbsolutePath());
     }
 }
