@@ -61,6 +61,26 @@
           <argLine>--enable-native-access=ALL-UNNAMED -Xmx2g</argLine>
         </configuration>
       </plugin>
+      <!-- Kurt2DeploymentIT: bin/architecture with the kurt2-sim deployment, each module its own JVM. -->
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-failsafe-plugin</artifactId>
+        <configuration>
+          <systemPropertyVariables>
+            <macs.root>${macs.root}</macs.root>
+            <java.rmi.server.hostname>127.0.0.1</java.rmi.server.hostname>
+          </systemPropertyVariables>
+          <trimStackTrace>false</trimStackTrace>
+        </configuration>
+        <executions>
+          <execution>
+            <goals>
+              <goal>integration-test</goal>
+              <goal>verify</goal>
+            </goals>
+          </execution>
+        </executions>
+      </plugin>
     </plugins>
   </build>
 </project>

@@ -126,7 +126,8 @@ public final class Kurt2Lockstep implements AutoCloseable {
     public boolean runPaced(double speed, BooleanSupplier done, long maxMillis) throws InterruptedException {
         long wall0 = System.nanoTime();
         long sim0 = clock.nanoTime();
-        while (clock.nanoTime() - sim0 < maxMillis * 1_000_000L) {
+        long limit = maxMillis >= Long.MAX_VALUE / 1_000_000L ? Long.MAX_VALUE : maxMillis * 1_000_000L;
+        while (clock.nanoTime() - sim0 < limit) {
             step();
             if (done.getAsBoolean()) {
                 return true;
