@@ -33,6 +33,21 @@
       <groupId>org.slf4j</groupId>
       <artifactId>slf4j-api</artifactId>
     </dependency>
+    <!-- RequiredTools and QemuGuest, kurt2-jni's test helpers -->
+    <dependency>
+      <groupId>macs.ofai</groupId>
+      <artifactId>kurt2-jni</artifactId>
+      <version>${project.version}</version>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
+    <!-- the guest runs its tests with the console launcher -->
+    <dependency>
+      <groupId>org.junit.platform</groupId>
+      <artifactId>junit-platform-console-standalone</artifactId>
+      <version>1.14.5</version>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
 
   <build>
@@ -42,6 +57,16 @@
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-dependency-plugin</artifactId>
         <executions>
+          <execution>
+            <!-- GuestLearningIT runs the guest tests with this class path under the console launcher. -->
+            <id>guest-classpath</id>
+            <phase>process-test-classes</phase>
+            <goals><goal>build-classpath</goal></goals>
+            <configuration>
+              <includeScope>test</includeScope>
+              <outputFile>${project.build.directory}/test-classpath.txt</outputFile>
+            </configuration>
+          </execution>
           <execution>
             <id>copy-runtime</id>
             <phase>package</phase>
@@ -59,14 +84,25 @@
         <configuration>
           <!-- the shim and jSerialComm load native code where a test reaches them -->
           <argLine>--enable-native-access=ALL-UNNAMED -Xmx2g</argLine>
+          <excludes>
+            <!-- guest-side tests need the kernel's CAN: GuestLearningIT runs them in qemu -->
+            <exclude>**/guest/**</exclude>
+          </excludes>
         </configuration>
       </plugin>
-      <!-- Kurt2DeploymentIT: bin/architecture with the kurt2-sim deployment, each module its own JVM. -->
+      <!-- Kurt2DeploymentIT: bin/architecture with the kurt2-sim deployment, each module its own JVM;
+           GuestLearningIT: the robot's learning loop over vcan0 in the qemu guest. -->
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-failsafe-plugin</artifactId>
         <configuration>
+          <argLine>--enable-native-access=ALL-UNNAMED</argLine>
+          <excludes>
+            <exclude>**/guest/**</exclude>
+          </excludes>
           <systemPropertyVariables>
+            <kurt2.guest.cache>/var/cache/kurt2-jni-guest</kurt2.guest.cache>
+            <kurt2.build>${project.build.directory}</kurt2.build>
             <macs.root>${macs.root}</macs.root>
             <java.rmi.server.hostname>127.0.0.1</java.rmi.server.hostname>
           </systemPropertyVariables>

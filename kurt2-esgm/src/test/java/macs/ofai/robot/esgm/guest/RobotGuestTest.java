@@ -1,0 +1,148 @@
+package macs.ofai.robot.esgm.guest;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+import java.io.BufferedReader;
+import java.io.InputStreamReader;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.rmi.registry.Registry;
+import java.rmi.server.UnicastRemoteObject;
+import java.util.ArrayList;
+import java.util.EnumMap;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
+
+import macs.ofai.learning.data.ApplicationSpace;
+import macs.ofai.learning.data.Part;
+import macs.ofai.learning.data.TrajectorySet;
+import macs.ofai.learning.esgm.BehaviourMonitoringModuleESGM;
+import macs.ofai.learning.esgm.simulator.EsgmSimulator;
+import macs.ofai.learning.modules.ApplicationSpacesModule;
+import macs.ofai.learning.modules.management.RmiEndpoints;
+import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
+import macs.ofai.learning.partitioning.GraphPartitioner;
+import macs.ofai.robot.esgm.RobotEsgmServer;
+import macs.ofai.robot.esgm.RobotStreams;
+import macs.ofai.robot.esgm.SimulatedRobot;
+import macs.ofai.robot.kurt2.behaviour.Behaviour;
+import macs.ofai.robot.kurt2.world.Kurt2Physics;
+import macs.ofai.robot.kurt2.world.World;
+import macs.ofai.tools.ParameterProvider;
+import org.junit.jupiter.api.Test;
+
+/**
+ * In the qemu guest: the robot's learning loop with the board simulator and the driver on two
+ * sockets of vcan0 (every frame through the kernel), candump watching the bus, the robot's ESGM,
+ * the BehaviourMonitoringModuleESGM and an ApplicationSpacesModule over RMI; a shorter run (40
+ * drive-forward applications) than the host's, partitioned afterwards.
+ */
+class RobotGuestTest {
+    static final int DRIVES = 40;
+
+    @Test
+    void theLoopRunsOverVcan0AndCandumpSeesTheDriver() throws Exception {
+        assumeTrue("1".equals(System.getenv("KURT2_GUEST")), "runs only in the qemu guest (GuestLearningIT)");
+        System.setProperty("java.rmi.server.hostname", "127.0.0.1");
+        Path world = Path.of(System.getProperty("macs.root", "..")).resolve("kurt2-jni/worlds/traversability.world");
+        Path dir = Files.createTempDirectory("robot-guest");
+        List<String> dump = new ArrayList<>();
+        Process candump = new ProcessBuilder("candump", "-L", "vcan0,001:7FF").redirectErrorStream(true).start();
+        Thread reader = new Thread(() -> {
+            try (BufferedReader r = new BufferedReader(new InputStreamReader(candump.getInputStream(), StandardCharsets.UTF_8))) {
+                for (String l; (l = r.readLine()) != null; ) {
+                    synchronized (dump) {
+                        dump.add(l);
+                    }
+                }
+            } catch (java.io.IOException e) {
+                // candump ended
+            }
+        });
+        reader.setDaemon(true);
+        reader.start();
+        Thread.sleep(500);
+
+        int port = EsgmSimulator.freePort("127.0.0.1");
+        Registry registry = RmiEndpoints.createRegistry(new RmiEndpoints.RegistryAddress("127.0.0.1", port));
+        ApplicationSpacesModule asm = new ApplicationSpacesModule(ParameterProvider.of(Map.of("ID", "guest",
+                "ModuleLocationWriter", dir.resolve("asm").toString(), "MediatypeWriter", "filesystem",
+                "ApplicationSpacesModuleWriterPackage", "DEFAULT"), "ApplicationSpacesModule"));
+        registry.rebind("ApplicationSpacesModule", RmiEndpoints.export(asm, "127.0.0.1"));
+        String asmUrl = "//127.0.0.1:" + port + "/ApplicationSpacesModule";
+        List<SimulatedRobot.Applied> drives;
+        try (SimulatedRobot robot = SimulatedRobot.onInterface("vcan0", World.read(world), 2, 30_000,
+                System.currentTimeMillis()).maxBacklog(2000);
+                RobotEsgmServer server = RobotEsgmServer.start(robot.esgm(), "127.0.0.1", 0)) {
+            BehaviourMonitoringModuleESGM monitor = new BehaviourMonitoringModuleESGM(ParameterProvider.of(Map.of(
+                    "ESGM", server.corbaloc(), "ApplicationSpacesModuleInterface", asmUrl, "PreApplicationLength", "1000",
+                    "PostApplicationLength", "1000", "PullInterval", "20", "ReplyTimeout", "10000", "ConnectTimeout", "10000"),
+                    "BehaviourMonitoringModule"));
+            ApplicationSpacesModuleInterface stub = RmiEndpoints.ModuleURL.parse(asmUrl).lookup(ApplicationSpacesModuleInterface.class);
+            try {
+                assertTrue(robot.run(() -> robot.applied(Behaviour.DriveForward.NAME) >= DRIVES, 3600_000L, 0));
+                robot.runFor(3000, 0);
+                long deadline = System.currentTimeMillis() + 300_000;
+                while (stub.getNumberOfTrajectorySets(Behaviour.DriveForward.NAME) < DRIVES
+                        && System.currentTimeMillis() < deadline) {
+                    Thread.sleep(200);
+                }
+                assertEquals(List.of(), monitor.getWarnings());
+            } finally {
+                monitor.stopModule();
+            }
+            assertEquals(0, robot.loop().lostFrames(), "frames that did not cross vcan0");
+            drives = robot.applied().stream().filter(a -> a.application().behaviour() instanceof Behaviour.DriveForward).toList();
+            System.out.println("guest: " + robot.applied().size() + " applications, " + robot.loop().steps() / 100
+                    + " s simulated over vcan0");
+            ApplicationSpace space = stub.getApplicationSpace(Behaviour.DriveForward.NAME);
+            assertTrue(space.size() >= DRIVES, space.size() + " drive-forward sets");
+            for (TrajectorySet s : space.getTrajectorySets()) {
+                assertEquals(RobotStreams.all().size(), s.size(), s.getID() + " " + s.getTrajectoryIDs());
+            }
+            // Partitioned: each set's partition stands for its ground truth, and free is a DSG.
+            GraphPartitioner p = new GraphPartitioner(Part.POST, macs.ofai.learning.clustering.ClusteringThresholds.defaults(),
+                    java.util.Set.of(RobotStreams.BUMPERS, RobotStreams.CURRENT_LEFT, RobotStreams.CURRENT_RIGHT,
+                            RobotStreams.WHEEL_SPEED_LEFT, RobotStreams.WHEEL_SPEED_RIGHT), 2, java.util.Set.of());
+            p.partition(space);
+            Map<Integer, Map<Kurt2Physics.Outcome, Integer>> byPartition = new TreeMap<>();
+            Map<String, Kurt2Physics.Outcome> truth = new HashMap<>();
+            for (TrajectorySet s : space.getTrajectorySets()) {
+                Kurt2Physics.Outcome o = drives.stream().filter(d -> Math.abs(d.application().beginMillis()
+                        - s.getBeginOfApplication()) <= RobotStreams.PERIOD_MS).findFirst().orElseThrow().truth();
+                truth.put(s.getID(), o);
+                byPartition.computeIfAbsent(p.partitionOf(s), k -> new EnumMap<>(Kurt2Physics.Outcome.class)).merge(o, 1,
+                        Integer::sum);
+            }
+            int agree = 0;
+            for (var e : byPartition.entrySet()) {
+                if (e.getKey() >= 0) {
+                    agree += e.getValue().values().stream().max(Integer::compare).orElse(0);
+                }
+            }
+            System.out.println("guest partitions: " + byPartition);
+            assertTrue(agree >= 0.9 * space.size(), "partitions against the ground truth: " + byPartition);
+        } finally {
+            UnicastRemoteObject.unexportObject(asm, true);
+            asm.close();
+            UnicastRemoteObject.unexportObject(registry, true);
+            Thread.sleep(300);
+            candump.destroy();
+            candump.waitFor();
+        }
+        List<String> frames;
+        synchronized (dump) {
+            frames = dump.stream().filter(l -> l.contains(" vcan0 ")).map(l -> l.substring(l.lastIndexOf(' ') + 1)).toList();
+        }
+        // The driver's SPEED_CM command at 30 cm/s on both sides (ω 0, anti-windup bit), byte-exact.
+        long cruising = frames.stream().filter("001#0002001E001E0001"::equals).count();
+        System.out.println("candump: " + frames.size() + " control frames, " + cruising + " at 30 cm/s");
+        assertTrue(cruising > 50 * DRIVES, cruising + " SPEED_CM frames at 30 cm/s");
+        assertEquals("001#00000103FF0103FF", frames.get(frames.size() - 1), "the last frame is the hard stop");
+    }
+}
