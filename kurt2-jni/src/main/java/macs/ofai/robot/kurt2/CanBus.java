@@ -1,6 +1,7 @@
 package macs.ofai.robot.kurt2;
 
 import java.util.List;
+import java.util.function.Consumer;
 
 /**
  * A raw CAN socket bound to one bus, as the Kurt2 driver and simulator see it. Two backends:
@@ -33,6 +34,26 @@ public interface CanBus extends AutoCloseable {
      * @throws CanException with errno when the socket fails (e.g. ENETDOWN) or is closed
      */
     CanFrame receive(int timeoutMillis) throws CanException;
+
+    /**
+     * Receives up to {@code count} frames, waiting at most {@code timeoutMillis} for each (0: only
+     * what is waiting), and hands each to {@code sink}; stops at the first wait in vain.
+     *
+     * @return how many frames came
+     * @throws CanException when a receive fails; the frames before it have been handed on
+     */
+    default int receive(int count, int timeoutMillis, Consumer<CanFrame> sink) throws CanException {
+        int n = 0;
+        while (n < count) {
+            CanFrame f = receive(timeoutMillis);
+            if (f == null) {
+                break;
+            }
+            sink.accept(f);
+            n++;
+        }
+        return n;
+    }
 
     /**
      * How many frames for this socket were dropped because its receive queue was full (SocketCAN:

@@ -347,8 +347,10 @@ public final class Kurt2 implements AutoCloseable {
             command = zero();
             commandIsZero = true;
         }
-        lastFault = new Fault(clock.millis(), reason, cause);
         if (state != State.FAULT) {
+            // The first failure of an outage says why; later ones (a receive that finds the
+            // socket's error already taken, EIO) would only blur it.
+            lastFault = new Fault(clock.millis(), reason, cause);
             LOG.warn("Kurt2 on {}: {}{}; sending the hard stop", bus.name(), reason,
                     cause == null ? "" : ": " + cause.getMessage());
         }
@@ -385,22 +387,16 @@ public final class Kurt2 implements AutoCloseable {
      */
     public int receiveFrames(int expected, int timeoutMillis) {
         requireStepped("receiveFrames");
-        int n = 0;
-        while (n < expected && state != State.CLOSED) {
-            CanFrame f;
-            try {
-                f = bus.receive(timeoutMillis);
-            } catch (CanException e) {
-                fault("receive failed", e);
-                return n;
-            }
-            if (f == null) {
-                return n;
-            }
-            received(f);
-            n++;
+        int[] n = {0};
+        try {
+            bus.receive(state == State.CLOSED ? 0 : expected, timeoutMillis, f -> {
+                received(f);
+                n[0]++;
+            });
+        } catch (CanException e) {
+            fault("receive failed", e);
         }
-        return n;
+        return n[0];
     }
 
     private void received(CanFrame f) {
@@ -515,7 +511,7 @@ public final class Kurt2 implements AutoCloseable {
         return state;
     }
 
-    /** The last fault, or null. */
+    /** The fault that last put the driver into FAULT (the first failure of that outage), or null. */
     public Fault lastFault() {
         return lastFault;
     }

@@ -153,22 +153,16 @@ public final class Kurt2Simulator implements AutoCloseable {
      */
     public int receiveCommands(int expected, int timeoutMillis) {
         requireStepped("receiveCommands");
-        int n = 0;
-        while (n < expected) {
-            CanFrame f;
-            try {
-                f = bus.receive(timeoutMillis);
-            } catch (CanException e) {
-                LOG.warn("Kurt2 simulator on {}: {}", bus.name(), e.getMessage());
-                return n;
-            }
-            if (f == null) {
-                return n;
-            }
-            received(f);
-            n++;
+        int[] n = {0};
+        try {
+            bus.receive(expected, timeoutMillis, f -> {
+                received(f);
+                n[0]++;
+            });
+        } catch (CanException e) {
+            LOG.warn("Kurt2 simulator on {}: {}", bus.name(), e.getMessage());
         }
-        return n;
+        return n[0];
     }
 
     private void requireStepped(String what) {
