@@ -22,11 +22,11 @@ import org.junit.jupiter.api.io.TempDir;
 /**
  * {@code bin/architecture up config/deployments/kurt2-sim.xml} as a user runs it, in a temporary
  * copy of config/, dtd/ and the world: the robot program, its monitor and the whole learning
- * architecture, each in its own JVM; the robot explores until it has applied drive-forward 120
- * times (the copy's only change besides free ports, and 50 times real time instead of 20), and the
- * test waits on {@code status --json} until the drive-forward space is partitioned and the
- * repository holds its affordances, with a cue on a front range sensor; SIGTERM then stops every
- * process it started.
+ * architecture, each in its own JVM; the robot explores until it has applied drive-forward 300
+ * times (the copy runs it at 50 times real time instead of 20, on free ports), and the test waits
+ * on {@code status --json} until the drive-forward space is partitioned on all 300 and the
+ * repository holds its affordances, one with a cue on a front range sensor; SIGTERM then stops
+ * every process it started.
  */
 class Kurt2DeploymentIT {
     static final Path ROOT = Path.of(System.getProperty("macs.root", "..")).toAbsolutePath().normalize();
@@ -71,6 +71,23 @@ class Kurt2DeploymentIT {
         return out;
     }
 
+    /** The repository's drive-forward affordances, read from its store as a planner would. */
+    private static String affordances(Path dir) throws Exception {
+        Process q = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-cp",
+                System.getProperty("java.class.path"), "macs.ofai.learning.modules.repository.AffordanceQuery",
+                "--store", dir.resolve("var/affordanceRepositoryKurt2").toString(), "list", "drive-forward")
+                .redirectErrorStream(true).start();
+        String list = new String(q.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        assertTrue(q.waitFor(60, TimeUnit.SECONDS));
+        return list;
+    }
+
+    /** Whether an affordance of the listing has a cue event on the ultrasound or a front infrared sensor. */
+    private static boolean frontCue(String list) {
+        return list.lines().map(l -> l.split("\t")).anyMatch(f -> f.length > 5 && f[0].startsWith("drive-forward/")
+                && (f[5].contains("ultrasound front") || f[5].contains("IR left front") || f[5].contains("IR right front")));
+    }
+
     @SuppressWarnings("unchecked")
     @Test
     @Timeout(1800)
@@ -81,7 +98,6 @@ class Kurt2DeploymentIT {
         int registry = EsgmSimulator.freePort("127.0.0.1");
         int esgm = EsgmSimulator.freePort("127.0.0.1");
         Path deployment = dir.resolve("config/deployments/kurt2-sim.xml");
-        replace(deployment, "<Arg>300</Arg>", "<Arg>120</Arg>");
         replace(deployment, "<Arg>20</Arg>", "<Arg>50</Arg>");
         replace(deployment, "ready=\"port:20571\"", "ready=\"port:" + esgm + "\"");
         replace(deployment, "<Arg>--world</Arg>", "<Arg>--port</Arg>\n    <Arg>" + esgm + "</Arg>\n    <Arg>--world</Arg>");
@@ -93,6 +109,7 @@ class Kurt2DeploymentIT {
         try {
             Map<String, Object> space = null;
             long affordances = 0;
+            String list = "";
             long deadline = System.currentTimeMillis() + 20 * 60_000;
             while (System.currentTimeMillis() < deadline && up.isAlive()) {
                 Thread.sleep(5000);
@@ -123,27 +140,24 @@ class Kurt2DeploymentIT {
                         }
                     }
                 }
-                if (space != null && !((List<Object>) space.get("partitioners")).isEmpty() && affordances > 0
-                        && (Long) space.get("trajectorySets") >= 120) {
-                    break;
+                // The control module partitions every 50 new sets: the last time at 300.
+                List<Object> partitioners = space == null ? List.of() : (List<Object>) space.get("partitioners");
+                boolean learned = !partitioners.isEmpty()
+                        && (Long) ((Map<String, Object>) partitioners.get(0)).getOrDefault("sets", 0L) >= 300;
+                if (learned && affordances > 0) {
+                    list = affordances(dir);
+                    if (frontCue(list)) {
+                        break;
+                    }
                 }
             }
-            assertTrue(space != null && (Long) space.get("trajectorySets") >= 120, "drive-forward: " + space + "\n"
+            assertTrue(space != null && (Long) space.get("trajectorySets") >= 300, "drive-forward: " + space + "\n"
                     + Files.readString(log));
             assertTrue(affordances > 0, "no drive-forward affordances in the repository: " + space);
             Map<String, Object> partitioner = (Map<String, Object>) ((List<Object>) space.get("partitioners")).get(0);
             assertTrue((Long) partitioner.get("dsgs") >= 3, "DSGs of drive-forward: " + partitioner);
-            // The repository's affordances, read from its store as a planner would.
-            Process q = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-cp",
-                    System.getProperty("java.class.path"), "macs.ofai.learning.modules.repository.AffordanceQuery",
-                    "--store", dir.resolve("var/affordanceRepositoryKurt2").toString(), "list", "drive-forward")
-                    .redirectErrorStream(true).start();
-            String list = new String(q.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
-            assertTrue(q.waitFor(60, TimeUnit.SECONDS));
             System.out.println("the robot's drive-forward affordances:\n" + list);
-            assertTrue(list.lines().anyMatch(l -> l.startsWith("drive-forward/") && (l.contains("\tultrasound front\t")
-                    || l.matches(".*\\t[^\\t]*IR (left|right) front[^\\t]*\\t[^\\t]*$"))),
-                    "no affordance has a cue on a front range sensor:\n" + list);
+            assertTrue(frontCue(list), "no affordance has a cue on a front range sensor:\n" + list);
         } finally {
             up.destroy(); // SIGTERM: the supervisor stops everything in reverse order
             assertTrue(up.waitFor(120, TimeUnit.SECONDS), "bin/architecture up did not stop on SIGTERM");
@@ -151,7 +165,7 @@ class Kurt2DeploymentIT {
         for (long pid : children) {
             assertTrue(ProcessHandle.of(pid).map(h -> !h.isAlive()).orElse(true), "process " + pid + " outlived the deployment");
         }
-        assertTrue(Files.readString(dir.resolve("var/log/Kurt2Robot.log")).contains("120 drive-forward applications"),
+        assertTrue(Files.readString(dir.resolve("var/log/Kurt2Robot.log")).contains("300 drive-forward applications"),
                 "the robot's log");
     }
 }
