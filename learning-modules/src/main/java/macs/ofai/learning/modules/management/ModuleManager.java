@@ -18,6 +18,7 @@ import java.rmi.Remote;
 import java.rmi.RemoteException;
 import java.rmi.registry.Registry;
 import java.rmi.server.UnicastRemoteObject;
+import java.util.Optional;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.atomic.AtomicBoolean;
 
@@ -34,7 +35,7 @@ import macs.ofai.tools.SerialFilter;
  *
  * <pre>
  * ModuleManager [-r|-c] &lt;config.xml&gt;
- * ModuleManager --registry &lt;host[:port]&gt;
+ * ModuleManager --registry &lt;host[:port]&gt; [--tls &lt;host folder&gt; | --plain-rmi-on-network]
  * </pre>
  *
  * <ul>
@@ -47,8 +48,17 @@ import macs.ofai.tools.SerialFilter;
  * <li>Without an option it creates the module, starts an RMI registry where none runs at a local
  * RegistryHost, exports the module bound to RegistryHost's address, binds it under its ID, and
  * on ENTER or SIGTERM unbinds it, unexports it and calls its {@code stopModule()}.</li>
- * <li>{@code --registry} only runs a registry (bound to that host) until ENTER or SIGTERM.</li>
+ * <li>{@code --registry} only runs a registry (bound to that host) until ENTER or SIGTERM; on an
+ * address that is not loopback it speaks TLS with the key store, trust store, password and deny
+ * list of a host folder made by {@link DeploymentCertificates} ({@code --tls}), or plain RMI with
+ * a warning ({@code --plain-rmi-on-network}, for a closed lab network).</li>
  * </ul>
+ *
+ * <p>Transport: a config that names the TLS parameters ({@link ModuleParameters#TLS_KEY_STORE} and
+ * the others) makes every endpoint of the JVM speak TLS 1.3 with mutual authentication; a config
+ * without them runs plain RMI, which is allowed only where RegistryHost is a loopback address, or
+ * with {@link ModuleParameters#PLAIN_RMI_ON_NETWORK} (a warning at every start). A non-loopback
+ * RegistryHost without either is a config error naming the file, the line and the parameter.
  *
  * <p>Exit status: 0 success, 1 a config error (the message names file, line and parameter),
  * 2 wrong usage, 3 a failure at run time (registry unreachable, bind refused).
@@ -62,7 +72,7 @@ public final class ModuleManager {
     public static final int RUNTIME_ERROR = 3;
 
     private static final String USAGE_TEXT = "usage: ModuleManager [-r|-c] <config.xml>\n"
-            + "       ModuleManager --registry <host[:port]>";
+            + "       ModuleManager --registry <host[:port]> [--tls <host folder> | --plain-rmi-on-network]";
 
     private ModuleManager() {
     }
@@ -78,8 +88,8 @@ public final class ModuleManager {
      * been stopped).
      */
     public static int run(String[] args, InputStream in, PrintStream out, PrintStream err) {
-        if (args.length == 2 && args[0].equals("--registry")) {
-            return runRegistry(args[1], in, out, err);
+        if (args.length >= 2 && args[0].equals("--registry")) {
+            return runRegistry(args, in, out, err);
         }
         String mode = null;
         String file;
@@ -95,11 +105,13 @@ public final class ModuleManager {
         Path path = Path.of(file);
         ModuleConfig config;
         Class<? extends Remote> type;
+        Optional<DeploymentTls> tls;
         try {
             config = ModuleConfigReader.read(path);
             type = checkType(config);
             checkParameters(config, type);
             checkHost(config);
+            tls = checkTransport(config, err);
         } catch (ModuleConfigException e) {
             err.println(e.getMessage());
             return CONFIG_ERROR;
@@ -109,8 +121,14 @@ public final class ModuleManager {
         }
         if ("-r".equals(mode)) {
             out.println(path + ": OK (read test): " + config.type() + " '" + config.id() + "' at "
-                    + config.registryHost());
+                    + config.registryHost() + (tls.isPresent() ? " over TLS as " + subject(tls.get()) : ""));
             return OK;
+        }
+        try {
+            tls.ifPresent(DeploymentTls::install);
+        } catch (IllegalStateException e) {
+            err.println(config.file() + ": " + e.getMessage());
+            return RUNTIME_ERROR;
         }
         RmiEndpoints.RegistryAddress address = RmiEndpoints.RegistryAddress.parse(config.registryHost());
         try {
@@ -150,6 +168,62 @@ public final class ModuleManager {
                 SerialFilter.INSTANCE.admitPackage(prefix.substring(0, prefix.length() - 1));
             }
         }
+    }
+
+    /**
+     * Decides how the module's endpoints talk (DESIGN.md section 9, security model): TLS where the
+     * config names the TLS parameters (their stores loaded and checked now); plain RMI where
+     * RegistryHost is a loopback address; plain RMI on another address only with {@code
+     * PlainRmiOnNetwork} true, which prints a warning on {@code err} at every start.
+     *
+     * @return the loaded TLS, or empty for plain RMI
+     * @throws ModuleConfigException naming file, line and parameter: TLS parameters incomplete or
+     *                               unusable, or a non-loopback RegistryHost without TLS or opt-out
+     */
+    static Optional<DeploymentTls> checkTransport(ModuleConfig config, PrintStream err) throws ModuleConfigException {
+        ParameterProvider p = config.parameters();
+        Optional<TlsSettings> settings;
+        boolean plainOnNetwork;
+        try {
+            settings = TlsSettings.fromParameters(p);
+            plainOnNetwork = p.getBoolean(ModuleParameters.PLAIN_RMI_ON_NETWORK, false);
+        } catch (ParameterException e) {
+            throw new ModuleConfigException(e.getMessage(), e);
+        }
+        if (settings.isPresent()) {
+            if (plainOnNetwork) {
+                throw new ModuleConfigException(p.error(ModuleParameters.PLAIN_RMI_ON_NETWORK, "is true, and the"
+                        + " config names TLS settings (" + ModuleParameters.TLS_KEY_STORE + "): give one or the other")
+                        .getMessage());
+            }
+            try {
+                return Optional.of(DeploymentTls.load(settings.get()));
+            } catch (TlsSetupException e) {
+                throw new ModuleConfigException(e.getMessage(), e);
+            }
+        }
+        String host = RmiEndpoints.RegistryAddress.parse(config.registryHost()).host();
+        if (RmiEndpoints.isLoopback(host)) {
+            return Optional.empty();
+        }
+        if (plainOnNetwork) {
+            err.println("WARNING: " + config.at(p.lineOf(ModuleParameters.PLAIN_RMI_ON_NETWORK)) + "parameter "
+                    + ModuleParameters.PLAIN_RMI_ON_NETWORK + " is true: '" + config.id() + "' runs plain RMI without"
+                    + " TLS on " + host + "; anyone who can reach it can list the registry, stop modules, add and"
+                    + " read data. Use this on a closed lab network only.");
+            err.flush();
+            return Optional.empty();
+        }
+        throw new ModuleConfigException(config.at(config.registryHostLine()) + "RegistryHost " + config.registryHost()
+                + " is not a loopback address, and plain RMI there would let anyone who can reach it in: parameter "
+                + ModuleParameters.TLS_KEY_STORE + " is missing (with " + ModuleParameters.TLS_TRUST_STORE + " and "
+                + ModuleParameters.TLS_PASSWORD_FILE + " or " + ModuleParameters.TLS_PASSWORD_ENV
+                + "; DeploymentCertificates makes them), or set " + ModuleParameters.PLAIN_RMI_ON_NETWORK
+                + " to true on a closed lab network");
+    }
+
+    private static String subject(DeploymentTls tls) {
+        return tls.certificate().getSubjectX500Principal().getName();
     }
 
     /** The module class named by Type: admitted, a Remote, with a (ParameterProvider) constructor. */
@@ -317,7 +391,9 @@ public final class ModuleManager {
         };
         Thread hook = new Thread(stop, "ModuleManager-stop");
         Runtime.getRuntime().addShutdownHook(hook);
-        out.println("bound //" + address + "/" + config.id() + " (" + config.type() + "); press ENTER to stop");
+        out.println("bound //" + address + "/" + config.id() + " (" + config.type() + ") "
+                + DeploymentTls.installed().map(t -> "over TLS 1.3 as " + subject(t)).orElse("over plain RMI")
+                + "; press ENTER to stop");
         out.flush();
         waitForEnter(in);
         stop.run();
@@ -354,7 +430,23 @@ public final class ModuleManager {
         }
     }
 
-    private static int runRegistry(String hostPort, InputStream in, PrintStream out, PrintStream err) {
+    private static int runRegistry(String[] args, InputStream in, PrintStream out, PrintStream err) {
+        String hostPort = args[1];
+        Optional<DeploymentTls> tls = Optional.empty();
+        boolean plainOnNetwork = false;
+        if (args.length == 4 && args[2].equals("--tls")) {
+            try {
+                tls = Optional.of(DeploymentTls.load(TlsSettings.fromFolder(Path.of(args[3]))));
+            } catch (TlsSetupException e) {
+                err.println("--tls " + args[3] + ": " + e.getMessage());
+                return CONFIG_ERROR;
+            }
+        } else if (args.length == 3 && args[2].equals("--plain-rmi-on-network")) {
+            plainOnNetwork = true;
+        } else if (args.length != 2) {
+            err.println(USAGE_TEXT);
+            return USAGE;
+        }
         RmiEndpoints.RegistryAddress address;
         try {
             address = RmiEndpoints.RegistryAddress.parse(hostPort);
@@ -366,8 +458,24 @@ public final class ModuleManager {
             err.println(hostPort + ": " + e.getMessage());
             return USAGE;
         }
+        if (tls.isEmpty() && !RmiEndpoints.isLoopback(address.host())) {
+            if (!plainOnNetwork) {
+                err.println("--registry " + hostPort + ": not a loopback address, and plain RMI there would let anyone"
+                        + " who can reach it in: give --tls <host folder> (DeploymentCertificates makes one), or"
+                        + " --plain-rmi-on-network on a closed lab network");
+                return USAGE;
+            }
+            err.println("WARNING: --plain-rmi-on-network: the registry at " + address + " runs plain RMI without TLS;"
+                    + " anyone who can reach it can list and use it. Use this on a closed lab network only.");
+        }
         if (System.getProperty("java.rmi.server.hostname") == null) {
             System.setProperty("java.rmi.server.hostname", address.host());
+        }
+        try {
+            tls.ifPresent(DeploymentTls::install);
+        } catch (IllegalStateException e) {
+            err.println(e.getMessage());
+            return RUNTIME_ERROR;
         }
         Registry registry;
         try {
@@ -376,7 +484,8 @@ public final class ModuleManager {
             err.println("cannot start a registry at " + address + ": " + e.getMessage());
             return RUNTIME_ERROR;
         }
-        out.println("registry running at " + address + "; press ENTER to stop");
+        out.println("registry running at " + address + (tls.isPresent() ? " over TLS 1.3" : " over plain RMI")
+                + "; press ENTER to stop");
         out.flush();
         Runtime.getRuntime().addShutdownHook(new Thread(() -> unexport(registry)));
         waitForEnter(in);

@@ -16,6 +16,7 @@ import java.rmi.registry.Registry;
 import java.rmi.server.RMIClientSocketFactory;
 import java.rmi.server.RMIServerSocketFactory;
 import java.rmi.server.UnicastRemoteObject;
+import java.util.Optional;
 
 /**
  * Where the modules meet (spec 3.2, DESIGN.md section 9): registry addresses ({@code host} or
@@ -25,6 +26,12 @@ import java.rmi.server.UnicastRemoteObject;
  * <p>A host without a port means the port of system property {@code macs.rmi.registryPort}, or
  * 1099 where it is not set; the property lets tests and several installations run side by side
  * with unchanged config files.
+ *
+ * <p>Transport (DESIGN.md section 9, security model): in a JVM that has {@linkplain
+ * DeploymentTls#install installed} the deployment's TLS, every registry it starts, every object it
+ * exports and every registry it looks up speaks TLS 1.3 with mutual authentication ({@link
+ * TlsRmiServerSocketFactory}, {@link TlsRmiClientSocketFactory}); in any other JVM, plain RMI (which
+ * ModuleManager allows only on loopback, or by the logged opt-out).
  */
 public final class RmiEndpoints {
 
@@ -126,9 +133,24 @@ public final class RmiEndpoints {
             return new ModuleURL(RegistryAddress.parse(s.substring(2, slash)), s.substring(slash + 1));
         }
 
-        /** Looks the module up. @throws RemoteException if the registry cannot be reached */
+        /**
+         * Looks the module up.
+         *
+         * @throws RemoteException if the registry cannot be reached; where this JVM speaks plain
+         *                         RMI to a host that is not loopback, the message says that the
+         *                         registry there may speak TLS
+         */
         public Remote lookup() throws RemoteException, NotBoundException {
-            return registryAt(registry).lookup(id);
+            try {
+                return registryAt(registry).lookup(id);
+            } catch (java.rmi.ConnectIOException | java.rmi.UnmarshalException e) {
+                if (DeploymentTls.installed().isEmpty() && !isLoopback(registry.host())) {
+                    throw new java.rmi.ConnectIOException("//" + registry + "/" + id + ": " + e.getMessage()
+                            + " (this JVM speaks plain RMI; a registry on another host speaks TLS: give this JVM"
+                            + " the deployment's TLS settings)", e);
+                }
+                throw e;
+            }
         }
 
         /** Looks the module up as {@code type}. */
@@ -170,6 +192,15 @@ public final class RmiEndpoints {
         }
     }
 
+    /** Whether {@code host} is a loopback address (an unknown host is not). */
+    public static boolean isLoopback(String host) {
+        try {
+            return InetAddress.getByName(host).isLoopbackAddress();
+        } catch (UnknownHostException e) {
+            return false;
+        }
+    }
+
     /** Whether {@code host} names this machine (loopback or one of its interfaces). */
     public static boolean isLocal(String host) throws UnknownHostException {
         InetAddress a = InetAddress.getByName(host);
@@ -183,18 +214,26 @@ public final class RmiEndpoints {
         }
     }
 
-    /** The registry at {@code address} (a stub; nothing is contacted yet). */
+    /**
+     * The registry at {@code address} (a stub; nothing is contacted yet), reached over TLS where
+     * this JVM speaks it.
+     */
     public static Registry registryAt(RegistryAddress address) throws RemoteException {
+        if (DeploymentTls.installed().isPresent()) {
+            return LocateRegistry.getRegistry(address.host(), address.port(), new TlsRmiClientSocketFactory());
+        }
         return LocateRegistry.getRegistry(address.host(), address.port());
     }
 
     /**
-     * Whether a registry answers at {@code address} within {@code timeoutMillis}.
+     * Whether a registry answers at {@code address} within {@code timeoutMillis} (over TLS where
+     * this JVM speaks it).
      */
     public static boolean registryAnswers(RegistryAddress address, int timeoutMillis) {
+        RMIClientSocketFactory csf = DeploymentTls.installed().isPresent()
+                ? new TlsRmiClientSocketFactory(timeoutMillis) : new TimeoutClientSocketFactory(timeoutMillis);
         try {
-            LocateRegistry.getRegistry(address.host(), address.port(),
-                    new TimeoutClientSocketFactory(timeoutMillis)).list();
+            LocateRegistry.getRegistry(address.host(), address.port(), csf).list();
             return true;
         } catch (RemoteException e) {
             return false;
@@ -232,15 +271,23 @@ public final class RmiEndpoints {
         }
     }
 
-    /** Starts a registry in this JVM at {@code address}, bound to that address only. */
+    /**
+     * Starts a registry in this JVM at {@code address}, bound to that address only, speaking TLS
+     * where this JVM does.
+     */
     public static Registry createRegistry(RegistryAddress address) throws RemoteException {
+        Optional<DeploymentTls> tls = DeploymentTls.installed();
+        if (tls.isPresent()) {
+            return LocateRegistry.createRegistry(address.port(), new TlsRmiClientSocketFactory(),
+                    new TlsRmiServerSocketFactory(tls.get(), address.host()));
+        }
         return LocateRegistry.createRegistry(address.port(), null, new BoundServerSocketFactory(address.host()));
     }
 
     /**
      * Exports {@code module} on an anonymous port bound to the address of {@code registryHost}
      * where that is this machine (to every address otherwise, as a module bound at another
-     * host's registry must be reachable from there).
+     * host's registry must be reachable from there); over TLS where this JVM speaks it.
      */
     public static Remote export(Remote module, String registryHost) throws RemoteException {
         String bind;
@@ -248,6 +295,11 @@ public final class RmiEndpoints {
             bind = isLocal(registryHost) ? registryHost : null;
         } catch (UnknownHostException e) {
             throw new RemoteException("RegistryHost " + registryHost + " is unknown", e);
+        }
+        Optional<DeploymentTls> tls = DeploymentTls.installed();
+        if (tls.isPresent()) {
+            return UnicastRemoteObject.exportObject(module, 0, new TlsRmiClientSocketFactory(),
+                    new TlsRmiServerSocketFactory(tls.get(), bind));
         }
         return UnicastRemoteObject.exportObject(module, 0, null, new BoundServerSocketFactory(bind));
     }

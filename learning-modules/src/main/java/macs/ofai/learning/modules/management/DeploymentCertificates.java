@@ -1,0 +1,577 @@
+package macs.ofai.learning.modules.management;
+
+import java.io.ByteArrayInputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.PrintStream;
+import java.math.BigInteger;
+import java.net.InetAddress;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.FileAlreadyExistsException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.nio.file.StandardOpenOption;
+import java.nio.file.attribute.PosixFileAttributeView;
+import java.nio.file.attribute.PosixFilePermissions;
+import java.security.SecureRandom;
+import java.security.cert.CertificateException;
+import java.security.cert.CertificateFactory;
+import java.security.cert.X509Certificate;
+import java.time.Instant;
+import java.time.ZoneOffset;
+import java.time.format.DateTimeFormatter;
+import java.util.ArrayList;
+import java.util.Base64;
+import java.util.Comparator;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeSet;
+import java.util.concurrent.TimeUnit;
+
+/**
+ * Makes a deployment's certificates with the JDK's keytool (DESIGN.md section 9): one CA of the
+ * deployment, and for each host a folder holding a PKCS12 key store (an EC P-256 key and the
+ * certificate the CA issued for it, naming the host's addresses and DNS names, for server and
+ * client authentication), a PKCS12 trust store holding the CA certificate, the password of both
+ * and a copy of the deny list. Revokes a host by putting the serials of its certificates on the
+ * deny list, or (for a clean cut) makes a new CA.
+ *
+ * <pre>
+ * DeploymentCertificates &lt;dir&gt; ca [--name &lt;deployment&gt;] [--days 3650] [--renew]
+ * DeploymentCertificates &lt;dir&gt; host &lt;host&gt; &lt;address or DNS name&gt;... [--days 730] [--renew] [--valid-from &lt;date&gt;]
+ * DeploymentCertificates &lt;dir&gt; revoke &lt;host&gt;
+ * DeploymentCertificates &lt;dir&gt; list
+ * </pre>
+ *
+ * <p>Layout of {@code <dir>}: {@code ca/} (the CA's key store and password, which never leave the
+ * machine that makes certificates; {@code ca/ca.pem}, the CA certificate; {@code ca/issued.tsv},
+ * every certificate issued: serial, host, end of validity, subject), {@value #DENIED_SERIALS} (the
+ * deny list), and one folder per host ({@value #KEY_STORE}, {@value #TRUST_STORE}, {@value
+ * #PASSWORD}, {@value #DENIED_SERIALS}) to be copied to that host and named by its LAModule files
+ * (TlsKeyStore, TlsTrustStore, TlsPasswordFile, TlsDeniedSerials) or by a command's {@code --tls}.
+ * Private files (key stores, passwords) are mode 0600 in folders of mode 0700; passwords are random
+ * (144 bits) and reach keytool through its environment, never its command line.
+ *
+ * <p>Nothing is replaced unless named: {@code ca} refuses an existing CA without {@code --renew},
+ * {@code host} an existing host folder without {@code --renew}; what they replace is kept beside
+ * as {@code <name>.replaced-<UTC time>}. A host folder is built in a staging folder and renamed
+ * into place, so it is whole or absent. {@code --valid-from} takes keytool's {@code -startdate}
+ * forms ({@code -10d}, {@code 2026/01/31}); with a short {@code --days} it makes a certificate that
+ * has already expired, for tests.
+ *
+ * <p>Exit status: 0 success, 1 failure (the message names the path), 2 wrong usage.
+ */
+public final class DeploymentCertificates {
+
+    /** A host folder's key store. */
+    public static final String KEY_STORE = "keystore.p12";
+    /** A host folder's trust store. */
+    public static final String TRUST_STORE = "truststore.p12";
+    /** A host folder's password file (first line: the password of both stores). */
+    public static final String PASSWORD = "password";
+    /** The deny list, in the deployment folder and in each host folder. */
+    public static final String DENIED_SERIALS = "denied-serials.txt";
+    /** The CA's folder in the deployment folder. */
+    public static final String CA = "ca";
+
+    /** Validity of a new CA, days. */
+    public static final int CA_DAYS = 3650;
+    /** Validity of a host's certificate, days. */
+    public static final int HOST_DAYS = 730;
+
+    private static final String CA_KEY_STORE = "ca.p12";
+    private static final String CA_CERT = "ca.pem";
+    private static final String ISSUED = "issued.tsv";
+    private static final String CA_ALIAS = "deployment-ca";
+    private static final String STORE_PASS = "MACS_STORE_PASSWORD";
+    private static final String CA_PASS = "MACS_CA_PASSWORD";
+    private static final DateTimeFormatter STAMP = DateTimeFormatter.ofPattern("yyyyMMdd'T'HHmmss'Z'")
+            .withZone(ZoneOffset.UTC);
+    private static final String USAGE = """
+            usage: DeploymentCertificates <dir> ca [--name <deployment>] [--days 3650] [--renew]
+                   DeploymentCertificates <dir> host <host> <address or DNS name>... [--days 730] [--renew] [--valid-from <date>]
+                   DeploymentCertificates <dir> revoke <host>
+                   DeploymentCertificates <dir> list""";
+
+    private final Path dir;
+    private final Path keytool;
+
+    /** The certificates of the deployment folder {@code dir}, made with the running JDK's keytool. */
+    public DeploymentCertificates(Path dir) {
+        this.dir = dir.toAbsolutePath().normalize();
+        this.keytool = Path.of(System.getProperty("java.home"), "bin", "keytool");
+    }
+
+    /** The folder of host {@code host}. */
+    public Path hostFolder(String host) {
+        return dir.resolve(host);
+    }
+
+    /** The deployment's deny list. */
+    public Path deniedSerials() {
+        return dir.resolve(DENIED_SERIALS);
+    }
+
+    /** The CA certificate (PEM). */
+    public Path caCertificate() {
+        return dir.resolve(CA).resolve(CA_CERT);
+    }
+
+    public static void main(String[] args) {
+        System.exit(run(args, System.out, System.err));
+    }
+
+    /** Runs the command; @return the exit status */
+    public static int run(String[] args, PrintStream out, PrintStream err) {
+        if (args.length < 2) {
+            err.println(USAGE);
+            return 2;
+        }
+        DeploymentCertificates certs = new DeploymentCertificates(Path.of(args[0]));
+        List<String> rest = new ArrayList<>(List.of(args).subList(2, args.length));
+        try {
+            switch (args[1]) {
+                case "ca" -> {
+                    String name = option(rest, "--name", certs.dir.getFileName().toString());
+                    int days = Integer.parseInt(option(rest, "--days", Integer.toString(CA_DAYS)));
+                    boolean renew = rest.remove("--renew");
+                    if (!rest.isEmpty()) {
+                        throw new IllegalArgumentException("unexpected " + rest);
+                    }
+                    X509Certificate ca = certs.createCa(name, days, renew);
+                    out.println("made CA " + ca.getSubjectX500Principal().getName() + " valid until "
+                            + ca.getNotAfter().toInstant() + " in " + certs.dir.resolve(CA)
+                            + " (keep that folder on this machine only)");
+                }
+                case "host" -> {
+                    int days = Integer.parseInt(option(rest, "--days", Integer.toString(HOST_DAYS)));
+                    String from = option(rest, "--valid-from", null);
+                    boolean renew = rest.remove("--renew");
+                    if (rest.size() < 2 || rest.stream().anyMatch(a -> a.startsWith("--"))) {
+                        throw new IllegalArgumentException("host needs a host name and at least one address or DNS name"
+                                + (rest.isEmpty() ? "" : ", not " + rest));
+                    }
+                    X509Certificate c = certs.createHost(rest.get(0), rest.subList(1, rest.size()), days, from, renew);
+                    out.println("made " + certs.hostFolder(rest.get(0)) + ": " + c.getSubjectX500Principal().getName()
+                            + " serial " + c.getSerialNumber().toString(16) + " for " + String.join(", ",
+                                    rest.subList(1, rest.size())) + ", valid until " + c.getNotAfter().toInstant()
+                            + "; copy the folder to that host");
+                }
+                case "revoke" -> {
+                    if (rest.size() != 1) {
+                        throw new IllegalArgumentException("revoke needs one host name");
+                    }
+                    Set<BigInteger> serials = certs.revoke(rest.get(0));
+                    out.println("denied " + serials.size() + " certificate(s) of " + rest.get(0) + " in " + certs.deniedSerials()
+                            + " and every host folder's copy; give the new list to every host (modules re-read it)");
+                }
+                case "list" -> {
+                    if (!rest.isEmpty()) {
+                        throw new IllegalArgumentException("unexpected " + rest);
+                    }
+                    certs.list(out);
+                }
+                default -> throw new IllegalArgumentException("unknown command '" + args[1] + "'");
+            }
+            return 0;
+        } catch (IllegalArgumentException e) {
+            err.println("DeploymentCertificates: " + e.getMessage());
+            err.println(USAGE);
+            return 2;
+        } catch (CertificatesException e) {
+            err.println("DeploymentCertificates: " + e.getMessage());
+            return 1;
+        }
+    }
+
+    private static String option(List<String> args, String name, String fallback) {
+        int i = args.indexOf(name);
+        if (i < 0) {
+            return fallback;
+        }
+        if (i + 1 >= args.size()) {
+            throw new IllegalArgumentException(name + " needs a value");
+        }
+        String v = args.get(i + 1);
+        args.remove(i + 1);
+        args.remove(i);
+        return v;
+    }
+
+    /**
+     * Makes the deployment's CA (a self-signed EC P-256 certificate, CA:true with path length 0,
+     * for signing certificates only), and an empty deny list where there is none.
+     *
+     * @param name  the deployment's name, in the CA's subject
+     * @param days  validity
+     * @param renew whether an existing CA may be replaced (it is kept as {@code ca.replaced-<time>})
+     * @return the CA certificate
+     * @throws CertificatesException if a CA exists and {@code renew} is false, or keytool fails
+     */
+    public X509Certificate createCa(String name, int days, boolean renew) throws CertificatesException {
+        checkDays(days);
+        if (name.isBlank() || !name.matches("[\\w .@-]{1,64}")) {
+            throw new CertificatesException("deployment name '" + name + "': letters, digits, space, . @ - _ only");
+        }
+        Path ca = dir.resolve(CA);
+        if (Files.exists(ca) && !renew) {
+            throw new CertificatesException(ca + " exists: the deployment has a CA (give --renew to make a new one;"
+                    + " every host then needs a new certificate)");
+        }
+        Path staging = staging(CA);
+        try {
+            char[] pass = newPassword();
+            writePrivate(staging.resolve(PASSWORD), new String(pass) + "\n");
+            Map<String, String> env = Map.of(CA_PASS, new String(pass));
+            keytool(env, "-genkeypair", "-keystore", staging.resolve(CA_KEY_STORE).toString(), "-storetype", "PKCS12",
+                    "-storepass:env", CA_PASS, "-alias", CA_ALIAS, "-keyalg", "EC", "-groupname", "secp256r1",
+                    "-sigalg", "SHA256withECDSA", "-dname", "CN=" + name + " deployment CA", "-validity",
+                    Integer.toString(days), "-ext", "bc:c=ca:true,pathlen:0", "-ext", "ku:c=keyCertSign,cRLSign");
+            keytool(env, "-exportcert", "-keystore", staging.resolve(CA_KEY_STORE).toString(), "-storepass:env", CA_PASS,
+                    "-alias", CA_ALIAS, "-rfc", "-file", staging.resolve(CA_CERT).toString());
+            makePrivate(staging.resolve(CA_KEY_STORE));
+            if (Files.exists(ca.resolve(ISSUED))) {
+                Files.copy(ca.resolve(ISSUED), staging.resolve(ISSUED));
+            }
+            Path denied = deniedSerials();
+            if (!Files.exists(denied)) {
+                writeAtomically(denied, "# Certificate serials (hexadecimal) refused by every host of this deployment;"
+                        + " DeploymentCertificates revoke <host> adds to it.\n");
+            }
+            swapIn(staging, ca, renew);
+            return readCertificate(ca.resolve(CA_CERT));
+        } catch (IOException e) {
+            deleteStaging(staging);
+            throw new CertificatesException("making the CA in " + ca + " failed: " + e, e);
+        } catch (CertificatesException e) {
+            deleteStaging(staging);
+            throw e;
+        }
+    }
+
+    /**
+     * Makes the folder of host {@code host}: a new key, a certificate the CA signs for it naming
+     * {@code names} (IP addresses and DNS names), its trust store and password, a copy of the deny
+     * list.
+     *
+     * @param from  keytool's {@code -startdate} (null: now)
+     * @param renew whether an existing folder may be replaced (it is kept as {@code <host>.replaced-<time>})
+     * @return the certificate issued
+     * @throws CertificatesException for a bad host name or address, a missing CA, an existing
+     *                               folder without {@code renew}, or a keytool failure
+     */
+    public X509Certificate createHost(String host, List<String> names, int days, String from, boolean renew)
+            throws CertificatesException {
+        checkDays(days);
+        checkHostName(host);
+        List<String> san = new ArrayList<>();
+        for (String n : names) {
+            san.add(sanEntry(n));
+        }
+        Path ca = dir.resolve(CA);
+        if (!Files.exists(ca.resolve(CA_KEY_STORE))) {
+            throw new CertificatesException(ca.resolve(CA_KEY_STORE) + ": the deployment has no CA yet (run: ca)");
+        }
+        Path target = hostFolder(host);
+        if (Files.exists(target) && !renew) {
+            throw new CertificatesException(target + " exists (give --renew to issue a new certificate; the old"
+                    + " folder is kept beside)");
+        }
+        Path staging = staging(host);
+        try {
+            char[] pass = newPassword();
+            String caPass = Files.readAllLines(ca.resolve(PASSWORD), StandardCharsets.UTF_8).get(0);
+            writePrivate(staging.resolve(PASSWORD), new String(pass) + "\n");
+            Map<String, String> env = Map.of(STORE_PASS, new String(pass), CA_PASS, caPass);
+            String ks = staging.resolve(KEY_STORE).toString();
+            Path csr = staging.resolve("request.csr");
+            Path issued = staging.resolve("certificate.pem");
+            keytool(env, "-genkeypair", "-keystore", ks, "-storetype", "PKCS12", "-storepass:env", STORE_PASS, "-alias",
+                    host, "-keyalg", "EC", "-groupname", "secp256r1", "-sigalg", "SHA256withECDSA", "-dname",
+                    "CN=" + host, "-validity", Integer.toString(days));
+            keytool(env, "-certreq", "-keystore", ks, "-storepass:env", STORE_PASS, "-alias", host, "-file",
+                    csr.toString());
+            List<String> gencert = new ArrayList<>(List.of("-gencert", "-keystore", ca.resolve(CA_KEY_STORE).toString(),
+                    "-storepass:env", CA_PASS, "-alias", CA_ALIAS, "-infile", csr.toString(), "-outfile", issued.toString(),
+                    "-rfc", "-sigalg", "SHA256withECDSA", "-validity", Integer.toString(days), "-ext",
+                    "san=" + String.join(",", san), "-ext", "eku=serverAuth,clientAuth", "-ext", "ku:c=digitalSignature",
+                    "-ext", "bc:c=ca:false"));
+            if (from != null) {
+                gencert.add("-startdate");
+                gencert.add(from);
+            }
+            keytool(env, gencert.toArray(String[]::new));
+            String caPem = ca.resolve(CA_CERT).toString();
+            keytool(env, "-importcert", "-noprompt", "-keystore", ks, "-storepass:env", STORE_PASS, "-alias", CA_ALIAS,
+                    "-file", caPem);
+            keytool(env, "-importcert", "-noprompt", "-keystore", ks, "-storepass:env", STORE_PASS, "-alias", host,
+                    "-file", issued.toString());
+            keytool(env, "-delete", "-keystore", ks, "-storepass:env", STORE_PASS, "-alias", CA_ALIAS);
+            keytool(env, "-importcert", "-noprompt", "-keystore", staging.resolve(TRUST_STORE).toString(), "-storetype",
+                    "PKCS12", "-storepass:env", STORE_PASS, "-alias", CA_ALIAS, "-file", caPem);
+            X509Certificate cert = readCertificate(issued);
+            Files.delete(csr);
+            Files.delete(issued);
+            makePrivate(staging.resolve(KEY_STORE));
+            Files.copy(deniedSerials(), staging.resolve(DENIED_SERIALS));
+            swapIn(staging, target, renew);
+            Files.writeString(ca.resolve(ISSUED), cert.getSerialNumber().toString(16) + "\t" + host + "\t"
+                    + cert.getNotAfter().toInstant() + "\t" + cert.getSubjectX500Principal().getName() + "\n",
+                    StandardCharsets.UTF_8, StandardOpenOption.CREATE, StandardOpenOption.APPEND);
+            return cert;
+        } catch (IOException e) {
+            deleteStaging(staging);
+            throw new CertificatesException("making " + target + " failed: " + e, e);
+        } catch (CertificatesException e) {
+            deleteStaging(staging);
+            throw e;
+        }
+    }
+
+    /**
+     * Denies every certificate ever issued to {@code host} (by the record in {@code ca/issued.tsv}):
+     * their serials go on the deployment's deny list and on every host folder's copy (each
+     * replaced atomically). A module re-reads its list when the file changes.
+     *
+     * @return the serials denied
+     * @throws CertificatesException if no certificate was issued to that host, or a file cannot be written
+     */
+    public Set<BigInteger> revoke(String host) throws CertificatesException {
+        checkHostName(host);
+        Set<BigInteger> serials = new TreeSet<>();
+        for (String[] row : issued()) {
+            if (row[1].equals(host)) {
+                serials.add(new BigInteger(row[0], 16));
+            }
+        }
+        if (serials.isEmpty()) {
+            throw new CertificatesException(dir.resolve(CA).resolve(ISSUED) + ": no certificate was issued to '" + host + "'");
+        }
+        try {
+            String old = Files.exists(deniedSerials()) ? Files.readString(deniedSerials(), StandardCharsets.UTF_8) : "";
+            StringBuilder b = new StringBuilder(old);
+            if (!old.isEmpty() && !old.endsWith("\n")) {
+                b.append('\n');
+            }
+            String when = Instant.now().toString();
+            for (BigInteger s : serials) {
+                b.append(s.toString(16)).append("    # ").append(host).append(", revoked ").append(when).append('\n');
+            }
+            writeAtomically(deniedSerials(), b.toString());
+            try (var hosts = Files.list(dir)) {
+                for (Path h : hosts.filter(p -> Files.isRegularFile(p.resolve(KEY_STORE))).toList()) {
+                    writeAtomically(h.resolve(DENIED_SERIALS), b.toString());
+                }
+            }
+        } catch (IOException e) {
+            throw new CertificatesException("writing the deny list " + deniedSerials() + " failed: " + e, e);
+        }
+        return serials;
+    }
+
+    /** Prints every certificate issued: serial, host, end of validity, and whether it is denied or expired. */
+    public void list(PrintStream out) throws CertificatesException {
+        Set<BigInteger> denied;
+        try {
+            denied = Files.exists(deniedSerials())
+                    ? DeniedSerials.read(deniedSerials(), deniedSerials().toString(), null).serials() : Set.of();
+        } catch (TlsSetupException e) {
+            throw new CertificatesException(e.getMessage(), e);
+        }
+        out.println("serial\thost\tvalid until\tstate");
+        Instant now = Instant.now();
+        for (String[] row : issued()) {
+            String state = denied.contains(new BigInteger(row[0], 16)) ? "denied"
+                    : Instant.parse(row[2]).isBefore(now) ? "expired" : "valid";
+            out.println(row[0] + "\t" + row[1] + "\t" + row[2] + "\t" + state);
+        }
+    }
+
+    private List<String[]> issued() throws CertificatesException {
+        Path f = dir.resolve(CA).resolve(ISSUED);
+        if (!Files.exists(f)) {
+            return List.of();
+        }
+        try {
+            List<String[]> out = new ArrayList<>();
+            List<String> lines = Files.readAllLines(f, StandardCharsets.UTF_8);
+            for (int i = 0; i < lines.size(); i++) {
+                String[] row = lines.get(i).split("\t");
+                if (row.length < 3 || !row[0].matches("[0-9a-f]+")) {
+                    throw new CertificatesException(f + " line " + (i + 1) + ": not 'serial<TAB>host<TAB>valid until'");
+                }
+                out.add(row);
+            }
+            return out;
+        } catch (IOException e) {
+            throw new CertificatesException("cannot read " + f + ": " + e, e);
+        }
+    }
+
+    private static void checkDays(int days) throws CertificatesException {
+        if (days < 1 || days > 36500) {
+            throw new CertificatesException("--days " + days + ": between 1 and 36500");
+        }
+    }
+
+    private static void checkHostName(String host) throws CertificatesException {
+        if (!host.matches("[A-Za-z0-9][A-Za-z0-9_-]{0,62}") || host.equals(CA)) {
+            throw new CertificatesException("host name '" + host + "': letters, digits, - and _ (at most 63), not '" + CA + "'");
+        }
+    }
+
+    /** {@code ip:<address>} for an IP literal, {@code dns:<name>} for a DNS name. */
+    static String sanEntry(String name) throws CertificatesException {
+        if (name.matches("\\d{1,3}(\\.\\d{1,3}){3}") || name.contains(":")) {
+            try {
+                String literal = name.startsWith("[") && name.endsWith("]") ? name.substring(1, name.length() - 1) : name;
+                if (!literal.matches("[0-9A-Fa-f:.]+")) {
+                    throw new CertificatesException("'" + name + "' is not an IP address");
+                }
+                return "ip:" + InetAddress.getByName(literal).getHostAddress();
+            } catch (java.net.UnknownHostException e) {
+                throw new CertificatesException("'" + name + "' is not an IP address");
+            }
+        }
+        if (!name.matches("(?i)[a-z0-9]([a-z0-9-]{0,61}[a-z0-9])?(\\.[a-z0-9]([a-z0-9-]{0,61}[a-z0-9])?)*")) {
+            throw new CertificatesException("'" + name + "' is neither an IP address nor a DNS name");
+        }
+        return "dns:" + name;
+    }
+
+    private Path staging(String name) throws CertificatesException {
+        try {
+            Files.createDirectories(dir);
+            Path s = Files.createTempDirectory(dir, "." + name + ".staging-");
+            setMode(s, "rwx------");
+            return s;
+        } catch (IOException e) {
+            throw new CertificatesException("cannot make a folder in " + dir + ": " + e, e);
+        }
+    }
+
+    /** Renames {@code staging} to {@code target}, first moving an existing target aside (replace = true). */
+    private static void swapIn(Path staging, Path target, boolean replace) throws IOException, CertificatesException {
+        if (Files.exists(target)) {
+            if (!replace) {
+                throw new CertificatesException(target + " exists");
+            }
+            Path aside = target.resolveSibling(target.getFileName() + ".replaced-" + STAMP.format(Instant.now()));
+            Files.move(target, aside, StandardCopyOption.ATOMIC_MOVE);
+        }
+        try {
+            Files.move(staging, target, StandardCopyOption.ATOMIC_MOVE);
+        } catch (FileAlreadyExistsException e) {
+            throw new CertificatesException(target + " appeared meanwhile (another run?)", e);
+        }
+    }
+
+    private static void deleteStaging(Path staging) {
+        try (var walk = Files.walk(staging)) {
+            for (Path p : walk.sorted(Comparator.reverseOrder()).toList()) {
+                Files.deleteIfExists(p);
+            }
+        } catch (IOException e) {
+            // a staging folder left behind holds nothing anyone relies on; its name says what it is
+        }
+    }
+
+    private void keytool(Map<String, String> env, String... args) throws CertificatesException {
+        List<String> cmd = new ArrayList<>();
+        cmd.add(keytool.toString());
+        cmd.add("-J-Duser.language=en");
+        // a short-lived tool: the quick JIT tier and the serial collector halve its start-up
+        cmd.add("-J-XX:TieredStopAtLevel=1");
+        cmd.add("-J-XX:+UseSerialGC");
+        cmd.addAll(List.of(args));
+        ProcessBuilder pb = new ProcessBuilder(cmd).redirectErrorStream(true);
+        pb.environment().putAll(env);
+        try {
+            Process p = pb.start();
+            p.getOutputStream().close();
+            byte[] output;
+            try (InputStream in = p.getInputStream()) {
+                output = in.readAllBytes();
+            }
+            if (!p.waitFor(120, TimeUnit.SECONDS)) {
+                p.destroyForcibly();
+                throw new CertificatesException("keytool " + args[0] + " did not end within 120 s");
+            }
+            if (p.exitValue() != 0) {
+                throw new CertificatesException("keytool " + String.join(" ", args) + " failed (status " + p.exitValue()
+                        + "): " + new String(output, StandardCharsets.UTF_8).strip());
+            }
+        } catch (IOException e) {
+            throw new CertificatesException("cannot run " + keytool + ": " + e.getMessage(), e);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new CertificatesException("interrupted while keytool ran");
+        }
+    }
+
+    private static X509Certificate readCertificate(Path pem) throws CertificatesException {
+        try {
+            byte[] bytes = Files.readAllBytes(pem);
+            return (X509Certificate) CertificateFactory.getInstance("X.509").generateCertificate(new ByteArrayInputStream(bytes));
+        } catch (IOException | CertificateException e) {
+            throw new CertificatesException("cannot read the certificate " + pem + ": " + e, e);
+        }
+    }
+
+    private static char[] newPassword() {
+        byte[] b = new byte[18];
+        new SecureRandom().nextBytes(b);
+        return Base64.getUrlEncoder().withoutPadding().encodeToString(b).toCharArray();
+    }
+
+    private static void writePrivate(Path file, String text) throws IOException {
+        Files.createFile(file);
+        setMode(file, "rw-------");
+        Files.writeString(file, text, StandardCharsets.UTF_8);
+    }
+
+    private static void makePrivate(Path file) throws IOException {
+        setMode(file, "rw-------");
+    }
+
+    private static void setMode(Path p, String mode) throws IOException {
+        if (Files.getFileAttributeView(p, PosixFileAttributeView.class) != null) {
+            Files.setPosixFilePermissions(p, PosixFilePermissions.fromString(mode));
+        }
+    }
+
+    /** Writes {@code file} whole or not at all (temporary file beside, then rename). */
+    private static void writeAtomically(Path file, String text) throws IOException {
+        Path tmp = Files.createTempFile(file.getParent(), "." + file.getFileName(), ".tmp");
+        try {
+            setMode(tmp, "rw-r--r--");
+            Files.writeString(tmp, text, StandardCharsets.UTF_8);
+            try {
+                Files.move(tmp, file, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+            } catch (AtomicMoveNotSupportedException e) {
+                Files.move(tmp, file, StandardCopyOption.REPLACE_EXISTING);
+            }
+        } finally {
+            Files.deleteIfExists(tmp);
+        }
+    }
+
+    /** The host folders present now (replaced ones left out), by host name. */
+    public Map<String, Path> hostFolders() throws CertificatesException {
+        Map<String, Path> out = new LinkedHashMap<>();
+        try (var list = Files.list(dir)) {
+            for (Path h : list.sorted().toList()) {
+                if (Files.isRegularFile(h.resolve(KEY_STORE)) && !h.getFileName().toString().contains(".")) {
+                    out.put(h.getFileName().toString(), h);
+                }
+            }
+        } catch (IOException e) {
+            throw new CertificatesException("cannot list " + dir + ": " + e, e);
+        }
+        return out;
+    }
+}

@@ -1,0 +1,193 @@
+package macs.ofai.learning.modules.management;
+
+import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.CharBuffer;
+import java.nio.charset.CharacterCodingException;
+import java.nio.charset.CodingErrorAction;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.nio.file.attribute.PosixFileAttributeView;
+import java.nio.file.attribute.PosixFilePermission;
+import java.util.Arrays;
+import java.util.Optional;
+import java.util.Set;
+
+import macs.ofai.tools.ModuleParameters;
+import macs.ofai.tools.ParameterException;
+import macs.ofai.tools.ParameterProvider;
+
+/**
+ * Where one host's TLS material lies (DESIGN.md section 9, security model): its PKCS12 key store
+ * (its private key and the certificate the deployment's CA issued for it), the PKCS12 trust store
+ * holding the deployment's CA certificate, where the password of both comes from (a file readable
+ * by its owner only, or an environment variable; never a command line or a log), and an optional
+ * file of denied certificate serial numbers.
+ *
+ * <p>Two ways to name them: the reserved parameters of an LAModule file ({@link #fromParameters},
+ * paths relative to the config file), or a host folder as {@link DeploymentCertificates} makes it
+ * ({@link #fromFolder}: {@value DeploymentCertificates#KEY_STORE}, {@value
+ * DeploymentCertificates#TRUST_STORE}, {@value DeploymentCertificates#PASSWORD} and, where present,
+ * {@value DeploymentCertificates#DENIED_SERIALS}). Nothing is read until {@link
+ * DeploymentTls#load}.
+ *
+ * @param keyStore      the key store and how messages name it
+ * @param trustStore    the trust store and how messages name it
+ * @param passwordFile  the password file, or null where {@code passwordEnv} is used
+ * @param passwordEnv   the environment variable holding the password, or null
+ * @param passwordWhere how messages name the password's source
+ * @param deniedSerials the deny list and how messages name it, or null for none
+ */
+public record TlsSettings(Named keyStore, Named trustStore, Path passwordFile, String passwordEnv,
+        String passwordWhere, Named deniedSerials) {
+
+    /** A file and the words that name it in messages ("config.xml line 9: parameter TlsKeyStore"). */
+    public record Named(Path path, String where) {
+    }
+
+    /**
+     * The TLS settings of an LAModule file's reserved parameters, or empty where it names none.
+     *
+     * @throws ParameterException naming file, line and parameter where some are given but not all
+     *                            that are needed, or both password sources are
+     */
+    public static Optional<TlsSettings> fromParameters(ParameterProvider p) {
+        boolean any = ModuleParameters.TLS.stream().anyMatch(p::has);
+        if (!any) {
+            return Optional.empty();
+        }
+        for (String needed : new String[] {ModuleParameters.TLS_KEY_STORE, ModuleParameters.TLS_TRUST_STORE}) {
+            if (!p.has(needed)) {
+                String given = ModuleParameters.TLS.stream().filter(p::has).findFirst().orElseThrow();
+                throw p.error(given, "TLS needs " + ModuleParameters.TLS_KEY_STORE + ", "
+                        + ModuleParameters.TLS_TRUST_STORE + " and one of " + ModuleParameters.TLS_PASSWORD_FILE + " or "
+                        + ModuleParameters.TLS_PASSWORD_ENV + "; " + needed + " is missing");
+            }
+        }
+        boolean file = p.has(ModuleParameters.TLS_PASSWORD_FILE);
+        boolean env = p.has(ModuleParameters.TLS_PASSWORD_ENV);
+        if (file == env) {
+            throw p.error(file ? ModuleParameters.TLS_PASSWORD_ENV : ModuleParameters.TLS_KEY_STORE,
+                    "give the stores' password by exactly one of " + ModuleParameters.TLS_PASSWORD_FILE + " (a file) or "
+                            + ModuleParameters.TLS_PASSWORD_ENV + " (an environment variable's name)");
+        }
+        String envName = null;
+        if (env) {
+            envName = p.getString(ModuleParameters.TLS_PASSWORD_ENV);
+            if (!envName.matches("[A-Za-z_][A-Za-z0-9_]*")) {
+                throw p.error(ModuleParameters.TLS_PASSWORD_ENV, "'" + envName + "' is not an environment variable name");
+            }
+        }
+        Named denied = p.has(ModuleParameters.TLS_DENIED_SERIALS)
+                ? named(p, ModuleParameters.TLS_DENIED_SERIALS) : null;
+        String passwordParameter = file ? ModuleParameters.TLS_PASSWORD_FILE : ModuleParameters.TLS_PASSWORD_ENV;
+        return Optional.of(new TlsSettings(named(p, ModuleParameters.TLS_KEY_STORE),
+                named(p, ModuleParameters.TLS_TRUST_STORE),
+                file ? p.getPath(ModuleParameters.TLS_PASSWORD_FILE) : null, envName,
+                where(p, passwordParameter), denied));
+    }
+
+    /**
+     * The TLS settings of a host folder made by {@link DeploymentCertificates}; its deny list is
+     * used where the folder holds one.
+     */
+    public static TlsSettings fromFolder(Path folder) {
+        Path f = folder.toAbsolutePath().normalize();
+        Path denied = f.resolve(DeploymentCertificates.DENIED_SERIALS);
+        return new TlsSettings(inFolder(f, DeploymentCertificates.KEY_STORE),
+                inFolder(f, DeploymentCertificates.TRUST_STORE), f.resolve(DeploymentCertificates.PASSWORD), null,
+                f.resolve(DeploymentCertificates.PASSWORD).toString(),
+                Files.exists(denied) ? inFolder(f, DeploymentCertificates.DENIED_SERIALS) : null);
+    }
+
+    private static Named inFolder(Path folder, String name) {
+        return new Named(folder.resolve(name), folder.resolve(name).toString());
+    }
+
+    private static Named named(ParameterProvider p, String name) {
+        return new Named(p.getPath(name), where(p, name));
+    }
+
+    private static String where(ParameterProvider p, String name) {
+        Path src = p.getSource();
+        String file = src == null ? (p.getModuleID() == null ? "" : "module " + p.getModuleID() + ": ")
+                : src + (p.lineOf(name) > 0 ? " line " + p.lineOf(name) : "") + ": ";
+        return file + "parameter " + name;
+    }
+
+    /** The config parameter that names the password's source (null for a folder). */
+    String passwordParameter() {
+        if (passwordEnv != null) {
+            return ModuleParameters.TLS_PASSWORD_ENV;
+        }
+        return passwordWhere.contains("parameter ") ? ModuleParameters.TLS_PASSWORD_FILE : null;
+    }
+
+    /**
+     * Reads the password: the first line of the password file (which no one but its owner may read),
+     * or the environment variable's value. The caller clears the array after use.
+     *
+     * @throws TlsSetupException if the file is missing, open to others, empty or not UTF-8, or the
+     *                           variable is unset or empty
+     */
+    char[] readPassword() throws TlsSetupException {
+        String param = passwordParameter();
+        if (passwordEnv != null) {
+            String v = System.getenv(passwordEnv);
+            if (v == null || v.isEmpty()) {
+                throw new TlsSetupException(param, passwordWhere + ": environment variable " + passwordEnv
+                        + " is not set or empty");
+            }
+            return v.toCharArray();
+        }
+        byte[] bytes;
+        try {
+            checkPrivate(passwordFile, passwordWhere, param);
+            bytes = Files.readAllBytes(passwordFile);
+        } catch (NoSuchFileException e) {
+            throw new TlsSetupException(param, passwordWhere + ": no such password file " + passwordFile);
+        } catch (IOException e) {
+            throw new TlsSetupException(param, passwordWhere + ": cannot read " + passwordFile + ": " + e.getMessage(), e);
+        }
+        try {
+            int end = 0;
+            while (end < bytes.length && bytes[end] != '\n' && bytes[end] != '\r') {
+                end++;
+            }
+            if (end == 0) {
+                throw new TlsSetupException(param, passwordWhere + ": " + passwordFile + " is empty (its first line is the password)");
+            }
+            CharBuffer cb = StandardCharsets.UTF_8.newDecoder().onMalformedInput(CodingErrorAction.REPORT)
+                    .onUnmappableCharacter(CodingErrorAction.REPORT).decode(ByteBuffer.wrap(bytes, 0, end));
+            char[] out = new char[cb.remaining()];
+            cb.get(out);
+            Arrays.fill(cb.array(), '\0');
+            return out;
+        } catch (CharacterCodingException e) {
+            throw new TlsSetupException(param, passwordWhere + ": " + passwordFile + " is not UTF-8 text");
+        } finally {
+            Arrays.fill(bytes, (byte) 0);
+        }
+    }
+
+    /**
+     * Refuses a file that its group or others may read or write (where the file system knows POSIX
+     * permissions): a private key or password open to every user of a host is no secret.
+     */
+    static void checkPrivate(Path file, String where, String parameter) throws IOException, TlsSetupException {
+        PosixFileAttributeView view = Files.getFileAttributeView(file, PosixFileAttributeView.class);
+        if (view == null) {
+            return;
+        }
+        Set<PosixFilePermission> perms = view.readAttributes().permissions();
+        for (PosixFilePermission open : new PosixFilePermission[] {PosixFilePermission.GROUP_READ,
+            PosixFilePermission.GROUP_WRITE, PosixFilePermission.OTHERS_READ, PosixFilePermission.OTHERS_WRITE}) {
+            if (perms.contains(open)) {
+                throw new TlsSetupException(parameter, where + ": " + file + " may be read or written by others ("
+                        + java.nio.file.attribute.PosixFilePermissions.toString(perms) + "): chmod 600 " + file);
+            }
+        }
+    }
+}
