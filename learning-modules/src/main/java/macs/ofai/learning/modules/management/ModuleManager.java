@@ -450,6 +450,12 @@ public final class ModuleManager {
         RmiEndpoints.RegistryAddress address;
         try {
             address = RmiEndpoints.RegistryAddress.parse(hostPort);
+            if (tls.isEmpty() && !plainOnNetwork && !RmiEndpoints.isLoopback(address.host())) {
+                err.println("--registry " + hostPort + ": not a loopback address, and plain RMI there would let anyone"
+                        + " who can reach it in: give --tls <host folder> (DeploymentCertificates makes one), or"
+                        + " --plain-rmi-on-network on a closed lab network");
+                return USAGE;
+            }
             if (!RmiEndpoints.isLocal(address.host())) {
                 err.println(hostPort + ": not a host of this machine; a registry can only run here");
                 return USAGE;
@@ -459,12 +465,6 @@ public final class ModuleManager {
             return USAGE;
         }
         if (tls.isEmpty() && !RmiEndpoints.isLoopback(address.host())) {
-            if (!plainOnNetwork) {
-                err.println("--registry " + hostPort + ": not a loopback address, and plain RMI there would let anyone"
-                        + " who can reach it in: give --tls <host folder> (DeploymentCertificates makes one), or"
-                        + " --plain-rmi-on-network on a closed lab network");
-                return USAGE;
-            }
             err.println("WARNING: --plain-rmi-on-network: the registry at " + address + " runs plain RMI without TLS;"
                     + " anyone who can reach it can list and use it. Use this on a closed lab network only.");
         }

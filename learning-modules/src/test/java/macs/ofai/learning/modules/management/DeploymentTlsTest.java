@@ -13,10 +13,6 @@ import java.net.Socket;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.security.KeyStore;
-import java.security.Principal;
-import java.security.PrivateKey;
-import java.security.cert.X509Certificate;
 import java.time.Duration;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
@@ -24,17 +20,15 @@ import java.util.logging.Handler;
 import java.util.logging.LogRecord;
 import java.util.logging.Logger;
 
-import javax.net.ssl.KeyManager;
-import javax.net.ssl.KeyManagerFactory;
 import javax.net.ssl.SSLContext;
 import javax.net.ssl.SSLSocket;
-import javax.net.ssl.TrustManagerFactory;
-import javax.net.ssl.X509KeyManager;
 
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
+
+import macs.ofai.learning.modules.it.HostileTls;
 
 /**
  * The deployment's TLS on a socket (DESIGN.md 9): a member with a certificate of the CA gets a
@@ -128,64 +122,8 @@ class DeploymentTlsTest {
         throw new AssertionError("no log line containing '" + text + "': " + log);
     }
 
-    /** A plain JSSE client context: the key of {@code keyHost} (null: none) and the trust of {@code trustHost}. */
     private static SSLContext context(Path keyHost, Path trustHost) throws Exception {
-        KeyManagerFactory kmf = null;
-        if (keyHost != null) {
-            char[] pass = Files.readAllLines(keyHost.resolve(DeploymentCertificates.PASSWORD)).get(0).toCharArray();
-            KeyStore ks = KeyStore.getInstance("PKCS12");
-            try (InputStream in = Files.newInputStream(keyHost.resolve(DeploymentCertificates.KEY_STORE))) {
-                ks.load(in, pass);
-            }
-            kmf = KeyManagerFactory.getInstance("PKIX");
-            kmf.init(ks, pass);
-        }
-        // a hostile client presents its certificate whatever CAs the server asks for
-        KeyManager[] keys = kmf == null ? null : new KeyManager[] {new AlwaysPresent((X509KeyManager) kmf.getKeyManagers()[0])};
-        char[] tpass = Files.readAllLines(trustHost.resolve(DeploymentCertificates.PASSWORD)).get(0).toCharArray();
-        KeyStore ts = KeyStore.getInstance("PKCS12");
-        try (InputStream in = Files.newInputStream(trustHost.resolve(DeploymentCertificates.TRUST_STORE))) {
-            ts.load(in, tpass);
-        }
-        TrustManagerFactory tmf = TrustManagerFactory.getInstance("PKIX");
-        tmf.init(ts);
-        SSLContext c = SSLContext.getInstance("TLS");
-        c.init(keys, tmf.getTrustManagers(), null);
-        return c;
-    }
-
-    /** Offers its one key to any server, unlike the JDK's, which offers only keys of the CAs the server names. */
-    private record AlwaysPresent(X509KeyManager keys) implements X509KeyManager {
-        @Override
-        public String chooseClientAlias(String[] keyType, Principal[] issuers, Socket socket) {
-            String[] aliases = keys.getClientAliases("EC", null);
-            return aliases == null ? null : aliases[0];
-        }
-
-        @Override
-        public String[] getClientAliases(String keyType, Principal[] issuers) {
-            return keys.getClientAliases(keyType, null);
-        }
-
-        @Override
-        public String[] getServerAliases(String keyType, Principal[] issuers) {
-            return keys.getServerAliases(keyType, issuers);
-        }
-
-        @Override
-        public String chooseServerAlias(String keyType, Principal[] issuers, Socket socket) {
-            return keys.chooseServerAlias(keyType, issuers, socket);
-        }
-
-        @Override
-        public X509Certificate[] getCertificateChain(String alias) {
-            return keys.getCertificateChain(alias);
-        }
-
-        @Override
-        public PrivateKey getPrivateKey(String alias) {
-            return keys.getPrivateKey(alias);
-        }
+        return HostileTls.context(keyHost, trustHost);
     }
 
     private SSLSocket rawClient(SSLContext c) throws IOException {
