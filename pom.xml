@@ -58,6 +58,12 @@
         <version>${project.version}</version>
       </dependency>
       <dependency>
+        <groupId>macs.ofai</groupId>
+        <artifactId>learning-modules</artifactId>
+        <version>${project.version}</version>
+        <type>test-jar</type>
+      </dependency>
+      <dependency>
         <groupId>org.slf4j</groupId>
         <artifactId>slf4j-api</artifactId>
         <version>${slf4j.version}</version>

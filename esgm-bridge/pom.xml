@@ -25,6 +25,13 @@
       <groupId>macs.ofai</groupId>
       <artifactId>learning-modules</artifactId>
     </dependency>
+    <!-- the TLS tests' certificates, probes and hostile payload -->
+    <dependency>
+      <groupId>macs.ofai</groupId>
+      <artifactId>learning-modules</artifactId>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
     <dependency>
       <groupId>org.jacorb</groupId>
       <artifactId>jacorb</artifactId>

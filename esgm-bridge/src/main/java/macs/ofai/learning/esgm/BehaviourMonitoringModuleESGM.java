@@ -23,9 +23,12 @@ import macs.ofai.esgm.PullResult;
 import macs.ofai.esgm.StampedFrame;
 import macs.ofai.esgm.StreamInfo;
 import macs.ofai.esgm.UnknownStream;
+import macs.ofai.learning.esgm.iiop.IiopTransport;
+import macs.ofai.learning.modules.management.DeploymentTls;
 import macs.ofai.learning.modules.management.RmiEndpoints;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.BehaviourMonitoringModule;
+import macs.ofai.tools.ModuleParameters;
 import macs.ofai.tools.ParameterException;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
@@ -103,6 +106,9 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
             .optional("StoreTimeout", Kind.POSITIVE_INT, "ms an ApplicationSpacesModule may take to acknowledge a "
                     + "TrajectorySet before the store is retried (default 30000)")
             .optional("StartMonitoring", Kind.BOOLEAN, "whether to monitor from the start (default true)")
+            .optional("PlainIiopOnNetwork", Kind.BOOLEAN, "true lets plain IIOP reach an ESGM (or naming service) that"
+                    + " is not on loopback, for a closed lab network only, with a warning at start (default false: across"
+                    + " hosts the ESGM is reached by a corbaloc:ssliop: URL over the deployment's TLS)")
             .rule(p -> {
                 if (p.has("ESGM") && p.has("NamingService")) {
                     throw p.error("NamingService", "give either ESGM (a URL) or NamingService (with ESGMName), not both");
@@ -204,8 +210,10 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
                 || esgmUrl.startsWith("IOR:"))) {
             throw p.error("ESGM", "'" + esgmUrl + "' is not a corbaloc:, corbaname: or IOR: URL");
         }
+        boolean plainOnNetwork = p.getBoolean("PlainIiopOnNetwork", false);
+        checkEsgmTransport(p, plainOnNetwork);
         recorder = new ApplicationRecorder(stateStream, pre, post, max, grace, this::warn);
-        orb = EsgmOrbs.newClientOrb(connectTimeout, replyTimeout);
+        orb = EsgmOrbs.newClientOrb(connectTimeout, replyTimeout, plainOnNetwork);
         esgm = p.has("NamingService")
                 ? EsgmConnection.inNamingService(orb, p.getString("NamingService"), nonBlank(p, "ESGMName", "ESGM"))
                 : EsgmConnection.atUrl(orb, esgmUrl);
@@ -223,6 +231,32 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
         storer.start();
         LOG.info("{}: monitoring ESGM {} (behaviour state: '{}'), storing into {}", id, esgm.location(), stateStream,
                 asmUrl);
+    }
+
+    /**
+     * Refuses at start an ESGM location this module would not be allowed to reach (DESIGN.md sections
+     * 9 and 10): a host that is not loopback over plain IIOP without {@code PlainIiopOnNetwork} (which
+     * is warned about), or TLS ({@code ssliop}) in a JVM without the deployment's TLS settings.
+     */
+    private void checkEsgmTransport(ParameterProvider p, boolean plainOnNetwork) {
+        String parameter = p.has("NamingService") ? "NamingService" : "ESGM";
+        String url = p.getString(parameter, "corbaloc::127.0.0.1:20570/ESGM");
+        for (IiopTransport.Endpoint e : IiopTransport.endpoints(url)) {
+            if (e.tls() && DeploymentTls.installed().isEmpty()) {
+                throw p.error(parameter, "'" + url + "' asks for TLS (ssliop), and this JVM has no TLS settings: give"
+                        + " the module's config " + String.join(", ", ModuleParameters.TLS));
+            }
+            if (!e.tls() && !e.loopback()) {
+                if (!plainOnNetwork) {
+                    throw p.error(parameter, "'" + url + "' names " + e.host() + ", which is not a loopback address:"
+                            + " across hosts the ESGM speaks IIOP over TLS (corbaloc:ssliop:" + e.host()
+                            + ":<port>/<key>, with this JVM's TLS settings), or set PlainIiopOnNetwork to true on a"
+                            + " closed lab network");
+                }
+                LOG.warn("{}: PlainIiopOnNetwork is true: the ESGM at {} is read over plain IIOP; anyone on that network"
+                        + " can read or forge its frames. Use this on a closed lab network only.", id, e.host());
+            }
+        }
     }
 
     private static String nonBlank(ParameterProvider p, String name, String fallback) {

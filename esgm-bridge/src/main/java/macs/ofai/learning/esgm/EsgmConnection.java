@@ -15,6 +15,7 @@ import macs.ofai.esgm.EntityStructureGenerationModuleHelper;
 import macs.ofai.esgm.PullResult;
 import macs.ofai.esgm.StreamInfo;
 import macs.ofai.esgm.UnknownStream;
+import macs.ofai.learning.esgm.iiop.IiopTransport;
 
 /**
  * A client's handle on one ESGM, found either through a URL ({@code corbaloc::host:port/Key},
@@ -43,13 +44,13 @@ public final class EsgmConnection {
 
     /** The ESGM at {@code url} (corbaloc, corbaname or IOR). */
     public static EsgmConnection atUrl(ORB orb, String url) {
-        return new EsgmConnection(orb, Objects.requireNonNull(url, "url"), null, null);
+        return new EsgmConnection(orb, IiopTransport.giop12ForSsliop(Objects.requireNonNull(url, "url")), null, null);
     }
 
     /** The ESGM bound as {@code name} in the naming service at {@code namingServiceUrl}. */
     public static EsgmConnection inNamingService(ORB orb, String namingServiceUrl, String name) {
-        return new EsgmConnection(orb, null, Objects.requireNonNull(namingServiceUrl, "naming service"),
-                Objects.requireNonNull(name, "name"));
+        return new EsgmConnection(orb, null, IiopTransport.giop12ForSsliop(Objects.requireNonNull(namingServiceUrl,
+                "naming service")), Objects.requireNonNull(name, "name"));
     }
 
     /** Where the ESGM is looked for, for messages. */

@@ -4,10 +4,15 @@ import java.util.Properties;
 
 import org.omg.CORBA.ORB;
 
+import macs.ofai.learning.esgm.iiop.IiopTransport;
+import macs.ofai.learning.esgm.iiop.LoopbackSocketFactory;
+
 /**
  * JacORB ORBs set up the way the bridge and the simulator need them (recipes/jacorb.md): loopback
  * by default, and every remote call bounded in time, so that no process waits for ever on a
- * server that went away or never answers.
+ * server that went away or never answers. Across hosts (DESIGN.md sections 9 and 10): plain IIOP
+ * connects to loopback addresses only, unless a closed lab network is declared; where the JVM has
+ * the deployment's TLS installed, IIOP over TLS ({@link IiopTransport}).
  */
 public final class EsgmOrbs {
     private EsgmOrbs() {
@@ -31,7 +36,16 @@ public final class EsgmOrbs {
      * @param replyTimeoutMillis   how long a request may wait for its reply
      */
     public static Properties clientProperties(long connectTimeoutMillis, long replyTimeoutMillis) {
+        return clientProperties(connectTimeoutMillis, replyTimeoutMillis, false);
+    }
+
+    /**
+     * As {@link #clientProperties(long, long)}; {@code plainOnNetwork} lets plain IIOP reach hosts
+     * other than loopback (a closed lab network only).
+     */
+    public static Properties clientProperties(long connectTimeoutMillis, long replyTimeoutMillis, boolean plainOnNetwork) {
         Properties p = base("127.0.0.1");
+        IiopTransport.client(p, plainOnNetwork);
         p.setProperty("jacorb.connection.client.connect_timeout", Long.toString(connectTimeoutMillis));
         p.setProperty("jacorb.connection.client.pending_reply_timeout", Long.toString(replyTimeoutMillis));
         // The bridge retries with its own back-off; JacORB's own retries (default 5 x 500 ms) would
@@ -41,9 +55,14 @@ public final class EsgmOrbs {
         return p;
     }
 
-    /** A new client ORB (see {@link #clientProperties}). */
+    /** A new client ORB (see {@link #clientProperties(long, long)}). */
     public static ORB newClientOrb(long connectTimeoutMillis, long replyTimeoutMillis) {
-        return ORB.init(new String[0], clientProperties(connectTimeoutMillis, replyTimeoutMillis));
+        return newClientOrb(connectTimeoutMillis, replyTimeoutMillis, false);
+    }
+
+    /** A new client ORB (see {@link #clientProperties(long, long, boolean)}). */
+    public static ORB newClientOrb(long connectTimeoutMillis, long replyTimeoutMillis, boolean plainOnNetwork) {
+        return ORB.init(new String[0], clientProperties(connectTimeoutMillis, replyTimeoutMillis, plainOnNetwork));
     }
 
     /**
@@ -51,13 +70,37 @@ public final class EsgmOrbs {
      * persistent POAs have stable object keys under {@code implName}.
      */
     public static Properties serverProperties(String host, int port, String implName) {
+        return serverProperties(host, port, implName, false);
+    }
+
+    /**
+     * As {@link #serverProperties(String, int, String)}; {@code plainOnNetwork} lets the ORB's own
+     * outgoing plain IIOP (to a naming service, say) reach hosts other than loopback.
+     */
+    public static Properties serverProperties(String host, int port, String implName, boolean plainOnNetwork) {
         Properties p = base(host);
+        if (!plainOnNetwork) {
+            p.setProperty("jacorb.net.socket_factory", LoopbackSocketFactory.class.getName());
+        }
         p.setProperty("OAPort", Integer.toString(port));
         p.setProperty("jacorb.implname", implName);
         // A server that only answers needs no long client-side waits, but bound them anyway.
         p.setProperty("jacorb.connection.client.pending_reply_timeout", "5000");
         p.setProperty("jacorb.connection.client.connect_timeout", "5000");
         p.setProperty("jacorb.retries", "0");
+        return p;
+    }
+
+    /**
+     * Properties of a server ORB listening for IIOP over the deployment's TLS only, on {@code
+     * host:port} ({@code corbaloc:ssliop:host:port/Key}), requiring a client certificate; its own
+     * outgoing connections as {@link #clientProperties(long, long)}'s.
+     *
+     * @throws IllegalStateException if this JVM has no TLS installed
+     */
+    public static Properties tlsServerProperties(String host, int port, String implName) {
+        Properties p = serverProperties(host, port, implName, false);
+        IiopTransport.tlsServer(p, port);
         return p;
     }
 }

@@ -17,6 +17,9 @@ import org.omg.PortableServer.POA;
 import org.omg.PortableServer.POAHelper;
 
 import macs.ofai.learning.esgm.EsgmOrbs;
+import macs.ofai.learning.modules.management.DeploymentTls;
+import macs.ofai.learning.modules.management.TlsSettings;
+import macs.ofai.learning.modules.management.TlsSetupException;
 
 /**
  * Serves a {@link SimulationScript} as an ESGM over IIOP: a JacORB ORB on {@code host:port}
@@ -30,7 +33,12 @@ import macs.ofai.learning.esgm.EsgmOrbs;
  * java macs.ofai.learning.esgm.simulator.EsgmSimulator [--port P] [--host H] [--speed S]
  *     [--outcomes 10110010] [--seed N] [--script FILE] [--write-script FILE]
  *     [--naming-service corbaloc::127.0.0.1:P/NameService] [--name ESGM] [--history N] [--loop]
+ *     [--tls HOST_FOLDER | --plain-iiop-on-network]
  * </pre>
+ * On a host address that is not loopback it serves IIOP over the deployment's TLS only ({@code
+ * --tls} names this host's folder made by DeploymentCertificates; the URL is then {@code
+ * corbaloc:ssliop:1.2@host:port/ESGM}), or plain IIOP with {@code --plain-iiop-on-network} (a closed lab
+ * network only; a warning is printed); without either it refuses to start.
  * It prints the corbaloc URL and serves until two seconds (script time) after the script's last frame,
  * or, with --loop or --speed 0 (everything at once), until ENTER or SIGTERM; then it exits.
  */
@@ -46,12 +54,14 @@ public final class EsgmSimulator implements AutoCloseable {
     private final ORB orb;
     private final String host;
     private final int port;
+    private final boolean tls;
     private final Thread runner;
 
-    private EsgmSimulator(ORB orb, String host, int port, Thread runner) {
+    private EsgmSimulator(ORB orb, String host, int port, boolean tls, Thread runner) {
         this.orb = orb;
         this.host = host;
         this.port = port;
+        this.tls = tls;
         this.runner = runner;
     }
 
@@ -80,8 +90,26 @@ public final class EsgmSimulator implements AutoCloseable {
      */
     public static EsgmSimulator start(SimulationScript script, String host, int port, LongSupplier clock,
             int history, String namingService, String name) {
+        return start(script, host, port, clock, history, namingService, name, Transport.PLAIN);
+    }
+
+    /** How the simulator serves. */
+    public enum Transport {
+        /** Plain IIOP; its own outgoing connections (to a naming service) to loopback only. */
+        PLAIN,
+        /** IIOP over this JVM's installed deployment TLS only, requiring a client certificate. */
+        TLS,
+        /** Plain IIOP, outgoing connections to any host: a closed lab network only. */
+        PLAIN_ON_NETWORK
+    }
+
+    /** As {@link #start(SimulationScript, String, int, LongSupplier, int, String, String)}, over {@code transport}. */
+    public static EsgmSimulator start(SimulationScript script, String host, int port, LongSupplier clock,
+            int history, String namingService, String name, Transport transport) {
         int actualPort = port != 0 ? port : freePort(host);
-        java.util.Properties props = EsgmOrbs.serverProperties(host, actualPort, IMPL_NAME);
+        boolean tls = transport == Transport.TLS;
+        java.util.Properties props = tls ? EsgmOrbs.tlsServerProperties(host, actualPort, IMPL_NAME)
+                : EsgmOrbs.serverProperties(host, actualPort, IMPL_NAME, transport == Transport.PLAIN_ON_NETWORK);
         // corbaloc::host:port/ESGM maps to the persistent object's full key.
         props.setProperty("jacorb.orb.objectKeyMap." + OBJECT_KEY, IMPL_NAME + "/ESGMPOA/" + OBJECT_KEY);
         ORB orb = ORB.init(new String[0], props);
@@ -103,7 +131,7 @@ public final class EsgmSimulator implements AutoCloseable {
             Thread t = new Thread(orb::run, "ESGM simulator ORB :" + actualPort);
             t.setDaemon(true);
             t.start();
-            return new EsgmSimulator(orb, host, actualPort, t);
+            return new EsgmSimulator(orb, host, actualPort, tls, t);
         } catch (Exception e) {
             orb.shutdown(false);
             orb.destroy();
@@ -125,9 +153,12 @@ public final class EsgmSimulator implements AutoCloseable {
         return port;
     }
 
-    /** Its corbaloc URL. */
+    /**
+     * Its corbaloc URL; over TLS {@code corbaloc:ssliop:1.2@host:port/ESGM} (GIOP 1.2 stated, see
+     * {@link macs.ofai.learning.esgm.iiop.IiopTransport#giop12ForSsliop}).
+     */
     public String corbaloc() {
-        return "corbaloc::" + host + ":" + port + "/" + OBJECT_KEY;
+        return "corbaloc:" + (tls ? "ssliop:1.2@" : ":") + host + ":" + port + "/" + OBJECT_KEY;
     }
 
     /** Stops serving: the port is closed and open connections are dropped. */
@@ -158,6 +189,8 @@ public final class EsgmSimulator implements AutoCloseable {
         String name = OBJECT_KEY;
         int history = 0;
         boolean loop = false;
+        Path tlsFolder = null;
+        boolean plainOnNetwork = false;
         for (int i = 0; i < args.length; i++) {
             String a = args[i];
             switch (a) {
@@ -172,6 +205,8 @@ public final class EsgmSimulator implements AutoCloseable {
                 case "--name" -> name = value(args, ++i, a);
                 case "--history" -> history = Integer.parseInt(value(args, ++i, a));
                 case "--loop" -> loop = true;
+                case "--tls" -> tlsFolder = Path.of(value(args, ++i, a));
+                case "--plain-iiop-on-network" -> plainOnNetwork = true;
                 case "-h", "--help" -> {
                     System.out.println(usage());
                     return;
@@ -184,8 +219,23 @@ public final class EsgmSimulator implements AutoCloseable {
         if (writeScript != null) {
             s.write(writeScript);
         }
+        if (tlsFolder != null) {
+            try {
+                DeploymentTls.install(DeploymentTls.load(TlsSettings.fromFolder(tlsFolder)));
+            } catch (TlsSetupException e) {
+                fail("--tls " + tlsFolder + ": " + e.getMessage());
+            }
+        } else if (!java.net.InetAddress.getByName(host).isLoopbackAddress()) {
+            if (!plainOnNetwork) {
+                fail("--host " + host + " is not a loopback address: serve over TLS (--tls <host folder>, made by"
+                        + " DeploymentCertificates), or give --plain-iiop-on-network on a closed lab network");
+            }
+            System.err.println("EsgmSimulator: WARNING: --plain-iiop-on-network: serving plain IIOP on " + host
+                    + "; anyone who can reach it can read the streams. Use this on a closed lab network only.");
+        }
         LongSupplier clock = clock(s.firstStamp(), speed);
-        try (EsgmSimulator sim = start(s, host, port, clock, history, naming, name)) {
+        Transport transport = tlsFolder != null ? Transport.TLS : plainOnNetwork ? Transport.PLAIN_ON_NETWORK : Transport.PLAIN;
+        try (EsgmSimulator sim = start(s, host, port, clock, history, naming, name, transport)) {
             System.out.println(sim.corbaloc());
             System.out.println("serving " + s.streams().size() + " streams, " + s.applications().size()
                     + " behaviour applications, script time " + s.firstStamp() + ".." + s.lastStamp()
@@ -246,6 +296,7 @@ public final class EsgmSimulator implements AutoCloseable {
     private static String usage() {
         return "usage: EsgmSimulator [--host 127.0.0.1] [--port " + DEFAULT_PORT + "] [--speed 1.0 (0 = all at once)]\n"
                 + "       [--outcomes 10110010 (1 = liftable object)] [--seed 1] [--script FILE] [--write-script FILE]\n"
-                + "       [--naming-service corbaloc::127.0.0.1:2809/NameService] [--name ESGM] [--history N] [--loop]";
+                + "       [--naming-service corbaloc::127.0.0.1:2809/NameService] [--name ESGM] [--history N] [--loop]\n"
+                + "       [--tls <host folder> | --plain-iiop-on-network]";
     }
 }

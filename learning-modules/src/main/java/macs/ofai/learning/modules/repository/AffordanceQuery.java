@@ -11,7 +11,10 @@ import java.util.List;
 import java.util.Map;
 import java.util.Set;
 
+import macs.ofai.learning.modules.management.DeploymentTls;
 import macs.ofai.learning.modules.management.RmiEndpoints;
+import macs.ofai.learning.modules.management.TlsSettings;
+import macs.ofai.learning.modules.management.TlsSetupException;
 import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterface;
 import macs.ofai.tools.SerialFilter;
 
@@ -20,10 +23,14 @@ import macs.ofai.tools.SerialFilter;
  * folder directly (read-only; safe while a repository module runs) or over RMI:
  *
  * <pre>
- * AffordanceQuery (--store &lt;dir&gt; | --url //host[:port]/ID) behaviours
- * AffordanceQuery (--store &lt;dir&gt; | --url //host[:port]/ID) list &lt;behaviour&gt;
- * AffordanceQuery (--store &lt;dir&gt; | --url //host[:port]/ID) predict [--behaviour &lt;b&gt;] &lt;cue event ID&gt;...
+ * AffordanceQuery [--tls &lt;host folder&gt;] (--store &lt;dir&gt; | --url //host[:port]/ID) behaviours
+ * AffordanceQuery [--tls &lt;host folder&gt;] (--store &lt;dir&gt; | --url //host[:port]/ID) list &lt;behaviour&gt;
+ * AffordanceQuery [--tls &lt;host folder&gt;] (--store &lt;dir&gt; | --url //host[:port]/ID) predict [--behaviour &lt;b&gt;] &lt;cue event ID&gt;...
  * </pre>
+ *
+ * <p>{@code --tls} names this host's folder made by DeploymentCertificates (key store, trust store,
+ * password file, deny list): the repository of a deployment across hosts is reached over TLS 1.3
+ * with this host's certificate.
  *
  * <p>{@code list} prints one affordance a line: {@code cue event <TAB> behaviour <TAB> outcome event
  * <TAB> support <TAB> outcome channels <TAB> cue channels <TAB> characterisers} ("-" where there is
@@ -33,7 +40,7 @@ import macs.ofai.tools.SerialFilter;
  */
 public final class AffordanceQuery {
 
-    private static final String USAGE = "usage: AffordanceQuery (--store <dir> | --url //host[:port]/ID)"
+    private static final String USAGE = "usage: AffordanceQuery [--tls <host folder>] (--store <dir> | --url //host[:port]/ID)"
             + " (behaviours | list <behaviour> | predict [--behaviour <b>] <cue event ID>...)";
 
     private AffordanceQuery() {
@@ -46,6 +53,15 @@ public final class AffordanceQuery {
 
     /** Runs the command; @return the exit status */
     public static int run(String[] args, PrintStream out, PrintStream err) {
+        if (args.length >= 2 && args[0].equals("--tls")) {
+            try {
+                DeploymentTls.install(DeploymentTls.load(TlsSettings.fromFolder(Path.of(args[1]))));
+            } catch (TlsSetupException | IllegalStateException e) {
+                err.println("--tls " + args[1] + ": " + e.getMessage());
+                return 1;
+            }
+            args = Arrays.copyOfRange(args, 2, args.length);
+        }
         if (args.length < 3 || !(args[0].equals("--store") || args[0].equals("--url"))) {
             err.println(USAGE);
             return 2;
