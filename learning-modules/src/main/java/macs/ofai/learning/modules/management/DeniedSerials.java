@@ -12,6 +12,9 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
 
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
 /**
  * The deny list of a deployment: serial numbers of certificates its CA issued that are refused
  * all the same (a host that was revoked). The file holds one serial a line in hexadecimal, as
@@ -25,7 +28,7 @@ import java.util.Set;
  */
 final class DeniedSerials {
 
-    private static final System.Logger LOG = System.getLogger(DeniedSerials.class.getName());
+    private static final Logger LOG = LoggerFactory.getLogger(DeniedSerials.class);
 
     /** No deny list: nothing is denied. */
     static final DeniedSerials NONE = new DeniedSerials(null, null, Set.of(), null, -1);
@@ -116,10 +119,10 @@ final class DeniedSerials {
                 }
                 try {
                     serials = parse(file, where);
-                    LOG.log(System.Logger.Level.INFO, "TLS deny list " + file + " re-read: " + serials.size()
+                    LOG.info("TLS deny list " + file + " re-read: " + serials.size()
                             + " serial(s) denied");
                 } catch (IllegalArgumentException | IOException e) {
-                    LOG.log(System.Logger.Level.ERROR, "TLS deny list changed but cannot be read, the list read"
+                    LOG.error("TLS deny list changed but cannot be read, the list read"
                             + " before stays in force: " + e.getMessage());
                 }
                 modified = a.lastModifiedTime();
@@ -127,7 +130,7 @@ final class DeniedSerials {
             }
         } catch (IOException e) {
             if (modified != null) {
-                LOG.log(System.Logger.Level.ERROR, "TLS deny list " + file + " is gone or unreadable (" + e
+                LOG.error("TLS deny list " + file + " is gone or unreadable (" + e
                         + "); the list read before stays in force");
                 modified = null;
             }

@@ -41,6 +41,9 @@ import javax.net.ssl.TrustManager;
 import javax.net.ssl.TrustManagerFactory;
 import javax.net.ssl.X509ExtendedTrustManager;
 
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
 import macs.ofai.tools.ModuleParameters;
 
 /**
@@ -68,7 +71,7 @@ public final class DeploymentTls {
     /** Own certificates closer than this to their end are warned about at start. */
     private static final Duration EXPIRY_WARNING = Duration.ofDays(30);
 
-    private static final System.Logger LOG = System.getLogger(DeploymentTls.class.getName());
+    private static final Logger LOG = LoggerFactory.getLogger(DeploymentTls.class);
     private static volatile DeploymentTls installed;
 
     private final SSLContext context;
@@ -95,19 +98,19 @@ public final class DeploymentTls {
     public static DeploymentTls load(TlsSettings s) throws TlsSetupException {
         char[] password = s.readPassword();
         try {
-            KeyStore keys = open(s.keyStore(), password, ModuleParameters.TLS_KEY_STORE);
-            KeyStore trusted = open(s.trustStore(), password, ModuleParameters.TLS_TRUST_STORE);
+            KeyStore keys = open(s.keyStore(), password, ModuleParameters.TLS_KEY_STORE.name());
+            KeyStore trusted = open(s.trustStore(), password, ModuleParameters.TLS_TRUST_STORE.name());
             String alias = privateKeyAlias(keys, s.keyStore());
             Certificate[] rawChain = keys.getCertificateChain(alias);
             X509Certificate[] chain = Arrays.copyOf(rawChain, rawChain.length, X509Certificate[].class);
             Set<TrustAnchor> anchors = anchors(trusted, s.trustStore());
             DeniedSerials denied = s.deniedSerials() == null ? DeniedSerials.NONE
                     : DeniedSerials.read(s.deniedSerials().path(), s.deniedSerials().where(),
-                            ModuleParameters.TLS_DENIED_SERIALS);
+                            ModuleParameters.TLS_DENIED_SERIALS.name());
             checkOwnChain(chain, anchors, s);
             for (X509Certificate c : chain) {
                 if (denied.denies(c.getSerialNumber())) {
-                    throw new TlsSetupException(ModuleParameters.TLS_KEY_STORE, s.keyStore().where() + ": "
+                    throw new TlsSetupException(ModuleParameters.TLS_KEY_STORE.name(), s.keyStore().where() + ": "
                             + s.keyStore().path() + ": its certificate serial " + c.getSerialNumber().toString(16)
                             + " is on the deny list " + s.deniedSerials().path() + " (this host was revoked)");
                 }
@@ -131,7 +134,7 @@ public final class DeploymentTls {
             ctx.getServerSessionContext().setSessionTimeout(SESSION_TIMEOUT_SECONDS);
             Instant end = chain[0].getNotAfter().toInstant();
             if (Duration.between(Instant.now(), end).compareTo(EXPIRY_WARNING) < 0) {
-                LOG.log(System.Logger.Level.WARNING, s.keyStore().where() + ": " + s.keyStore().path()
+                LOG.warn(s.keyStore().where() + ": " + s.keyStore().path()
                         + ": its certificate ends on " + end + ": renew it (DeploymentCertificates host ... --renew)");
             }
             return new DeploymentTls(ctx, trust, chain[0], chain[0].getSubjectX500Principal().getName() + " from "
@@ -146,7 +149,7 @@ public final class DeploymentTls {
 
     private static KeyStore open(TlsSettings.Named store, char[] password, String parameter) throws TlsSetupException {
         try (InputStream in = Files.newInputStream(store.path())) {
-            if (parameter.equals(ModuleParameters.TLS_KEY_STORE)) {
+            if (parameter.equals(ModuleParameters.TLS_KEY_STORE.name())) {
                 TlsSettings.checkPrivate(store.path(), store.where(), parameter);
             }
             KeyStore ks = KeyStore.getInstance("PKCS12");
@@ -176,7 +179,7 @@ public final class DeploymentTls {
             }
         }
         if (found.size() != 1) {
-            throw new TlsSetupException(ModuleParameters.TLS_KEY_STORE, store.where() + ": " + store.path() + " holds "
+            throw new TlsSetupException(ModuleParameters.TLS_KEY_STORE.name(), store.where() + ": " + store.path() + " holds "
                     + found.size() + " private keys " + found + "; a host's key store holds exactly one");
         }
         return found.get(0);
@@ -191,7 +194,7 @@ public final class DeploymentTls {
             }
         }
         if (out.isEmpty()) {
-            throw new TlsSetupException(ModuleParameters.TLS_TRUST_STORE, store.where() + ": " + store.path()
+            throw new TlsSetupException(ModuleParameters.TLS_TRUST_STORE.name(), store.where() + ": " + store.path()
                     + " holds no trusted certificate (it should hold the deployment's CA certificate)");
         }
         return out;
@@ -205,10 +208,10 @@ public final class DeploymentTls {
         try {
             own.checkValidity();
         } catch (CertificateExpiredException e) {
-            throw new TlsSetupException(ModuleParameters.TLS_KEY_STORE, what + " expired on "
+            throw new TlsSetupException(ModuleParameters.TLS_KEY_STORE.name(), what + " expired on "
                     + own.getNotAfter().toInstant() + ": issue a new one (DeploymentCertificates host ... --renew)");
         } catch (CertificateNotYetValidException e) {
-            throw new TlsSetupException(ModuleParameters.TLS_KEY_STORE, what + " is valid only from "
+            throw new TlsSetupException(ModuleParameters.TLS_KEY_STORE.name(), what + " is valid only from "
                     + own.getNotBefore().toInstant());
         }
         List<X509Certificate> path = new ArrayList<>();
@@ -224,7 +227,7 @@ public final class DeploymentTls {
             CertPathValidator.getInstance("PKIX").validate(CertificateFactory.getInstance("X.509")
                     .generateCertPath(path), params);
         } catch (CertPathValidatorException e) {
-            throw new TlsSetupException(ModuleParameters.TLS_KEY_STORE, what + " is not issued by the CA of "
+            throw new TlsSetupException(ModuleParameters.TLS_KEY_STORE.name(), what + " is not issued by the CA of "
                     + s.trustStore().where() + " (" + s.trustStore().path() + "): " + e.getMessage()
                     + "; the two stores belong to different deployments");
         }

@@ -186,14 +186,14 @@ public final class ModuleManager {
         boolean plainOnNetwork;
         try {
             settings = TlsSettings.fromParameters(p);
-            plainOnNetwork = p.getBoolean(ModuleParameters.PLAIN_RMI_ON_NETWORK, false);
+            plainOnNetwork = ModuleParameters.PLAIN_RMI_ON_NETWORK.get(p);
         } catch (ParameterException e) {
             throw new ModuleConfigException(e.getMessage(), e);
         }
         if (settings.isPresent()) {
             if (plainOnNetwork) {
-                throw new ModuleConfigException(p.error(ModuleParameters.PLAIN_RMI_ON_NETWORK, "is true, and the"
-                        + " config names TLS settings (" + ModuleParameters.TLS_KEY_STORE + "): give one or the other")
+                throw new ModuleConfigException(p.error(ModuleParameters.PLAIN_RMI_ON_NETWORK.name(), "is true, and the"
+                        + " config names TLS settings (" + ModuleParameters.TLS_KEY_STORE.name() + "): give one or the other")
                         .getMessage());
             }
             try {
@@ -207,8 +207,8 @@ public final class ModuleManager {
             return Optional.empty();
         }
         if (plainOnNetwork) {
-            err.println("WARNING: " + config.at(p.lineOf(ModuleParameters.PLAIN_RMI_ON_NETWORK)) + "parameter "
-                    + ModuleParameters.PLAIN_RMI_ON_NETWORK + " is true: '" + config.id() + "' runs plain RMI without"
+            err.println("WARNING: " + config.at(p.lineOf(ModuleParameters.PLAIN_RMI_ON_NETWORK.name())) + "parameter "
+                    + ModuleParameters.PLAIN_RMI_ON_NETWORK.name() + " is true: '" + config.id() + "' runs plain RMI without"
                     + " TLS on " + host + "; anyone who can reach it can list the registry, stop modules, add and"
                     + " read data. Use this on a closed lab network only.");
             err.flush();
@@ -216,9 +216,9 @@ public final class ModuleManager {
         }
         throw new ModuleConfigException(config.at(config.registryHostLine()) + "RegistryHost " + config.registryHost()
                 + " is not a loopback address, and plain RMI there would let anyone who can reach it in: parameter "
-                + ModuleParameters.TLS_KEY_STORE + " is missing (with " + ModuleParameters.TLS_TRUST_STORE + " and "
-                + ModuleParameters.TLS_PASSWORD_FILE + " or " + ModuleParameters.TLS_PASSWORD_ENV
-                + "; DeploymentCertificates makes them), or set " + ModuleParameters.PLAIN_RMI_ON_NETWORK
+                + ModuleParameters.TLS_KEY_STORE.name() + " is missing (with " + ModuleParameters.TLS_TRUST_STORE.name() + " and "
+                + ModuleParameters.TLS_PASSWORD_FILE.name() + " or " + ModuleParameters.TLS_PASSWORD_ENV.name()
+                + "; DeploymentCertificates makes them), or set " + ModuleParameters.PLAIN_RMI_ON_NETWORK.name()
                 + " to true on a closed lab network");
     }
 

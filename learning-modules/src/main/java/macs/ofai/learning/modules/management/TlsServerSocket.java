@@ -21,6 +21,9 @@ import java.util.concurrent.TimeUnit;
 import javax.net.ssl.SSLHandshakeException;
 import javax.net.ssl.SSLSocket;
 
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
 /**
  * A listening socket whose {@link #accept()} hands out only connections whose peer completed the
  * TLS handshake with a certificate of the deployment (DESIGN.md section 9). A thread of its own
@@ -38,7 +41,7 @@ final class TlsServerSocket extends ServerSocket {
     /** Handshakes in progress at most. */
     static final int MAX_HANDSHAKES = 64;
 
-    private static final System.Logger LOG = System.getLogger(TlsServerSocket.class.getName());
+    private static final Logger LOG = LoggerFactory.getLogger(TlsServerSocket.class);
     /** Put into the queue by close() so that a waiting accept() returns. */
     private static final Socket CLOSED = new Socket();
 
@@ -69,7 +72,7 @@ final class TlsServerSocket extends ServerSocket {
                 if (closing || isClosed()) {
                     return;
                 }
-                LOG.log(System.Logger.Level.WARNING, "TLS port " + getLocalPort() + ": accept failed: " + e);
+                LOG.warn("TLS port " + getLocalPort() + ": accept failed: " + e);
                 pause();
                 continue;
             }
@@ -111,7 +114,7 @@ final class TlsServerSocket extends ServerSocket {
     }
 
     private void refused(SocketAddress peer, String reason) {
-        LOG.log(System.Logger.Level.WARNING, "TLS refused a connection from " + peer + " to port " + getLocalPort()
+        LOG.warn("TLS refused a connection from " + peer + " to port " + getLocalPort()
                 + ": " + reason);
     }
 

@@ -12,9 +12,11 @@ import java.nio.file.Path;
 import java.nio.file.attribute.PosixFileAttributeView;
 import java.nio.file.attribute.PosixFilePermission;
 import java.util.Arrays;
+import java.util.List;
 import java.util.Optional;
 import java.util.Set;
 
+import macs.ofai.learning.parameters.Parameter;
 import macs.ofai.tools.ModuleParameters;
 import macs.ofai.tools.ParameterException;
 import macs.ofai.tools.ParameterProvider;
@@ -54,39 +56,31 @@ public record TlsSettings(Named keyStore, Named trustStore, Path passwordFile, S
      *                            that are needed, or both password sources are
      */
     public static Optional<TlsSettings> fromParameters(ParameterProvider p) {
-        boolean any = ModuleParameters.TLS.stream().anyMatch(p::has);
-        if (!any) {
+        List<Parameter<?>> tls = List.of(ModuleParameters.TLS_KEY_STORE, ModuleParameters.TLS_TRUST_STORE,
+                ModuleParameters.TLS_PASSWORD_FILE, ModuleParameters.TLS_PASSWORD_ENV, ModuleParameters.TLS_DENIED_SERIALS);
+        Optional<Parameter<?>> given = tls.stream().filter(t -> t.isGiven(p)).findFirst();
+        if (given.isEmpty()) {
             return Optional.empty();
         }
-        for (String needed : new String[] {ModuleParameters.TLS_KEY_STORE, ModuleParameters.TLS_TRUST_STORE}) {
-            if (!p.has(needed)) {
-                String given = ModuleParameters.TLS.stream().filter(p::has).findFirst().orElseThrow();
-                throw p.error(given, "TLS needs " + ModuleParameters.TLS_KEY_STORE + ", "
-                        + ModuleParameters.TLS_TRUST_STORE + " and one of " + ModuleParameters.TLS_PASSWORD_FILE + " or "
-                        + ModuleParameters.TLS_PASSWORD_ENV + "; " + needed + " is missing");
+        for (Parameter<Path> needed : List.of(ModuleParameters.TLS_KEY_STORE, ModuleParameters.TLS_TRUST_STORE)) {
+            if (!needed.isGiven(p)) {
+                throw p.error(given.get().name(), "TLS needs " + ModuleParameters.TLS_KEY_STORE.name() + ", "
+                        + ModuleParameters.TLS_TRUST_STORE.name() + " and one of " + ModuleParameters.TLS_PASSWORD_FILE.name()
+                        + " or " + ModuleParameters.TLS_PASSWORD_ENV.name() + "; " + needed.name() + " is missing");
             }
         }
-        boolean file = p.has(ModuleParameters.TLS_PASSWORD_FILE);
-        boolean env = p.has(ModuleParameters.TLS_PASSWORD_ENV);
+        boolean file = ModuleParameters.TLS_PASSWORD_FILE.isGiven(p);
+        boolean env = ModuleParameters.TLS_PASSWORD_ENV.isGiven(p);
         if (file == env) {
-            throw p.error(file ? ModuleParameters.TLS_PASSWORD_ENV : ModuleParameters.TLS_KEY_STORE,
-                    "give the stores' password by exactly one of " + ModuleParameters.TLS_PASSWORD_FILE + " (a file) or "
-                            + ModuleParameters.TLS_PASSWORD_ENV + " (an environment variable's name)");
+            throw p.error((file ? ModuleParameters.TLS_PASSWORD_ENV : ModuleParameters.TLS_KEY_STORE).name(),
+                    "give the stores' password by exactly one of " + ModuleParameters.TLS_PASSWORD_FILE.name()
+                            + " (a file) or " + ModuleParameters.TLS_PASSWORD_ENV.name() + " (an environment variable's name)");
         }
-        String envName = null;
-        if (env) {
-            envName = p.getString(ModuleParameters.TLS_PASSWORD_ENV);
-            if (!envName.matches("[A-Za-z_][A-Za-z0-9_]*")) {
-                throw p.error(ModuleParameters.TLS_PASSWORD_ENV, "'" + envName + "' is not an environment variable name");
-            }
-        }
-        Named denied = p.has(ModuleParameters.TLS_DENIED_SERIALS)
-                ? named(p, ModuleParameters.TLS_DENIED_SERIALS) : null;
-        String passwordParameter = file ? ModuleParameters.TLS_PASSWORD_FILE : ModuleParameters.TLS_PASSWORD_ENV;
+        Named denied = ModuleParameters.TLS_DENIED_SERIALS.isGiven(p) ? named(p, ModuleParameters.TLS_DENIED_SERIALS) : null;
+        Parameter<?> passwordParameter = file ? ModuleParameters.TLS_PASSWORD_FILE : ModuleParameters.TLS_PASSWORD_ENV;
         return Optional.of(new TlsSettings(named(p, ModuleParameters.TLS_KEY_STORE),
-                named(p, ModuleParameters.TLS_TRUST_STORE),
-                file ? p.getPath(ModuleParameters.TLS_PASSWORD_FILE) : null, envName,
-                where(p, passwordParameter), denied));
+                named(p, ModuleParameters.TLS_TRUST_STORE), file ? ModuleParameters.TLS_PASSWORD_FILE.get(p) : null,
+                env ? ModuleParameters.TLS_PASSWORD_ENV.get(p) : null, where(p, passwordParameter.name()), denied));
     }
 
     /**
@@ -106,8 +100,8 @@ public record TlsSettings(Named keyStore, Named trustStore, Path passwordFile, S
         return new Named(folder.resolve(name), folder.resolve(name).toString());
     }
 
-    private static Named named(ParameterProvider p, String name) {
-        return new Named(p.getPath(name), where(p, name));
+    private static Named named(ParameterProvider p, Parameter<Path> parameter) {
+        return new Named(parameter.get(p), where(p, parameter.name()));
     }
 
     private static String where(ParameterProvider p, String name) {
@@ -120,9 +114,9 @@ public record TlsSettings(Named keyStore, Named trustStore, Path passwordFile, S
     /** The config parameter that names the password's source (null for a folder). */
     String passwordParameter() {
         if (passwordEnv != null) {
-            return ModuleParameters.TLS_PASSWORD_ENV;
+            return ModuleParameters.TLS_PASSWORD_ENV.name();
         }
-        return passwordWhere.contains("parameter ") ? ModuleParameters.TLS_PASSWORD_FILE : null;
+        return passwordWhere.contains("parameter ") ? ModuleParameters.TLS_PASSWORD_FILE.name() : null;
     }
 
     /**

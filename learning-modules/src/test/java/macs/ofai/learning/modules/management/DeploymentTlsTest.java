@@ -16,9 +16,6 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
-import java.util.logging.Handler;
-import java.util.logging.LogRecord;
-import java.util.logging.Logger;
 
 import javax.net.ssl.SSLContext;
 import javax.net.ssl.SSLSocket;
@@ -43,22 +40,9 @@ class DeploymentTlsTest {
     private static DeploymentTls server;
     private static DeploymentTls client;
 
-    private final List<String> log = new CopyOnWriteArrayList<>();
-    private final Handler capture = new Handler() {
-        @Override
-        public void publish(LogRecord r) {
-            log.add(r.getLevel() + " " + r.getMessage());
-        }
-
-        @Override
-        public void flush() {
-        }
-
-        @Override
-        public void close() {
-        }
-    };
-    private final Logger serverLog = Logger.getLogger(TlsServerSocket.class.getName());
+    /** What the server logged (slf4j-simple writes to System.err, looked up at each line). */
+    private final java.io.ByteArrayOutputStream logged = new java.io.ByteArrayOutputStream();
+    private java.io.PrintStream originalErr;
     private ServerSocket listening;
     private final List<String> received = new CopyOnWriteArrayList<>();
 
@@ -71,7 +55,9 @@ class DeploymentTlsTest {
 
     @BeforeEach
     void listen() throws IOException {
-        serverLog.addHandler(capture);
+        originalErr = System.err;
+        System.setErr(new java.io.PrintStream(new Tee(originalErr, logged), true,
+                StandardCharsets.UTF_8));
         listening = server.listen(InetAddress.getLoopbackAddress(), 0, 50);
         Thread t = new Thread(() -> {
             while (!listening.isClosed()) {
@@ -95,7 +81,40 @@ class DeploymentTlsTest {
     @AfterEach
     void close() throws IOException {
         listening.close();
-        serverLog.removeHandler(capture);
+        System.setErr(originalErr);
+    }
+
+    /** Writes to the console and to the captured log. */
+    private static final class Tee extends OutputStream {
+        private final OutputStream console;
+        private final java.io.ByteArrayOutputStream captured;
+
+        Tee(OutputStream console, java.io.ByteArrayOutputStream captured) {
+            this.console = console;
+            this.captured = captured;
+        }
+
+        @Override
+        public void write(int b) throws IOException {
+            console.write(b);
+            synchronized (captured) {
+                captured.write(b);
+            }
+        }
+
+        @Override
+        public void write(byte[] b, int off, int len) throws IOException {
+            console.write(b, off, len);
+            synchronized (captured) {
+                captured.write(b, off, len);
+            }
+        }
+    }
+
+    private String log() {
+        synchronized (logged) {
+            return logged.toString(StandardCharsets.UTF_8);
+        }
     }
 
     private int port() {
@@ -114,12 +133,12 @@ class DeploymentTlsTest {
     private void awaitLog(String text) throws InterruptedException {
         long end = System.nanoTime() + Duration.ofSeconds(20).toNanos();
         while (System.nanoTime() < end) {
-            if (log.stream().anyMatch(l -> l.contains(text))) {
+            if (log().contains(text)) {
                 return;
             }
             Thread.sleep(20);
         }
-        throw new AssertionError("no log line containing '" + text + "': " + log);
+        throw new AssertionError("no log line containing '" + text + "': " + log());
     }
 
     private static SSLContext context(Path keyHost, Path trustHost) throws Exception {
