@@ -45,7 +45,15 @@ import java.util.concurrent.TimeUnit;
  * DeploymentCertificates &lt;dir&gt; host &lt;host&gt; &lt;address or DNS name&gt;... [--days 730] [--renew] [--valid-from &lt;date&gt;]
  * DeploymentCertificates &lt;dir&gt; revoke &lt;host&gt;
  * DeploymentCertificates &lt;dir&gt; list
+ * DeploymentCertificates --deployment &lt;deployment.xml&gt; [--out &lt;dir&gt;]
  * </pre>
+ *
+ * <p>{@code --deployment} (what {@code bin/architecture certs} runs) makes what a deployment file's
+ * hosts need: the CA where there is none, named after the deployment, and a folder for every
+ * {@code Host} that has none, its certificate naming the host's address; existing host folders are
+ * kept. The folder defaults to {@code var/certs/<deployment name>} beside the deployment's logs'
+ * {@code var} ({@code ../../var/certs/<name>} from the deployment file). It then prints, for each
+ * host, the parameters its modules' LAModule files take.
  *
  * <p>Layout of {@code <dir>}: {@code ca/} (the CA's key store and password, which never leave the
  * machine that makes certificates; {@code ca/ca.pem}, the CA certificate; {@code ca/issued.tsv},
@@ -95,7 +103,8 @@ public final class DeploymentCertificates {
             usage: DeploymentCertificates <dir> ca [--name <deployment>] [--days 3650] [--renew]
                    DeploymentCertificates <dir> host <host> <address or DNS name>... [--days 730] [--renew] [--valid-from <date>]
                    DeploymentCertificates <dir> revoke <host>
-                   DeploymentCertificates <dir> list""";
+                   DeploymentCertificates <dir> list
+                   DeploymentCertificates --deployment <deployment.xml> [--out <dir>]""";
 
     private final Path dir;
     private final Path keytool;
@@ -130,6 +139,9 @@ public final class DeploymentCertificates {
         if (args.length < 2) {
             err.println(USAGE);
             return 2;
+        }
+        if (args[0].equals("--deployment")) {
+            return forDeployment(args, out, err);
         }
         DeploymentCertificates certs = new DeploymentCertificates(Path.of(args[0]));
         List<String> rest = new ArrayList<>(List.of(args).subList(2, args.length));
@@ -185,6 +197,79 @@ public final class DeploymentCertificates {
         } catch (CertificatesException e) {
             err.println("DeploymentCertificates: " + e.getMessage());
             return 1;
+        }
+    }
+
+    private static int forDeployment(String[] args, PrintStream out, PrintStream err) {
+        List<String> rest = new ArrayList<>(List.of(args).subList(2, args.length));
+        String outDir = option(rest, "--out", null);
+        if (!rest.isEmpty()) {
+            err.println("DeploymentCertificates: unexpected " + rest);
+            err.println(USAGE);
+            return 2;
+        }
+        Deployment d;
+        try {
+            d = DeploymentReader.read(Path.of(args[1]));
+        } catch (ModuleConfigException e) {
+            err.println(e.getMessage());
+            return 1;
+        }
+        Path dir = outDir != null ? Path.of(outDir) : defaultFolder(d);
+        try {
+            ensure(d, dir, out);
+            return 0;
+        } catch (CertificatesException e) {
+            err.println("DeploymentCertificates: " + e.getMessage());
+            return 1;
+        }
+    }
+
+    /** The default certificate folder of a deployment: {@code ../../var/certs/<name>} from its file. */
+    public static Path defaultFolder(Deployment d) {
+        return d.file().toAbsolutePath().getParent().resolve("../../var/certs").resolve(d.name()).normalize();
+    }
+
+    /**
+     * Makes what the hosts of {@code d} need in {@code dir}: the CA where there is none, a folder
+     * for each host without one (existing ones are kept); prints what was made and, per host, the
+     * TLS parameters of its modules' LAModule files.
+     *
+     * @throws CertificatesException as {@link #createCa} and {@link #createHost}
+     */
+    public static void ensure(Deployment d, Path dir, PrintStream out) throws CertificatesException {
+        DeploymentCertificates certs = new DeploymentCertificates(dir);
+        if (d.hosts().isEmpty()) {
+            out.println(d.file() + ": the deployment names no Host: on one machine, over loopback, it needs no"
+                    + " certificates");
+            return;
+        }
+        if (!Files.exists(dir.resolve(CA).resolve(CA_KEY_STORE))) {
+            X509Certificate ca = certs.createCa(d.name(), CA_DAYS, false);
+            out.println("made CA " + ca.getSubjectX500Principal().getName() + " in " + dir.resolve(CA)
+                    + " (keep that folder on this machine only)");
+        }
+        for (Map.Entry<String, String> h : d.hosts().entrySet()) {
+            Path folder = certs.hostFolder(h.getKey());
+            if (Files.exists(folder)) {
+                out.println("kept " + folder + " (renew with: DeploymentCertificates " + dir + " host " + h.getKey()
+                        + " " + h.getValue() + " --renew)");
+            } else {
+                X509Certificate c = certs.createHost(h.getKey(), List.of(h.getValue()), HOST_DAYS, null, false);
+                out.println("made " + folder + " for " + h.getValue() + ", serial " + c.getSerialNumber().toString(16)
+                        + ", valid until " + c.getNotAfter().toInstant() + "; copy it to host " + h.getKey());
+            }
+            for (Deployment.Process p : d.on(h.getKey())) {
+                if (p instanceof Deployment.Module m) {
+                    Path configDir = m.config().file().toAbsolutePath().getParent();
+                    Path rel = configDir.relativize(folder.toAbsolutePath());
+                    out.println("  " + m.config().file() + " (on " + h.getKey() + ") takes:");
+                    for (String[] param : new String[][] {{"TlsKeyStore", KEY_STORE}, {"TlsTrustStore", TRUST_STORE},
+                        {"TlsPasswordFile", PASSWORD}, {"TlsDeniedSerials", DENIED_SERIALS}}) {
+                        out.println("    <Parameter name=\"" + param[0] + "\">" + rel.resolve(param[1]) + "</Parameter>");
+                    }
+                }
+            }
         }
     }
 
