@@ -18,13 +18,27 @@ final class JavaProcess implements AutoCloseable {
     final String name;
 
     JavaProcess(String name, Path dir, List<String> jvmArgs, String mainClass, String... args) throws IOException {
+        this(name, dir, List.of(), withLoopbackHostName(jvmArgs), mainClass, args);
+    }
+
+    private static List<String> withLoopbackHostName(List<String> jvmArgs) {
+        List<String> out = new ArrayList<>(List.of("-Djava.rmi.server.hostname=127.0.0.1"));
+        out.addAll(jvmArgs);
+        return out;
+    }
+
+    /**
+     * A JVM started through {@code prefix} (e.g. {@code ip netns exec NAME}, which runs it in a
+     * network namespace), with the JVM options {@code jvmArgs}.
+     */
+    JavaProcess(String name, Path dir, List<String> prefix, List<String> jvmArgs, String mainClass, String... args)
+            throws IOException {
         this.name = name;
         String cp = System.getProperty("surefire.test.class.path", System.getProperty("java.class.path"));
-        List<String> cmd = new ArrayList<>();
+        List<String> cmd = new ArrayList<>(prefix);
         cmd.add(Path.of(System.getProperty("java.home"), "bin", "java").toString());
         cmd.add("-Xmx256m");
         cmd.add("-XX:TieredStopAtLevel=1");
-        cmd.add("-Djava.rmi.server.hostname=127.0.0.1");
         cmd.addAll(jvmArgs);
         cmd.add("-cp");
         cmd.add(cp);

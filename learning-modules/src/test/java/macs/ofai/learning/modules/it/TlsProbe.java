@@ -42,6 +42,9 @@ import macs.ofai.tools.SerialFilter;
  *   stop &lt;module&gt;                          a raw call of the module's stopModule()
  *   save-stub &lt;module&gt; &lt;file&gt;              the module's stub, serialised into a file
  *   behaviours &lt;repository&gt;                the repository's behaviours
+ *   await-count &lt;module&gt; &lt;space&gt; &lt;n&gt; &lt;s&gt;     waits up to s seconds until the space holds n sets
+ *   await-behaviour &lt;repository&gt; &lt;b&gt; &lt;s&gt;    waits up to s seconds until the repository has affordances of b
+ *   ids &lt;module&gt; &lt;space&gt;                   the space's TrajectorySet IDs
  * TlsProbe intruder (none|&lt;key host folder&gt;) &lt;trust host folder&gt; (tls|plain) &lt;registry host:port&gt; &lt;stub file&gt; &lt;space&gt;
  *   list, read, add and stop through the JDK's own SslRMIClientSocketFactory (tls) or plain RMI,
  *   with the stub's endpoint and object ID
@@ -92,6 +95,41 @@ public final class TlsProbe {
                 }
                 case "behaviours" -> report(op, new TreeSet<>(new RmiEndpoints.ModuleURL(registry, cmd.get(1))
                         .lookup(AffordanceRepresentationRepositoryInterface.class).getBehaviours()).toString());
+                case "await-count" -> {
+                    int n = Integer.parseInt(cmd.get(3));
+                    long end = System.nanoTime() + Long.parseLong(cmd.get(4)) * 1_000_000_000L;
+                    int have = -1;
+                    while (System.nanoTime() < end) {
+                        try {
+                            have = asm(registry, cmd.get(1)).getNumberOfTrajectorySets(cmd.get(2));
+                        } catch (java.rmi.RemoteException | java.rmi.NotBoundException e) {
+                            have = -1; // not up yet
+                        }
+                        if (have >= n) {
+                            break;
+                        }
+                        Thread.sleep(500);
+                    }
+                    report(op, Integer.toString(have));
+                }
+                case "await-behaviour" -> {
+                    long end = System.nanoTime() + Long.parseLong(cmd.get(3)) * 1_000_000_000L;
+                    int found = 0;
+                    while (System.nanoTime() < end) {
+                        try {
+                            found = new RmiEndpoints.ModuleURL(registry, cmd.get(1))
+                                    .lookup(AffordanceRepresentationRepositoryInterface.class).getAffordances(cmd.get(2)).size();
+                        } catch (java.rmi.RemoteException | java.rmi.NotBoundException e) {
+                            found = 0;
+                        }
+                        if (found > 0) {
+                            break;
+                        }
+                        Thread.sleep(1000);
+                    }
+                    report(op, Integer.toString(found));
+                }
+                case "ids" -> report(op, new TreeSet<>(asm(registry, cmd.get(1)).getTrajectorySetIDs(cmd.get(2))).toString());
                 default -> throw new IllegalArgumentException("unknown command " + cmd);
             }
         } catch (Exception e) {
