@@ -272,6 +272,8 @@ public final class DeploymentTls {
         Socket raw = new Socket();
         try {
             raw.connect(new InetSocketAddress(host, port), connectTimeoutMillis);
+            // the handshake's small messages would otherwise wait on delayed ACKs (Nagle), ~40 ms each
+            raw.setTcpNoDelay(true);
             raw.setSoTimeout(HANDSHAKE_TIMEOUT_MILLIS);
             SSLSocket s = (SSLSocket) context.getSocketFactory().createSocket(raw, host, port, true);
             SSLParameters p = s.getSSLParameters();

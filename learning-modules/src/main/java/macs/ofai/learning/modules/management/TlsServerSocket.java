@@ -95,6 +95,7 @@ final class TlsServerSocket extends ServerSocket {
         SocketAddress peer = raw.getRemoteSocketAddress();
         try {
             raw.setSoTimeout(DeploymentTls.HANDSHAKE_TIMEOUT_MILLIS);
+            raw.setTcpNoDelay(true); // see DeploymentTls.connect
             SSLSocket s = tls.serverSide(raw);
             s.startHandshake();
             tls.recheck(s.getSession());
