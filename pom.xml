@@ -28,6 +28,8 @@
     <jmh.version>1.37</jmh.version>
     <jacorb.version>3.9</jacorb.version>
     <jserialcomm.version>2.11.4</jserialcomm.version>
+    <sqlite-jdbc.version>3.54.1.0</sqlite-jdbc.version>
+    <postgresql.version>42.7.15</postgresql.version>
     <!-- The repository root, for tests that use dtd/, config/, demo/. -->
     <macs.root>${maven.multiModuleProjectDirectory}</macs.root>
   </properties>
@@ -66,6 +68,17 @@
         <groupId>org.slf4j</groupId>
         <artifactId>slf4j-simple</artifactId>
         <version>${slf4j.version}</version>
+      </dependency>
+      <!-- The Affordance Representation Repository's databases (learning-modules) -->
+      <dependency>
+        <groupId>org.xerial</groupId>
+        <artifactId>sqlite-jdbc</artifactId>
+        <version>${sqlite-jdbc.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.postgresql</groupId>
+        <artifactId>postgresql</artifactId>
+        <version>${postgresql.version}</version>
       </dependency>
       <dependency>
         <groupId>org.openjdk.jmh</groupId>

@@ -18,6 +18,25 @@
       <groupId>macs.ofai</groupId>
       <artifactId>learning-core</artifactId>
     </dependency>
+    <!-- The Affordance Representation Repository: SQLite embedded (the default), PostgreSQL shared;
+         its log lines through SLF4J (slf4j-simple in the module JVMs, src/main/resources/simplelogger.properties). -->
+    <dependency>
+      <groupId>org.xerial</groupId>
+      <artifactId>sqlite-jdbc</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.postgresql</groupId>
+      <artifactId>postgresql</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.slf4j</groupId>
+      <artifactId>slf4j-api</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.slf4j</groupId>
+      <artifactId>slf4j-simple</artifactId>
+      <scope>runtime</scope>
+    </dependency>
     <dependency>
       <groupId>macs.ofai</groupId>
       <artifactId>learning-core</artifactId>

@@ -17,10 +17,12 @@ import macs.ofai.learning.modules.management.RmiEndpoints;
 import macs.ofai.learning.modules.repository.AffordanceEvent;
 import macs.ofai.learning.modules.repository.AffordanceRelation;
 import macs.ofai.learning.modules.repository.BehaviourAffordances;
+import macs.ofai.learning.modules.repository.LearnedPartition;
 import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterface;
 import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.DataSupplyControlModule;
+import macs.ofai.learning.partitioning.GraphPartitioner;
 import macs.ofai.learning.partitioning.Partitioner;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
@@ -37,7 +39,9 @@ import macs.ofai.tools.ParameterSchema;
  * for each partition k an OUTCOME event on the channels the OUTCOME ChannelExtractors found
  * relevant for k (P's own relevant channels where there is no OUTCOME extractor), a CUE event on
  * the channels the CUE ChannelExtractors found for k (none where they found none), and the
- * relation (cue, B, outcome) with the partition's number of TrajectorySets as support. An event
+ * relation (cue, B, outcome) with the partition's number of TrajectorySets as support; with them
+ * the Partitioner's provenance (class, Part, the space's TrajectorySets, each partition's members
+ * and, for a GraphPartitioner, its DSG's nodes). An event
  * names the EventCharacterisers made from the extractors of its kind (the EventCharacterisation
  * module names them {@code <module>-<extractor>}), or every characteriser of the space where that
  * naming is not followed.
@@ -106,8 +110,11 @@ public final class DataSupplyControl extends PollingControlModule implements Dat
         List<String> cueChars = characterisersOf(characterisers, cue.keySet());
         List<AffordanceEvent> events = new ArrayList<>();
         List<AffordanceRelation> relations = new ArrayList<>();
+        List<LearnedPartition> partitions = new ArrayList<>();
         for (int k = 0; k < p.getNumberOfPartitions(); k++) {
             int support = p.getMembers(k).size();
+            partitions.add(new LearnedPartition(k, new TreeSet<>(p.getMembers(k)),
+                    p instanceof GraphPartitioner g ? g.getDependencySubGraphs().get(k).nodes() : List.of()));
             Set<String> outChannels = outcome.isEmpty() ? new TreeSet<>(p.getRelevantChannels(k)) : channels(outcome, k);
             AffordanceEvent o = new AffordanceEvent(AffordanceEvent.idOf(b, partitionerName, k, AffordanceEvent.Kind.OUTCOME),
                     AffordanceEvent.Kind.OUTCOME, b, partitionerName, k, AffordanceEvent.sorted(outChannels), support,
@@ -125,7 +132,8 @@ public final class DataSupplyControl extends PollingControlModule implements Dat
             relations.add(new AffordanceRelation(cueID, b, o.id(), support));
         }
         return new BehaviourAffordances(b, appModuleID, partitionerName, System.currentTimeMillis(), space.size(),
-                events, relations, characterisers);
+                events, relations, characterisers, p.getClass().getName(), String.valueOf(p.getPart()),
+                new TreeSet<>(space.getTrajectorySetIDs()), partitions);
     }
 
     private static Set<String> channels(Map<String, ChannelExtractor> extractors, int k) {

@@ -5,142 +5,343 @@ import java.io.PrintStream;
 import java.nio.file.Path;
 import java.rmi.NotBoundException;
 import java.rmi.RemoteException;
-import java.util.Arrays;
+import java.util.ArrayList;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import java.util.TreeSet;
 
+import macs.ofai.learning.modules.management.ModuleConfigException;
+import macs.ofai.learning.modules.management.ModuleConfigReader;
 import macs.ofai.learning.modules.management.RmiEndpoints;
 import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterface;
 import macs.ofai.tools.SerialFilter;
 
 /**
- * Queries the Affordance Representation Repository from the command line, either reading its store
- * folder directly (read-only; safe while a repository module runs) or over RMI:
- *
- * <pre>
- * AffordanceQuery (--store &lt;dir&gt; | --url //host[:port]/ID) behaviours
- * AffordanceQuery (--store &lt;dir&gt; | --url //host[:port]/ID) list &lt;behaviour&gt;
- * AffordanceQuery (--store &lt;dir&gt; | --url //host[:port]/ID) predict [--behaviour &lt;b&gt;] &lt;cue event ID&gt;...
- * </pre>
- *
- * <p>{@code list} prints one affordance a line: {@code cue event <TAB> behaviour <TAB> outcome event
- * <TAB> support <TAB> outcome channels <TAB> cue channels <TAB> characterisers} ("-" where there is
- * no cue). {@code predict} prints {@code behaviour <TAB> outcome event <TAB> matched cues <TAB>
- * support <TAB> outcome channels}. Exit status 0, 1 for a store or repository that cannot be
- * read, 2 for wrong usage.
+ * Asks the Affordance Representation Repository the planner's questions from the command line:
+ * from its database directly (SQLite or PostgreSQL, read-only; safe while the module runs) or
+ * from the running module over RMI. {@link #HELP} is the usage. Every answer is tab-separated
+ * with a header line of column names; "-" stands for none.
  */
 public final class AffordanceQuery {
 
-    private static final String USAGE = "usage: AffordanceQuery (--store <dir> | --url //host[:port]/ID)"
-            + " (behaviours | list <behaviour> | predict [--behaviour <b>] <cue event ID>...)";
+    /** Exit status: answered. */
+    public static final int OK = 0;
+    /** Exit status: the repository cannot be reached or read. */
+    public static final int UNREADABLE = 1;
+    /** Exit status: wrong usage. */
+    public static final int USAGE = 2;
+    /** Exit status: the behaviour or event named is not in the repository. */
+    public static final int NOT_FOUND = 3;
+
+    static final String HELP = """
+            AffordanceQuery: the questions a planner asks the Affordance Representation Repository
+
+            usage: AffordanceQuery <source> <question>
+                   AffordanceQuery --help
+
+            source:
+              --store <folder|file>      the embedded SQLite database (the module's RepositoryLocation
+                                         folder, or the .sqlite file), read-only
+              --jdbc <url> [--user <u>] [--password-file <f>]
+                                         a PostgreSQL database (user and password also from the
+                                         environment: MACS_REPOSITORY_USER, MACS_REPOSITORY_PASSWORD)
+              --config <LAModule file>   the database the repository module's config file names
+              --url //host[:port]/ID     the running repository module, over RMI
+
+            question:
+              behaviours                               the behaviours with a current learning
+              list <behaviour>                         its affordances, with their track records
+              predict [--behaviour <b>] <cue event>... the outcomes these cue events predict
+              history <behaviour>                      its learning runs, oldest first
+              doubtful                                 the DSGs whose predictions failed too often
+
+            exit status: 0 answered, 1 the repository cannot be read, 2 wrong usage,
+                         3 the behaviour or event named is not in the repository
+            """;
 
     private AffordanceQuery() {
     }
 
     public static void main(String[] args) {
         SerialFilter.install();
-        System.exit(run(args, System.out, System.err));
+        System.exit(run(args, System.out, System.err, System.getenv()));
     }
 
-    /** Runs the command; @return the exit status */
-    public static int run(String[] args, PrintStream out, PrintStream err) {
-        if (args.length < 3 || !(args[0].equals("--store") || args[0].equals("--url"))) {
-            err.println(USAGE);
-            return 2;
+    /** Runs the command with the environment {@code env}; @return the exit status */
+    public static int run(String[] args, PrintStream out, PrintStream err, Map<String, String> env) {
+        if (args.length == 1 && (args[0].equals("--help") || args[0].equals("-h"))) {
+            out.print(HELP);
+            return OK;
         }
+        List<String> rest = new ArrayList<>(List.of(args));
         Source source;
         try {
-            source = args[0].equals("--store") ? new StoreSource(Path.of(args[1]))
-                    : new RemoteSource(RmiEndpoints.ModuleURL.parse(args[1]));
+            source = source(rest, env);
+        } catch (UsageException e) {
+            err.println("AffordanceQuery: " + e.getMessage());
+            err.print(HELP);
+            return USAGE;
         } catch (IOException | NotBoundException | IllegalArgumentException e) {
-            err.println(args[1] + ": " + e.getMessage());
-            return 1;
+            err.println("AffordanceQuery: " + e.getMessage());
+            return UNREADABLE;
         }
-        List<String> rest = Arrays.asList(args).subList(2, args.length);
-        try {
-            switch (rest.get(0)) {
-                case "behaviours" -> source.behaviours().forEach(out::println);
-                case "list" -> {
-                    if (rest.size() != 2) {
-                        err.println(USAGE);
-                        return 2;
-                    }
-                    for (Affordance a : source.affordances(rest.get(1))) {
-                        out.println((a.cue() == null ? "-" : a.cue().id()) + "\t" + a.behaviour() + "\t" + a.outcome().id()
-                                + "\t" + a.support() + "\t" + String.join(",", a.outcome().channels()) + "\t"
-                                + (a.cue() == null ? "-" : String.join(",", a.cue().channels())) + "\t"
-                                + String.join(",", a.outcome().characterisers()));
-                    }
-                }
-                case "predict" -> {
-                    String behaviour = null;
-                    int i = 1;
-                    if (rest.size() > 2 && rest.get(1).equals("--behaviour")) {
-                        behaviour = rest.get(2);
-                        i = 3;
-                    }
-                    Set<String> cues = new LinkedHashSet<>(rest.subList(i, rest.size()));
-                    if (cues.isEmpty()) {
-                        err.println(USAGE);
-                        return 2;
-                    }
-                    for (OutcomePrediction p : source.predict(behaviour, cues)) {
-                        out.println(p.behaviour() + "\t" + p.outcome().id() + "\t" + String.join(",", p.matchedCues())
-                                + "\t" + p.support() + "\t" + String.join(",", p.outcome().channels()));
-                    }
-                }
-                default -> {
-                    err.println(USAGE);
-                    return 2;
-                }
+        try (source) {
+            return answer(source, rest, out, err);
+        } catch (UsageException e) {
+            err.println("AffordanceQuery: " + e.getMessage());
+            err.print(HELP);
+            return USAGE;
+        } catch (IOException e) {
+            err.println("AffordanceQuery: " + e.getMessage());
+            return UNREADABLE;
+        }
+    }
+
+    private static final class UsageException extends Exception {
+        UsageException(String message) {
+            super(message);
+        }
+    }
+
+    /** Takes the source options off the front of {@code rest}. */
+    private static Source source(List<String> rest, Map<String, String> env)
+            throws UsageException, IOException, NotBoundException {
+        if (rest.size() < 2) {
+            throw new UsageException(rest.isEmpty() ? "no source and no question" : "no question");
+        }
+        String kind = rest.remove(0);
+        String where = rest.remove(0);
+        switch (kind) {
+            case "--store" -> {
+                return new DatabaseSource(AffordanceDatabase.openForReading(DatabaseLocation.sqlite(Path.of(where))));
             }
-        } catch (RemoteException e) {
-            err.println(args[1] + ": " + e.getMessage());
-            return 1;
-        }
-        return 0;
-    }
-
-    private interface Source {
-        Set<String> behaviours() throws RemoteException;
-
-        List<Affordance> affordances(String behaviour) throws RemoteException;
-
-        List<OutcomePrediction> predict(String behaviour, Set<String> cues) throws RemoteException;
-    }
-
-    private static final class StoreSource implements Source {
-        private final Map<String, BehaviourAffordances> entries;
-
-        StoreSource(Path dir) throws IOException {
-            this.entries = AffordanceStore.openReadOnly(dir).all();
-        }
-
-        @Override
-        public Set<String> behaviours() {
-            return entries.keySet();
-        }
-
-        @Override
-        public List<Affordance> affordances(String behaviour) {
-            return AffordanceQueries.affordances(entries, behaviour);
-        }
-
-        @Override
-        public List<OutcomePrediction> predict(String behaviour, Set<String> cues) {
-            return AffordanceQueries.predict(entries, behaviour, cues);
+            case "--jdbc" -> {
+                String user = env.get(DatabaseLocation.USER_VARIABLE);
+                Path passwordFile = null;
+                while (rest.size() >= 2 && (rest.get(0).equals("--user") || rest.get(0).equals("--password-file"))) {
+                    String opt = rest.remove(0);
+                    String value = rest.remove(0);
+                    if (opt.equals("--user")) {
+                        user = value;
+                    } else {
+                        passwordFile = Path.of(value);
+                    }
+                }
+                DatabaseLocation loc = DatabaseLocation.jdbc(where, user, DatabaseLocation.password(passwordFile, env));
+                return new DatabaseSource(AffordanceDatabase.openForReading(loc));
+            }
+            case "--config" -> {
+                AffordanceRepresentationRepository.Settings s;
+                try {
+                    s = AffordanceRepresentationRepository.Settings.of(ModuleConfigReader.read(Path.of(where)).parameters(), env);
+                } catch (ModuleConfigException e) {
+                    throw new IOException(e.getMessage(), e);
+                }
+                return new DatabaseSource(AffordanceDatabase.openForReading(s.database()));
+            }
+            case "--url" -> {
+                return new RemoteSource(RmiEndpoints.ModuleURL.parse(where)
+                        .lookup(AffordanceRepresentationRepositoryInterface.class));
+            }
+            default -> throw new UsageException("unknown source '" + kind + "'");
         }
     }
 
-    private static final class RemoteSource implements Source {
-        private final AffordanceRepresentationRepositoryInterface repo;
+    private static int answer(Source source, List<String> rest, PrintStream out, PrintStream err)
+            throws UsageException, IOException {
+        if (rest.isEmpty()) {
+            throw new UsageException("no question");
+        }
+        String question = rest.get(0);
+        List<String> args = rest.subList(1, rest.size());
+        switch (question) {
+            case "behaviours" -> {
+                none(args, question);
+                out.println("behaviour");
+                source.behaviours().forEach(out::println);
+                return OK;
+            }
+            case "list" -> {
+                String b = one(args, question);
+                if (!known(source, b, err)) {
+                    return NOT_FOUND;
+                }
+                Map<String, TrackRecord> records = new java.util.HashMap<>();
+                for (TrackRecord t : source.trackRecords(b)) {
+                    records.put(t.cueEventID() + "\0" + t.outcomeEventID(), t);
+                }
+                out.println("cue_event\tbehaviour\toutcome_event\tsupport\toutcome_channels\tcue_channels\tcharacterisers"
+                        + "\tuses\tfailures\tdoubtful");
+                for (Affordance a : source.affordances(b)) {
+                    String cue = a.cue() == null ? null : a.cue().id();
+                    TrackRecord t = records.get(cue + "\0" + a.outcome().id());
+                    out.println(dash(cue) + "\t" + a.behaviour() + "\t" + a.outcome().id() + "\t" + a.support() + "\t"
+                            + list(a.outcome().channels()) + "\t" + (a.cue() == null ? "-" : list(a.cue().channels()))
+                            + "\t" + list(a.outcome().characterisers()) + "\t" + (t == null ? 0 : t.uses()) + "\t"
+                            + (t == null ? 0 : t.failures()) + "\t" + (t != null && t.doubtful()));
+                }
+                return OK;
+            }
+            case "predict" -> {
+                String behaviour = null;
+                List<String> cueArgs = args;
+                if (args.size() >= 2 && args.get(0).equals("--behaviour")) {
+                    behaviour = args.get(1);
+                    cueArgs = args.subList(2, args.size());
+                }
+                if (cueArgs.isEmpty()) {
+                    throw new UsageException("predict: name at least one cue event");
+                }
+                if (behaviour != null && !known(source, behaviour, err)) {
+                    return NOT_FOUND;
+                }
+                Set<String> cues = new LinkedHashSet<>(cueArgs);
+                Set<String> unknown = new TreeSet<>();
+                for (String c : cues) {
+                    AffordanceEvent e = source.event(c);
+                    if (e == null || e.kind() != AffordanceEvent.Kind.CUE) {
+                        unknown.add(c);
+                    }
+                }
+                if (!unknown.isEmpty()) {
+                    err.println("AffordanceQuery: no cue event " + String.join(", ", unknown) + " in the repository");
+                    if (unknown.size() == cues.size()) {
+                        return NOT_FOUND;
+                    }
+                }
+                out.println("behaviour\toutcome_event\tmatched_cues\tsupport\toutcome_channels");
+                for (OutcomePrediction p : source.predict(behaviour, cues)) {
+                    out.println(p.behaviour() + "\t" + p.outcome().id() + "\t" + String.join(",", p.matchedCues())
+                            + "\t" + p.support() + "\t" + list(p.outcome().channels()));
+                }
+                return OK;
+            }
+            case "history" -> {
+                String b = one(args, question);
+                List<LearningRun> runs = source.history(b);
+                if (runs.isEmpty()) {
+                    err.println("AffordanceQuery: behaviour '" + b + "' was never stored in the repository");
+                    return NOT_FOUND;
+                }
+                out.println("run\tlearned_at\tstored_at\ttrajectory_sets\taffordances\tcurrent\treplaced_by\tdoubtful_dsgs\tsource");
+                for (LearningRun r : runs) {
+                    out.println(r.runID() + "\t" + java.time.Instant.ofEpochMilli(r.learnedAtMillis()) + "\t"
+                            + java.time.Instant.ofEpochMilli(r.storedAtMillis()) + "\t" + r.trajectorySets() + "\t"
+                            + r.affordances() + "\t" + r.current() + "\t" + (r.replacedBy() == 0 ? "-" : r.replacedBy())
+                            + "\t" + (r.doubtfulDsgs().isEmpty() ? "-" : r.doubtfulDsgs().stream().map(String::valueOf)
+                                    .collect(java.util.stream.Collectors.joining(","))) + "\t" + r.source());
+                }
+                return OK;
+            }
+            case "doubtful" -> {
+                none(args, question);
+                out.println("behaviour\tpartitioner\trun\tdsg\tuses\tfailures\tmarked_at");
+                for (DoubtfulDsg d : source.doubtful()) {
+                    out.println(d.behaviour() + "\t" + d.partitioner() + "\t" + d.runID() + "\t" + d.dsg() + "\t" + d.uses()
+                            + "\t" + d.failures() + "\t" + java.time.Instant.ofEpochMilli(d.markedAtMillis()));
+                }
+                return OK;
+            }
+            default -> throw new UsageException("unknown question '" + question + "'");
+        }
+    }
 
-        RemoteSource(RmiEndpoints.ModuleURL url) throws RemoteException, NotBoundException {
-            this.repo = url.lookup(AffordanceRepresentationRepositoryInterface.class);
+    private static boolean known(Source source, String behaviour, PrintStream err) throws IOException {
+        Set<String> all = source.behaviours();
+        if (all.contains(behaviour)) {
+            return true;
+        }
+        err.println("AffordanceQuery: no behaviour '" + behaviour + "' in the repository (it holds: "
+                + (all.isEmpty() ? "none" : String.join(", ", all)) + ")");
+        return false;
+    }
+
+    private static void none(List<String> args, String question) throws UsageException {
+        if (!args.isEmpty()) {
+            throw new UsageException(question + " takes no argument");
+        }
+    }
+
+    private static String one(List<String> args, String question) throws UsageException {
+        if (args.size() != 1) {
+            throw new UsageException(question + " takes one behaviour");
+        }
+        return args.get(0);
+    }
+
+    private static String dash(String s) {
+        return s == null ? "-" : s;
+    }
+
+    private static String list(java.util.Collection<String> c) {
+        return c.isEmpty() ? "-" : String.join(",", c);
+    }
+
+    /** Where the answers come from. */
+    private interface Source extends AutoCloseable {
+        Set<String> behaviours() throws IOException;
+
+        List<Affordance> affordances(String behaviour) throws IOException;
+
+        AffordanceEvent event(String id) throws IOException;
+
+        List<OutcomePrediction> predict(String behaviour, Set<String> cues) throws IOException;
+
+        List<TrackRecord> trackRecords(String behaviour) throws IOException;
+
+        List<LearningRun> history(String behaviour) throws IOException;
+
+        List<DoubtfulDsg> doubtful() throws IOException;
+
+        @Override
+        void close();
+    }
+
+    private record DatabaseSource(AffordanceDatabase db) implements Source {
+        @Override
+        public Set<String> behaviours() throws IOException {
+            return db.behaviours();
         }
 
+        @Override
+        public List<Affordance> affordances(String behaviour) throws IOException {
+            return db.affordances(behaviour);
+        }
+
+        @Override
+        public AffordanceEvent event(String id) throws IOException {
+            return db.event(id);
+        }
+
+        @Override
+        public List<OutcomePrediction> predict(String behaviour, Set<String> cues) throws IOException {
+            return db.predict(behaviour, cues);
+        }
+
+        @Override
+        public List<TrackRecord> trackRecords(String behaviour) throws IOException {
+            return db.trackRecords(behaviour);
+        }
+
+        @Override
+        public List<LearningRun> history(String behaviour) throws IOException {
+            return db.history(behaviour);
+        }
+
+        @Override
+        public List<DoubtfulDsg> doubtful() throws IOException {
+            return db.doubtful();
+        }
+
+        @Override
+        public void close() {
+            db.close();
+        }
+    }
+
+    private record RemoteSource(AffordanceRepresentationRepositoryInterface repo) implements Source {
         @Override
         public Set<String> behaviours() throws RemoteException {
             return repo.getBehaviours();
@@ -152,8 +353,33 @@ public final class AffordanceQuery {
         }
 
         @Override
+        public AffordanceEvent event(String id) throws RemoteException {
+            return repo.getEvent(id);
+        }
+
+        @Override
         public List<OutcomePrediction> predict(String behaviour, Set<String> cues) throws RemoteException {
             return repo.predictOutcomes(behaviour, cues);
+        }
+
+        @Override
+        public List<TrackRecord> trackRecords(String behaviour) throws RemoteException {
+            return repo.getTrackRecords(behaviour);
+        }
+
+        @Override
+        public List<LearningRun> history(String behaviour) throws RemoteException {
+            return repo.getHistory(behaviour);
+        }
+
+        @Override
+        public List<DoubtfulDsg> doubtful() throws RemoteException {
+            return repo.getDoubtfulDsgs();
+        }
+
+        @Override
+        public void close() {
+            // a stub holds nothing to release
         }
     }
 }
