@@ -15,8 +15,9 @@ import java.util.Set;
 import java.util.TreeSet;
 
 import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.EnumSource;
 
 import macs.ofai.learning.channelExtraction.ChannelExtractor;
 import macs.ofai.learning.data.ApplicationSpace;
@@ -26,7 +27,8 @@ import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleFile
 import macs.ofai.learning.modules.management.RmiEndpoints;
 import macs.ofai.learning.modules.repository.Affordance;
 import macs.ofai.learning.modules.repository.AffordanceEvent;
-import macs.ofai.learning.modules.repository.AffordanceStore;
+import macs.ofai.learning.modules.repository.AffordanceDatabase;
+import macs.ofai.learning.modules.repository.DatabaseLocation;
 import macs.ofai.learning.modules.repository.BehaviourAffordances;
 import macs.ofai.learning.modules.repository.OutcomePrediction;
 import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterface;
@@ -40,8 +42,10 @@ import macs.ofai.learning.partitioning.Partitioner;
  * counter-based control, the OUTCOME and CUE channel extractors and their control, the
  * characterisation pair, the repository and DataSupplyControl. A client adds the demo's
  * TrajectorySets over RMI; at the Threshold-th the pipeline runs by itself; the results are read
- * over RMI and in the repository (also by its command); stopping every process (ENTER, SIGTERM)
- * writes the module, and a restart reads it back equal.
+ * over RMI and in the repository (also by its command, and by sqlite3 or psql, clients we did not
+ * write); stopping every process (ENTER, SIGTERM) writes the module, and a restart reads it back
+ * equal. Run twice: with the repository on SQLite (the shipped config) and on a real PostgreSQL
+ * server started by the test (the config pointed at it, the password in a file).
  */
 class ArchitectureIT {
 
@@ -64,9 +68,15 @@ class ArchitectureIT {
         "EventCharacteriserControlModulePrototype.xml", "AffordanceRepresentationRepository.xml",
         "DataSupplyControl.xml"};
 
-    @Test
-    void learnsByItselfAndSurvivesARestart() throws Exception {
+    @ParameterizedTest
+    @EnumSource(TestDatabase.class)
+    void learnsByItselfAndSurvivesARestart(TestDatabase kind) throws Exception {
         Workspace.create(dir);
+        DatabaseLocation database = DatabaseLocation.sqlite(dir.resolve("var/affordanceRepository"));
+        if (kind == TestDatabase.POSTGRESQL) {
+            database = kind.location(dir, "architecture");
+            Workspace.repositoryOn(dir, database);
+        }
         procs = new ModuleProcesses(dir.resolve("logs"));
         ModuleProcesses.Launched registry = procs.startRegistry();
         ModuleProcesses.Launched asm = procs.startModule(Workspace.config(dir, "ApplicationSpacesModuleEmpty.xml"));
@@ -171,13 +181,26 @@ class ArchitectureIT {
         registry.terminate();
         registry.waitFor(Duration.ofSeconds(30));
 
-        // the repository's store, read by its command while no module runs
-        Path store = dir.resolve("var/affordanceRepository");
-        assertEquals(Set.of(DemoData.SPACE), AffordanceStore.openReadOnly(store).behaviours());
+        // the repository's database, read by its command (through the module's config) while no module runs
+        try (AffordanceDatabase read = AffordanceDatabase.openForReading(database)) {
+            assertEquals(Set.of(DemoData.SPACE), read.behaviours());
+        }
         ModuleProcesses.Launched list = procs.launch("affordances", macs.ofai.learning.modules.repository.AffordanceQuery
-                .class.getName(), "--store", store.toString(), "list", DemoData.SPACE);
+                .class.getName(), "--config", Workspace.config(dir, "AffordanceRepresentationRepository.xml").toString(),
+                "list", DemoData.SPACE);
         assertEquals(0, list.waitFor(Duration.ofSeconds(60)), list.output());
         assertEquals(2, list.output().lines().filter(l -> l.contains("/OUTCOME")).count(), list.output());
+        // and by a client we did not write, as a planner in another language would
+        List<String> triples = ForeignClients.query(database,
+                "SELECT coalesce(cue_event, '-'), behaviour, outcome_event, support FROM affordance_triples ORDER BY outcome_event");
+        assertEquals(List.of("-\tAction A\tAction A/GraphPartitioner/0/OUTCOME\t2",
+                "Action A/GraphPartitioner/1/CUE\tAction A\tAction A/GraphPartitioner/1/OUTCOME\t2"), triples,
+                "affordance_triples as " + kind + "'s own client reads them");
+        if (database.password() != null) {
+            for (ModuleProcesses.Launched l : procs.started()) {
+                assertFalse(l.output().contains(database.password()), l.name() + " printed the database password");
+            }
+        }
 
         // written to ModuleLocationWriter, and read back equal by a restart (which starts its own registry)
         Path written = dir.resolve("var/applicationSpacesModules/learned");

@@ -53,6 +53,21 @@ public final class Workspace {
         return dir;
     }
 
+    /**
+     * Points config/AffordanceRepresentationRepository.xml inside {@code dir} at database
+     * {@code l} (its other parameters kept); the password, if any, goes to a file in {@code dir}.
+     */
+    public static void repositoryOn(Path dir, macs.ofai.learning.modules.repository.DatabaseLocation l) throws IOException {
+        Path file = config(dir, "AffordanceRepresentationRepository.xml");
+        String xml = Files.readString(file);
+        String replaced = xml.replaceFirst("(?s)\\s*<Parameter name=\"RepositoryLocation\">[^<]*</Parameter>\n",
+                "\n" + java.util.regex.Matcher.quoteReplacement(TestDatabase.parameters(l, dir)));
+        if (replaced.equals(xml)) {
+            throw new IllegalStateException(file + " has no RepositoryLocation parameter to replace");
+        }
+        Files.writeString(file, replaced);
+    }
+
     /** config/&lt;name&gt; inside {@code dir}. */
     public static Path config(Path dir, String name) {
         return dir.resolve("config").resolve(name);
