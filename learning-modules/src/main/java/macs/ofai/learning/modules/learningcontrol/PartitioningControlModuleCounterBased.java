@@ -3,12 +3,18 @@ package macs.ofai.learning.modules.learningcontrol;
 import java.rmi.NotBoundException;
 import java.rmi.RemoteException;
 import java.util.HashSet;
+import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import java.util.TreeSet;
 import java.util.concurrent.ConcurrentHashMap;
 
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
 import macs.ofai.learning.modules.management.RmiEndpoints;
+import macs.ofai.learning.modules.repository.DoubtfulDsg;
+import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterface;
 import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.PartitioningControlModule;
@@ -28,24 +34,44 @@ import macs.ofai.tools.ParameterSchema;
  * present sets as included; one without starts from none, so its first {@code Threshold} sets
  * trigger the first partitioning. (The spec says "exceeds"; we partition when the count reaches
  * the Threshold, so that Threshold 4 partitions at the 4th new set.)
+ *
+ * <p>Feedback (spec 5.1.5): where {@code AffordanceRepresentationRepositoryInterface} names the
+ * repository, each check also asks it for the doubtful DSGs (predictions that failed beyond its
+ * configured rate). A space with a doubtful DSG of the partitioning module's Partitioner is
+ * re-partitioned at once, below the Threshold, when it holds a TrajectorySet newer than the
+ * doubtful learning and one not included in this module's last partitioning; the new learning
+ * then replaces the doubtful one in the repository. Without such a set it waits (logged once). A
+ * repository that cannot be reached is recorded ({@link #getLastError()}) and the counting goes on.
  */
 public final class PartitioningControlModuleCounterBased extends PollingControlModule implements PartitioningControlModule {
+
+    /** Parameter: the repository asked for doubtful DSGs. */
+    public static final String REPOSITORY = "AffordanceRepresentationRepositoryInterface";
 
     /** The accepted parameters. */
     public static final ParameterSchema PARAMETERS = baseSchema()
             .required("Threshold", ParameterSchema.Kind.POSITIVE_INT, "new TrajectorySets that trigger a partitioning")
-            .required("PartitioningModuleInterface", ParameterSchema.Kind.MODULE_URL, "the PartitioningModule to invoke");
+            .required("PartitioningModuleInterface", ParameterSchema.Kind.MODULE_URL, "the PartitioningModule to invoke")
+            .optional(REPOSITORY, ParameterSchema.Kind.MODULE_URL, "the Affordance Representation Repository whose"
+                    + " doubtful DSGs make their space re-partitioned at its next newer TrajectorySet (default: none,"
+                    + " no feedback)");
+
+    private static final Logger LOG = LoggerFactory.getLogger(PartitioningControlModuleCounterBased.class);
 
     private final int threshold;
     private final RmiEndpoints.ModuleURL partitioningURL;
     private final Map<String, Set<String>> included = new ConcurrentHashMap<>();
     private final Map<String, Long> partitionings = new ConcurrentHashMap<>();
+    private final RmiEndpoints.ModuleURL repositoryURL;
+    private final Map<String, Long> relearnings = new ConcurrentHashMap<>();
+    private final Set<String> waitingNoted = ConcurrentHashMap.newKeySet();
 
     /** @throws macs.ofai.tools.ParameterException naming the parameter at fault */
     public PartitioningControlModuleCounterBased(ParameterProvider p) {
         super(p, PARAMETERS, "PartitioningControlModule");
         this.threshold = p.getInt("Threshold");
         this.partitioningURL = url(p, "PartitioningModuleInterface");
+        this.repositoryURL = p.has(REPOSITORY) ? url(p, REPOSITORY) : null;
         startChecking();
     }
 
@@ -58,6 +84,7 @@ public final class PartitioningControlModuleCounterBased extends PollingControlM
         ApplicationSpacesModuleInterface asm = appModule();
         PartitioningModuleInterface pm = lookup(partitioningURL, PartitioningModuleInterface.class);
         String partitionerName = pm.getID();
+        Map<String, DoubtfulDsg> doubtful = doubtful(partitionerName);
         Set<String> acted = new TreeSet<>();
         for (String spaceID : asm.getApplicationSpaceIDs()) {
             ApplicationSpaceStatus status = asm.getStatus(spaceID);
@@ -68,13 +95,17 @@ public final class PartitioningControlModuleCounterBased extends PollingControlM
                     status.partitioners().containsKey(partitionerName) ? new HashSet<>(status.trajectorySetIDs())
                             : new HashSet<>());
             long fresh = status.trajectorySetIDs().stream().filter(id -> !before.contains(id)).count();
-            if (fresh < threshold) {
+            boolean relearn = fresh > 0 && relearn(doubtful.get(spaceID), status.trajectorySetIDs());
+            if (fresh < threshold && !relearn) {
                 continue;
             }
             try {
                 pm.partition(asm, spaceID);
                 included.put(spaceID, new HashSet<>(status.trajectorySetIDs()));
                 partitionings.merge(spaceID, 1L, Long::sum);
+                if (relearn && fresh < threshold) {
+                    relearnings.merge(spaceID, 1L, Long::sum);
+                }
                 invoked();
                 acted.add(spaceID);
             } catch (RemoteException | RuntimeException e) {
@@ -82,6 +113,53 @@ public final class PartitioningControlModuleCounterBased extends PollingControlM
             }
         }
         return acted;
+    }
+
+    /**
+     * The latest doubtful DSG of {@code partitionerName} per space, from the repository; empty
+     * without one or where it cannot be reached (recorded as the last error).
+     */
+    private Map<String, DoubtfulDsg> doubtful(String partitionerName) {
+        Map<String, DoubtfulDsg> out = new java.util.TreeMap<>();
+        if (repositoryURL == null) {
+            return out;
+        }
+        List<DoubtfulDsg> all;
+        try {
+            all = lookup(repositoryURL, AffordanceRepresentationRepositoryInterface.class).getDoubtfulDsgs();
+        } catch (RemoteException | NotBoundException | RuntimeException e) {
+            failed("asking the repository for doubtful DSGs", e);
+            return out;
+        }
+        for (DoubtfulDsg d : all) {
+            if (d.partitioner().equals(partitionerName)) {
+                out.merge(d.behaviour(), d, (a, b) -> a.runID() >= b.runID() ? a : b);
+            }
+        }
+        return out;
+    }
+
+    /** Whether doubtful DSG {@code d} (null: none) is to be re-learned now: the space holds a newer set. */
+    private boolean relearn(DoubtfulDsg d, Set<String> spaceSets) {
+        if (d == null) {
+            return false;
+        }
+        long newer = spaceSets.stream().filter(id -> !d.trajectorySetIDs().contains(id)).count();
+        if (newer == 0) {
+            if (waitingNoted.add(d.behaviour() + "#" + d.runID() + "#" + d.dsg())) {
+                LOG.info("{}: DSG {} of '{}' (run {}) is doubtful; waiting for a TrajectorySet newer than that learning",
+                        getID(), d.dsg(), d.behaviour(), d.runID());
+            }
+            return false;
+        }
+        LOG.warn("{}: re-partitioning '{}': DSG {} of run {} is doubtful ({} of {} predictions failed), {} TrajectorySets"
+                + " are newer than that learning", getID(), d.behaviour(), d.dsg(), d.runID(), d.failures(), d.uses(), newer);
+        return true;
+    }
+
+    /** How many partitionings of the space were re-learnings for a doubtful DSG (below the Threshold). */
+    public long getNumberOfRelearnings(String applicationSpaceID) {
+        return relearnings.getOrDefault(applicationSpaceID, 0L);
     }
 
     @Override
