@@ -1,6 +1,7 @@
 <?xml version="1.0"?>
 <!DOCTYPE LAModule SYSTEM "../dtd/moduleConfig.dtd">
-<!-- Spec 3.3.3: partitions a space of the ApplicationSpacesModule when 4 new TrajectorySets arrived, checking every second (the spec's example: 10). -->
+<!-- Spec 3.3.3: partitions a space of the ApplicationSpacesModule when 4 new TrajectorySets arrived, checking every second (the spec's example: 10).
+     Spec 5.1.5: a space whose DSG the repository marked doubtful is re-partitioned at its next newer TrajectorySet. -->
 <LAModule>
   <Type>macs.ofai.learning.modules.learningcontrol.PartitioningControlModuleCounterBased</Type>
   <RegistryHost>127.0.0.1</RegistryHost>
@@ -10,5 +11,6 @@
     <Parameter name="UpdateInterval">1</Parameter>
     <Parameter name="ApplicationSpacesModuleInterface">//127.0.0.1/ApplicationSpacesModule</Parameter>
     <Parameter name="PartitioningModuleInterface">//127.0.0.1/GraphPartitioner</Parameter>
+    <Parameter name="AffordanceRepresentationRepositoryInterface">//127.0.0.1/AffordanceRepresentationRepository</Parameter>
   </Parameters>
 </LAModule>
