@@ -1,0 +1,134 @@
+package macs.ofai.learning.modules.repository;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.EnumSource;
+
+import macs.ofai.learning.modules.it.PostgresServer;
+import macs.ofai.learning.modules.it.TestDatabase;
+
+/** The query command on both databases: every question, its header lines, and its exit statuses. */
+class AffordanceQueryTest {
+
+    @TempDir
+    Path dir;
+
+    private record Ran(int status, String out, String err) {
+        List<String> lines() {
+            return out.lines().toList();
+        }
+    }
+
+    private static Ran run(Map<String, String> env, List<String> source, String... question) {
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        List<String> args = new ArrayList<>(source);
+        args.addAll(List.of(question));
+        int status = AffordanceQuery.run(args.toArray(String[]::new), new PrintStream(out, true, StandardCharsets.UTF_8),
+                new PrintStream(err, true, StandardCharsets.UTF_8), env);
+        return new Ran(status, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+    }
+
+    @Test
+    void helpExitsZeroWithAHeaderAndWrongUsageTwo() {
+        Ran help = run(Map.of(), List.of("--help"));
+        assertEquals(0, help.status());
+        assertTrue(help.out().startsWith("AffordanceQuery: the questions a planner asks"), help.out());
+        assertTrue(help.out().contains("usage: AffordanceQuery <source> <question>"));
+        assertEquals(2, run(Map.of(), List.of()).status());
+        Ran unknown = run(Map.of(), List.of("--store", dir.toString()), "nonsense");
+        assertEquals(1, unknown.status(), "no database there: " + unknown.err());
+        assertTrue(unknown.err().contains("no affordance repository database"), unknown.err());
+        assertEquals(2, run(Map.of(), List.of("--teleport", "x"), "behaviours").status());
+    }
+
+    @ParameterizedTest
+    @EnumSource(TestDatabase.class)
+    void answersEveryQuestionOnTheDatabase(TestDatabase kind) throws Exception {
+        DatabaseLocation l = kind.location(dir, "query");
+        try (AffordanceDatabase db = AffordanceDatabase.open(l, new FeedbackPolicy(0.5, 2))) {
+            db.put(AffordanceDatabaseTest.entry("lift", 2));
+            db.put(AffordanceDatabaseTest.entry("push", 1));
+            db.put(AffordanceDatabaseTest.entry("lift", 3));
+            db.report(new UsageReport("lift", "lift/P/2/CUE", "lift/P/2/OUTCOME", "lift/P/0/OUTCOME", "planner", 1));
+            db.report(new UsageReport("lift", "lift/P/2/CUE", "lift/P/2/OUTCOME", "lift/P/1/OUTCOME", "planner", 2));
+        }
+        List<String> source;
+        Map<String, String> env = Map.of();
+        if (kind == TestDatabase.SQLITE) {
+            source = List.of("--store", l.sqliteFile().getParent().toString());
+        } else {
+            source = List.of("--jdbc", l.jdbcURL(), "--user", l.user(), "--password-file",
+                    PostgresServer.shared().passwordFile(dir).toString());
+        }
+        Ran behaviours = run(env, source, "behaviours");
+        assertEquals(List.of("behaviour", "lift", "push"), behaviours.lines(), behaviours.err());
+
+        Ran list = run(env, source, "list", "lift");
+        assertEquals(0, list.status(), list.err());
+        assertEquals(List.of(
+                "cue_event\tbehaviour\toutcome_event\tsupport\toutcome_channels\tcue_channels\tcharacterisers\tuses\tfailures\tdoubtful",
+                "lift/P/2/CUE\tlift\tlift/P/2/OUTCOME\t5\tout 2,shared\tcue 2\t-\t2\t2\ttrue",
+                "lift/P/1/CUE\tlift\tlift/P/1/OUTCOME\t4\tout 1,shared\tcue 1\t-\t0\t0\tfalse",
+                "lift/P/0/CUE\tlift\tlift/P/0/OUTCOME\t3\tout 0,shared\tcue 0\t-\t0\t0\tfalse"), list.lines());
+
+        Ran nowhere = run(env, source, "list", "fly");
+        assertEquals(3, nowhere.status());
+        assertTrue(nowhere.err().contains("no behaviour 'fly' in the repository (it holds: lift, push)"), nowhere.err());
+        assertEquals(3, run(env, source, "history", "fly").status());
+        assertEquals(3, run(env, source, "predict", "--behaviour", "fly", "lift/P/0/CUE").status());
+
+        Ran predict = run(env, source, "predict", "lift/P/0/CUE", "push/P/0/CUE", "no/such/CUE");
+        assertEquals(0, predict.status(), predict.err());
+        assertTrue(predict.err().contains("no cue event no/such/CUE"), predict.err());
+        assertEquals(List.of("behaviour\toutcome_event\tmatched_cues\tsupport\toutcome_channels",
+                "lift\tlift/P/0/OUTCOME\tlift/P/0/CUE\t3\tout 0,shared",
+                "push\tpush/P/0/OUTCOME\tpush/P/0/CUE\t3\tout 0,shared"), predict.lines());
+        assertEquals(3, run(env, source, "predict", "no/such/CUE").status());
+
+        Ran history = run(env, source, "history", "lift");
+        assertEquals(0, history.status(), history.err());
+        assertEquals(3, history.lines().size(), history.out());
+        assertTrue(history.lines().get(0).startsWith("run\tlearned_at"), history.out());
+        assertTrue(history.lines().get(1).contains("\tfalse\t"), "the first run is replaced: " + history.out());
+        assertTrue(history.lines().get(2).contains("\ttrue\t-\t2\tpush"), "current, DSG 2 doubtful: " + history.out());
+
+        Ran doubtful = run(env, source, "doubtful");
+        assertEquals(2, doubtful.lines().size(), doubtful.out());
+        assertTrue(doubtful.lines().get(1).startsWith("lift\tP\t"), doubtful.out());
+        assertTrue(doubtful.lines().get(1).contains("\t2\t2\t2\t"), "DSG 2, 2 uses, 2 failures: " + doubtful.out());
+    }
+
+    @ParameterizedTest
+    @EnumSource(TestDatabase.class)
+    void readsTheDatabaseTheModulesConfigNames(TestDatabase kind) throws Exception {
+        DatabaseLocation l = kind.location(dir, "config");
+        try (AffordanceDatabase db = AffordanceDatabase.open(l, FeedbackPolicy.DEFAULT)) {
+            db.put(AffordanceDatabaseTest.entry("wave", 1));
+        }
+        Path config = dir.resolve("config/AffordanceRepresentationRepository.xml");
+        Files.createDirectories(config.getParent());
+        Files.writeString(config, "<?xml version=\"1.0\"?>\n<!DOCTYPE LAModule SYSTEM \"../dtd/moduleConfig.dtd\">\n"
+                + "<LAModule>\n  <Type>macs.ofai.learning.modules.repository.AffordanceRepresentationRepository</Type>\n"
+                + "  <RegistryHost>127.0.0.1</RegistryHost>\n  <ID>AffordanceRepresentationRepository</ID>\n"
+                + "  <Parameters>\n" + macs.ofai.learning.modules.it.TestDatabase.parameters(l, dir) + "  </Parameters>\n"
+                + "</LAModule>\n");
+        Ran r = run(Map.of(), List.of("--config", config.toString()), "list", "wave");
+        assertEquals(0, r.status(), r.err());
+        assertEquals(2, r.lines().size(), r.out());
+        assertTrue(r.lines().get(1).startsWith("wave/P/0/CUE\twave\twave/P/0/OUTCOME\t3"), r.out());
+    }
+}
