@@ -93,6 +93,7 @@ public final class ModuleProcesses implements AutoCloseable {
         cmd.add("-Xmx256m");
         cmd.add("-XX:TieredStopAtLevel=1");
         cmd.add("-XX:+UseSerialGC");
+        cmd.add("--enable-native-access=ALL-UNNAMED"); // sqlite-jdbc loads its native library
         cmd.add(mainClass);
         cmd.addAll(List.of(args));
         return cmd;
