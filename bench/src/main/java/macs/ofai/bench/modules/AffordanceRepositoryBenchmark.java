@@ -62,7 +62,7 @@ import macs.ofai.learning.partitioning.DependencyNode;
  * </pre>
  */
 @State(Scope.Benchmark)
-@Fork(value = 1, jvmArgsAppend = "--enable-native-access=ALL-UNNAMED")
+@Fork(value = 1, jvmArgsAppend = {"--enable-native-access=ALL-UNNAMED", "-Dorg.slf4j.simpleLogger.log.macs.ofai=warn"})
 @Warmup(iterations = 2, time = 3)
 @Measurement(iterations = 3, time = 5)
 public class AffordanceRepositoryBenchmark {

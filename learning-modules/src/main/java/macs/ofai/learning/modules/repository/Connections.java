@@ -239,6 +239,8 @@ final class Connections implements AutoCloseable {
                 Properties p = location.properties();
                 p.setProperty("ApplicationName", "macs-affordance-repository");
                 p.setProperty("connectTimeout", "20");
+                // a batch of inserts as one multi-row statement: one round trip per batch
+                p.setProperty("reWriteBatchedInserts", "true");
                 c = DriverManager.getConnection(location.jdbcURL(), p);
                 if (!forWriting) {
                     c.setReadOnly(true);

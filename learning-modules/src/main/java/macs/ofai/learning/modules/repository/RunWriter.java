@@ -187,19 +187,35 @@ final class RunWriter {
     private static Map<String, Long> insertEvents(Connection c, long run, BehaviourAffordances a,
             Map<String, Long> characteriserKeys) throws SQLException {
         Map<String, Long> keys = new HashMap<>();
+        if (a.events().isEmpty()) {
+            return keys;
+        }
+        // one statement for all events: one round trip to a server instead of one per event
+        String values = String.join(", ", java.util.Collections.nCopies(a.events().size(), "(?, ?, ?, ?, ?)"));
         try (PreparedStatement ins = c.prepareStatement("INSERT INTO event (run_id, event_id, kind, partition_no, support)"
-                + " VALUES (?, ?, ?, ?, ?) RETURNING event_pk");
-             PreparedStatement channel = c.prepareStatement("INSERT INTO event_channel (event_pk, channel) VALUES (?, ?)");
+                + " VALUES " + values + " RETURNING event_pk, event_id")) {
+            int i = 1;
+            for (AffordanceEvent e : a.events()) {
+                ins.setLong(i++, run);
+                ins.setString(i++, e.id());
+                ins.setString(i++, e.kind().name());
+                ins.setInt(i++, e.partition());
+                ins.setInt(i++, e.support());
+            }
+            try (ResultSet rs = ins.executeQuery()) {
+                while (rs.next()) {
+                    keys.put(rs.getString(2), rs.getLong(1));
+                }
+            }
+        }
+        if (keys.size() != a.events().size()) {
+            throw new SQLException("inserting " + a.events().size() + " events returned " + keys.size() + " keys");
+        }
+        try (PreparedStatement channel = c.prepareStatement("INSERT INTO event_channel (event_pk, channel) VALUES (?, ?)");
              PreparedStatement link = c.prepareStatement(
                      "INSERT INTO event_characteriser (event_pk, characteriser_pk) VALUES (?, ?)")) {
             for (AffordanceEvent e : a.events()) {
-                ins.setLong(1, run);
-                ins.setString(2, e.id());
-                ins.setString(3, e.kind().name());
-                ins.setInt(4, e.partition());
-                ins.setInt(5, e.support());
-                long key = returnedKey(ins);
-                keys.put(e.id(), key);
+                long key = keys.get(e.id());
                 for (String ch : e.channels()) {
                     channel.setLong(1, key);
                     channel.setString(2, ch);

@@ -31,6 +31,8 @@ import macs.ofai.learning.modules.repository.AffordanceDatabase;
 import macs.ofai.learning.modules.repository.DatabaseLocation;
 import macs.ofai.learning.modules.repository.BehaviourAffordances;
 import macs.ofai.learning.modules.repository.OutcomePrediction;
+import macs.ofai.learning.modules.repository.RepositoryStatus;
+import macs.ofai.learning.modules.repository.SchemaMigrations;
 import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterface;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.PartitioningControlModule;
@@ -160,6 +162,12 @@ class ArchitectureIT {
                 assertEquals(a.outcome().id(), predicted.get(0).outcome().id());
             }
         }
+        RepositoryStatus repoStatus = repo.getRepositoryStatus();
+        assertEquals(database.description(), repoStatus.database());
+        assertEquals(1, repoStatus.behaviours());
+        assertEquals(2, repoStatus.affordances());
+        assertEquals(List.of(), repoStatus.doubtful());
+        assertEquals(SchemaMigrations.latest(database.dialect()), repoStatus.schemaVersion());
         ApplicationSpace before = module.getApplicationSpace(DemoData.SPACE);
 
         // stop every process: some by ENTER, the others by SIGTERM

@@ -186,26 +186,38 @@ JOIN event outc ON outc.event_pk = rel.outcome_event_pk
 LEFT JOIN event cue ON cue.event_pk = rel.cue_event_pk;
 
 -- Every relation of every run, with its events, track record and whether it is current.
+-- (Written over the tables, not over event_summary, so that a condition on behaviour or run_id
+-- reaches the indexes.)
 CREATE VIEW affordance_history AS
 SELECT run.behaviour, cue.event_id AS cue_event, outc.event_id AS outcome_event, rel.support,
-       outc.partition_no AS dsg, cue.channels AS cue_channels, outc.channels AS outcome_channels,
-       cue.characterisers AS cue_characterisers, outc.characterisers AS outcome_characterisers,
-       tr.uses, tr.failures,
+       outc.partition_no AS dsg,
+       (SELECT group_concat(channel, ',') FROM
+           (SELECT c.channel FROM event_channel c WHERE c.event_pk = cue.event_pk ORDER BY c.channel)) AS cue_channels,
+       (SELECT group_concat(channel, ',') FROM
+           (SELECT c.channel FROM event_channel c WHERE c.event_pk = outc.event_pk ORDER BY c.channel)) AS outcome_channels,
+       (SELECT group_concat(name, ',') FROM
+           (SELECT k.name FROM event_characteriser ek JOIN characteriser k ON k.characteriser_pk = ek.characteriser_pk
+            WHERE ek.event_pk = cue.event_pk ORDER BY k.name)) AS cue_characterisers,
+       (SELECT group_concat(name, ',') FROM
+           (SELECT k.name FROM event_characteriser ek JOIN characteriser k ON k.characteriser_pk = ek.characteriser_pk
+            WHERE ek.event_pk = outc.event_pk ORDER BY k.name)) AS outcome_characterisers,
+       (SELECT count(*) FROM usage_report u WHERE u.relation_pk = rel.relation_pk) AS uses,
+       (SELECT count(*) FROM usage_report u WHERE u.relation_pk = rel.relation_pk AND NOT u.outcome_as_predicted) AS failures,
        EXISTS (SELECT 1 FROM doubtful_dsg d WHERE d.run_id = run.run_id AND d.partition_no = outc.partition_no) AS doubtful,
        EXISTS (SELECT 1 FROM behaviour b WHERE b.current_run = run.run_id) AS is_current,
        run.run_id, run.partitioner, run.learned_at, run.stored_at, run.replaced_by, run.removed_at, rel.relation_pk
 FROM relation rel
 JOIN learning_run run ON run.run_id = rel.run_id
-JOIN event_summary outc ON outc.event_pk = rel.outcome_event_pk
-LEFT JOIN event_summary cue ON cue.event_pk = rel.cue_event_pk
-JOIN affordance_track_record tr ON tr.relation_pk = rel.relation_pk;
+JOIN event outc ON outc.event_pk = rel.outcome_event_pk
+LEFT JOIN event cue ON cue.event_pk = rel.cue_event_pk;
 
--- The affordance triples (cue event, behaviour, outcome event) the repository answers with now.
+-- The affordance triples (cue event, behaviour, outcome event) the repository answers with now:
+-- the relations of each behaviour's current run.
 CREATE VIEW affordance_triples AS
-SELECT behaviour, cue_event, outcome_event, support, dsg, cue_channels, outcome_channels,
-       cue_characterisers, outcome_characterisers, uses, failures, doubtful, run_id, partitioner, learned_at,
-       relation_pk
-FROM affordance_history WHERE is_current;
+SELECT h.behaviour, h.cue_event, h.outcome_event, h.support, h.dsg, h.cue_channels, h.outcome_channels,
+       h.cue_characterisers, h.outcome_characterisers, h.uses, h.failures, h.doubtful, h.run_id, h.partitioner,
+       h.learned_at, h.relation_pk
+FROM behaviour b JOIN affordance_history h ON h.run_id = b.current_run;
 
 -- The current cue and outcome events.
 CREATE VIEW cue_events AS
@@ -236,7 +248,7 @@ SELECT r.run_id, r.behaviour AS application_space, r.application_spaces_module, 
             WHERE m.run_id = r.run_id AND m.partition_no = p.partition_no ORDER BY m.trajectory_set_id)) AS members,
        EXISTS (SELECT 1 FROM behaviour b WHERE b.current_run = r.run_id) AS is_current
 FROM learning_run r
-JOIN (SELECT DISTINCT run_id, partition_no FROM event) p ON p.run_id = r.run_id;
+JOIN event p ON p.run_id = r.run_id AND p.kind = 'OUTCOME';
 
 -- The DSGs marked doubtful, with the run that replaced theirs (NULL while still current).
 CREATE VIEW doubtful_dsgs AS
