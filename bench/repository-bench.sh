@@ -3,6 +3,7 @@
 # server started here (Debian's postgresql binaries; as root the server runs as nobody), which is
 # stopped and removed at the end. Build first: ./mvnw -B -pl bench -am package -DskipTests
 #   bench/repository-bench.sh [JMH options, default: -f 1 -wi 2 -i 3]
+# (-jvmArgsAppend on the command line replaces the benchmark's own @Fork arguments: repeated here.)
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 JAVA_HOME="$("$here/bin/jdk")"
@@ -29,4 +30,5 @@ port="$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); p
 opts=("$@")
 [ ${#opts[@]} -gt 0 ] || opts=(-f 1 -wi 2 -i 3)
 "$JAVA_HOME/bin/java" -jar "$jar" AffordanceRepositoryBenchmark -p db=sqlite,postgresql \
-  -jvmArgsAppend "-Dmacs.bench.jdbc=jdbc:postgresql://127.0.0.1:$port/postgres" "${opts[@]}"
+  -jvmArgsAppend "--enable-native-access=ALL-UNNAMED -Dorg.slf4j.simpleLogger.log.macs.ofai=warn -Dmacs.bench.jdbc=jdbc:postgresql://127.0.0.1:$port/postgres" \
+  "${opts[@]}"
