@@ -4,7 +4,6 @@ import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Path;
 import java.rmi.NotBoundException;
-import java.rmi.RemoteException;
 import java.util.ArrayList;
 import java.util.LinkedHashSet;
 import java.util.List;
@@ -115,7 +114,7 @@ public final class AffordanceQuery {
         String where = rest.remove(0);
         switch (kind) {
             case "--store" -> {
-                return new DatabaseSource(AffordanceDatabase.openForReading(DatabaseLocation.sqlite(Path.of(where))));
+                return Source.of(AffordanceDatabase.openForReading(DatabaseLocation.sqlite(Path.of(where))));
             }
             case "--jdbc" -> {
                 String user = env.get(DatabaseLocation.USER_VARIABLE);
@@ -130,7 +129,7 @@ public final class AffordanceQuery {
                     }
                 }
                 DatabaseLocation loc = DatabaseLocation.jdbc(where, user, DatabaseLocation.password(passwordFile, env));
-                return new DatabaseSource(AffordanceDatabase.openForReading(loc));
+                return Source.of(AffordanceDatabase.openForReading(loc));
             }
             case "--config" -> {
                 AffordanceRepresentationRepository.Settings s;
@@ -139,18 +138,19 @@ public final class AffordanceQuery {
                 } catch (ModuleConfigException e) {
                     throw new IOException(e.getMessage(), e);
                 }
-                return new DatabaseSource(AffordanceDatabase.openForReading(s.database()));
+                return Source.of(AffordanceDatabase.openForReading(s.database()));
             }
             case "--url" -> {
-                return new RemoteSource(RmiEndpoints.ModuleURL.parse(where)
-                        .lookup(AffordanceRepresentationRepositoryInterface.class));
+                return new Source(RmiEndpoints.ModuleURL.parse(where)
+                        .lookup(AffordanceRepresentationRepositoryInterface.class), null);
             }
             default -> throw new UsageException("unknown source '" + kind + "'");
         }
     }
 
-    private static int answer(Source source, List<String> rest, PrintStream out, PrintStream err)
+    private static int answer(Source s, List<String> rest, PrintStream out, PrintStream err)
             throws UsageException, IOException {
+        AffordanceRepresentationRepositoryInterface source = s.repo();
         if (rest.isEmpty()) {
             throw new UsageException("no question");
         }
@@ -160,7 +160,7 @@ public final class AffordanceQuery {
             case "behaviours" -> {
                 none(args, question);
                 out.println("behaviour");
-                source.behaviours().forEach(out::println);
+                source.getBehaviours().forEach(out::println);
                 return OK;
             }
             case "list" -> {
@@ -169,12 +169,12 @@ public final class AffordanceQuery {
                     return NOT_FOUND;
                 }
                 Map<String, TrackRecord> records = new java.util.HashMap<>();
-                for (TrackRecord t : source.trackRecords(b)) {
+                for (TrackRecord t : source.getTrackRecords(b)) {
                     records.put(t.cueEventID() + "\0" + t.outcomeEventID(), t);
                 }
                 out.println("cue_event\tbehaviour\toutcome_event\tsupport\toutcome_channels\tcue_channels\tcharacterisers"
                         + "\tuses\tfailures\tdoubtful");
-                for (Affordance a : source.affordances(b)) {
+                for (Affordance a : source.getAffordances(b)) {
                     String cue = a.cue() == null ? null : a.cue().id();
                     TrackRecord t = records.get(cue + "\0" + a.outcome().id());
                     out.println(dash(cue) + "\t" + a.behaviour() + "\t" + a.outcome().id() + "\t" + a.support() + "\t"
@@ -200,7 +200,7 @@ public final class AffordanceQuery {
                 Set<String> cues = new LinkedHashSet<>(cueArgs);
                 Set<String> unknown = new TreeSet<>();
                 for (String c : cues) {
-                    AffordanceEvent e = source.event(c);
+                    AffordanceEvent e = source.getEvent(c);
                     if (e == null || e.kind() != AffordanceEvent.Kind.CUE) {
                         unknown.add(c);
                     }
@@ -212,7 +212,7 @@ public final class AffordanceQuery {
                     }
                 }
                 out.println("behaviour\toutcome_event\tmatched_cues\tsupport\toutcome_channels");
-                for (OutcomePrediction p : source.predict(behaviour, cues)) {
+                for (OutcomePrediction p : source.predictOutcomes(behaviour, cues)) {
                     out.println(p.behaviour() + "\t" + p.outcome().id() + "\t" + String.join(",", p.matchedCues())
                             + "\t" + p.support() + "\t" + list(p.outcome().channels()));
                 }
@@ -220,7 +220,7 @@ public final class AffordanceQuery {
             }
             case "history" -> {
                 String b = one(args, question);
-                List<LearningRun> runs = source.history(b);
+                List<LearningRun> runs = source.getHistory(b);
                 if (runs.isEmpty()) {
                     err.println("AffordanceQuery: behaviour '" + b + "' was never stored in the repository");
                     return NOT_FOUND;
@@ -238,7 +238,7 @@ public final class AffordanceQuery {
             case "doubtful" -> {
                 none(args, question);
                 out.println("behaviour\tpartitioner\trun\tdsg\tuses\tfailures\tmarked_at");
-                for (DoubtfulDsg d : source.doubtful()) {
+                for (DoubtfulDsg d : source.getDoubtfulDsgs()) {
                     out.println(d.behaviour() + "\t" + d.partitioner() + "\t" + d.runID() + "\t" + d.dsg() + "\t" + d.uses()
                             + "\t" + d.failures() + "\t" + java.time.Instant.ofEpochMilli(d.markedAtMillis()));
                 }
@@ -248,8 +248,9 @@ public final class AffordanceQuery {
         }
     }
 
-    private static boolean known(Source source, String behaviour, PrintStream err) throws IOException {
-        Set<String> all = source.behaviours();
+    private static boolean known(AffordanceRepresentationRepositoryInterface source, String behaviour, PrintStream err)
+            throws IOException {
+        Set<String> all = source.getBehaviours();
         if (all.contains(behaviour)) {
             return true;
         }
@@ -279,107 +280,23 @@ public final class AffordanceQuery {
         return c.isEmpty() ? "-" : String.join(",", c);
     }
 
-    /** Where the answers come from. */
-    private interface Source extends AutoCloseable {
-        Set<String> behaviours() throws IOException;
+    /**
+     * Where the answers come from: the running module, or the module's interface over a database
+     * opened here for reading (closed at the end).
+     */
+    private record Source(AffordanceRepresentationRepositoryInterface repo, AffordanceRepresentationRepository local)
+            implements AutoCloseable {
 
-        List<Affordance> affordances(String behaviour) throws IOException;
-
-        AffordanceEvent event(String id) throws IOException;
-
-        List<OutcomePrediction> predict(String behaviour, Set<String> cues) throws IOException;
-
-        List<TrackRecord> trackRecords(String behaviour) throws IOException;
-
-        List<LearningRun> history(String behaviour) throws IOException;
-
-        List<DoubtfulDsg> doubtful() throws IOException;
-
-        @Override
-        void close();
-    }
-
-    private record DatabaseSource(AffordanceDatabase db) implements Source {
-        @Override
-        public Set<String> behaviours() throws IOException {
-            return db.behaviours();
-        }
-
-        @Override
-        public List<Affordance> affordances(String behaviour) throws IOException {
-            return db.affordances(behaviour);
-        }
-
-        @Override
-        public AffordanceEvent event(String id) throws IOException {
-            return db.event(id);
-        }
-
-        @Override
-        public List<OutcomePrediction> predict(String behaviour, Set<String> cues) throws IOException {
-            return db.predict(behaviour, cues);
-        }
-
-        @Override
-        public List<TrackRecord> trackRecords(String behaviour) throws IOException {
-            return db.trackRecords(behaviour);
-        }
-
-        @Override
-        public List<LearningRun> history(String behaviour) throws IOException {
-            return db.history(behaviour);
-        }
-
-        @Override
-        public List<DoubtfulDsg> doubtful() throws IOException {
-            return db.doubtful();
+        static Source of(AffordanceDatabase db) {
+            AffordanceRepresentationRepository r = new AffordanceRepresentationRepository("AffordanceQuery", db);
+            return new Source(r, r);
         }
 
         @Override
         public void close() {
-            db.close();
-        }
-    }
-
-    private record RemoteSource(AffordanceRepresentationRepositoryInterface repo) implements Source {
-        @Override
-        public Set<String> behaviours() throws RemoteException {
-            return repo.getBehaviours();
-        }
-
-        @Override
-        public List<Affordance> affordances(String behaviour) throws RemoteException {
-            return repo.getAffordances(behaviour);
-        }
-
-        @Override
-        public AffordanceEvent event(String id) throws RemoteException {
-            return repo.getEvent(id);
-        }
-
-        @Override
-        public List<OutcomePrediction> predict(String behaviour, Set<String> cues) throws RemoteException {
-            return repo.predictOutcomes(behaviour, cues);
-        }
-
-        @Override
-        public List<TrackRecord> trackRecords(String behaviour) throws RemoteException {
-            return repo.getTrackRecords(behaviour);
-        }
-
-        @Override
-        public List<LearningRun> history(String behaviour) throws RemoteException {
-            return repo.getHistory(behaviour);
-        }
-
-        @Override
-        public List<DoubtfulDsg> doubtful() throws RemoteException {
-            return repo.getDoubtfulDsgs();
-        }
-
-        @Override
-        public void close() {
-            // a stub holds nothing to release
+            if (local != null) {
+                local.close();
+            }
         }
     }
 }

@@ -146,6 +146,15 @@ public class AffordanceRepresentationRepository implements AffordanceRepresentat
         }
     }
 
+    /**
+     * The module over an open database (for the query command, which reads a database directly
+     * through the module's interface); closing the module closes it.
+     */
+    AffordanceRepresentationRepository(String id, AffordanceDatabase db) {
+        this.id = id;
+        this.db = db;
+    }
+
     /** The database behind the module. */
     public AffordanceDatabase database() {
         return db;

@@ -96,11 +96,7 @@ final class Connections implements AutoCloseable {
         }
         writeLock.lock();
         try {
-            ensureOpen();
-            if (writer == null) {
-                writer = open(true);
-            }
-            Connection c = writer;
+            Connection c = writer();
             try {
                 c.setAutoCommit(false);
                 T result = work.run(c);
@@ -135,18 +131,24 @@ final class Connections implements AutoCloseable {
     <T> T withWriter(Work<T> work) throws RepositoryException {
         writeLock.lock();
         try {
-            ensureOpen();
-            if (writer == null) {
-                writer = open(true);
-            }
+            Connection c = writer();
             try {
-                return work.run(writer);
+                return work.run(c);
             } catch (SQLException e) {
                 throw new RepositoryException(location.description() + ": " + e.getMessage(), e);
             }
         } finally {
             writeLock.unlock();
         }
+    }
+
+    /** The writer connection, opened again where it broke; the write lock is held. */
+    private Connection writer() throws RepositoryException {
+        ensureOpen();
+        if (writer == null) {
+            writer = open(true);
+        }
+        return writer;
     }
 
     /**

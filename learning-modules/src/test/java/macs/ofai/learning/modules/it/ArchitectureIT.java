@@ -74,11 +74,7 @@ class ArchitectureIT {
     @EnumSource(TestDatabase.class)
     void learnsByItselfAndSurvivesARestart(TestDatabase kind) throws Exception {
         Workspace.create(dir);
-        DatabaseLocation database = DatabaseLocation.sqlite(dir.resolve("var/affordanceRepository"));
-        if (kind == TestDatabase.POSTGRESQL) {
-            database = kind.location(dir, "architecture");
-            Workspace.repositoryOn(dir, database);
-        }
+        DatabaseLocation database = Workspace.repositoryDatabase(dir, kind);
         procs = new ModuleProcesses(dir.resolve("logs"));
         ModuleProcesses.Launched registry = procs.startRegistry();
         ModuleProcesses.Launched asm = procs.startModule(Workspace.config(dir, "ApplicationSpacesModuleEmpty.xml"));

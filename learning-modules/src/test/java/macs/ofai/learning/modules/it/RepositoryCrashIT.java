@@ -94,11 +94,7 @@ class RepositoryCrashIT {
     @EnumSource(TestDatabase.class)
     void killedDuringPushesLosesNothingAcknowledgedAndReadersNeverSeeHalfAPush(TestDatabase kind) throws Exception {
         Workspace.create(dir);
-        DatabaseLocation database = DatabaseLocation.sqlite(dir.resolve("var/affordanceRepository"));
-        if (kind == TestDatabase.POSTGRESQL) {
-            database = kind.location(dir, "crash");
-            Workspace.repositoryOn(dir, database);
-        }
+        DatabaseLocation database = Workspace.repositoryDatabase(dir, kind);
         procs = new ModuleProcesses(dir.resolve("logs"));
         procs.startRegistry();
         Map<String, BehaviourAffordances> acknowledged = new ConcurrentHashMap<>();

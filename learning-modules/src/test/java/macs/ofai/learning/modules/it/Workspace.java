@@ -54,6 +54,20 @@ public final class Workspace {
     }
 
     /**
+     * The database of the workspace's repository on {@code kind}: the shipped config's SQLite file
+     * under var/, or a new PostgreSQL database the config is pointed at.
+     */
+    public static macs.ofai.learning.modules.repository.DatabaseLocation repositoryDatabase(Path dir, TestDatabase kind)
+            throws IOException {
+        if (kind == TestDatabase.SQLITE) {
+            return macs.ofai.learning.modules.repository.DatabaseLocation.sqlite(dir.resolve("var/affordanceRepository"));
+        }
+        var l = kind.location(dir, "workspace");
+        repositoryOn(dir, l);
+        return l;
+    }
+
+    /**
      * Points config/AffordanceRepresentationRepository.xml inside {@code dir} at database
      * {@code l} (its other parameters kept); the password, if any, goes to a file in {@code dir}.
      */

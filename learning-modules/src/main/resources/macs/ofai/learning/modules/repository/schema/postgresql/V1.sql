@@ -126,6 +126,7 @@ CREATE TABLE relation (
     support          INTEGER NOT NULL
 );
 CREATE INDEX relation_by_run ON relation (run_id);
+CREATE INDEX relation_by_cue ON relation (cue_event_pk);
 
 -- Feedback (spec 5.1.5): a planner used an affordance; what it predicted, what it observed.
 CREATE TABLE usage_report (
