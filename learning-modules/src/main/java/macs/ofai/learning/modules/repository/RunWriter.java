@@ -44,13 +44,9 @@ final class RunWriter {
 
     /** Grows the revision by one; @return the new revision */
     static long bumpRevision(Connection c) throws SQLException {
-        try (PreparedStatement up = c.prepareStatement("UPDATE repository_state SET revision = revision + 1 WHERE id = 1")) {
-            up.executeUpdate();
-        }
-        try (PreparedStatement q = c.prepareStatement("SELECT revision FROM repository_state WHERE id = 1");
-             ResultSet rs = q.executeQuery()) {
-            rs.next();
-            return rs.getLong(1);
+        try (PreparedStatement up = c.prepareStatement(
+                "UPDATE repository_state SET revision = revision + 1 WHERE id = 1 RETURNING revision")) {
+            return returnedLong(up);
         }
     }
 
@@ -74,7 +70,7 @@ final class RunWriter {
             ins.setLong(7, now);
             ins.setInt(8, a.trajectorySets());
             ins.setString(9, source);
-            run = returnedKey(ins);
+            run = returnedLong(ins);
         }
         try (PreparedStatement ins = c.prepareStatement(
                 "INSERT INTO run_trajectory_set (run_id, trajectory_set_id) VALUES (?, ?)")) {
@@ -166,7 +162,7 @@ final class RunWriter {
                 ins.setString(11, r.modelReference());
                 ins.setString(12, r.sha256());
                 ins.setString(13, r.document());
-                long key = returnedKey(ins);
+                long key = returnedLong(ins);
                 keys.put(r.name(), key);
                 for (TrajectoryPrototype t : r.prototypes()) {
                     proto.setLong(1, key);
@@ -233,10 +229,10 @@ final class RunWriter {
         return keys;
     }
 
-    private static long returnedKey(PreparedStatement ins) throws SQLException {
+    private static long returnedLong(PreparedStatement ins) throws SQLException {
         try (ResultSet rs = ins.executeQuery()) {
             if (!rs.next()) {
-                throw new SQLException("the insert returned no key");
+                throw new SQLException("the statement returned no row");
             }
             return rs.getLong(1);
         }
