@@ -9,9 +9,6 @@ import java.util.Set;
 import java.util.TreeSet;
 import java.util.concurrent.ConcurrentHashMap;
 
-import org.slf4j.Logger;
-import org.slf4j.LoggerFactory;
-
 import macs.ofai.learning.modules.management.RmiEndpoints;
 import macs.ofai.learning.modules.repository.DoubtfulDsg;
 import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterface;
@@ -19,6 +16,8 @@ import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.PartitioningControlModule;
 import macs.ofai.learning.modules.rmi.PartitioningModuleInterface;
+import macs.ofai.learning.parameters.Parameter;
+import macs.ofai.learning.partitioning.Partitioner;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
 
@@ -41,22 +40,26 @@ import macs.ofai.tools.ParameterSchema;
  * re-partitioned at once, below the Threshold, when it holds a TrajectorySet newer than the
  * doubtful learning and one not included in this module's last partitioning; the new learning
  * then replaces the doubtful one in the repository. Without such a set it waits (logged once). A
- * repository that cannot be reached is recorded ({@link #getLastError()}) and the counting goes on.
+ * repository that cannot be reached is reported as any unreachable module, and the counting goes on.
  */
 public final class PartitioningControlModuleCounterBased extends PollingControlModule implements PartitioningControlModule {
 
-    /** Parameter: the repository asked for doubtful DSGs. */
-    public static final String REPOSITORY = "AffordanceRepresentationRepositoryInterface";
+    /** {@code Threshold}: new TrajectorySets of a space that trigger its partitioning. */
+    public static final Parameter<Integer> THRESHOLD = Parameter.integer("Threshold", 1, Integer.MAX_VALUE).required()
+            .description("new TrajectorySets of a space that trigger its partitioning");
+    /** {@code PartitioningModuleInterface}: the PartitioningModule to invoke. */
+    public static final Parameter<RmiEndpoints.ModuleURL> PARTITIONING_MODULE = RmiEndpoints.ModuleURL
+            .parameter("PartitioningModuleInterface").required().description("the PartitioningModule to invoke");
+
+    /** {@code AffordanceRepresentationRepositoryInterface}: the repository asked for doubtful DSGs. */
+    public static final Parameter<RmiEndpoints.ModuleURL> REPOSITORY = RmiEndpoints.ModuleURL
+            .parameter("AffordanceRepresentationRepositoryInterface").absentMeans("none: no feedback")
+            .description("the AffordanceRepresentationRepository whose doubtful DSGs make their space re-partitioned"
+                    + " at its next newer TrajectorySet (spec 5.1.5)");
 
     /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = baseSchema()
-            .required("Threshold", ParameterSchema.Kind.POSITIVE_INT, "new TrajectorySets that trigger a partitioning")
-            .required("PartitioningModuleInterface", ParameterSchema.Kind.MODULE_URL, "the PartitioningModule to invoke")
-            .optional(REPOSITORY, ParameterSchema.Kind.MODULE_URL, "the Affordance Representation Repository whose"
-                    + " doubtful DSGs make their space re-partitioned at its next newer TrajectorySet (default: none,"
-                    + " no feedback)");
-
-    private static final Logger LOG = LoggerFactory.getLogger(PartitioningControlModuleCounterBased.class);
+    public static final ParameterSchema PARAMETERS = baseSchema("PartitioningControlModuleCounterBased")
+            .and(THRESHOLD, PARTITIONING_MODULE, REPOSITORY);
 
     private final int threshold;
     private final RmiEndpoints.ModuleURL partitioningURL;
@@ -69,9 +72,9 @@ public final class PartitioningControlModuleCounterBased extends PollingControlM
     /** @throws macs.ofai.tools.ParameterException naming the parameter at fault */
     public PartitioningControlModuleCounterBased(ParameterProvider p) {
         super(p, PARAMETERS, "PartitioningControlModule");
-        this.threshold = p.getInt("Threshold");
-        this.partitioningURL = url(p, "PartitioningModuleInterface");
-        this.repositoryURL = p.has(REPOSITORY) ? url(p, REPOSITORY) : null;
+        this.threshold = THRESHOLD.get(p);
+        this.partitioningURL = PARTITIONING_MODULE.get(p);
+        this.repositoryURL = REPOSITORY.get(p);
         startChecking();
     }
 
@@ -99,8 +102,13 @@ public final class PartitioningControlModuleCounterBased extends PollingControlM
             if (fresh < threshold && !relearn) {
                 continue;
             }
+            String task = "partitioning '" + spaceID + "'";
             try {
-                pm.partition(asm, spaceID);
+                log.info("{}: partitioning '{}' ({} TrajectorySets, {} new) with {}", getID(), spaceID,
+                        status.trajectorySets(), fresh, partitioningURL);
+                long t0 = System.nanoTime();
+                Partitioner result = pm.partition(asm, spaceID);
+                long ms = (System.nanoTime() - t0) / 1_000_000;
                 included.put(spaceID, new HashSet<>(status.trajectorySetIDs()));
                 partitionings.merge(spaceID, 1L, Long::sum);
                 if (relearn && fresh < threshold) {
@@ -108,8 +116,11 @@ public final class PartitioningControlModuleCounterBased extends PollingControlM
                 }
                 invoked();
                 acted.add(spaceID);
+                succeeded(task);
+                log.info("{}: partitioned '{}': {} from {} TrajectorySets in {} ms", getID(), spaceID,
+                        plural(result.getNumberOfPartitions(), "DSG"), status.trajectorySets(), ms);
             } catch (RemoteException | RuntimeException e) {
-                failed("partitioning '" + spaceID + "'", e);
+                failed(task, e);
             }
         }
         return acted;
@@ -117,18 +128,20 @@ public final class PartitioningControlModuleCounterBased extends PollingControlM
 
     /**
      * The latest doubtful DSG of {@code partitionerName} per space, from the repository; empty
-     * without one or where it cannot be reached (recorded as the last error).
+     * without one or where it cannot be reached (reported as an outage).
      */
     private Map<String, DoubtfulDsg> doubtful(String partitionerName) {
         Map<String, DoubtfulDsg> out = new java.util.TreeMap<>();
         if (repositoryURL == null) {
             return out;
         }
+        String task = "asking " + repositoryURL + " for doubtful DSGs";
         List<DoubtfulDsg> all;
         try {
             all = lookup(repositoryURL, AffordanceRepresentationRepositoryInterface.class).getDoubtfulDsgs();
+            succeeded(task);
         } catch (RemoteException | NotBoundException | RuntimeException e) {
-            failed("asking the repository for doubtful DSGs", e);
+            failed(task, e);
             return out;
         }
         for (DoubtfulDsg d : all) {
@@ -147,13 +160,14 @@ public final class PartitioningControlModuleCounterBased extends PollingControlM
         long newer = spaceSets.stream().filter(id -> !d.trajectorySetIDs().contains(id)).count();
         if (newer == 0) {
             if (waitingNoted.add(d.behaviour() + "#" + d.runID() + "#" + d.dsg())) {
-                LOG.info("{}: DSG {} of '{}' (run {}) is doubtful; waiting for a TrajectorySet newer than that learning",
+                log.info("{}: DSG {} of '{}' (run {}) is doubtful; waiting for a TrajectorySet newer than that learning",
                         getID(), d.dsg(), d.behaviour(), d.runID());
             }
             return false;
         }
-        LOG.warn("{}: re-partitioning '{}': DSG {} of run {} is doubtful ({} of {} predictions failed), {} TrajectorySets"
-                + " are newer than that learning", getID(), d.behaviour(), d.dsg(), d.runID(), d.failures(), d.uses(), newer);
+        log.warn("{}: re-partitioning '{}': DSG {} of run {} is doubtful ({} of {} predictions failed), {} are newer"
+                + " than that learning", getID(), d.behaviour(), d.dsg(), d.runID(), d.failures(), d.uses(),
+                plural(newer, "TrajectorySet"));
         return true;
     }
 

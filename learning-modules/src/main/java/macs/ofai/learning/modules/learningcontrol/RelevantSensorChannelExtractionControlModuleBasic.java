@@ -2,17 +2,20 @@ package macs.ofai.learning.modules.learningcontrol;
 
 import java.rmi.NotBoundException;
 import java.rmi.RemoteException;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import java.util.TreeSet;
 import java.util.concurrent.ConcurrentHashMap;
 
+import macs.ofai.learning.channelExtraction.ChannelExtractor;
 import macs.ofai.learning.modules.management.RmiEndpoints;
 import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.RelevantSensorChannelExtractionControlModule;
 import macs.ofai.learning.modules.rmi.RelevantSensorChannelExtractionModuleInterface;
+import macs.ofai.learning.parameters.Parameter;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
 
@@ -28,9 +31,14 @@ public final class RelevantSensorChannelExtractionControlModuleBasic extends Pol
         implements RelevantSensorChannelExtractionControlModule {
 
     /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = followingSchema()
-            .required("RelevantSensorChannelExtractionModuleInterface", ParameterSchema.Kind.MODULE_URL,
-                    "the extraction module(s) to invoke");
+    /** {@code RelevantSensorChannelExtractionModuleInterface}: the extraction modules to invoke. */
+    public static final Parameter<List<RmiEndpoints.ModuleURL>> EXTRACTION_MODULES = RmiEndpoints.ModuleURL
+            .listParameter("RelevantSensorChannelExtractionModuleInterface").required()
+            .description("the RelevantSensorChannelExtractionModules to invoke (e.g. an OUTCOME and a CUE one)");
+
+    /** The accepted parameters. */
+    public static final ParameterSchema PARAMETERS = followingSchema("RelevantSensorChannelExtractionControlModuleBasic")
+            .and(EXTRACTION_MODULES);
 
     private final List<RmiEndpoints.ModuleURL> extractors;
     /** (space, extractor URL) to the Partitioner revision extracted for. */
@@ -38,7 +46,7 @@ public final class RelevantSensorChannelExtractionControlModuleBasic extends Pol
 
     public RelevantSensorChannelExtractionControlModuleBasic(ParameterProvider p) {
         super(p, PARAMETERS, "RelevantSensorExtractionControlModule");
-        this.extractors = urls(p, "RelevantSensorChannelExtractionModuleInterface");
+        this.extractors = EXTRACTION_MODULES.get(p);
         startChecking();
     }
 
@@ -56,14 +64,24 @@ public final class RelevantSensorChannelExtractionControlModuleBasic extends Pol
                 if (done.getOrDefault(key, 0L) == revision) {
                     continue;
                 }
+                String task = "extracting channels of '" + spaceID + "' with " + url;
                 try {
-                    lookup(url, RelevantSensorChannelExtractionModuleInterface.class)
+                    long t0 = System.nanoTime();
+                    ChannelExtractor e = lookup(url, RelevantSensorChannelExtractionModuleInterface.class)
                             .extractRelevantSensorChannels(asm, spaceID, name);
+                    long ms = (System.nanoTime() - t0) / 1_000_000;
                     done.put(key, revision);
                     invoked();
                     acted.add(spaceID);
+                    succeeded(task);
+                    List<String> per = new ArrayList<>();
+                    for (int k = 0; k < e.getNumberOfPartitions(); k++) {
+                        per.add(k + ": " + e.getRelevantChannels(k));
+                    }
+                    log.info("{}: extracted the {} channels of '{}' (Partitioner {}, revision {}) with {} in {} ms: {}",
+                            getID(), e.getType(), spaceID, name, revision, url, ms, per.isEmpty() ? "no partition" : per);
                 } catch (RemoteException | NotBoundException | RuntimeException e) {
-                    failed("extracting channels of '" + spaceID + "' with " + url, e);
+                    failed(task, e);
                 }
             }
         }

@@ -12,6 +12,7 @@ import org.slf4j.LoggerFactory;
 
 import macs.ofai.learning.characterisation.EventCharacteriser;
 import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterface;
+import macs.ofai.learning.parameters.Parameter;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
 
@@ -23,42 +24,47 @@ import macs.ofai.tools.ParameterSchema;
  * store of the pre-database format in {@code ImportStore} (default: {@code RepositoryLocation})
  * is imported once. What {@link #putBehaviourAffordances} acknowledged is committed.
  *
- * <p>Parameters (each read once, in {@link Settings#of}):
- * <ul>
- * <li>{@code RepositoryLocation}: folder of the embedded SQLite database (required unless JdbcURL is given);</li>
- * <li>{@code JdbcURL}: {@code jdbc:postgresql://host[:port]/database}, the shared database instead (default none);</li>
- * <li>{@code JdbcUser}: the database user (default: the environment's {@value DatabaseLocation#USER_VARIABLE},
- * else the driver's default);</li>
- * <li>{@code JdbcPasswordFile}: a file whose first line is the password (default: the environment's
- * {@value DatabaseLocation#PASSWORD_VARIABLE}, else none); never logged;</li>
- * <li>{@code ImportStore}: folder of a pre-database store to import once (default: RepositoryLocation
- * where it holds one);</li>
- * <li>{@code DoubtfulFailureRate}: a DSG is doubtful when more than this fraction of its reported uses
- * failed, in [0, 1) (default 0.5);</li>
- * <li>{@code DoubtfulMinimumUses}: the least number of reported uses before a DSG is judged (default 10).</li>
- * </ul>
+ * <p>Parameters: the {@link Parameter} constants below (read once, in {@link Settings#of}); the
+ * module README's table is generated from them.
  */
 public class AffordanceRepresentationRepository implements AffordanceRepresentationRepositoryInterface,
         AutoCloseable {
 
     private static final Logger LOG = LoggerFactory.getLogger(AffordanceRepresentationRepository.class);
 
+    /** {@code RepositoryLocation}: the folder of the embedded database. */
+    public static final Parameter<Path> LOCATION = Parameter.path("RepositoryLocation")
+            .absentMeans("none: give it or JdbcURL")
+            .description("folder of the embedded SQLite database " + DatabaseLocation.SQLITE_FILE
+                    + " (created where missing); a pre-database store found there is imported once");
+    /** {@code JdbcURL}: the shared PostgreSQL database instead of SQLite. */
+    public static final Parameter<String> JDBC_URL = Parameter.string("JdbcURL")
+            .absentMeans("SQLite in RepositoryLocation")
+            .description("jdbc:postgresql://host[:port]/database: the shared PostgreSQL database instead of SQLite");
+    /** {@code JdbcUser}: the database user. */
+    public static final Parameter<String> JDBC_USER = Parameter.string("JdbcUser")
+            .absentMeans("environment " + DatabaseLocation.USER_VARIABLE + ", else the driver's default")
+            .description("the database user");
+    /** {@code JdbcPasswordFile}: the file holding the database password; never logged. */
+    public static final Parameter<Path> JDBC_PASSWORD_FILE = Parameter.path("JdbcPasswordFile")
+            .absentMeans("environment " + DatabaseLocation.PASSWORD_VARIABLE + ", else none")
+            .description("a file whose first line is the database password (never logged)");
+    /** {@code ImportStore}: a store of the pre-database format to import once. */
+    public static final Parameter<Path> IMPORT_STORE = Parameter.path("ImportStore")
+            .absentMeans("RepositoryLocation where it holds one")
+            .description("folder of a store of the pre-database format to import once");
+    /** {@code DoubtfulFailureRate}: the failed fraction beyond which a DSG is doubtful. */
+    public static final Parameter<Double> DOUBTFUL_FAILURE_RATE = Parameter.decimal("DoubtfulFailureRate")
+            .within(r -> r >= 0 && r < 1, "[0, 1)").withDefault(FeedbackPolicy.DEFAULT.failureRate())
+            .description("a DSG is doubtful when more than this fraction of its reported uses failed");
+    /** {@code DoubtfulMinimumUses}: the reported uses before a DSG is judged. */
+    public static final Parameter<Integer> DOUBTFUL_MINIMUM_USES = Parameter.integer("DoubtfulMinimumUses", 1,
+            Integer.MAX_VALUE).withDefault(FeedbackPolicy.DEFAULT.minimumUses())
+            .description("the least number of reported uses before a DSG is judged");
+
     /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = new ParameterSchema()
-            .optional("RepositoryLocation", ParameterSchema.Kind.PATH, "folder of the embedded SQLite database "
-                    + DatabaseLocation.SQLITE_FILE + " (created where missing); required unless JdbcURL is given")
-            .optional("JdbcURL", ParameterSchema.Kind.STRING, "jdbc:postgresql://host[:port]/database: the shared"
-                    + " PostgreSQL database instead of SQLite (default: none)")
-            .optional("JdbcUser", ParameterSchema.Kind.STRING, "the database user (default: environment "
-                    + DatabaseLocation.USER_VARIABLE + ", else the driver's default)")
-            .optional("JdbcPasswordFile", ParameterSchema.Kind.PATH, "a file whose first line is the password"
-                    + " (default: environment " + DatabaseLocation.PASSWORD_VARIABLE + ", else none)")
-            .optional("ImportStore", ParameterSchema.Kind.PATH, "folder of a store of the pre-database format to import"
-                    + " once (default: RepositoryLocation where it holds one)")
-            .optional("DoubtfulFailureRate", ParameterSchema.Kind.DOUBLE, "a DSG is doubtful when more than this"
-                    + " fraction of its reported uses failed, in [0, 1) (default 0.5)")
-            .optional("DoubtfulMinimumUses", ParameterSchema.Kind.POSITIVE_INT, "the least number of reported uses"
-                    + " before a DSG is judged (default 10)")
+    public static final ParameterSchema PARAMETERS = ParameterSchema.of("AffordanceRepresentationRepository",
+            LOCATION, JDBC_URL, JDBC_USER, JDBC_PASSWORD_FILE, IMPORT_STORE, DOUBTFUL_FAILURE_RATE, DOUBTFUL_MINIMUM_USES)
             .rule(p -> Settings.of(p, Map.of()));
 
     /**
@@ -77,39 +83,33 @@ public class AffordanceRepresentationRepository implements AffordanceRepresentat
          * @throws macs.ofai.tools.ParameterException naming the parameter at fault
          */
         static Settings of(ParameterProvider p, Map<String, String> env) {
-            Path folder = p.getOptionalPath("RepositoryLocation").orElse(null);
-            String url = p.getOptionalString("JdbcURL").map(String::strip).orElse(null);
+            Path folder = LOCATION.get(p);
+            String url = JDBC_URL.get(p);
             if (folder == null && url == null) {
-                throw p.error("RepositoryLocation", "missing: name the SQLite folder, or give JdbcURL");
+                throw p.error(LOCATION.name(), "missing: name the SQLite folder, or give " + JDBC_URL.name());
             }
             DatabaseLocation db;
             if (url == null) {
                 db = DatabaseLocation.sqlite(folder);
             } else {
-                String user = p.getOptionalString("JdbcUser").orElse(env.get(DatabaseLocation.USER_VARIABLE));
-                Path pwFile = p.getOptionalPath("JdbcPasswordFile").orElse(null);
+                String user = JDBC_USER.find(p).orElse(env.get(DatabaseLocation.USER_VARIABLE));
                 String password;
                 try {
-                    password = DatabaseLocation.password(pwFile, env);
+                    password = DatabaseLocation.password(JDBC_PASSWORD_FILE.get(p), env);
                 } catch (IOException e) {
-                    throw p.error("JdbcPasswordFile", "cannot be read: " + e.getMessage(), e);
+                    throw p.error(JDBC_PASSWORD_FILE.name(), "cannot be read: " + e.getMessage(), e);
                 }
                 try {
                     db = DatabaseLocation.jdbc(url, user, password);
                 } catch (IllegalArgumentException e) {
-                    throw p.error("JdbcURL", e.getMessage());
+                    throw p.error(JDBC_URL.name(), e.getMessage());
                 }
             }
-            Path importFrom = p.getOptionalPath("ImportStore").orElse(null);
+            Path importFrom = IMPORT_STORE.get(p);
             if (importFrom == null && folder != null && AffordanceStore.present(folder)) {
                 importFrom = folder;
             }
-            double rate = p.getDouble("DoubtfulFailureRate", FeedbackPolicy.DEFAULT.failureRate());
-            if (!(rate >= 0 && rate < 1)) {
-                throw p.error("DoubtfulFailureRate", "'" + p.getString("DoubtfulFailureRate") + "' is not in [0, 1)");
-            }
-            int uses = p.getInt("DoubtfulMinimumUses", FeedbackPolicy.DEFAULT.minimumUses());
-            return new Settings(db, importFrom, new FeedbackPolicy(rate, uses));
+            return new Settings(db, importFrom, new FeedbackPolicy(DOUBTFUL_FAILURE_RATE.get(p), DOUBTFUL_MINIMUM_USES.get(p)));
         }
     }
 
@@ -127,7 +127,7 @@ public class AffordanceRepresentationRepository implements AffordanceRepresentat
         String mid = p.getModuleID();
         this.id = mid == null ? "AffordanceRepresentationRepository" : mid;
         Settings s = Settings.of(p, System.getenv());
-        String parameter = p.has("JdbcURL") ? "JdbcURL" : "RepositoryLocation";
+        String parameter = JDBC_URL.isGiven(p) ? JDBC_URL.name() : LOCATION.name();
         try {
             this.db = AffordanceDatabase.open(s.database(), s.policy());
         } catch (IOException e) {
@@ -142,7 +142,7 @@ public class AffordanceRepresentationRepository implements AffordanceRepresentat
                     s.policy().failureRate(), s.policy().minimumUses());
         } catch (IOException e) {
             db.close();
-            throw p.error(p.has("ImportStore") ? "ImportStore" : parameter, e.getMessage(), e);
+            throw p.error(IMPORT_STORE.isGiven(p) ? IMPORT_STORE.name() : parameter, e.getMessage(), e);
         }
     }
 

@@ -5,6 +5,8 @@ import java.io.IOException;
 import java.io.InvalidClassException;
 import java.io.ObjectInputFilter;
 import java.io.ObjectInputStream;
+import java.io.ObjectStreamClass;
+import java.io.ObjectStreamField;
 import java.io.Serial;
 import java.io.Serializable;
 import java.nio.ByteBuffer;
@@ -32,7 +34,8 @@ import macs.ofai.tools.SerialFilter;
  * {@code length (int) · CRC-32C of the payload (int) · payload}, the payload a Java-serialised
  * {@link Change}. The snapshot is replayed, then the log; a torn or corrupt record can only be the
  * last one of the log (it was never acknowledged) and ends the reading there. The class keeps its
- * name and its nested records keep theirs because the serialised records name them.
+ * name and its nested records keep theirs because the serialised records name them; stored
+ * classes renamed since ({@link #RENAMED}) are read as their new classes.
  *
  * <p>Bounded and filtered: a file above {@value #MAX_FILE} bytes or a record above
  * {@value #MAX_RECORD} bytes is refused, and every payload is deserialised through
@@ -208,9 +211,54 @@ public final class AffordanceStore {
         return good;
     }
 
+    /**
+     * Classes of the stored objects that were renamed since the store was written, old binary
+     * name to new; each is read as the new class, whose serialised fields must be the old ones.
+     */
+    static final Map<String, String> RENAMED = Map.of(
+            "macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser$Model",
+            "macs.ofai.learning.characterisation.NeuralNetworkModel",
+            "macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser$Settings",
+            "macs.ofai.learning.characterisation.NeuralNetworkSettings");
+
+    /** A stream that reads the {@link #RENAMED} classes as their new ones. */
+    private static final class RenamingInput extends ObjectInputStream {
+        RenamingInput(ByteArrayInputStream in) throws IOException {
+            super(in);
+        }
+
+        @Override
+        protected ObjectStreamClass readClassDescriptor() throws IOException, ClassNotFoundException {
+            ObjectStreamClass stored = super.readClassDescriptor();
+            String now = RENAMED.get(stored.getName());
+            if (now == null) {
+                return stored;
+            }
+            ObjectStreamClass local = ObjectStreamClass.lookup(Class.forName(now, false, AffordanceStore.class.getClassLoader()));
+            if (local == null || !sameFields(stored, local)) {
+                throw new InvalidClassException(stored.getName(), "renamed to " + now + ", whose serialised fields differ");
+            }
+            return local;
+        }
+
+        private static boolean sameFields(ObjectStreamClass a, ObjectStreamClass b) {
+            ObjectStreamField[] x = a.getFields();
+            ObjectStreamField[] y = b.getFields();
+            if (x.length != y.length) {
+                return false;
+            }
+            for (int i = 0; i < x.length; i++) {
+                if (!x[i].getName().equals(y[i].getName()) || x[i].getTypeCode() != y[i].getTypeCode()) {
+                    return false;
+                }
+            }
+            return true;
+        }
+    }
+
     private static Change deserialise(byte[] all, int offset, int length) throws IOException, ClassNotFoundException {
         ObjectInputFilter limits = ObjectInputFilter.Config.createFilter("maxbytes=" + length + ";maxdepth=64;maxrefs=10000000");
-        try (ObjectInputStream in = new ObjectInputStream(new ByteArrayInputStream(all, offset, length))) {
+        try (ObjectInputStream in = new RenamingInput(new ByteArrayInputStream(all, offset, length))) {
             in.setObjectInputFilter(ObjectInputFilter.merge(limits, SerialFilter.INSTANCE));
             Object o = in.readObject();
             if (!(o instanceof Change c)) {
