@@ -82,7 +82,7 @@ class MultiHostTlsTest {
     @BeforeAll
     void hosts() throws Exception {
         String why = NetworkNamespaces.unavailable();
-        ExternalTools.require(why == null, "network namespaces (" + why + ")", "iproute2 and run as root");
+        ExternalTools.require(why == null, "network namespaces (" + why + "; they need root)", "iproute2");
         net = new NetworkNamespaces("learner", "robot", "planner", "intruder");
         learner = net.host("learner").address();
         robot = net.host("robot").address();
