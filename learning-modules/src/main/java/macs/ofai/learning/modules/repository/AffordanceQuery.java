@@ -40,7 +40,8 @@ public final class AffordanceQuery {
     static final String HELP = """
             AffordanceQuery: the questions a planner asks the Affordance Representation Repository
 
-            usage: AffordanceQuery [--tls <host folder>] <source> <question>
+            usage: AffordanceQuery <source> <question>
+                   AffordanceQuery --tls <host folder> <source> <question>
                    AffordanceQuery --help
 
             --tls <host folder>          this host's TLS folder (DeploymentCertificates: key store,
