@@ -115,7 +115,12 @@ public class ApplicationSpacesModuleRmiBenchmark {
 
     /** A copy of the template under a fresh ID (made outside the timed call's server side). */
     private TrajectorySet next() {
-        TrajectorySet s = new TrajectorySet("s" + counter.incrementAndGet());
+        return copy(template, "s" + counter.incrementAndGet());
+    }
+
+    /** A copy of {@code template} under the ID {@code id}. */
+    static TrajectorySet copy(TrajectorySet template, String id) {
+        TrajectorySet s = new TrajectorySet(id);
         template.getTrajectories().forEach(t -> s.add(t.copy()));
         s.setBeginOfApplication(template.getBeginOfApplication());
         s.setEndOfApplication(template.getEndOfApplication());

@@ -154,11 +154,7 @@ public class TlsRmiBenchmark {
     }
 
     private TrajectorySet next() {
-        TrajectorySet s = new TrajectorySet("s" + counter.incrementAndGet());
-        template.getTrajectories().forEach(t -> s.add(t.copy()));
-        s.setBeginOfApplication(template.getBeginOfApplication());
-        s.setEndOfApplication(template.getEndOfApplication());
-        return s;
+        return ApplicationSpacesModuleRmiBenchmark.copy(template, "s" + counter.incrementAndGet());
     }
 
     /** One durable add of a set of 4 channels × 64 samples. */
