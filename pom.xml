@@ -127,12 +127,17 @@
               <java.rmi.server.hostname>127.0.0.1</java.rmi.server.hostname>
             </systemPropertyVariables>
             <trimStackTrace>false</trimStackTrace>
+            <!-- the comparators' vector kernels (learning-core falls back to scalar ones without) -->
+            <argLine>--add-modules jdk.incubator.vector</argLine>
           </configuration>
         </plugin>
         <plugin>
           <groupId>org.apache.maven.plugins</groupId>
           <artifactId>maven-failsafe-plugin</artifactId>
           <version>3.5.4</version>
+          <configuration>
+            <argLine>--add-modules jdk.incubator.vector</argLine>
+          </configuration>
         </plugin>
         <plugin>
           <groupId>org.apache.maven.plugins</groupId>

@@ -8,6 +8,8 @@
  */
 module macs.learning.core {
     requires java.xml;
+    // the vector kernels; the scalar ones run where the module is absent (same results)
+    requires static jdk.incubator.vector;
 
     exports macs.ofai.learning.channelExtraction;
     exports macs.ofai.learning.characterisation;

@@ -53,9 +53,13 @@ class ModuleDescriptorTest {
         assertTrue(d.packages().contains("macs.ofai.learning.data.internal"), d.packages().toString());
         assertTrue(d.exports().stream().allMatch(e -> !e.isQualified()), "no qualified exports");
         assertTrue(d.opens().isEmpty(), "no open packages");
-        assertEquals(Set.of("java.base", "java.xml"),
+        assertEquals(Set.of("java.base", "java.xml", "jdk.incubator.vector"),
                 d.requires().stream().map(ModuleDescriptor.Requires::name).collect(Collectors.toSet()),
                 "learning-core depends on nothing but the JDK");
+        // the Vector API is optional: the comparators fall back to scalar kernels without it
+        assertTrue(d.requires().stream().filter(r -> r.name().equals("jdk.incubator.vector"))
+                .allMatch(r -> r.modifiers().contains(ModuleDescriptor.Requires.Modifier.STATIC)),
+                "jdk.incubator.vector is required static only");
     }
 
     @Test

@@ -51,35 +51,17 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
 
     /**
      * The area distance of {@code x[xo..xo+n)} and {@code y[yo..yo+n)}; {@link Double#POSITIVE_INFINITY}
-     * as soon as the partial sum of |x−y| exceeds {@code exitAt}. The summation order does not
-     * depend on {@code exitAt}, so a result that is returned is the exact distance.
+     * as soon as the partial sum of |x−y| exceeds {@code exitAt}. The summation order (see
+     * {@link Kernels}) does not depend on {@code exitAt}, so a result that is returned is the exact
+     * distance.
      */
     static double area(double[] x, int xo, double[] y, int yo, int n, double exitAt) {
-        // one accumulator each, in blocks: the simple loop is the one the JIT compiles best
-        double l1 = 0;
-        double max = 0;
-        int k = 0;
-        while (k < n) {
-            int end = Math.min(n, k + 64);
-            for (; k < end; k++) {
-                double a = x[xo + k];
-                double b = y[yo + k];
-                l1 += Math.abs(a - b);
-                max += Math.max(Math.abs(a), Math.abs(b));
-            }
-            if (l1 > exitAt) {
-                return Double.POSITIVE_INFINITY;
-            }
-        }
-        if (max == 0.0) {
-            return 0.0;
-        }
-        return Math.min(1.0, l1 / max);
+        return Kernels.BEST.area(x, xo, y, yo, n, exitAt);
     }
 
     @Override
     public DistanceBatch prepare(List<GenericTrajectory<Double>> trajectories) {
-        return new AreaBatch(trajectories);
+        return new AreaBatch(trajectories, Kernels.BEST);
     }
 
     /**
@@ -92,11 +74,14 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
         return threshold / (2.0 - threshold);
     }
 
-    private static final class AreaBatch extends NumericBatch {
+    static final class AreaBatch extends NumericBatch {
         private final double[] absSums;
+        private final Kernels kernels;
 
-        AreaBatch(List<GenericTrajectory<Double>> ts) {
+        /** The batch of {@code ts}, summing with {@code kernels}. */
+        AreaBatch(List<GenericTrajectory<Double>> ts, Kernels kernels) {
             super(ts);
+            this.kernels = kernels;
             absSums = new double[ts.size()];
             if (uniformLength()) {
                 int n = length();
@@ -113,6 +98,29 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
         @Override
         public double distance(int i, int j) {
             return compute(i, j, Double.POSITIVE_INFINITY);
+        }
+
+        /**
+         * Exact, with the early exit: {@code d ≤ t} needs {@code Σ|a−b| ≤ reach(t)·(Σ|a|+Σ|b|)}
+         * (see {@link ComparatorDoubleArea#reach}), so the sum stops once it passes that. The
+         * margin keeps the rounding of the three sums from ever deciding a case that is not
+         * certain; a distance that is returned is the exact one.
+         */
+        @Override
+        public boolean within(int i, int j, double threshold) {
+            if (threshold >= 1.0) {
+                return true;
+            }
+            return compute(i, j, exitAt(i, j, threshold)) <= threshold;
+        }
+
+        /** The bound on {@code Σ|a−b|} past which the pair is certainly not within {@code threshold}. */
+        double exitAt(int i, int j, double threshold) {
+            if (!uniformLength() || sizeOf(i) == 0 || sizeOf(j) == 0) {
+                return Double.POSITIVE_INFINITY;
+            }
+            // relative rounding of a sum of n terms stays below n·2⁻⁵³; twice that, plus 1e-9, is the margin
+            return reach(threshold) * (absSums[i] + absSums[j]) * (1 + 1e-9 + 2.3e-16 * length()) + Double.MIN_NORMAL;
         }
 
         /** Blocks of the group bound. */
@@ -208,10 +216,10 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
             }
             if (uniformLength()) {
                 int n = length();
-                return area(matrix, i * n, matrix, j * n, n, exitAt);
+                return kernels.area(matrix, i * n, matrix, j * n, n, exitAt);
             }
             int n = TimeAxis.commonLength(ni, nj);
-            return area(values(i, n), 0, values(j, n), 0, n, exitAt);
+            return kernels.area(values(i, n), 0, values(j, n), 0, n, exitAt);
         }
     }
 }

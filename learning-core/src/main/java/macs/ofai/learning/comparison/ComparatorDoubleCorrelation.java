@@ -11,8 +11,11 @@ import macs.ofai.learning.data.GenericTrajectory;
  * common length (DESIGN 4). A constant trajectory correlates 1 with a constant one and 0 with any
  * other; so scale and offset never matter, shape does.
  *
- * <p>Per lag, the overlap's sums and sums of squares come from prefix sums computed once per
- * trajectory; only the cross sums are computed per pair, all lags in one pass: O(n · lags) a pair.
+ * <p>Per lag, the overlap's sums and sums of squares are computed once per trajectory; only the
+ * cross sums are computed per pair: directly, several lags at a time on the Vector API where
+ * present ({@link Kernels}), O(n · lags) a pair; for series of {@value #FFT_MIN_LENGTH} samples and
+ * more by FFT, O(n log n) a pair, equal to the direct sums within about 1e−13 relative to the
+ * series' norms (a correlation within about 1e−12).
  */
 public final class ComparatorDoubleCorrelation implements Comparator<Double> {
 
@@ -57,33 +60,50 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
     }
 
     /**
+     * The length from which the cross sums are taken by FFT (O(n log n)) instead of directly
+     * (O(n · lags), about 0.2·n² multiply-adds): where the two cost about the same on this
+     * kind of machine (see bench/README.md).
+     */
+    static final int FFT_MIN_LENGTH = 1024;
+
+    /** Spectra of at most this many values are kept with their series (8 bytes each). */
+    private static final int KEPT_SPECTRUM = 1 << 20;
+
+    /** Whether series of length n are correlated by FFT. */
+    static boolean byFft(int n) {
+        return n >= FFT_MIN_LENGTH;
+    }
+
+    /**
      * The distance of two series of one length: the minimum over lags of
-     * {@code 1 − max(0, r(lag))}. All lags' cross sums are computed in one pass (the inner loop
-     * runs over lags, which the JIT vectorises), so {@link #compare} and the batch give the same
+     * {@code 1 − max(0, r(lag))}. The cross sums of all lags are summed in the order of
+     * {@link Kernels} (several lags at once), or for long series (see {@link #byFft}) by FFT,
+     * within about {@code 1e−13} of that; either way {@link #compare} and the batch give the same
      * value to the bit.
      */
     static double distance(Series x, Series y) {
-        int n = x.v.length;
+        return distance(x, y, Kernels.BEST);
+    }
+
+    static double distance(Series x, Series y, Kernels k) {
+        int n = x.c.length;
         if (x.constant || y.constant) {
             return x.constant && y.constant ? 0.0 : 1.0;
         }
-        int maxLag = maxLag(n);
-        int lags = 2 * maxLag + 1;
-        double[] cross = new double[lags];
-        // cross[maxLag + L] = Σ_i x.c[i] · y.c[i + L] over the overlap of lag L
-        double[] xc = x.c;
-        double[] yc = y.c;
-        for (int i = 0; i < n; i++) {
-            double xi = xc[i];
-            int lo = Math.max(-maxLag, -i);
-            int hi = Math.min(maxLag, n - 1 - i);
-            int base = i + lo;
-            int off = maxLag + lo;
-            int len = hi - lo + 1;
-            for (int k = 0; k < len; k++) {
-                cross[off + k] += xi * yc[base + k];
-            }
+        int maxLag = x.maxLag;
+        double[] cross = new double[2 * maxLag + 1];
+        if (byFft(n)) {
+            int size = Fft.size(n, maxLag);
+            Fft.crossSums(x.spectrum(size), y.spectrum(size), size, maxLag, cross);
+        } else {
+            crossSums(x, y, k, cross);
         }
+        return distanceFromCrossSums(x, y, cross);
+    }
+
+    /** The least lag distance given the cross sums of every lag ({@code cross[maxLag + lag]}). */
+    static double distanceFromCrossSums(Series x, Series y, double[] cross) {
+        int maxLag = x.maxLag;
         double best = 1.0;
         for (int lag = -maxLag; lag <= maxLag; lag++) {
             double d = lagDistance(x, y, lag, cross[maxLag + lag]);
@@ -94,31 +114,35 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
         return best;
     }
 
+    /** The direct cross sums {@code cross[maxLag + L] = Σ x.c[p]·y.c[p+L]} in the defined order. */
+    static void crossSums(Series x, Series y, Kernels k, double[] cross) {
+        int n = x.c.length;
+        int maxLag = x.maxLag;
+        // lag L ≥ 0 pairs x[p] with y[p+L]; lag −a pairs y[p] with x[p+a]
+        k.lagDots(x.c, y.c, n, 0, maxLag + 1, cross, maxLag, 1);
+        k.lagDots(y.c, x.c, n, 1, maxLag, cross, maxLag - 1, -1);
+    }
+
     /**
      * {@code 1 − max(0, r(lag))} for the overlap of lag {@code lag} with cross sum {@code cross}
-     * (Σ x.c[i]·y.c[i+lag], summed in ascending i); 1 where the overlap is too short.
+     * (Σ x.c[p]·y.c[p+lag]); 1 where the overlap is too short.
      */
     private static double lagDistance(Series x, Series y, int lag, double cross) {
-        int n = x.v.length;
-        int m = n - Math.abs(lag);
+        int a = Math.abs(lag);
+        int m = x.c.length - a;
         if (m < 2) {
             return 1.0;
         }
-        int xo = Math.max(0, -lag);
-        int yo = Math.max(0, lag);
-        double sx = x.sum(xo, m);
-        double sy = y.sum(yo, m);
-        double qx = x.sumSq(xo, m);
-        double qy = y.sumSq(yo, m);
-        double vx = m * qx - sx * sx;
-        double vy = m * qy - sy * sy;
-        boolean cx = vx <= CONSTANT * m * qx + Double.MIN_NORMAL;
-        boolean cy = vy <= CONSTANT * m * qy + Double.MIN_NORMAL;
+        // x's window is its head for lag ≥ 0 and its tail for lag < 0; y's the other way round
+        int wx = lag >= 0 ? a : x.maxLag + a;
+        int wy = lag > 0 ? y.maxLag + a : a;
+        boolean cx = x.windowConstant[wx];
+        boolean cy = y.windowConstant[wy];
         double r;
         if (cx || cy) {
             r = cx && cy ? 1.0 : 0.0;
         } else {
-            r = (m * cross - sx * sy) / Math.sqrt(vx * vy);
+            r = (m * cross - x.windowSum[wx] * y.windowSum[wy]) / Math.sqrt(x.windowVar[wx] * y.windowVar[wy]);
         }
         return 1.0 - Math.max(0.0, Math.min(1.0, r));
     }
@@ -128,22 +152,20 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
      * and stopping at the first that qualifies. Each lag's cross sum is summed in the same order
      * as in {@link #distance}, so the answer is exactly {@code distance(x, y) <= threshold}.
      */
-    static boolean within(Series x, Series y, double threshold) {
-        int n = x.v.length;
+    static boolean within(Series x, Series y, double threshold, Kernels k) {
+        int n = x.c.length;
         if (x.constant || y.constant) {
             return (x.constant && y.constant ? 0.0 : 1.0) <= threshold;
         }
-        int maxLag = maxLag(n);
+        if (byFft(n)) {
+            return distance(x, y, k) <= threshold;
+        }
+        int maxLag = x.maxLag;
         double[] xc = x.c;
         double[] yc = y.c;
         for (int s = 0; s <= 2 * maxLag; s++) {
             int lag = (s & 1) == 1 ? (s + 1) / 2 : -(s / 2);
-            int from = Math.max(0, -lag);
-            int to = Math.min(n, n - lag);
-            double cross = 0;
-            for (int i = from; i < to; i++) {
-                cross += xc[i] * yc[i + lag];
-            }
+            double cross = lag >= 0 ? k.dot(xc, 0, yc, lag, n - lag) : k.dot(yc, 0, xc, -lag, n + lag);
             if (lagDistance(x, y, lag, cross) <= threshold) {
                 return true;
             }
@@ -151,16 +173,22 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
         return 1.0 <= threshold;
     }
 
-    /** A series centred on its mean, with prefix sums of values and squares. */
+    /**
+     * A series centred on its mean, with prefix sums, and the sum, variance term
+     * ({@code m·Σc² − (Σc)²}) and constancy of each window a lag compares: head windows
+     * {@code [0, n−a)} at index a, tail windows {@code [a, n)} at index maxLag + a.
+     */
     static final class Series {
-        final double[] v;
         final double[] c;
         final double[] prefix;
-        final double[] prefixSq;
         final boolean constant;
+        final int maxLag;
+        final double[] windowSum;
+        final double[] windowVar;
+        final boolean[] windowConstant;
+        private volatile double[] spectrum;
 
         Series(double[] v) {
-            this.v = v;
             int n = v.length;
             double mean = 0;
             double min = Double.POSITIVE_INFINITY;
@@ -174,11 +202,27 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
             constant = n == 0 || min == max;
             c = new double[n];
             prefix = new double[n + 1];
-            prefixSq = new double[n + 1];
+            double[] prefixSq = new double[n + 1];
             for (int i = 0; i < n; i++) {
                 c[i] = v[i] - mean;
                 prefix[i + 1] = prefix[i] + c[i];
                 prefixSq[i + 1] = prefixSq[i] + c[i] * c[i];
+            }
+            maxLag = maxLag(n);
+            int windows = 2 * maxLag + 1;
+            windowSum = new double[windows];
+            windowVar = new double[windows];
+            windowConstant = new boolean[windows];
+            for (int w = 0; w < windows; w++) {
+                int a = w <= maxLag ? w : w - maxLag;
+                int from = w <= maxLag ? 0 : a;
+                int m = n - a;
+                double s = prefix[from + m] - prefix[from];
+                double q = prefixSq[from + m] - prefixSq[from];
+                double var = m * q - s * s;
+                windowSum[w] = s;
+                windowVar[w] = var;
+                windowConstant[w] = var <= CONSTANT * m * q + Double.MIN_NORMAL;
             }
         }
 
@@ -186,20 +230,30 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
             return prefix[from + m] - prefix[from];
         }
 
-        double sumSq(int from, int m) {
-            return prefixSq[from + m] - prefixSq[from];
+        /** The spectrum of the centred series for transforms of {@code size}; kept where small. */
+        double[] spectrum(int size) {
+            double[] s = spectrum;
+            if (s != null && s.length == size + 2) {
+                return s;
+            }
+            s = Fft.spectrum(c, size);
+            if (s.length <= KEPT_SPECTRUM) {
+                spectrum = s;
+            }
+            return s;
         }
     }
 
     @Override
     public DistanceBatch prepare(List<GenericTrajectory<Double>> trajectories) {
-        return new CorrelationBatch(trajectories);
+        return new CorrelationBatch(trajectories, Kernels.BEST);
     }
 
     /** Blocks of the piecewise-aggregate bound of the batch's {@code within}. */
     static final int BOUND_BLOCKS = 16;
 
-    private static final class CorrelationBatch extends NumericBatch {
+    static final class CorrelationBatch extends NumericBatch {
+        private final Kernels kernels;
         private final Series[] series;
         private final java.util.concurrent.ConcurrentHashMap<Long, Series> other = new java.util.concurrent.ConcurrentHashMap<>();
         /**
@@ -217,8 +271,10 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
         private final int[] xWindow;
         private final int[] yWindow;
 
-        CorrelationBatch(List<GenericTrajectory<Double>> ts) {
+        /** The batch of {@code ts}, summing with {@code kernels}. */
+        CorrelationBatch(List<GenericTrajectory<Double>> ts, Kernels kernels) {
             super(ts);
+            this.kernels = kernels;
             series = new Series[ts.size()];
             int n = length();
             maxLag = maxLag(n);
@@ -247,11 +303,10 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
                 int a = w <= maxLag ? w : w - maxLag;
                 int start = w <= maxLag ? 0 : a;
                 int m = n - a;
-                double s = x.sum(start, m);
-                double q = x.sumSq(start, m);
-                double v = m * q - s * s;
+                double s = x.windowSum[w];
+                double v = x.windowVar[w];
                 int base = w * BOUND_BLOCKS;
-                if (m < BOUND_BLOCKS || v <= CONSTANT * m * q + Double.MIN_NORMAL) {
+                if (m < BOUND_BLOCKS || x.windowConstant[w]) {
                     java.util.Arrays.fill(out, base, base + BOUND_BLOCKS, Double.NaN);
                     continue;
                 }
@@ -283,7 +338,7 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
                 return ni == 0 && nj == 0 ? 0.0 : 1.0;
             }
             int n = uniformLength() ? length() : TimeAxis.commonLength(ni, nj);
-            return ComparatorDoubleCorrelation.distance(series(i, n), series(j, n));
+            return ComparatorDoubleCorrelation.distance(series(i, n), series(j, n), kernels);
         }
 
         /**
@@ -400,7 +455,7 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
                 if (!possible) {
                     return false;
                 }
-                return ComparatorDoubleCorrelation.within(series[i], series[j], threshold);
+                return ComparatorDoubleCorrelation.within(series[i], series[j], threshold, kernels);
             }
             return distance(i, j) <= threshold;
         }

@@ -1,0 +1,89 @@
+package macs.ofai.learning.comparison;
+
+/**
+ * The numeric inner loops of the Double comparators, each with one defined summation order so
+ * that every implementation returns the same bits.
+ *
+ * <p><b>The order.</b> A sum of {@code m} terms {@code t_0 … t_{m−1}} is taken in 8 interleaved
+ * partial sums: {@code p_j} adds, in ascending {@code k} and starting from 0, the terms with
+ * {@code k ≡ j (mod 8)} among the first {@code 8·⌊m/8⌋}; they are joined as
+ * {@code ((p_0+p_4) + (p_2+p_6)) + ((p_1+p_5) + (p_3+p_7))}, and the remaining {@code m mod 8}
+ * terms are then added one by one in ascending {@code k}. A product term {@code x·y} of a dot
+ * product is added with a fused multiply-add ({@link Math#fma}: one rounding). That is what two
+ * 4-lane vectors do, and what the scalar loop imitates; so the vector kernels (the JDK's Vector
+ * API, where the module {@code jdk.incubator.vector} is present) and the scalar ones give the
+ * same bits, and so do a pair compared alone and within a batch.
+ *
+ * <p>Which implementation runs: {@link #BEST}, the vector one where the module
+ * {@code jdk.incubator.vector} is in the boot layer (start the JVM with
+ * {@code --add-modules jdk.incubator.vector}) and the hardware has 256-bit vectors, else the scalar
+ * one; the system property {@code macs.kernels=scalar} forces the scalar one.
+ */
+abstract class Kernels {
+
+    /** The partial sums of the defined order. */
+    static final int LANES = 8;
+
+    /** The number of terms after which the area kernel tests its early exit. */
+    static final int EXIT_BLOCK = 64;
+
+    /** The fastest implementation available in this JVM. */
+    static final Kernels BEST = choose();
+
+    private static Kernels choose() {
+        if ("scalar".equals(System.getProperty("macs.kernels"))) {
+            return ScalarKernels.INSTANCE;
+        }
+        if (ModuleLayer.boot().findModule("jdk.incubator.vector").isEmpty()) {
+            return ScalarKernels.INSTANCE;
+        }
+        try {
+            Class<?> c = Class.forName("macs.ofai.learning.comparison.VectorKernels", true,
+                    Kernels.class.getClassLoader());
+            Kernels k = (Kernels) c.getDeclaredField("INSTANCE").get(null);
+            return k != null ? k : ScalarKernels.INSTANCE;
+        } catch (ReflectiveOperationException | LinkageError e) {
+            // the module is there but not readable or not usable: the scalar kernels give the same bits
+            return ScalarKernels.INSTANCE;
+        }
+    }
+
+    /** The name of the implementation ("vector" or "scalar"), for benchmarks and logs. */
+    abstract String name();
+
+    /**
+     * The area distance of {@code x[xo..xo+n)} and {@code y[yo..yo+n)}:
+     * {@code min(1, Σ|x−y| / Σ max(|x|,|y|))}, 0 where the second sum is 0; both sums in the
+     * defined order. Returns {@link Double#POSITIVE_INFINITY} instead where {@code Σ|x−y|}
+     * exceeds {@code exitAt}: the kernel stops as soon as a partial sum (taken in the same order,
+     * so never above the whole sum) does, testing every {@value #EXIT_BLOCK} terms.
+     */
+    abstract double area(double[] x, int xo, double[] y, int yo, int n, double exitAt);
+
+    /** {@code Σ_{k<m} x[xo+k]·y[yo+k]} in the defined order. */
+    abstract double dot(double[] x, int xo, double[] y, int yo, int m);
+
+    /**
+     * The lagged dot products {@code out[off + step·q] = dot(a, 0, b, lag, n − lag)} for
+     * {@code lag = firstLag + q}, {@code q < count}: the same bits as {@link #dot}, computed for
+     * several lags at once.
+     *
+     * @throws IllegalArgumentException if a lag is negative or above {@code n}
+     */
+    abstract void lagDots(double[] a, double[] b, int n, int firstLag, int count, double[] out, int off, int step);
+
+    /**
+     * Joins the 8 partial sums of the defined order:
+     * {@code ((p0+p4) + (p2+p6)) + ((p1+p5) + (p3+p7))}.
+     */
+    static double join(double p0, double p1, double p2, double p3, double p4, double p5, double p6, double p7) {
+        return ((p0 + p4) + (p2 + p6)) + ((p1 + p5) + (p3 + p7));
+    }
+
+    static void checkLags(int n, int firstLag, int count) {
+        if (firstLag < 0 || count < 0 || (long) firstLag + count - 1 > n) {
+            throw new IllegalArgumentException("lags " + firstLag + ".." + (firstLag + count - 1)
+                    + " outside 0.." + n);
+        }
+    }
+}

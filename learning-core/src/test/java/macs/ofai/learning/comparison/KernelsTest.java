@@ -1,0 +1,297 @@
+package macs.ofai.learning.comparison;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assertions.fail;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.SplittableRandom;
+
+import org.junit.jupiter.api.Test;
+
+import macs.ofai.learning.data.GenericTrajectory;
+
+/**
+ * The vector kernels give the bits of the scalar ones (the defined summation order), the lagged
+ * dot products those of single dot products, the FFT cross sums the direct ones within the stated
+ * tolerance, and the area batch's {@code within} stops early.
+ */
+class KernelsTest {
+
+    /** The vector kernels, or a skip (a failure under CI=true) where the module is absent. */
+    static Kernels vector() {
+        boolean present = ModuleLayer.boot().findModule("jdk.incubator.vector").isPresent();
+        if (!present) {
+            if ("true".equals(System.getenv("CI"))) {
+                fail("jdk.incubator.vector is not in the test JVM (CI=true): the surefire argLine must add it");
+            }
+            assumeTrue(false, "jdk.incubator.vector is absent: run the JVM with --add-modules jdk.incubator.vector");
+        }
+        assumeTrue(VectorKernels.INSTANCE != null, "no 256-bit vectors on this hardware");
+        return VectorKernels.INSTANCE;
+    }
+
+    static final Kernels SCALAR = ScalarKernels.INSTANCE;
+
+    /** Random data, and the edge cases: zeros, a constant, one non-zero value, huge and tiny values. */
+    static double[] data(SplittableRandom r, int n, int kind) {
+        double[] v = new double[n];
+        for (int k = 0; k < n; k++) {
+            v[k] = switch (kind) {
+                case 0 -> 0.0;
+                case 1 -> 2.5;
+                case 2 -> k == n / 2 ? -3.0 : 0.0;
+                case 3 -> r.nextDouble(-1e300, 1e300);
+                case 4 -> r.nextDouble(-1e-300, 1e-300);
+                case 5 -> -0.0;
+                default -> r.nextGaussian() * (1 + r.nextInt(5)) + (r.nextBoolean() ? 3 : -1);
+            };
+        }
+        return v;
+    }
+
+    static void same(double expected, double actual, String what) {
+        if (Double.doubleToRawLongBits(expected) != Double.doubleToRawLongBits(actual)) {
+            fail(what + ": scalar " + expected + " (" + Double.toHexString(expected) + ") vs vector " + actual
+                    + " (" + Double.toHexString(actual) + ")");
+        }
+    }
+
+    @Test
+    void theBuildRunsTheVectorKernels() {
+        Kernels v = vector();
+        assertSame(v, Kernels.BEST, "Kernels.BEST should be the vector kernels where the module is present");
+        assertEquals("vector", Kernels.BEST.name());
+    }
+
+    @Test
+    void vectorAndScalarAreaAreBitEqual() {
+        Kernels v = vector();
+        SplittableRandom r = new SplittableRandom(1);
+        for (int trial = 0; trial < 3000; trial++) {
+            int n = trial < 300 ? trial % 150 : r.nextInt(1, 700);
+            int xo = r.nextInt(9);
+            int yo = r.nextInt(9);
+            double[] x = data(r, n + xo, r.nextInt(9));
+            double[] y = data(r, n + yo, r.nextInt(9));
+            if (r.nextInt(4) == 0) {
+                System.arraycopy(x, xo, y, yo, n); // equal series
+            }
+            double exact = SCALAR.area(x, xo, y, yo, n, Double.POSITIVE_INFINITY);
+            same(exact, v.area(x, xo, y, yo, n, Double.POSITIVE_INFINITY), "area n=" + n);
+            assertTrue(n == 0 || exact >= 0 && exact <= 1 || Double.isNaN(exact), "area " + exact);
+            double exitAt = r.nextDouble() * 2 * n;
+            double early = SCALAR.area(x, xo, y, yo, n, exitAt);
+            same(early, v.area(x, xo, y, yo, n, exitAt), "area with exit n=" + n);
+            assertTrue(early == Double.POSITIVE_INFINITY || early == exact, "an early exit returns infinity or the exact value");
+        }
+    }
+
+    @Test
+    void oneSampleZerosAndConstantsHaveTheirHandComputedArea() {
+        Kernels v = vector();
+        for (Kernels k : List.of(SCALAR, v)) {
+            assertEquals(0.0, k.area(new double[] {4}, 0, new double[] {4}, 0, 1, Double.POSITIVE_INFINITY));
+            assertEquals(0.25, k.area(new double[] {3}, 0, new double[] {4}, 0, 1, Double.POSITIVE_INFINITY));
+            assertEquals(0.0, k.area(new double[20], 0, new double[20], 0, 20, Double.POSITIVE_INFINITY));
+            double[] ones = new double[37];
+            Arrays.fill(ones, 1.0);
+            assertEquals(1.0, k.area(new double[37], 0, ones, 0, 37, Double.POSITIVE_INFINITY));
+            double[] twos = new double[37];
+            Arrays.fill(twos, 2.0);
+            assertEquals(0.5, k.area(ones, 0, twos, 0, 37, Double.POSITIVE_INFINITY));
+            assertEquals(0.0, k.dot(ones, 0, twos, 0, 0));
+            assertEquals(74.0, k.dot(ones, 0, twos, 0, 37));
+        }
+    }
+
+    @Test
+    void vectorAndScalarDotProductsAreBitEqualAndLaggedOnesEqualSingleOnes() {
+        Kernels v = vector();
+        SplittableRandom r = new SplittableRandom(2);
+        for (int trial = 0; trial < 2000; trial++) {
+            int n = trial < 200 ? trial % 100 : r.nextInt(1, 600);
+            int xo = r.nextInt(9);
+            int yo = r.nextInt(9);
+            double[] x = data(r, n + xo, r.nextInt(9));
+            double[] y = data(r, n + yo, r.nextInt(9));
+            same(SCALAR.dot(x, xo, y, yo, n), v.dot(x, xo, y, yo, n), "dot n=" + n);
+        }
+        for (int trial = 0; trial < 400; trial++) {
+            int n = r.nextInt(1, 400);
+            double[] a = data(r, n, r.nextInt(9));
+            double[] b = data(r, n, r.nextInt(9));
+            int first = r.nextInt(n + 1);
+            int count = r.nextInt(n - first + 2);
+            int step = r.nextBoolean() ? 1 : -1;
+            int off = step > 0 ? 0 : Math.max(count - 1, 0);
+            double[] outS = new double[count];
+            double[] outV = new double[count];
+            SCALAR.lagDots(a, b, n, first, count, outS, off, step);
+            v.lagDots(a, b, n, first, count, outV, off, step);
+            for (int q = 0; q < count; q++) {
+                int lag = first + q;
+                double single = SCALAR.dot(a, 0, b, lag, n - lag);
+                same(single, outS[off + step * q], "scalar lagDots lag " + lag + " n=" + n);
+                same(single, outV[off + step * q], "vector lagDots lag " + lag + " n=" + n);
+            }
+        }
+    }
+
+    static GenericTrajectory<Double> series(double[] v) {
+        long[] t = new long[v.length];
+        for (int k = 0; k < v.length; k++) {
+            t[k] = 10L * k;
+        }
+        return GenericTrajectory.ofDoubles("x", t, v);
+    }
+
+    @Test
+    void vectorAndScalarCorrelationBatchesAreBitEqual() {
+        Kernels v = vector();
+        SplittableRandom r = new SplittableRandom(3);
+        List<GenericTrajectory<Double>> ts = new ArrayList<>();
+        for (int i = 0; i < 60; i++) {
+            int n = 1 + (i < 20 ? i : r.nextInt(300));
+            double[] d = data(r, n, i % 5 == 0 ? r.nextInt(9) : 9);
+            ts.add(series(d));
+        }
+        var a = new ComparatorDoubleCorrelation.CorrelationBatch(ts, SCALAR);
+        var b = new ComparatorDoubleCorrelation.CorrelationBatch(ts, v);
+        for (int i = 0; i < ts.size(); i++) {
+            for (int j = 0; j < ts.size(); j++) {
+                same(a.distance(i, j), b.distance(i, j), "correlation " + i + "," + j);
+                for (double th : new double[] {0.05, 0.2, 0.6}) {
+                    assertEquals(a.distance(i, j) <= th, b.within(i, j, th));
+                }
+            }
+        }
+        var c = new ComparatorDoubleArea.AreaBatch(ts, SCALAR);
+        var d = new ComparatorDoubleArea.AreaBatch(ts, v);
+        for (int i = 0; i < ts.size(); i++) {
+            for (int j = 0; j < ts.size(); j++) {
+                same(c.distance(i, j), d.distance(i, j), "area " + i + "," + j);
+            }
+        }
+    }
+
+    /** The largest |r| of the series' windows' cross sums, to scale the tolerance. */
+    @Test
+    void fftCrossSumsEqualTheDirectOnesWithinTheStatedTolerance() {
+        SplittableRandom r = new SplittableRandom(4);
+        for (int trial = 0; trial < 40; trial++) {
+            int n = trial < 10 ? 10 + trial * 37 : r.nextInt(10, 6000);
+            double[] x = data(r, n, trial % 7 == 3 ? 2 : 9);
+            double[] y = data(r, n, 9);
+            if (trial % 3 == 0) {
+                for (int k = 0; k < n; k++) {
+                    y[k] = 5 * x[(k + 3) % n] + 0.01 * r.nextGaussian(); // a shifted copy
+                }
+            }
+            var sx = new ComparatorDoubleCorrelation.Series(x);
+            var sy = new ComparatorDoubleCorrelation.Series(y);
+            int maxLag = sx.maxLag;
+            double[] direct = new double[2 * maxLag + 1];
+            ComparatorDoubleCorrelation.crossSums(sx, sy, SCALAR, direct);
+            int size = Fft.size(n, maxLag);
+            double[] fft = new double[2 * maxLag + 1];
+            Fft.crossSums(sx.spectrum(size), sy.spectrum(size), size, maxLag, fft);
+            double norm = Math.sqrt(SCALAR.dot(sx.c, 0, sx.c, 0, n) * SCALAR.dot(sy.c, 0, sy.c, 0, n));
+            for (int k = 0; k < direct.length; k++) {
+                double err = Math.abs(direct[k] - fft[k]);
+                assertTrue(err <= 1e-13 * norm, "n=" + n + " lag " + (k - maxLag) + ": direct " + direct[k]
+                        + " fft " + fft[k] + " (norm " + norm + ")");
+            }
+        }
+    }
+
+    @Test
+    void longSeriesAreCorrelatedByFftWithinTheToleranceOfTheDirectKernel() {
+        SplittableRandom r = new SplittableRandom(5);
+        int n = ComparatorDoubleCorrelation.FFT_MIN_LENGTH + 333;
+        assertTrue(ComparatorDoubleCorrelation.byFft(n));
+        for (int trial = 0; trial < 12; trial++) {
+            double[] x = data(r, n, 9);
+            double[] y = new double[n];
+            for (int k = 0; k < n; k++) {
+                y[k] = trial % 2 == 0 ? x[Math.max(0, k - trial)] * 2 + r.nextGaussian() * 0.5 * trial : r.nextGaussian();
+            }
+            var sx = new ComparatorDoubleCorrelation.Series(x);
+            var sy = new ComparatorDoubleCorrelation.Series(y);
+            double fast = ComparatorDoubleCorrelation.distance(sx, sy);
+            // the direct kernel: the same distance computed from direct cross sums
+            double[] direct = new double[2 * sx.maxLag + 1];
+            ComparatorDoubleCorrelation.crossSums(sx, sy, SCALAR, direct);
+            double slow = ComparatorDoubleCorrelation.distanceFromCrossSums(sx, sy, direct);
+            assertEquals(slow, fast, 1e-12, "trial " + trial);
+            // pairwise and batch agree to the bit on the FFT path too
+            var ts = List.of(series(x), series(y));
+            assertEquals(new ComparatorDoubleCorrelation().compare(ts.get(0), ts.get(1)),
+                    new ComparatorDoubleCorrelation().prepare(ts).distance(0, 1), 0.0);
+        }
+    }
+
+    /** Scalar kernels that count the terms the area kernel sums. */
+    static final class Counting extends ScalarKernels {
+        long terms;
+
+        @Override
+        double area(double[] x, int xo, double[] y, int yo, int n, double exitAt) {
+            double d = super.area(x, xo, y, yo, n, exitAt);
+            // the kernel tests its exit every EXIT_BLOCK terms; an exit after b blocks summed b·EXIT_BLOCK
+            if (d == Double.POSITIVE_INFINITY) {
+                double l = 0;
+                int k = 0;
+                while (k < n) {
+                    int end = Math.min(n, k + EXIT_BLOCK);
+                    for (; k < end; k++) {
+                        l += Math.abs(x[xo + k] - y[yo + k]);
+                    }
+                    if (l > exitAt * (1 + 1e-12)) {
+                        break;
+                    }
+                }
+                terms += k;
+            } else {
+                terms += n;
+            }
+            return d;
+        }
+    }
+
+    @Test
+    void areaBatchWithinStopsEarlyOnFarPairs() {
+        SplittableRandom r = new SplittableRandom(6);
+        List<GenericTrajectory<Double>> ts = new ArrayList<>();
+        int n = 1024;
+        for (int i = 0; i < 40; i++) {
+            double[] d = new double[n];
+            for (int k = 0; k < n; k++) {
+                d[k] = r.nextGaussian(); // pure noise: every pair is far apart at 0.15
+            }
+            ts.add(series(d));
+        }
+        Counting counting = new Counting();
+        var batch = new ComparatorDoubleArea.AreaBatch(ts, counting);
+        long pairs = 0;
+        for (int i = 0; i < ts.size(); i++) {
+            for (int j = i + 1; j < ts.size(); j++) {
+                assertFalse(batch.within(i, j, 0.15));
+                assertEquals(batch.distance(i, j) <= 0.15, false);
+                pairs++;
+            }
+        }
+        // distance() sums everything: pairs·n; within() must have stopped after a few blocks (the bound
+        // is passed after about 2 of 16 here)
+        long withinTerms = counting.terms - pairs * n;
+        assertTrue(withinTerms <= pairs * 4L * Kernels.EXIT_BLOCK,
+                "within summed " + withinTerms + " terms for " + pairs + " pairs of " + n + " samples: no early exit");
+        // and the answers are exact for pairs that are within
+        assertTrue(batch.within(3, 3, 0.0));
+    }
+}
