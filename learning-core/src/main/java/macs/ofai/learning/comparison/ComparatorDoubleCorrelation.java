@@ -98,20 +98,20 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
         } else {
             crossSums(x, y, k, cross);
         }
-        return distanceFromCrossSums(x, y, cross);
+        return distanceFromCrossSums(x, y, cross, k);
     }
 
-    /** The least lag distance given the cross sums of every lag ({@code cross[maxLag + lag]}). */
+    /**
+     * The least lag distance given the cross sums of every lag ({@code cross[maxLag + lag]}):
+     * {@code 1 − c} for the largest clamped correlation c (see {@link Kernels#maxCorrelation});
+     * {@code 1 − c} is monotone, so that is the least {@code 1 − c(lag)}.
+     */
     static double distanceFromCrossSums(Series x, Series y, double[] cross) {
-        int maxLag = x.maxLag;
-        double best = 1.0;
-        for (int lag = -maxLag; lag <= maxLag; lag++) {
-            double d = lagDistance(x, y, lag, cross[maxLag + lag]);
-            if (d < best) {
-                best = d;
-            }
-        }
-        return best;
+        return distanceFromCrossSums(x, y, cross, Kernels.BEST);
+    }
+
+    static double distanceFromCrossSums(Series x, Series y, double[] cross, Kernels k) {
+        return 1.0 - k.maxCorrelation(cross, x.lagLength, x.asXSum, x.asXVar, y.asYSum, y.asYVar, cross.length);
     }
 
     /** The direct cross sums {@code cross[maxLag + L] = Σ x.c[p]·y.c[p+L]} in the defined order. */
@@ -124,27 +124,12 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
     }
 
     /**
-     * {@code 1 − max(0, r(lag))} for the overlap of lag {@code lag} with cross sum {@code cross}
-     * (Σ x.c[p]·y.c[p+lag]); 1 where the overlap is too short.
+     * {@code 1 − c(lag)} for the overlap of lag {@code lag} with cross sum {@code cross}
+     * (Σ x.c[p]·y.c[p+lag]), c as in {@link Kernels#maxCorrelation}.
      */
     private static double lagDistance(Series x, Series y, int lag, double cross) {
-        int a = Math.abs(lag);
-        int m = x.c.length - a;
-        if (m < 2) {
-            return 1.0;
-        }
-        // x's window is its head for lag ≥ 0 and its tail for lag < 0; y's the other way round
-        int wx = lag >= 0 ? a : x.maxLag + a;
-        int wy = lag > 0 ? y.maxLag + a : a;
-        boolean cx = x.windowConstant[wx];
-        boolean cy = y.windowConstant[wy];
-        double r;
-        if (cx || cy) {
-            r = cx && cy ? 1.0 : 0.0;
-        } else {
-            r = (m * cross - x.windowSum[wx] * y.windowSum[wy]) / Math.sqrt(x.windowVar[wx] * y.windowVar[wy]);
-        }
-        return 1.0 - Math.max(0.0, Math.min(1.0, r));
+        int t = x.maxLag + lag;
+        return 1.0 - Kernels.correlation(x.lagLength[t], cross, x.asXSum[t], x.asXVar[t], y.asYSum[t], y.asYVar[t]);
     }
 
     /**
@@ -186,6 +171,13 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
         final double[] windowSum;
         final double[] windowVar;
         final boolean[] windowConstant;
+        /** Per lag (index maxLag + lag): the overlap's length. */
+        final double[] lagLength;
+        /** Per lag: the sum and variance term of the window the lag compares, as x and as y. */
+        final double[] asXSum;
+        final double[] asXVar;
+        final double[] asYSum;
+        final double[] asYVar;
         private volatile double[] spectrum;
 
         Series(double[] v) {
@@ -223,6 +215,24 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
                 windowSum[w] = s;
                 windowVar[w] = var;
                 windowConstant[w] = var <= CONSTANT * m * q + Double.MIN_NORMAL;
+            }
+            // in lag order t = maxLag + lag: x's window is its head for lag ≥ 0 and its tail for
+            // lag < 0, y's the other way round; −1 marks a constant window's variance term
+            lagLength = new double[windows];
+            asXSum = new double[windows];
+            asXVar = new double[windows];
+            asYSum = new double[windows];
+            asYVar = new double[windows];
+            for (int t = 0; t < windows; t++) {
+                int lag = t - maxLag;
+                int a = Math.abs(lag);
+                int wx = lag >= 0 ? a : maxLag + a;
+                int wy = lag > 0 ? maxLag + a : a;
+                lagLength[t] = n - a; // at least 2 for a series that is not constant (n ≥ 2, a ≤ n/10)
+                asXSum[t] = windowSum[wx];
+                asXVar[t] = windowConstant[wx] ? -1.0 : windowVar[wx];
+                asYSum[t] = windowSum[wy];
+                asYVar[t] = windowConstant[wy] ? -1.0 : windowVar[wy];
             }
         }
 

@@ -73,6 +73,27 @@ abstract class Kernels {
     abstract void lagDots(double[] a, double[] b, int n, int firstLag, int count, double[] out, int off, int step);
 
     /**
+     * The largest clamped correlation over lags {@code t < count}: per lag
+     * {@code r = (m·cross − sx·sy) / √(vx·vy)} (products rounded one by one), where {@code vx}
+     * or {@code vy} of −1 marks a constant window: both constant give 1, one gives 0; then
+     * {@code c = min(1, r)} where {@code r > 0}, else 0 (a NaN r from overflowing data counts 0).
+     * Returns the largest c, 0 if none is positive. The maximum is exact in any order.
+     */
+    abstract double maxCorrelation(double[] cross, double[] m, double[] sx, double[] vx, double[] sy, double[] vy,
+                                   int count);
+
+    /** The clamped correlation of one lag, as in {@link #maxCorrelation}. */
+    static double correlation(double m, double cross, double sx, double vx, double sy, double vy) {
+        double r;
+        if (vx < 0 || vy < 0) {
+            r = vx < 0 && vy < 0 ? 1.0 : 0.0;
+        } else {
+            r = (m * cross - sx * sy) / Math.sqrt(vx * vy);
+        }
+        return r > 0.0 ? Math.min(1.0, r) : 0.0;
+    }
+
+    /**
      * Joins the 8 partial sums of the defined order:
      * {@code ((p0+p4) + (p2+p6)) + ((p1+p5) + (p3+p7))}.
      */

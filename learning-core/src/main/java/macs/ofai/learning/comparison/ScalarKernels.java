@@ -72,6 +72,15 @@ class ScalarKernels extends Kernels {
     }
 
     @Override
+    double maxCorrelation(double[] cross, double[] m, double[] sx, double[] vx, double[] sy, double[] vy, int count) {
+        double best = 0.0;
+        for (int t = 0; t < count; t++) {
+            best = Math.max(best, correlation(m[t], cross[t], sx[t], vx[t], sy[t], vy[t]));
+        }
+        return best;
+    }
+
+    @Override
     void lagDots(double[] a, double[] b, int n, int firstLag, int count, double[] out, int off, int step) {
         checkLags(n, firstLag, count);
         for (int q = 0; q < count; q++) {

@@ -1,6 +1,7 @@
 package macs.ofai.learning.comparison;
 
 import jdk.incubator.vector.DoubleVector;
+import jdk.incubator.vector.VectorMask;
 import jdk.incubator.vector.VectorOperators;
 import jdk.incubator.vector.VectorSpecies;
 
@@ -92,22 +93,51 @@ final class VectorKernels extends Kernels {
     }
 
     /**
-     * Finishes the dot product of lag {@code lag} whose partial sums hold the terms before
-     * {@code k}: the remaining whole groups of 8, the join, the tail.
+     * Finishes the dot product of lag {@code lag} whose 8 partial sums, holding the terms before
+     * {@code k}, are {@code p[from..from+8)}: the remaining whole groups of 8 (at most one here),
+     * the join, the tail. Scalar: lane by lane it is the same arithmetic.
      */
-    private static double finish(double[] a, double[] b, int lag, int n, int k, DoubleVector p0, DoubleVector p1) {
+    private static double finish(double[] a, double[] b, int lag, int n, int k, double[] p, int from) {
         int m = n - lag;
         int full = m & -LANES;
         for (; k < full; k += LANES) {
-            p0 = DoubleVector.fromArray(S, a, k).fma(DoubleVector.fromArray(S, b, lag + k), p0);
-            p1 = DoubleVector.fromArray(S, a, k + 4).fma(DoubleVector.fromArray(S, b, lag + k + 4), p1);
+            for (int j = 0; j < LANES; j++) {
+                p[from + j] = Math.fma(a[k + j], b[lag + k + j], p[from + j]);
+            }
         }
-        return tail(a, 0, b, lag, k, m, join(p0, p1));
+        double s = Kernels.join(p[from], p[from + 1], p[from + 2], p[from + 3], p[from + 4], p[from + 5],
+                p[from + 6], p[from + 7]);
+        return tail(a, 0, b, lag, k, m, s);
+    }
+
+    @Override
+    double maxCorrelation(double[] cross, double[] m, double[] sx, double[] vx, double[] sy, double[] vy, int count) {
+        DoubleVector zero = DoubleVector.zero(S);
+        DoubleVector best = zero;
+        int t = 0;
+        for (; t + 4 <= count; t += 4) {
+            DoubleVector xv = DoubleVector.fromArray(S, vx, t);
+            DoubleVector yv = DoubleVector.fromArray(S, vy, t);
+            DoubleVector num = DoubleVector.fromArray(S, m, t).mul(DoubleVector.fromArray(S, cross, t))
+                    .sub(DoubleVector.fromArray(S, sx, t).mul(DoubleVector.fromArray(S, sy, t)));
+            DoubleVector r = num.div(xv.mul(yv).lanewise(VectorOperators.SQRT));
+            VectorMask<Double> cx = xv.compare(VectorOperators.LT, 0.0);
+            VectorMask<Double> cy = yv.compare(VectorOperators.LT, 0.0);
+            r = r.blend(0.0, cx.or(cy)).blend(1.0, cx.and(cy));
+            DoubleVector c = zero.blend(r.min(1.0), r.compare(VectorOperators.GT, 0.0));
+            best = best.max(c);
+        }
+        double b = Math.max(Math.max(best.lane(0), best.lane(1)), Math.max(best.lane(2), best.lane(3)));
+        for (; t < count; t++) {
+            b = Math.max(b, correlation(m[t], cross[t], sx[t], vx[t], sy[t], vy[t]));
+        }
+        return b;
     }
 
     @Override
     void lagDots(double[] a, double[] b, int n, int firstLag, int count, double[] out, int off, int step) {
         checkLags(n, firstLag, count);
+        double[] partial = new double[LAG_BLOCK * LANES];
         int q = 0;
         for (; q + LAG_BLOCK <= count; q += LAG_BLOCK) {
             int lag = firstLag + q;
@@ -136,10 +166,18 @@ final class VectorKernels extends Kernels {
                 s30 = x0.fma(DoubleVector.fromArray(S, b, j + 3), s30);
                 s31 = x1.fma(DoubleVector.fromArray(S, b, j + 7), s31);
             }
-            out[off + step * q] = finish(a, b, lag, n, k, s00, s01);
-            out[off + step * (q + 1)] = finish(a, b, lag + 1, n, k, s10, s11);
-            out[off + step * (q + 2)] = finish(a, b, lag + 2, n, k, s20, s21);
-            out[off + step * (q + 3)] = finish(a, b, lag + 3, n, k, s30, s31);
+            // vectors passed to a method that is not inlined would be boxed: hand over arrays
+            s00.intoArray(partial, 0);
+            s01.intoArray(partial, 4);
+            s10.intoArray(partial, 8);
+            s11.intoArray(partial, 12);
+            s20.intoArray(partial, 16);
+            s21.intoArray(partial, 20);
+            s30.intoArray(partial, 24);
+            s31.intoArray(partial, 28);
+            for (int i = 0; i < LAG_BLOCK; i++) {
+                out[off + step * (q + i)] = finish(a, b, lag + i, n, k, partial, i * LANES);
+            }
         }
         for (; q < count; q++) {
             int lag = firstLag + q;
