@@ -8,6 +8,8 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import java.util.concurrent.ForkJoinPool;
+import java.util.concurrent.ForkJoinTask;
 
 import macs.ofai.learning.comparison.Comparator;
 import macs.ofai.learning.comparison.DistanceBatch;
@@ -65,9 +67,16 @@ public final class ThresholdClusterer implements Clusterer {
      *
      * @throws IllegalArgumentException if the IDs are not strictly ascending or lengths differ
      */
-    @SuppressWarnings("unchecked")
     public static ThresholdClusterer cluster(String trajectoryID, Comparator<?> comparator, Part part, double threshold,
                                              List<String> setIDs, List<? extends GenericTrajectory<?>> members) {
+        return cluster(trajectoryID, comparator, part, threshold, setIDs, members, null);
+    }
+
+    /** {@link #cluster} with the bound checks split over {@code pool} (null: in the calling thread). */
+    @SuppressWarnings("unchecked")
+    static ThresholdClusterer cluster(String trajectoryID, Comparator<?> comparator, Part part, double threshold,
+                                      List<String> setIDs, List<? extends GenericTrajectory<?>> members,
+                                      ForkJoinPool pool) {
         if (setIDs.size() != members.size()) {
             throw new IllegalArgumentException("clusterer '" + trajectoryID + "': " + setIDs.size()
                     + " set IDs for " + members.size() + " trajectories");
@@ -92,7 +101,7 @@ public final class ThresholdClusterer implements Clusterer {
             }
             parts.add((GenericTrajectory<Object>) part.select(t));
         }
-        int[] labels = singleLinkage(c.prepare(parts), threshold);
+        int[] labels = singleLinkage(c.prepare(parts), threshold, pool);
         // the selected parts are not kept: they would double the memory of the space; a query
         // selects them again, once
         return new ThresholdClusterer(trajectoryID, c, part, threshold, ids,
@@ -145,82 +154,173 @@ public final class ThresholdClusterer implements Clusterer {
 
     /**
      * Single-linkage labels for the prepared trajectories, numbered by first member: the
-     * connected components of the graph of pairs within the threshold.
+     * connected components of the graph of pairs within the threshold. One thread.
      */
     public static int[] singleLinkage(DistanceBatch batch, double threshold) {
+        return singleLinkage(batch, threshold, null);
+    }
+
+    /**
+     * {@link #singleLinkage(DistanceBatch, double)} with the tests of each trajectory against the
+     * clusters before it split over {@code threads} threads where there are many clusters; the
+     * labels are the same as with one thread.
+     *
+     * @throws IllegalArgumentException if {@code threads < 1}
+     */
+    public static int[] singleLinkage(DistanceBatch batch, double threshold, int threads) {
+        if (threads < 1) {
+            throw new IllegalArgumentException("threads: " + threads + " is not >= 1");
+        }
+        if (threads == 1) {
+            return singleLinkage(batch, threshold, null);
+        }
+        ForkJoinPool pool = new ForkJoinPool(threads);
+        try {
+            return pool.invoke(ForkJoinTask.adapt(() -> singleLinkage(batch, threshold, pool)));
+        } finally {
+            pool.shutdown();
+        }
+    }
+
+    /** Single linkage, splitting the tests over {@code pool} (null: in the calling thread). */
+    static int[] singleLinkage(DistanceBatch batch, double threshold, ForkJoinPool pool) {
         DistanceBatch.GroupBounds groups = batch.groupBounds();
-        return numberByFirstMember(groupLinkage(batch, threshold, groups != null ? groups : NO_BOUNDS));
+        return numberByFirstMember(new GroupLinkage(batch, threshold, groups != null ? groups : NO_BOUNDS, pool).run());
     }
 
     /**
      * Single linkage against whole clusters: each trajectory in turn is tested against every
      * cluster of the trajectories before it; a cluster whose summary rules it out is skipped whole,
      * otherwise its members are tried until one is within the threshold, and every cluster it links
-     * to is merged. Every pair within the threshold still ends in one cluster: the summary never
-     * rules out a cluster holding such a partner. Returns a component number per trajectory.
+     * to is merged into the first of them. Every pair within the threshold still ends in one
+     * cluster: the summary never rules out a cluster holding such a partner.
+     *
+     * <p>Whether a trajectory links to a cluster depends only on the trajectory and the cluster,
+     * not on the other tests of that step; so with many live clusters the tests are split into
+     * ranges run on the pool, and the merges follow in the order of the live list — the result
+     * is that of one thread.
      */
-    private static int[] groupLinkage(DistanceBatch batch, double threshold, DistanceBatch.GroupBounds g) {
-        int n = batch.size();
-        int[] component = new int[n];
-        java.util.List<int[]> members = new java.util.ArrayList<>();   // [size, m0, m1, …] grown on demand
-        java.util.List<Object> summaries = new java.util.ArrayList<>();
-        java.util.List<Integer> live = new java.util.ArrayList<>();
-        for (int i = 0; i < n; i++) {
-            Object own = g.summary(i);
-            int joined = -1;
-            for (int li = 0; li < live.size(); li++) {
-                int c = live.get(li);
-                if (!g.mayBeWithin(i, summaries.get(c), threshold)) {
-                    continue;
-                }
-                int[] ms = members.get(c);
-                boolean linked = false;
-                for (int k = 1; k <= ms[0]; k++) {
-                    if (batch.within(ms[k], i, threshold)) {
-                        linked = true;
-                        break;
-                    }
-                }
-                if (!linked) {
-                    continue;
-                }
-                if (joined < 0) {
-                    joined = c;
-                } else {
-                    // i links two clusters: merge c into the one i joined
-                    int[] into = members.get(joined);
-                    int[] from = members.get(c);
-                    int[] grown = java.util.Arrays.copyOf(into, into[0] + from[0] + 1);
-                    System.arraycopy(from, 1, grown, into[0] + 1, from[0]);
-                    grown[0] = into[0] + from[0];
-                    for (int k = 1; k <= from[0]; k++) {
-                        component[from[k]] = joined;
-                    }
-                    members.set(joined, grown);
-                    summaries.set(joined, g.merge(summaries.get(joined), summaries.get(c)));
-                    members.set(c, null);
-                    summaries.set(c, null);
-                    live.remove(li);
-                    li--;
-                }
-            }
-            if (joined < 0) {
-                joined = members.size();
-                members.add(new int[] {0, 0, 0, 0, 0});
-                summaries.add(own);
-                live.add(joined);
-            } else {
-                summaries.set(joined, g.merge(summaries.get(joined), own));
-            }
-            int[] ms = members.get(joined);
-            if (ms[0] + 1 >= ms.length) {
-                ms = java.util.Arrays.copyOf(ms, ms.length * 2);
-                members.set(joined, ms);
-            }
-            ms[++ms[0]] = i;
-            component[i] = joined;
+    private static final class GroupLinkage {
+        /** Live clusters from which one trajectory's tests are split over the pool. */
+        private static final int SPLIT_FROM = 256;
+        /** The least number of clusters a split range tests. */
+        private static final int RANGE = 128;
+
+        private final DistanceBatch batch;
+        private final double threshold;
+        private final DistanceBatch.GroupBounds g;
+        private final ForkJoinPool pool;
+        private final int[] component;
+        private final List<int[]> members = new ArrayList<>(); // [size, m0, m1, …] grown on demand
+        private final List<Object> summaries = new ArrayList<>();
+        private int[] live = new int[16];
+        private int liveCount;
+        private boolean[] links = new boolean[16];
+
+        GroupLinkage(DistanceBatch batch, double threshold, DistanceBatch.GroupBounds g, ForkJoinPool pool) {
+            this.batch = batch;
+            this.threshold = threshold;
+            this.g = g;
+            this.pool = pool;
+            this.component = new int[batch.size()];
         }
-        return component;
+
+        /** Whether trajectory i is within the threshold of some member of cluster c. */
+        private boolean links(int i, int c) {
+            if (!g.mayBeWithin(i, summaries.get(c), threshold)) {
+                return false;
+            }
+            int[] ms = members.get(c);
+            for (int k = 1; k <= ms[0]; k++) {
+                if (batch.within(ms[k], i, threshold)) {
+                    return true;
+                }
+            }
+            return false;
+        }
+
+        /** Fills {@code links[from..to)} for the live clusters at those positions. */
+        private void test(int i, int from, int to) {
+            for (int li = from; li < to; li++) {
+                links[li] = links(i, live[li]);
+            }
+        }
+
+        private void testAll(int i) {
+            if (links.length < liveCount) {
+                links = new boolean[Math.max(liveCount, links.length * 2)];
+            }
+            int parts = pool == null ? 1 : Math.min(pool.getParallelism() * 4, liveCount / RANGE);
+            if (liveCount < SPLIT_FROM || parts < 2) {
+                test(i, 0, liveCount);
+                return;
+            }
+            int count = liveCount;
+            List<ForkJoinTask<?>> tasks = new ArrayList<>(parts);
+            for (int p = 0; p < parts; p++) {
+                int from = (int) ((long) p * count / parts);
+                int to = (int) ((long) (p + 1) * count / parts);
+                tasks.add(ForkJoinTask.adapt(() -> test(i, from, to)));
+            }
+            if (ForkJoinTask.inForkJoinPool() && ForkJoinTask.getPool() == pool) {
+                ForkJoinTask.invokeAll(tasks);
+            } else {
+                pool.invoke(ForkJoinTask.adapt(() -> ForkJoinTask.invokeAll(tasks)));
+            }
+        }
+
+        int[] run() {
+            int n = batch.size();
+            for (int i = 0; i < n; i++) {
+                Object own = g.summary(i);
+                testAll(i);
+                int joined = -1;
+                int kept = 0;
+                for (int li = 0; li < liveCount; li++) {
+                    int c = live[li];
+                    if (!links[li]) {
+                        live[kept++] = c;
+                    } else if (joined < 0) {
+                        joined = c;
+                        live[kept++] = c;
+                    } else {
+                        // i links two clusters: merge c into the one i joined
+                        int[] into = members.get(joined);
+                        int[] from = members.get(c);
+                        int[] grown = Arrays.copyOf(into, into[0] + from[0] + 1);
+                        System.arraycopy(from, 1, grown, into[0] + 1, from[0]);
+                        grown[0] = into[0] + from[0];
+                        for (int k = 1; k <= from[0]; k++) {
+                            component[from[k]] = joined;
+                        }
+                        members.set(joined, grown);
+                        summaries.set(joined, g.merge(summaries.get(joined), summaries.get(c)));
+                        members.set(c, null);
+                        summaries.set(c, null);
+                    }
+                }
+                liveCount = kept;
+                if (joined < 0) {
+                    joined = members.size();
+                    members.add(new int[] {0, 0, 0, 0, 0});
+                    summaries.add(own);
+                    if (liveCount == live.length) {
+                        live = Arrays.copyOf(live, live.length * 2);
+                    }
+                    live[liveCount++] = joined;
+                } else {
+                    summaries.set(joined, g.merge(summaries.get(joined), own));
+                }
+                int[] ms = members.get(joined);
+                if (ms[0] + 1 >= ms.length) {
+                    ms = Arrays.copyOf(ms, ms.length * 2);
+                    members.set(joined, ms);
+                }
+                ms[++ms[0]] = i;
+                component[i] = joined;
+            }
+            return component;
+        }
     }
 
     /** Labels 0, 1, … in the order of each component's first member. */

@@ -9,8 +9,12 @@ import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
 import java.util.TreeMap;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ForkJoinPool;
+import java.util.concurrent.ForkJoinTask;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.Consumer;
+import java.util.function.Function;
 
 import macs.ofai.learning.comparison.Comparator;
 import macs.ofai.learning.comparison.ComparatorFactory;
@@ -26,7 +30,8 @@ import macs.ofai.learning.data.TrajectorySet;
  * <p>Each trajectory ID is clustered with every comparator the {@link ComparatorFactory} has for
  * its data type; an ID whose type has no comparator is skipped with one warning naming it, as is an
  * ID whose trajectories disagree on their type. A set that lacks a trajectory is not a member of
- * that ID's clusterers. Clusterers are independent and built in parallel.
+ * that ID's clusterers. Clusterers are independent and built in parallel on {@link #threads}
+ * threads; the result does not depend on their number.
  */
 public final class TrajectoryClusterer {
     private static final System.Logger LOG = System.getLogger(TrajectoryClusterer.class.getName());
@@ -35,6 +40,12 @@ public final class TrajectoryClusterer {
     private final Part part;
     private final ClusteringThresholds thresholds;
     private Consumer<String> progress = s -> { };
+    private int threads = defaultThreads();
+
+    /** The default number of threads: every core the JVM may use. */
+    public static int defaultThreads() {
+        return Runtime.getRuntime().availableProcessors();
+    }
 
     public TrajectoryClusterer(ComparatorFactory comparators, Part part, ClusteringThresholds thresholds) {
         this.comparators = Objects.requireNonNull(comparators);
@@ -46,6 +57,26 @@ public final class TrajectoryClusterer {
     public TrajectoryClusterer onProgress(Consumer<String> progress) {
         this.progress = Objects.requireNonNull(progress);
         return this;
+    }
+
+    /**
+     * How many threads build the clusterers (default {@link #defaultThreads()}): the clusterers of a
+     * space run in parallel, and a large clustering splits its bound checks over them. The
+     * clusterers do not depend on it.
+     *
+     * @throws IllegalArgumentException if {@code threads < 1}
+     */
+    public TrajectoryClusterer threads(int threads) {
+        if (threads < 1) {
+            throw new IllegalArgumentException("parameter Threads: " + threads + " is not >= 1");
+        }
+        this.threads = threads;
+        return this;
+    }
+
+    /** The number of threads that build the clusterers. */
+    public int getThreads() {
+        return threads;
     }
 
     /** The clusterers of {@code space}, ordered by trajectory ID, then comparator name. */
@@ -95,14 +126,51 @@ public final class TrajectoryClusterer {
             }
         }
         AtomicInteger done = new AtomicInteger();
-        return jobs.parallelStream().map(j -> {
+        ForkJoinPool pool = threads > 1 ? new ForkJoinPool(threads) : null;
+        Function<Job, ThresholdClusterer> build = j -> {
             long t0 = System.nanoTime();
             ThresholdClusterer c = ThresholdClusterer.cluster(j.id(), j.comparator(), part,
-                    thresholds.get(j.id(), j.comparator()), ids.get(j.id()), members.get(j.id()));
+                    thresholds.get(j.id(), j.comparator()), ids.get(j.id()), members.get(j.id()), pool);
             progress.accept("clustered " + j.id() + " (" + j.comparator().getName() + "): "
                     + c.getNumberOfClusters() + " clusters in " + String.format(java.util.Locale.ROOT, "%.2f s",
                     (System.nanoTime() - t0) / 1e9) + " [" + done.incrementAndGet() + "/" + jobs.size() + "]");
             return c;
-        }).toList();
+        };
+        if (pool == null) {
+            return jobs.stream().map(build).toList();
+        }
+        try {
+            // one task per clusterer on the pool; a clusterer's split tests join the same pool
+            List<ForkJoinTask<ThresholdClusterer>> tasks = new ArrayList<>();
+            for (Job j : jobs) {
+                tasks.add(pool.submit(() -> build.apply(j)));
+            }
+            List<ThresholdClusterer> out = new ArrayList<>(tasks.size());
+            for (ForkJoinTask<ThresholdClusterer> t : tasks) {
+                out.add(result(t));
+            }
+            return List.copyOf(out);
+        } finally {
+            pool.shutdown();
+        }
+    }
+
+    /** The task's result; its own exception (not a copy) where it failed. */
+    private static <T> T result(ForkJoinTask<T> task) {
+        try {
+            return task.get();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("interrupted while clustering", e);
+        } catch (ExecutionException e) {
+            Throwable cause = e.getCause();
+            if (cause instanceof RuntimeException r) {
+                throw r;
+            }
+            if (cause instanceof Error err) {
+                throw err;
+            }
+            throw new IllegalStateException(cause);
+        }
     }
 }

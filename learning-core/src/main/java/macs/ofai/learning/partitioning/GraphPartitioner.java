@@ -35,6 +35,9 @@ import macs.ofai.learning.data.TrajectorySet;
  * TrajectorySets a DSG must describe (default 2). Thresholds of the Clusterers: see
  * {@link ClusteringThresholds}.
  *
+ * <p>Run-time option: {@link #threads} — how many threads cluster (default: every core); it
+ * changes no result and is not stored.
+ *
  * <p>Query (spec 5.1.6): a TrajectorySet fulfils a DSG iff, for every node, the node's Clusterer
  * puts the set's trajectory in one of the node's clusters.
  *
@@ -60,6 +63,8 @@ public final class GraphPartitioner implements Partitioner {
     private transient DependencyGraph graph;
     private transient Map<String, Clusterer> clustererByKey;
     private transient Consumer<String> progress;
+    /** Threads of the clustering; 0 for the default (not learned state: not stored, not compared). */
+    private transient int threads;
 
     /**
      * What made the learned state: the application space, how many sets, when.
@@ -104,6 +109,26 @@ public final class GraphPartitioner implements Partitioner {
         return this;
     }
 
+    /**
+     * How many threads the clustering of {@link #partition} uses (the {@code Threads} parameter;
+     * default {@link TrajectoryClusterer#defaultThreads()}: every core). The learned state does
+     * not depend on it.
+     *
+     * @throws IllegalArgumentException if {@code threads < 1}
+     */
+    public GraphPartitioner threads(int threads) {
+        if (threads < 1) {
+            throw new IllegalArgumentException("parameter Threads: " + threads + " is not >= 1");
+        }
+        this.threads = threads;
+        return this;
+    }
+
+    /** The number of threads {@link #partition} clusters on. */
+    public int getThreads() {
+        return threads > 0 ? threads : TrajectoryClusterer.defaultThreads();
+    }
+
     private ComparatorFactory comparatorFactory() {
         return comparatorPackages.isEmpty() ? ComparatorFactory.getDefault()
                 : new ComparatorFactory(GraphPartitioner.class.getClassLoader(), comparatorPackages);
@@ -114,6 +139,7 @@ public final class GraphPartitioner implements Partitioner {
         Consumer<String> p = progress != null ? progress : s -> { };
         p.accept("clustering " + space.size() + " TrajectorySets of '" + space.getID() + "' (" + part + ")");
         List<ThresholdClusterer> cs = new TrajectoryClusterer(comparatorFactory(), part, thresholds).onProgress(p)
+                .threads(getThreads())
                 .cluster(space);
         List<String> ids = List.copyOf(space.getTrajectorySetIDs());
         DependencyGraph g = DependencyGraph.build(cs, ids);
