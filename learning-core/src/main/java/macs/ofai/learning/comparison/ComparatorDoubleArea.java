@@ -10,7 +10,8 @@ import macs.ofai.learning.data.GenericTrajectory;
  * {@code d = Σ|a−b| / Σ max(|a|,|b|)} over the common time axis (DESIGN 4), 0 where both are all
  * zero, and capped at 1 (trajectories of opposite sign can exceed it).
  *
- * <p>Scale matters: 2·s and s are at distance 0.5. O(n) a pair. The batch form resamples each
+ * <p>Scale matters: 2·s and s are at distance 0.5. O(n) a pair; where neither trajectory has a
+ * negative value only {@code Σ|a−b|} is summed per pair (see {@link Kernels}). The batch form resamples each
  * trajectory once and stops summing as soon as {@code Σ|a−b|} exceeds
  * {@code t/(2−t)·(Σ|a|+Σ|b|)}, which proves {@code d > t} (see {@link #reach}; partial sums only
  * grow), and bounds whole clusters at once by boxes of block sums.
@@ -46,17 +47,8 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
         int n = TimeAxis.commonLength(a.size(), b.size());
         double[] x = TimeAxis.resample(a, n);
         double[] y = TimeAxis.resample(b, n);
-        return area(x, 0, y, 0, n, Double.POSITIVE_INFINITY);
-    }
-
-    /**
-     * The area distance of {@code x[xo..xo+n)} and {@code y[yo..yo+n)}; {@link Double#POSITIVE_INFINITY}
-     * as soon as the partial sum of |x−y| exceeds {@code exitAt}. The summation order (see
-     * {@link Kernels}) does not depend on {@code exitAt}, so a result that is returned is the exact
-     * distance.
-     */
-    static double area(double[] x, int xo, double[] y, int yo, int n, double exitAt) {
-        return Kernels.BEST.area(x, xo, y, yo, n, exitAt);
+        Kernels k = Kernels.BEST;
+        return k.area(x, 0, k.nonNegativeSum(x, 0, n), y, 0, k.nonNegativeSum(y, 0, n), n, Double.POSITIVE_INFINITY);
     }
 
     @Override
@@ -76,6 +68,8 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
 
     static final class AreaBatch extends NumericBatch {
         private final double[] absSums;
+        /** Per row of the matrix: Σ|x| where the row has no negative value, else −1. */
+        private final double[] nonNegativeSums;
         private final Kernels kernels;
 
         /** The batch of {@code ts}, summing with {@code kernels}. */
@@ -83,14 +77,14 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
             super(ts);
             this.kernels = kernels;
             absSums = new double[ts.size()];
+            nonNegativeSums = new double[ts.size()];
             if (uniformLength()) {
                 int n = length();
                 for (int i = 0; i < ts.size(); i++) {
-                    double s = 0;
-                    for (int k = 0; k < n && sizeOf(i) > 0; k++) {
-                        s += Math.abs(matrix[i * n + k]);
+                    if (sizeOf(i) > 0) {
+                        absSums[i] = kernels.sumAbs(matrix, i * n, n);
+                        nonNegativeSums[i] = kernels.nonNegativeSum(matrix, i * n, n);
                     }
-                    absSums[i] = s;
                 }
             }
         }
@@ -216,10 +210,12 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
             }
             if (uniformLength()) {
                 int n = length();
-                return kernels.area(matrix, i * n, matrix, j * n, n, exitAt);
+                return kernels.area(matrix, i * n, nonNegativeSums[i], matrix, j * n, nonNegativeSums[j], n, exitAt);
             }
             int n = TimeAxis.commonLength(ni, nj);
-            return kernels.area(values(i, n), 0, values(j, n), 0, n, exitAt);
+            double[] x = values(i, n);
+            double[] y = values(j, n);
+            return kernels.area(x, 0, kernels.nonNegativeSum(x, 0, n), y, 0, kernels.nonNegativeSum(y, 0, n), n, exitAt);
         }
     }
 }

@@ -60,6 +60,44 @@ abstract class Kernels {
      */
     abstract double area(double[] x, int xo, double[] y, int yo, int n, double exitAt);
 
+    /**
+     * {@code Σ_{k<n} |x[xo+k] − y[yo+k]|} in the defined order, or {@link Double#POSITIVE_INFINITY}
+     * where it exceeds {@code exitAt} (tested as in {@link #area}).
+     */
+    abstract double l1(double[] x, int xo, double[] y, int yo, int n, double exitAt);
+
+    /** {@code Σ_{k<n} |x[xo+k]|} in the defined order. */
+    abstract double sumAbs(double[] x, int xo, int n);
+
+    /**
+     * The area distance, given each series' {@code Σ|x|} where the series has no negative value
+     * and −1 where it has: for two series without negative values
+     * {@code Σ max(x,y) = (Σx + Σy + Σ|x−y|)/2} (as {@code max(a,b) = (a + b + |a−b|)/2}), so
+     * only {@code Σ|x−y|} is summed per pair and {@code d = Σ|x−y| / (0.5·((Σx + Σy) + Σ|x−y|))};
+     * otherwise {@link #area}. Returns infinity where {@code Σ|x−y|} exceeds {@code exitAt}.
+     */
+    final double area(double[] x, int xo, double sx, double[] y, int yo, double sy, int n, double exitAt) {
+        if (sx < 0 || sy < 0) {
+            return area(x, xo, y, yo, n, exitAt);
+        }
+        double l = l1(x, xo, y, yo, n, exitAt);
+        if (l == Double.POSITIVE_INFINITY) {
+            return l;
+        }
+        double den = 0.5 * ((sx + sy) + l);
+        return den == 0.0 ? 0.0 : Math.min(1.0, l / den);
+    }
+
+    /** {@code Σ|x|} of {@code x[xo..xo+n)} where no value is negative, else −1 (see {@link #area(double[], int, double, double[], int, double, int, double)}). */
+    final double nonNegativeSum(double[] x, int xo, int n) {
+        for (int k = 0; k < n; k++) {
+            if (!(x[xo + k] >= 0.0)) {
+                return -1.0;
+            }
+        }
+        return sumAbs(x, xo, n);
+    }
+
     /** {@code Σ_{k<m} x[xo+k]·y[yo+k]} in the defined order. */
     abstract double dot(double[] x, int xo, double[] y, int yo, int m);
 

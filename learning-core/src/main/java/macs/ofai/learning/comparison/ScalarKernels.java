@@ -50,6 +50,46 @@ class ScalarKernels extends Kernels {
         return max == 0.0 ? 0.0 : Math.min(1.0, l1 / max);
     }
 
+    @Override
+    double l1(double[] x, int xo, double[] y, int yo, int n, double exitAt) {
+        double[] l = new double[LANES];
+        int full = n & -LANES;
+        int k = 0;
+        while (k < full) {
+            int end = Math.min(full, k + EXIT_BLOCK);
+            for (; k < end; k += LANES) {
+                for (int j = 0; j < LANES; j++) {
+                    l[j] += Math.abs(x[xo + k + j] - y[yo + k + j]);
+                }
+            }
+            if (join(l) > exitAt) {
+                return Double.POSITIVE_INFINITY;
+            }
+        }
+        double s = join(l);
+        for (; k < n; k++) {
+            s += Math.abs(x[xo + k] - y[yo + k]);
+        }
+        return s > exitAt ? Double.POSITIVE_INFINITY : s;
+    }
+
+    @Override
+    double sumAbs(double[] x, int xo, int n) {
+        double[] l = new double[LANES];
+        int full = n & -LANES;
+        int k = 0;
+        for (; k < full; k += LANES) {
+            for (int j = 0; j < LANES; j++) {
+                l[j] += Math.abs(x[xo + k + j]);
+            }
+        }
+        double s = join(l);
+        for (; k < n; k++) {
+            s += Math.abs(x[xo + k]);
+        }
+        return s;
+    }
+
     private static double join(double[] p) {
         return join(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7]);
     }

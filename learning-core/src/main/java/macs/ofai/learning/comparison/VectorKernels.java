@@ -42,8 +42,9 @@ final class VectorKernels extends Kernels {
         DoubleVector h1 = l0;
         int full = n & -LANES;
         int k = 0;
+        int block = exitAt == Double.POSITIVE_INFINITY ? full : EXIT_BLOCK;
         while (k < full) {
-            int end = Math.min(full, k + EXIT_BLOCK);
+            int end = Math.min(full, k + block);
             for (; k < end; k += LANES) {
                 DoubleVector a0 = DoubleVector.fromArray(S, x, xo + k);
                 DoubleVector b0 = DoubleVector.fromArray(S, y, yo + k);
@@ -70,6 +71,63 @@ final class VectorKernels extends Kernels {
             return Double.POSITIVE_INFINITY;
         }
         return max == 0.0 ? 0.0 : Math.min(1.0, l / max);
+    }
+
+    @Override
+    double l1(double[] x, int xo, double[] y, int yo, int n, double exitAt) {
+        DoubleVector l0 = DoubleVector.zero(S);
+        DoubleVector l1 = l0;
+        int full = n & -LANES;
+        int k = 0;
+        // without an exit bound the blocks need no test
+        int block = exitAt == Double.POSITIVE_INFINITY ? full : EXIT_BLOCK;
+        while (k < full) {
+            int end = Math.min(full, k + block);
+            // two groups of 8 a turn: the same additions in the same order, half the loop overhead
+            for (; k + 2 * LANES <= end; k += 2 * LANES) {
+                int i = xo + k;
+                int j = yo + k;
+                l0 = l0.add(DoubleVector.fromArray(S, x, i).sub(DoubleVector.fromArray(S, y, j))
+                        .lanewise(VectorOperators.ABS));
+                l1 = l1.add(DoubleVector.fromArray(S, x, i + 4).sub(DoubleVector.fromArray(S, y, j + 4))
+                        .lanewise(VectorOperators.ABS));
+                l0 = l0.add(DoubleVector.fromArray(S, x, i + 8).sub(DoubleVector.fromArray(S, y, j + 8))
+                        .lanewise(VectorOperators.ABS));
+                l1 = l1.add(DoubleVector.fromArray(S, x, i + 12).sub(DoubleVector.fromArray(S, y, j + 12))
+                        .lanewise(VectorOperators.ABS));
+            }
+            for (; k < end; k += LANES) {
+                l0 = l0.add(DoubleVector.fromArray(S, x, xo + k).sub(DoubleVector.fromArray(S, y, yo + k))
+                        .lanewise(VectorOperators.ABS));
+                l1 = l1.add(DoubleVector.fromArray(S, x, xo + k + 4).sub(DoubleVector.fromArray(S, y, yo + k + 4))
+                        .lanewise(VectorOperators.ABS));
+            }
+            if (join(l0, l1) > exitAt) {
+                return Double.POSITIVE_INFINITY;
+            }
+        }
+        double s = join(l0, l1);
+        for (; k < n; k++) {
+            s += Math.abs(x[xo + k] - y[yo + k]);
+        }
+        return s > exitAt ? Double.POSITIVE_INFINITY : s;
+    }
+
+    @Override
+    double sumAbs(double[] x, int xo, int n) {
+        DoubleVector l0 = DoubleVector.zero(S);
+        DoubleVector l1 = l0;
+        int full = n & -LANES;
+        int k = 0;
+        for (; k < full; k += LANES) {
+            l0 = l0.add(DoubleVector.fromArray(S, x, xo + k).lanewise(VectorOperators.ABS));
+            l1 = l1.add(DoubleVector.fromArray(S, x, xo + k + 4).lanewise(VectorOperators.ABS));
+        }
+        double s = join(l0, l1);
+        for (; k < n; k++) {
+            s += Math.abs(x[xo + k]);
+        }
+        return s;
     }
 
     @Override

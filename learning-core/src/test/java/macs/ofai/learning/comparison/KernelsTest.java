@@ -89,6 +89,26 @@ class KernelsTest {
             double early = SCALAR.area(x, xo, y, yo, n, exitAt);
             same(early, v.area(x, xo, y, yo, n, exitAt), "area with exit n=" + n);
             assertTrue(early == Double.POSITIVE_INFINITY || early == exact, "an early exit returns infinity or the exact value");
+            same(SCALAR.l1(x, xo, y, yo, n, exitAt), v.l1(x, xo, y, yo, n, exitAt), "l1 n=" + n);
+            same(SCALAR.l1(x, xo, y, yo, n, Double.POSITIVE_INFINITY), v.l1(x, xo, y, yo, n, Double.POSITIVE_INFINITY), "l1");
+            same(SCALAR.sumAbs(x, xo, n), v.sumAbs(x, xo, n), "sumAbs n=" + n);
+            // without negative values: the formulation that sums only |x−y| per pair
+            for (int k = 0; k < n; k++) {
+                x[xo + k] = Math.abs(x[xo + k]);
+                y[yo + k] = Math.abs(y[yo + k]);
+            }
+            double sx = SCALAR.nonNegativeSum(x, xo, n);
+            double sy = SCALAR.nonNegativeSum(y, yo, n);
+            assertTrue(sx >= 0 && sy >= 0);
+            same(sx, v.nonNegativeSum(x, xo, n), "nonNegativeSum");
+            double viaL1 = SCALAR.area(x, xo, sx, y, yo, sy, n, Double.POSITIVE_INFINITY);
+            same(viaL1, v.area(x, xo, sx, y, yo, sy, n, Double.POSITIVE_INFINITY), "area via l1 n=" + n);
+            same(SCALAR.area(x, xo, sx, y, yo, sy, n, exitAt), v.area(x, xo, sx, y, yo, sy, n, exitAt), "area via l1, exit");
+            // the same distance as the direct sums, to rounding
+            double direct = SCALAR.area(x, xo, y, yo, n, Double.POSITIVE_INFINITY);
+            if (Double.isFinite(direct) && Double.isFinite(viaL1)) {
+                assertEquals(direct, viaL1, 1e-12 * Math.max(1, n), "n=" + n);
+            }
         }
     }
 
@@ -236,13 +256,21 @@ class KernelsTest {
         }
     }
 
-    /** Scalar kernels that count the terms the area kernel sums. */
+    /** Scalar kernels that count the terms the area kernels sum. */
     static final class Counting extends ScalarKernels {
         long terms;
 
         @Override
+        double l1(double[] x, int xo, double[] y, int yo, int n, double exitAt) {
+            return count(x, xo, y, yo, n, exitAt, super.l1(x, xo, y, yo, n, exitAt));
+        }
+
+        @Override
         double area(double[] x, int xo, double[] y, int yo, int n, double exitAt) {
-            double d = super.area(x, xo, y, yo, n, exitAt);
+            return count(x, xo, y, yo, n, exitAt, super.area(x, xo, y, yo, n, exitAt));
+        }
+
+        private double count(double[] x, int xo, double[] y, int yo, int n, double exitAt, double d) {
             // the kernel tests its exit every EXIT_BLOCK terms; an exit after b blocks summed b·EXIT_BLOCK
             if (d == Double.POSITIVE_INFINITY) {
                 double l = 0;

@@ -1,0 +1,155 @@
+package macs.ofai.bench.peers;
+
+import java.io.IOException;
+import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadMXBean;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.function.IntToDoubleFunction;
+
+import macs.ofai.learning.clustering.ThresholdClusterer;
+import macs.ofai.learning.comparison.ComparatorDoubleArea;
+import macs.ofai.learning.comparison.ComparatorDoubleCorrelation;
+import macs.ofai.learning.comparison.DistanceBatch;
+import macs.ofai.learning.data.GenericTrajectory;
+
+/**
+ * The project's side of {@code bench/peers/run.sh}: the same work as the C and numpy/scipy peers,
+ * on the same data files (raw little-endian float64, rows × samples), printing one {@code RESULT}
+ * line per measurement in the peers' format:
+ * {@code RESULT <work> <impl> threads=<t> wall_s=<s> cpu_s=<s> units=<u> check=<c>}.
+ *
+ * <p>Usage: {@code ProjectSide area|corr|linkage <file> <rows> <samples> <threads> [repeats]}.
+ * {@code area} and {@code corr}: the distance of every pair i &lt; j (exact, no early exit; the
+ * check is the sum of distances); {@code linkage}: single linkage at the Area default threshold
+ * (the check is the number of clusters and a hash of the labels). CPU time is that of the
+ * threads doing the work, so a loaded machine shows in the wall time, not in the CPU time.
+ */
+public final class ProjectSide {
+    private static final ThreadMXBean CPU = ManagementFactory.getThreadMXBean();
+
+    private ProjectSide() {
+    }
+
+    static List<GenericTrajectory<Double>> read(Path file, int rows, int samples) throws IOException {
+        ByteBuffer b = ByteBuffer.wrap(Files.readAllBytes(file)).order(ByteOrder.LITTLE_ENDIAN);
+        if (b.capacity() != (long) rows * samples * 8) {
+            throw new IOException(file + ": " + b.capacity() + " bytes, expected " + rows + " × " + samples + " × 8");
+        }
+        long[] t = new long[samples];
+        for (int k = 0; k < samples; k++) {
+            t[k] = 10L * k;
+        }
+        List<GenericTrajectory<Double>> out = new ArrayList<>(rows);
+        for (int i = 0; i < rows; i++) {
+            double[] v = new double[samples];
+            for (int k = 0; k < samples; k++) {
+                v[k] = b.getDouble();
+            }
+            out.add(GenericTrajectory.ofDoubles("x", t, v));
+        }
+        return out;
+    }
+
+    /** Wall and CPU seconds of a measurement, and its check value. */
+    record Timing(double wall, double cpu, String check) { }
+
+    /** The distance of every pair i &lt; j, rows dealt out to {@code threads} threads one by one. */
+    static Timing allPairs(DistanceBatch batch, int threads) throws InterruptedException {
+        int n = batch.size();
+        AtomicInteger next = new AtomicInteger();
+        double[] sums = new double[threads];
+        long[] cpu = new long[threads];
+        IntToDoubleFunction row = i -> {
+            double s = 0;
+            for (int j = i + 1; j < n; j++) {
+                s += batch.distance(i, j);
+            }
+            return s;
+        };
+        Thread[] ts = new Thread[threads];
+        long t0 = System.nanoTime();
+        for (int w = 0; w < threads; w++) {
+            int me = w;
+            ts[w] = new Thread(() -> {
+                long c0 = CPU.getCurrentThreadCpuTime();
+                double s = 0;
+                for (int i = next.getAndIncrement(); i < n; i = next.getAndIncrement()) {
+                    s += row.applyAsDouble(i);
+                }
+                sums[me] = s;
+                cpu[me] = CPU.getCurrentThreadCpuTime() - c0;
+            });
+            ts[w].start();
+        }
+        for (Thread t : ts) {
+            t.join();
+        }
+        double wall = (System.nanoTime() - t0) / 1e9;
+        double total = 0;
+        long cpuTotal = 0;
+        for (int w = 0; w < threads; w++) {
+            total += sums[w];
+            cpuTotal += cpu[w];
+        }
+        return new Timing(wall, cpuTotal / 1e9, String.format(Locale.ROOT, "%.9e", total));
+    }
+
+    static Timing linkage(DistanceBatch batch, double threshold, int threads) {
+        long c0 = processCpu();
+        long t0 = System.nanoTime();
+        int[] labels = ThresholdClusterer.singleLinkage(batch, threshold, threads);
+        double wall = (System.nanoTime() - t0) / 1e9;
+        double cpu = (processCpu() - c0) / 1e9;
+        int clusters = 0;
+        long hash = 1;
+        for (int l : labels) {
+            clusters = Math.max(clusters, l + 1);
+            hash = hash * 1_000_003L + l;
+        }
+        return new Timing(wall, cpu, clusters + ":" + Long.toHexString(hash));
+    }
+
+    private static long processCpu() {
+        return ((com.sun.management.OperatingSystemMXBean) ManagementFactory.getOperatingSystemMXBean()).getProcessCpuTime();
+    }
+
+    public static void main(String[] args) throws Exception {
+        if (args.length < 5) {
+            System.err.println("usage: ProjectSide area|corr|linkage <file> <rows> <samples> <threads> [repeats]");
+            System.exit(2);
+        }
+        String work = args[0];
+        int rows = Integer.parseInt(args[2]);
+        int samples = Integer.parseInt(args[3]);
+        int threads = Integer.parseInt(args[4]);
+        int repeats = args.length > 5 ? Integer.parseInt(args[5]) : 3;
+        List<GenericTrajectory<Double>> ts = read(Path.of(args[1]), rows, samples);
+        DistanceBatch batch = switch (work) {
+            case "area", "linkage" -> new ComparatorDoubleArea().prepare(ts);
+            case "corr" -> new ComparatorDoubleCorrelation().prepare(ts);
+            default -> throw new IllegalArgumentException("unknown work " + work);
+        };
+        long pairs = (long) rows * (rows - 1) / 2;
+        double units = switch (work) {
+            case "area" -> (double) pairs * samples;   // element-pairs
+            case "corr" -> pairs;                      // pairs
+            default -> rows;                           // trajectories clustered
+        };
+        // the first run warms the JIT up and is not reported
+        for (int r = 0; r <= repeats; r++) {
+            Timing t = work.equals("linkage") ? linkage(batch, ComparatorDoubleArea.DEFAULT_THRESHOLD, threads)
+                    : allPairs(batch, threads);
+            if (r > 0) {
+                System.out.printf(Locale.ROOT, "RESULT %s java threads=%d wall_s=%.4f cpu_s=%.4f units=%.6e check=%s%n",
+                        work, threads, t.wall(), t.cpu(), units, t.check());
+            }
+        }
+    }
+}
