@@ -52,7 +52,7 @@ import macs.ofai.tools.ParameterProvider;
 @State(Scope.Benchmark)
 @BenchmarkMode(Mode.SingleShotTime)
 @OutputTimeUnit(TimeUnit.MILLISECONDS)
-@Fork(value = 1, jvmArgsAppend = {"-Djava.rmi.server.hostname=127.0.0.1"})
+@Fork(value = 1, jvmArgsAppend = {"-Djava.rmi.server.hostname=127.0.0.1", "--add-modules", "jdk.incubator.vector"})
 @Warmup(iterations = 3)
 @Measurement(iterations = 10)
 public class ThresholdToDsgLatencyBenchmark {

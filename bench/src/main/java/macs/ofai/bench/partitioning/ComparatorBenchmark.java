@@ -25,12 +25,14 @@ import macs.ofai.learning.data.GenericTrajectory;
  * The comparators' all-pairs speed (DESIGN 12): area over all pairs of 2,000 × 256 (exact
  * distances, no early exit: element-pairs/s = 2,000·1,999/2·256 / time), correlation over all
  * pairs of 1,000 × 256 (pairs/s = 499,500 / time). One thread; multiply by the cores a
- * TrajectoryClusterer runs Clusterers on.
+ * TrajectoryClusterer runs Clusterers on. The fork runs the vector kernels; add
+ * {@code -jvmArgsAppend -Dmacs.kernels=scalar} for the scalar ones. The peers (C, numpy, scipy) on
+ * the same data: {@code bench/peers/run.sh}.
  */
 @State(Scope.Benchmark)
 @BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.MILLISECONDS)
-@Fork(1)
+@Fork(value = 1, jvmArgsAppend = {"--add-modules", "jdk.incubator.vector"})
 @Warmup(iterations = 2, time = 2)
 @Measurement(iterations = 3, time = 3)
 public class ComparatorBenchmark {

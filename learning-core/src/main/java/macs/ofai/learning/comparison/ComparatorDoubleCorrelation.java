@@ -13,7 +13,7 @@ import macs.ofai.learning.data.GenericTrajectory;
  *
  * <p>Per lag, the overlap's sums and sums of squares are computed once per trajectory; only the
  * cross sums are computed per pair: directly, several lags at a time on the Vector API where
- * present ({@link Kernels}), O(n · lags) a pair; for series of {@value #FFT_MIN_LENGTH} samples and
+ * present ({@link Kernels}), O(n · lags) a pair; for series of about 1,500 samples and
  * more by FFT, O(n log n) a pair, equal to the direct sums within about 1e−13 relative to the
  * series' norms (a correlation within about 1e−12).
  */
@@ -60,18 +60,28 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
     }
 
     /**
-     * The length from which the cross sums are taken by FFT (O(n log n)) instead of directly
-     * (O(n · lags), about 0.2·n² multiply-adds): where the two cost about the same on this
-     * kind of machine (see bench/README.md).
+     * The cost of one complex butterfly of the FFT in multiply-adds of the direct kernel, as
+     * measured on this kind of machine (AVX2, 2 cores; see bench/README.md): the FFT takes over
+     * from about 1,500 samples.
      */
-    static final int FFT_MIN_LENGTH = 1024;
+    private static final long FFT_COST = 33;
 
     /** Spectra of at most this many values are kept with their series (8 bytes each). */
-    private static final int KEPT_SPECTRUM = 1 << 20;
+    private static final int KEPT_SPECTRUM = 1 << 25;
 
-    /** Whether series of length n are correlated by FFT. */
+    /**
+     * Whether series of length n are correlated by FFT: where its cost,
+     * {@code FFT_COST · N/2 · log₂(N/2)} for the transform size N, is below that of the direct
+     * cross sums, {@code n · (2·maxLag + 1)} multiply-adds.
+     */
     static boolean byFft(int n) {
-        return n >= FFT_MIN_LENGTH;
+        int maxLag = maxLag(n);
+        long direct = (long) n * (2L * maxLag + 1);
+        if (direct < 1 << 16) {
+            return false;
+        }
+        long half = Fft.size(n, maxLag) / 2;
+        return direct > FFT_COST * half * Long.numberOfTrailingZeros(half);
     }
 
     /**

@@ -40,7 +40,8 @@ final class Fft {
             re[j] = p < x.length ? x[p] : 0.0;
             im[j] = p + 1 < x.length ? x[p + 1] : 0.0;
         }
-        transform(re, im, false);
+        Table t = table(size);
+        transform(re, im, false, t);
         double[] out = new double[size + 2];
         for (int k = 0; k <= m; k++) {
             int a = k % m;
@@ -50,9 +51,9 @@ final class Fft {
             double ei = 0.5 * (im[a] - im[b]);
             double or = 0.5 * (im[a] + im[b]);
             double oi = -0.5 * (re[a] - re[b]);
-            double angle = -Math.PI * k / m;
-            double wr = Math.cos(angle);
-            double wi = Math.sin(angle);
+            // W^k = e^{−2πik/N}
+            double wr = k < m ? t.cos[k] : -1.0;
+            double wi = k < m ? -t.sin[k] : 0.0;
             out[2 * k] = er + (wr * or - wi * oi);
             out[2 * k + 1] = ei + (wr * oi + wi * or);
         }
@@ -65,6 +66,7 @@ final class Fft {
      */
     static void crossSums(double[] sx, double[] sy, int size, int maxLag, double[] cross) {
         int m = size / 2;
+        Table t = table(size);
         // P = conj(X)·Y; its inverse transform is real: fold it into a complex one of size m
         double[] re = new double[m];
         double[] im = new double[m];
@@ -81,16 +83,16 @@ final class Fft {
             double ei = pi + qi;
             double dr = pr - qr;
             double di = pi - qi;
-            double angle = Math.PI * k / m;
-            double wr = Math.cos(angle);
-            double wi = Math.sin(angle);
+            // W^{−k} = e^{2πik/N}
+            double wr = t.cos[k];
+            double wi = t.sin[k];
             double or = dr * wr - di * wi;
             double oi = dr * wi + di * wr;
             // Z = A + i·B
             re[k] = er - oi;
             im[k] = ei + or;
         }
-        transform(re, im, true);
+        transform(re, im, true, t);
         double scale = 1.0 / size;
         // z[j] = r[2j] + i·r[2j+1]
         for (int lag = 0; lag <= maxLag; lag++) {
@@ -102,58 +104,99 @@ final class Fft {
         }
     }
 
-    /** The unscaled complex transform in place, forward ({@code e^{−2πi…}}) or inverse. */
-    static void transform(double[] re, double[] im, boolean inverse) {
+    /** {@code cos} and {@code sin} of {@code 2πk/N}, {@code k < N/2}, for transforms of size N. */
+    record Table(int size, double[] cos, double[] sin) { }
+
+    /** Tables of the sizes seen, up to {@link #KEPT_TABLE}. */
+    private static final java.util.concurrent.ConcurrentHashMap<Integer, Table> TABLES = new java.util.concurrent.ConcurrentHashMap<>();
+    private static final int KEPT_TABLE = 1 << 20;
+
+    static Table table(int size) {
+        Table t = TABLES.get(size);
+        if (t != null) {
+            return t;
+        }
+        int half = Math.max(1, size / 2);
+        double[] cos = new double[half];
+        double[] sin = new double[half];
+        for (int k = 0; k < size / 2; k++) {
+            double angle = 2.0 * Math.PI * k / size;
+            cos[k] = Math.cos(angle);
+            sin[k] = Math.sin(angle);
+        }
+        t = new Table(size, cos, sin);
+        if (size <= KEPT_TABLE) {
+            TABLES.putIfAbsent(size, t);
+        }
+        return t;
+    }
+
+    /**
+     * The unscaled complex transform in place of size {@code re.length} = N/2 for the table of
+     * size N: forward ({@code e^{−2πi…}}) or inverse.
+     */
+    static void transform(double[] re, double[] im, boolean inverse, Table t) {
         int n = re.length;
-        if (Integer.bitCount(n) != 1) {
-            throw new IllegalArgumentException("transform size " + n + " is not a power of two");
+        if (Integer.bitCount(n) != 1 || t.size() != 2 * n) {
+            throw new IllegalArgumentException("transform size " + n + " is not a power of two or not half of " + t.size());
         }
         int bits = Integer.numberOfTrailingZeros(n);
         for (int i = 0; i < n; i++) {
             int j = bits == 0 ? 0 : Integer.reverse(i) >>> (32 - bits);
             if (j > i) {
-                double t = re[i];
+                double x = re[i];
                 re[i] = re[j];
-                re[j] = t;
-                t = im[i];
+                re[j] = x;
+                x = im[i];
                 im[i] = im[j];
-                im[j] = t;
+                im[j] = x;
             }
         }
-        double[] cos = new double[Math.max(1, n / 2)];
-        double[] sin = new double[Math.max(1, n / 2)];
-        double sign = inverse ? 1.0 : -1.0;
-        for (int k = 0; k < n / 2; k++) {
-            double angle = sign * 2.0 * Math.PI * k / n;
-            cos[k] = Math.cos(angle);
-            sin[k] = Math.sin(angle);
-        }
-        block(re, im, 0, n, n, cos, sin);
+        block(re, im, 0, n, n, t.cos(), t.sin(), inverse ? 1.0 : -1.0);
     }
 
     /** Transforms the bit-reversed block {@code [from, from+len)} of a transform of size n. */
-    private static void block(double[] re, double[] im, int from, int len, int n, double[] cos, double[] sin) {
+    private static void block(double[] re, double[] im, int from, int len, int n, double[] cos, double[] sin,
+                              double sign) {
         if (len > IN_CACHE) {
             int half = len / 2;
-            block(re, im, from, half, n, cos, sin);
-            block(re, im, from + half, half, n, cos, sin);
-            pass(re, im, from, len, n, cos, sin);
+            block(re, im, from, half, n, cos, sin, sign);
+            block(re, im, from + half, half, n, cos, sin, sign);
+            pass(re, im, from, len, n, cos, sin, sign);
             return;
         }
+        int end = from + len;
         for (int span = 2; span <= len; span <<= 1) {
-            for (int start = from; start < from + len; start += span) {
-                pass(re, im, start, span, n, cos, sin);
+            int half = span / 2;
+            int stride = 2 * n / span;
+            // one twiddle for all butterflies of its position in the block
+            for (int k = 0; k < half; k++) {
+                double wr = cos[k * stride];
+                double wi = sign * sin[k * stride];
+                for (int a = from + k; a < end; a += span) {
+                    int b = a + half;
+                    double tr = wr * re[b] - wi * im[b];
+                    double ti = wr * im[b] + wi * re[b];
+                    re[b] = re[a] - tr;
+                    im[b] = im[a] - ti;
+                    re[a] += tr;
+                    im[a] += ti;
+                }
             }
         }
     }
 
-    /** The butterflies that join the two halves of {@code [start, start+span)}. */
-    private static void pass(double[] re, double[] im, int start, int span, int n, double[] cos, double[] sin) {
+    /**
+     * The butterflies that join the two halves of {@code [start, start+span)}; the twiddle
+     * {@code e^{±2πik/span}} is entry {@code k·2n/span} of the table (of size 2n).
+     */
+    private static void pass(double[] re, double[] im, int start, int span, int n, double[] cos, double[] sin,
+                             double sign) {
         int half = span / 2;
-        int stride = n / span;
+        int stride = 2 * n / span;
         for (int k = 0; k < half; k++) {
             double wr = cos[k * stride];
-            double wi = sin[k * stride];
+            double wi = sign * sin[k * stride];
             int a = start + k;
             int b = a + half;
             double tr = wr * re[b] - wi * im[b];

@@ -233,8 +233,9 @@ class KernelsTest {
     @Test
     void longSeriesAreCorrelatedByFftWithinTheToleranceOfTheDirectKernel() {
         SplittableRandom r = new SplittableRandom(5);
-        int n = ComparatorDoubleCorrelation.FFT_MIN_LENGTH + 333;
+        int n = 2333;
         assertTrue(ComparatorDoubleCorrelation.byFft(n));
+        assertFalse(ComparatorDoubleCorrelation.byFft(1000));
         for (int trial = 0; trial < 12; trial++) {
             double[] x = data(r, n, 9);
             double[] y = new double[n];
