@@ -13,7 +13,7 @@ import macs.ofai.learning.data.GenericTrajectory;
  *
  * <p>Per lag, the overlap's sums and sums of squares are computed once per trajectory; only the
  * cross sums are computed per pair: directly, several lags at a time on the Vector API where
- * present ({@link Kernels}), O(n · lags) a pair; for series of about 1,500 samples and
+ * present ({@link Kernels}), O(n · lags) a pair; for series of about 1,200 samples and
  * more by FFT, O(n log n) a pair, equal to the direct sums within about 1e−13 relative to the
  * series' norms (a correlation within about 1e−12).
  */
@@ -62,9 +62,9 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
     /**
      * The cost of one complex butterfly of the FFT in multiply-adds of the direct kernel, as
      * measured on this kind of machine (AVX2, 2 cores; see bench/README.md): the FFT takes over
-     * from about 1,500 samples.
+     * from about 1,200 samples.
      */
-    private static final long FFT_COST = 33;
+    private static final long FFT_COST = 25;
 
     /** Spectra of at most this many values are kept with their series (8 bytes each). */
     private static final int KEPT_SPECTRUM = 1 << 25;

@@ -52,8 +52,8 @@ final class Fft {
             double or = 0.5 * (im[a] + im[b]);
             double oi = -0.5 * (re[a] - re[b]);
             // W^k = e^{−2πik/N}
-            double wr = k < m ? t.cos[k] : -1.0;
-            double wi = k < m ? -t.sin[k] : 0.0;
+            double wr = k < m ? t.cos[m + k] : -1.0;
+            double wi = k < m ? -t.sin[m + k] : 0.0;
             out[2 * k] = er + (wr * or - wi * oi);
             out[2 * k + 1] = ei + (wr * oi + wi * or);
         }
@@ -84,8 +84,8 @@ final class Fft {
             double dr = pr - qr;
             double di = pi - qi;
             // W^{−k} = e^{2πik/N}
-            double wr = t.cos[k];
-            double wi = t.sin[k];
+            double wr = t.cos[m + k];
+            double wi = t.sin[m + k];
             double or = dr * wr - di * wi;
             double oi = dr * wi + di * wr;
             // Z = A + i·B
@@ -104,31 +104,64 @@ final class Fft {
         }
     }
 
-    /** {@code cos} and {@code sin} of {@code 2πk/N}, {@code k < N/2}, for transforms of size N. */
+    /**
+     * The twiddles of transforms of size N, level by level so that every pass reads them in
+     * order: {@code cos[h + k] = cos(πk/h)} and {@code sin[h + k] = sin(πk/h)} for
+     * {@code h = 1, 2, 4, … N/2} and {@code k < h} (the butterflies of span 2h; the top level,
+     * h = N/2, serves the real-to-complex step).
+     */
     record Table(int size, double[] cos, double[] sin) { }
 
-    /** Tables of the sizes seen, up to {@link #KEPT_TABLE}. */
-    private static final java.util.concurrent.ConcurrentHashMap<Integer, Table> TABLES = new java.util.concurrent.ConcurrentHashMap<>();
+    /** Tables up to this size are kept; the largest other one is kept softly. */
     private static final int KEPT_TABLE = 1 << 20;
+    private static final java.util.concurrent.ConcurrentHashMap<Integer, Table> TABLES = new java.util.concurrent.ConcurrentHashMap<>();
+    private static volatile java.lang.ref.SoftReference<Table> large = new java.lang.ref.SoftReference<>(null);
 
     static Table table(int size) {
-        Table t = TABLES.get(size);
-        if (t != null) {
+        Table t = size <= KEPT_TABLE ? TABLES.get(size) : large.get();
+        if (t != null && t.size() == size) {
             return t;
         }
-        int half = Math.max(1, size / 2);
-        double[] cos = new double[half];
-        double[] sin = new double[half];
-        for (int k = 0; k < size / 2; k++) {
-            double angle = 2.0 * Math.PI * k / size;
-            cos[k] = Math.cos(angle);
-            sin[k] = Math.sin(angle);
-        }
-        t = new Table(size, cos, sin);
+        t = newTable(size);
         if (size <= KEPT_TABLE) {
             TABLES.putIfAbsent(size, t);
+        } else {
+            large = new java.lang.ref.SoftReference<>(t);
         }
         return t;
+    }
+
+    private static Table newTable(int size) {
+        int top = Math.max(1, size / 2);
+        double[] cos = new double[Math.max(2, size)];
+        double[] sin = new double[Math.max(2, size)];
+        // the top level, angles πk/top in [0, π): computed on [0, π/4], the rest by symmetry
+        for (int k = 0; 8L * k <= 2L * top; k++) {
+            double angle = Math.PI * k / top;
+            cos[top + k] = Math.cos(angle);
+            sin[top + k] = Math.sin(angle);
+        }
+        for (int k = 0; 8L * k <= 2L * top; k++) {
+            int j = top / 2 - k; // π/2 − θ
+            if (top >= 2 && j >= 0 && j < top) {
+                cos[top + j] = sin[top + k];
+                sin[top + j] = cos[top + k];
+            }
+        }
+        for (int k = 1; 2 * k < top; k++) {
+            int j = top - k; // π − θ
+            cos[top + j] = -cos[top + k];
+            sin[top + j] = sin[top + k];
+        }
+        // the lower levels: every (top/h)-th entry of the top one
+        for (int h = top / 2; h >= 1; h /= 2) {
+            int step = top / h;
+            for (int k = 0; k < h; k++) {
+                cos[h + k] = cos[top + k * step];
+                sin[h + k] = sin[top + k * step];
+            }
+        }
+        return new Table(size, cos, sin);
     }
 
     /**
@@ -152,27 +185,26 @@ final class Fft {
                 im[j] = x;
             }
         }
-        block(re, im, 0, n, n, t.cos(), t.sin(), inverse ? 1.0 : -1.0);
+        block(re, im, 0, n, t.cos(), t.sin(), inverse ? 1.0 : -1.0);
     }
 
     /** Transforms the bit-reversed block {@code [from, from+len)} of a transform of size n. */
-    private static void block(double[] re, double[] im, int from, int len, int n, double[] cos, double[] sin,
+    private static void block(double[] re, double[] im, int from, int len, double[] cos, double[] sin,
                               double sign) {
         if (len > IN_CACHE) {
             int half = len / 2;
-            block(re, im, from, half, n, cos, sin, sign);
-            block(re, im, from + half, half, n, cos, sin, sign);
-            pass(re, im, from, len, n, cos, sin, sign);
+            block(re, im, from, half, cos, sin, sign);
+            block(re, im, from + half, half, cos, sin, sign);
+            pass(re, im, from, len, cos, sin, sign);
             return;
         }
         int end = from + len;
         for (int span = 2; span <= len; span <<= 1) {
             int half = span / 2;
-            int stride = 2 * n / span;
             // one twiddle for all butterflies of its position in the block
             for (int k = 0; k < half; k++) {
-                double wr = cos[k * stride];
-                double wi = sign * sin[k * stride];
+                double wr = cos[half + k];
+                double wi = sign * sin[half + k];
                 for (int a = from + k; a < end; a += span) {
                     int b = a + half;
                     double tr = wr * re[b] - wi * im[b];
@@ -188,15 +220,14 @@ final class Fft {
 
     /**
      * The butterflies that join the two halves of {@code [start, start+span)}; the twiddle
-     * {@code e^{±2πik/span}} is entry {@code k·2n/span} of the table (of size 2n).
+     * {@code e^{±2πik/span}} is entry {@code span/2 + k} of the table.
      */
-    private static void pass(double[] re, double[] im, int start, int span, int n, double[] cos, double[] sin,
+    private static void pass(double[] re, double[] im, int start, int span, double[] cos, double[] sin,
                              double sign) {
         int half = span / 2;
-        int stride = 2 * n / span;
         for (int k = 0; k < half; k++) {
-            double wr = cos[k * stride];
-            double wi = sign * sin[k * stride];
+            double wr = cos[half + k];
+            double wi = sign * sin[half + k];
             int a = start + k;
             int b = a + half;
             double tr = wr * re[b] - wi * im[b];
