@@ -16,6 +16,7 @@
     <module>learning-modules</module>
     <module>esgm-bridge</module>
     <module>kurt2-jni</module>
+    <module>system-tests</module>
     <module>bench</module>
   </modules>
 
@@ -65,6 +66,11 @@
       <dependency>
         <groupId>org.slf4j</groupId>
         <artifactId>slf4j-simple</artifactId>
+        <version>${slf4j.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.slf4j</groupId>
+        <artifactId>slf4j-jdk-platform-logging</artifactId>
         <version>${slf4j.version}</version>
       </dependency>
       <dependency>

@@ -7,11 +7,14 @@ import java.util.Set;
 import java.util.TreeSet;
 import java.util.concurrent.ConcurrentHashMap;
 
+import macs.ofai.learning.characterisation.EventCharacteriser;
+import macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser;
 import macs.ofai.learning.modules.management.RmiEndpoints;
 import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.EventCharacterisationModuleInterface;
 import macs.ofai.learning.modules.rmi.EventCharacteriserControlModule;
+import macs.ofai.learning.parameters.Parameter;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
 
@@ -27,16 +30,21 @@ public final class EventCharacteriserControlModulePrototype extends PollingContr
         implements EventCharacteriserControlModule {
 
     /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = followingSchema()
-            .required("EventCharacterisationModuleInterface", ParameterSchema.Kind.MODULE_URL,
-                    "the characterisation module to invoke");
+    /** {@code EventCharacterisationModuleInterface}: the EventCharacterisationModule to invoke. */
+    public static final Parameter<RmiEndpoints.ModuleURL> CHARACTERISATION_MODULE = RmiEndpoints.ModuleURL
+            .parameter("EventCharacterisationModuleInterface").required()
+            .description("the EventCharacterisationModule to invoke");
+
+    /** The accepted parameters. */
+    public static final ParameterSchema PARAMETERS = followingSchema("EventCharacteriserControlModulePrototype")
+            .and(CHARACTERISATION_MODULE);
 
     private final RmiEndpoints.ModuleURL characterisation;
     private final Map<String, Long> done = new ConcurrentHashMap<>();
 
     public EventCharacteriserControlModulePrototype(ParameterProvider p) {
         super(p, PARAMETERS, "EventCharacteriserControlModule");
-        this.characterisation = url(p, "EventCharacterisationModuleInterface");
+        this.characterisation = CHARACTERISATION_MODULE.get(p);
         startChecking();
     }
 
@@ -53,14 +61,25 @@ public final class EventCharacteriserControlModulePrototype extends PollingContr
                 if (done.getOrDefault(key, 0L).equals(e.getValue())) {
                     continue;
                 }
+                String task = "characterising '" + spaceID + "' on " + e.getKey();
                 try {
-                    lookup(characterisation, EventCharacterisationModuleInterface.class)
+                    long t0 = System.nanoTime();
+                    EventCharacteriser c = lookup(characterisation, EventCharacterisationModuleInterface.class)
                             .characteriseEvents(asm, spaceID, name, e.getKey());
+                    long ms = (System.nanoTime() - t0) / 1_000_000;
                     done.put(key, e.getValue());
                     invoked();
                     acted.add(spaceID);
+                    succeeded(task);
+                    String accuracy = c instanceof NeuralNetworkEventCharacteriser n && n.getTestAccuracy().isPresent()
+                            ? String.format(java.util.Locale.ROOT, ", accuracy %.2f on %d held-out sets",
+                                    n.getTestAccuracy().getAsDouble(), n.getTestSize()) : "";
+                    log.info("{}: characterised '{}' on ChannelExtractor {} with {} in {} ms: {} on channels {}{}",
+                            getID(), spaceID, e.getKey(), c.getClass().getSimpleName(), ms,
+                            plural(c.getProvenance().numberOfPartitions(), "partition"), c.getCharacterisedChannels(),
+                            accuracy);
                 } catch (RemoteException | NotBoundException | RuntimeException x) {
-                    failed("characterising '" + spaceID + "' on " + e.getKey(), x);
+                    failed(task, x);
                 }
             }
         }
