@@ -257,6 +257,40 @@ class KernelsTest {
         }
     }
 
+    @Test
+    void fftAndDirectCorrelationTakeTheSameClusteringDecisions() {
+        SplittableRandom r = new SplittableRandom(8);
+        int n = 1500;
+        assertTrue(ComparatorDoubleCorrelation.byFft(n));
+        List<ComparatorDoubleCorrelation.Series> ss = new ArrayList<>();
+        for (int i = 0; i < 30; i++) {
+            double[] v = new double[n];
+            int kind = i % 3;
+            int shift = r.nextInt(60);
+            for (int k = 0; k < n; k++) {
+                double x = (k + shift) / (double) n;
+                v[k] = (kind == 0 ? Math.sin(6 * x) : kind == 1 ? x * x : Math.cos(17 * x)) + (0.05 + 0.1 * (i % 5)) * r.nextGaussian();
+            }
+            ss.add(new ComparatorDoubleCorrelation.Series(v));
+        }
+        int decisions = 0;
+        for (var x : ss) {
+            for (var y : ss) {
+                double fast = ComparatorDoubleCorrelation.distance(x, y);
+                double[] cross = new double[2 * x.maxLag + 1];
+                ComparatorDoubleCorrelation.crossSums(x, y, SCALAR, cross);
+                double direct = ComparatorDoubleCorrelation.distanceFromCrossSums(x, y, cross);
+                assertEquals(direct, fast, 1e-12);
+                for (double th : new double[] {0.02, 0.05, 0.1, 0.2, 0.4}) {
+                    assertEquals(direct <= th, fast <= th, "threshold " + th + ": direct " + direct + ", fft " + fast);
+                    assertEquals(direct <= th, ComparatorDoubleCorrelation.within(x, y, th, Kernels.BEST));
+                    decisions++;
+                }
+            }
+        }
+        assertEquals(30 * 30 * 5, decisions);
+    }
+
     /** Scalar kernels that count the terms the area kernels sum. */
     static final class Counting extends ScalarKernels {
         long terms;
