@@ -1,9 +1,9 @@
 package macs.ofai.learning.comparison;
 
 /**
- * The kernels in plain Java, in the defined order of {@link Kernels} (8 partial sums kept in
- * locals): where the Vector API is absent, and the reference the vector kernels are tested
- * against.
+ * The kernels in plain Java, in the defined order of {@link Kernels} (the 8 partial sums in
+ * locals, so that they stay in registers): where the Vector API is absent, and the reference the
+ * vector kernels are tested against. Not final: tests count what it sums.
  */
 class ScalarKernels extends Kernels {
     static final ScalarKernels INSTANCE = new ScalarKernels();
@@ -18,55 +18,74 @@ class ScalarKernels extends Kernels {
 
     @Override
     double area(double[] x, int xo, double[] y, int yo, int n, double exitAt) {
-        double[] l = new double[LANES];
-        double[] h = new double[LANES];
+        double l0 = 0, l1 = 0, l2 = 0, l3 = 0, l4 = 0, l5 = 0, l6 = 0, l7 = 0;
+        double h0 = 0, h1 = 0, h2 = 0, h3 = 0, h4 = 0, h5 = 0, h6 = 0, h7 = 0;
         int full = n & -LANES;
         int k = 0;
         while (k < full) {
             int end = Math.min(full, k + EXIT_BLOCK);
             for (; k < end; k += LANES) {
-                for (int j = 0; j < LANES; j++) {
-                    double a = x[xo + k + j];
-                    double b = y[yo + k + j];
-                    l[j] += Math.abs(a - b);
-                    h[j] += Math.max(Math.abs(a), Math.abs(b));
-                }
+                int i = xo + k;
+                int j = yo + k;
+                l0 += Math.abs(x[i] - y[j]);
+                l1 += Math.abs(x[i + 1] - y[j + 1]);
+                l2 += Math.abs(x[i + 2] - y[j + 2]);
+                l3 += Math.abs(x[i + 3] - y[j + 3]);
+                l4 += Math.abs(x[i + 4] - y[j + 4]);
+                l5 += Math.abs(x[i + 5] - y[j + 5]);
+                l6 += Math.abs(x[i + 6] - y[j + 6]);
+                l7 += Math.abs(x[i + 7] - y[j + 7]);
+                h0 += Math.max(Math.abs(x[i]), Math.abs(y[j]));
+                h1 += Math.max(Math.abs(x[i + 1]), Math.abs(y[j + 1]));
+                h2 += Math.max(Math.abs(x[i + 2]), Math.abs(y[j + 2]));
+                h3 += Math.max(Math.abs(x[i + 3]), Math.abs(y[j + 3]));
+                h4 += Math.max(Math.abs(x[i + 4]), Math.abs(y[j + 4]));
+                h5 += Math.max(Math.abs(x[i + 5]), Math.abs(y[j + 5]));
+                h6 += Math.max(Math.abs(x[i + 6]), Math.abs(y[j + 6]));
+                h7 += Math.max(Math.abs(x[i + 7]), Math.abs(y[j + 7]));
             }
-            if (join(l) > exitAt) {
+            if (join(l0, l1, l2, l3, l4, l5, l6, l7) > exitAt) {
                 return Double.POSITIVE_INFINITY;
             }
         }
-        double l1 = join(l);
-        double max = join(h);
+        double l = join(l0, l1, l2, l3, l4, l5, l6, l7);
+        double max = join(h0, h1, h2, h3, h4, h5, h6, h7);
         for (; k < n; k++) {
             double a = x[xo + k];
             double b = y[yo + k];
-            l1 += Math.abs(a - b);
+            l += Math.abs(a - b);
             max += Math.max(Math.abs(a), Math.abs(b));
         }
-        if (l1 > exitAt) {
+        if (l > exitAt) {
             return Double.POSITIVE_INFINITY;
         }
-        return max == 0.0 ? 0.0 : Math.min(1.0, l1 / max);
+        return max == 0.0 ? 0.0 : Math.min(1.0, l / max);
     }
 
     @Override
     double l1(double[] x, int xo, double[] y, int yo, int n, double exitAt) {
-        double[] l = new double[LANES];
+        double l0 = 0, l1 = 0, l2 = 0, l3 = 0, l4 = 0, l5 = 0, l6 = 0, l7 = 0;
         int full = n & -LANES;
         int k = 0;
         while (k < full) {
             int end = Math.min(full, k + EXIT_BLOCK);
             for (; k < end; k += LANES) {
-                for (int j = 0; j < LANES; j++) {
-                    l[j] += Math.abs(x[xo + k + j] - y[yo + k + j]);
-                }
+                int i = xo + k;
+                int j = yo + k;
+                l0 += Math.abs(x[i] - y[j]);
+                l1 += Math.abs(x[i + 1] - y[j + 1]);
+                l2 += Math.abs(x[i + 2] - y[j + 2]);
+                l3 += Math.abs(x[i + 3] - y[j + 3]);
+                l4 += Math.abs(x[i + 4] - y[j + 4]);
+                l5 += Math.abs(x[i + 5] - y[j + 5]);
+                l6 += Math.abs(x[i + 6] - y[j + 6]);
+                l7 += Math.abs(x[i + 7] - y[j + 7]);
             }
-            if (join(l) > exitAt) {
+            if (join(l0, l1, l2, l3, l4, l5, l6, l7) > exitAt) {
                 return Double.POSITIVE_INFINITY;
             }
         }
-        double s = join(l);
+        double s = join(l0, l1, l2, l3, l4, l5, l6, l7);
         for (; k < n; k++) {
             s += Math.abs(x[xo + k] - y[yo + k]);
         }
@@ -96,15 +115,22 @@ class ScalarKernels extends Kernels {
 
     @Override
     double dot(double[] x, int xo, double[] y, int yo, int m) {
-        double[] p = new double[LANES];
+        double p0 = 0, p1 = 0, p2 = 0, p3 = 0, p4 = 0, p5 = 0, p6 = 0, p7 = 0;
         int full = m & -LANES;
         int k = 0;
         for (; k < full; k += LANES) {
-            for (int j = 0; j < LANES; j++) {
-                p[j] = Math.fma(x[xo + k + j], y[yo + k + j], p[j]);
-            }
+            int i = xo + k;
+            int j = yo + k;
+            p0 = Math.fma(x[i], y[j], p0);
+            p1 = Math.fma(x[i + 1], y[j + 1], p1);
+            p2 = Math.fma(x[i + 2], y[j + 2], p2);
+            p3 = Math.fma(x[i + 3], y[j + 3], p3);
+            p4 = Math.fma(x[i + 4], y[j + 4], p4);
+            p5 = Math.fma(x[i + 5], y[j + 5], p5);
+            p6 = Math.fma(x[i + 6], y[j + 6], p6);
+            p7 = Math.fma(x[i + 7], y[j + 7], p7);
         }
-        double s = join(p);
+        double s = join(p0, p1, p2, p3, p4, p5, p6, p7);
         for (; k < m; k++) {
             s = Math.fma(x[xo + k], y[yo + k], s);
         }
