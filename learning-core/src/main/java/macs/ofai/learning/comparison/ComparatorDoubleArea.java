@@ -161,22 +161,30 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
                 }
             }
             blockSums(0);
+            // a box is one flat array, lows and highs interleaved block by block, then the largest
+            // Σ|b|: clusters are scanned one after the other, and a test reads one short run of memory
             return new GroupBounds() {
                 @Override
                 public Object summary(int i) {
                     double[] b = blockSums(i);
-                    return new double[][] {b.clone(), b.clone(), {absSums[i]}};
+                    double[] box = new double[2 * BLOCKS + 1];
+                    for (int k = 0; k < BLOCKS; k++) {
+                        box[2 * k] = b[k];
+                        box[2 * k + 1] = b[k];
+                    }
+                    box[2 * BLOCKS] = absSums[i];
+                    return box;
                 }
 
                 @Override
                 public Object merge(Object into, Object other) {
-                    double[][] a = (double[][]) into;
-                    double[][] o = (double[][]) other;
+                    double[] a = (double[]) into;
+                    double[] o = (double[]) other;
                     for (int k = 0; k < BLOCKS; k++) {
-                        a[0][k] = Math.min(a[0][k], o[0][k]);
-                        a[1][k] = Math.max(a[1][k], o[1][k]);
+                        a[2 * k] = Math.min(a[2 * k], o[2 * k]);
+                        a[2 * k + 1] = Math.max(a[2 * k + 1], o[2 * k + 1]);
                     }
-                    a[2][0] = Math.max(a[2][0], o[2][0]);
+                    a[2 * BLOCKS] = Math.max(a[2 * BLOCKS], o[2 * BLOCKS]);
                     return a;
                 }
 
@@ -185,14 +193,16 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
                     if (threshold >= 1.0) {
                         return true;
                     }
-                    double[][] box = (double[][]) summary;
+                    double[] box = (double[]) summary;
                     double[] b = blockSums(i);
-                    double limit = reach(threshold) * (absSums[i] + box[2][0]) * (1 + 1e-9) + 1e-12;
+                    double limit = reach(threshold) * (absSums[i] + box[2 * BLOCKS]) * (1 + 1e-9) + 1e-12;
                     double lb = 0;
                     for (int k = 0; k < BLOCKS; k++) {
                         double v = b[k];
-                        double d = v < box[0][k] ? box[0][k] - v : (v > box[1][k] ? v - box[1][k] : 0.0);
-                        lb += d;
+                        double lo = box[2 * k];
+                        double hi = box[2 * k + 1];
+                        // the distance of v to [lo, hi], without branches: on noise they would be coin tosses
+                        lb += Math.max(0.0, Math.max(lo - v, v - hi));
                         if (lb > limit) {
                             return false;
                         }

@@ -419,7 +419,7 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
                             if (Double.isNaN(v) || Double.isNaN(l) || Double.isNaN(h)) {
                                 return true;
                             }
-                            double d = v < l ? l - v : (v > h ? v - h : 0.0);
+                            double d = Math.max(0.0, Math.max(l - v, v - h)); // no branch: coin tosses on noise
                             lb += d * d;
                             if (lb > limit) {
                                 break;
