@@ -202,9 +202,9 @@ public final class ThresholdClusterer implements Clusterer {
      */
     private static final class GroupLinkage {
         /** Live clusters from which one trajectory's tests are split over the pool. */
-        private static final int SPLIT_FROM = 256;
+        private static final int SPLIT_FROM = 512;
         /** The least number of clusters a split range tests. */
-        private static final int RANGE = 128;
+        private static final int RANGE = 256;
 
         private final DistanceBatch batch;
         private final double threshold;
@@ -250,7 +250,8 @@ public final class ThresholdClusterer implements Clusterer {
             if (links.length < liveCount) {
                 links = new boolean[Math.max(liveCount, links.length * 2)];
             }
-            int parts = pool == null ? 1 : Math.min(pool.getParallelism() * 4, liveCount / RANGE);
+            // one range a thread: a range not taken by another thread is run by the caller itself
+            int parts = pool == null ? 1 : Math.min(pool.getParallelism(), liveCount / RANGE);
             if (liveCount < SPLIT_FROM || parts < 2) {
                 test(i, 0, liveCount);
                 return;
