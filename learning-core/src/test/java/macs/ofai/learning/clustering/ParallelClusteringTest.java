@@ -71,7 +71,7 @@ class ParallelClusteringTest {
 
     @Test
     void manyClustersAreActuallyTestedInParallel() {
-        // 2,000 noise series far apart: about 2,000 live clusters at the end, above the split size
+        // 2,000 noise series far apart: about 2,000 live clusters at the end, above the split size (512)
         Random r = new Random(22);
         List<GenericTrajectory<Double>> ts = doubles(r, 2000, 32, 1.0);
         DistanceBatch batch = new ComparatorDoubleArea().prepare(ts);
@@ -124,7 +124,7 @@ class ParallelClusteringTest {
             ApplicationSpace space = SyntheticSpaces.lift(150, 5, 48, 0.05 * seed, seed);
             // and noise sets, so that some clusterings have hundreds of clusters
             Random r = new Random(seed);
-            for (int i = 0; i < 300; i++) {
+            for (int i = 0; i < 560; i++) {
                 TrajectorySet s = new TrajectorySet(String.format("zz%04d", i));
                 for (String id : space.getTrajectorySets().iterator().next().getTrajectoryIDs()) {
                     var model = space.getTrajectorySets().iterator().next().trajectory(id);
@@ -151,7 +151,7 @@ class ParallelClusteringTest {
                     assertArrayEquals(one.get(k).getLabels(), many.get(k).getLabels());
                 }
             }
-            assertTrue(one.stream().anyMatch(c -> c.getNumberOfClusters() > 256),
+            assertTrue(one.stream().anyMatch(c -> c.getNumberOfClusters() > 512),
                     "some clustering is large enough to be split: " + one);
         }
     }
