@@ -30,6 +30,8 @@ import macs.ofai.learning.partitioning.GraphPartitioner;
  * <pre>
  * java -jar bench/target/benchmarks.jar LongTrajectoryBenchmark
  * java -jar bench/target/benchmarks.jar LongTrajectoryBenchmark -p samples=1000000,10000000
+ * java -Xmx12g --add-modules jdk.incubator.vector -cp bench/target/benchmarks.jar \
+ *     macs.ofai.bench.partitioning.LongTrajectoryBenchmark [samples] [runs]   # wall and CPU seconds
  * </pre>
  */
 @State(Scope.Benchmark)
@@ -64,6 +66,22 @@ public class LongTrajectoryBenchmark {
             TrajectorySet s = new TrajectorySet("ts" + i);
             s.add(channel(lengths[i], i, i * 7));
             space.addTrajectorySet(s);
+        }
+    }
+
+    /** Partitions the space {@code runs} times (default 3) and prints wall and process CPU seconds of each. */
+    public static void main(String[] args) {
+        LongTrajectoryBenchmark b = new LongTrajectoryBenchmark();
+        b.samples = args.length > 0 ? Integer.parseInt(args[0]) : 10_000_000;
+        int runs = args.length > 1 ? Integer.parseInt(args[1]) : 3;
+        b.setUp();
+        var os = (com.sun.management.OperatingSystemMXBean) java.lang.management.ManagementFactory.getOperatingSystemMXBean();
+        for (int r = 0; r < runs; r++) {
+            long c0 = os.getProcessCpuTime();
+            long t0 = System.nanoTime();
+            int clusters = b.partition();
+            System.out.printf(java.util.Locale.ROOT, "partitioned 3 sets of %d, %d and 1000 samples: %.2f s wall, %.2f s CPU, %d clusters%n",
+                    b.samples, b.samples, (System.nanoTime() - t0) / 1e9, (os.getProcessCpuTime() - c0) / 1e9, clusters);
         }
     }
 
