@@ -13,6 +13,8 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
 
+import macs.ofai.learning.modules.repository.DoubtfulDsg;
+import macs.ofai.learning.modules.repository.RepositoryStatus;
 import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterface;
 import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
@@ -137,7 +139,26 @@ final class StatusReport {
             if (r instanceof AffordanceRepresentationRepositoryInterface rep) {
                 Map<String, Object> x = new LinkedHashMap<>();
                 x.put("module", mod.id());
-                x.put("revision", rep.getRevision());
+                RepositoryStatus rs = rep.getRepositoryStatus();
+                x.put("database", rs.database());
+                x.put("schemaVersion", (long) rs.schemaVersion());
+                x.put("revision", rs.revision());
+                x.put("affordances", (long) rs.affordances());
+                x.put("runs", (long) rs.runs());
+                x.put("usageReports", rs.usageReports());
+                List<Object> doubtful = new ArrayList<>();
+                for (DoubtfulDsg dd : rs.doubtful()) {
+                    Map<String, Object> dm = new LinkedHashMap<>();
+                    dm.put("behaviour", dd.behaviour());
+                    dm.put("partitioner", dd.partitioner());
+                    dm.put("run", dd.runID());
+                    dm.put("dsg", (long) dd.dsg());
+                    dm.put("uses", (long) dd.uses());
+                    dm.put("failures", (long) dd.failures());
+                    dm.put("marked", Instant.ofEpochMilli(dd.markedAtMillis()).toString());
+                    doubtful.add(dm);
+                }
+                x.put("doubtful", doubtful);
                 List<Object> behaviours = new ArrayList<>();
                 for (String b : rep.getBehaviours()) {
                     Map<String, Object> bm = new LinkedHashMap<>();
@@ -243,7 +264,8 @@ final class StatusReport {
         }
         for (Object o : (List<Object>) r.get("repositories")) {
             Map<String, Object> x = (Map<String, Object>) o;
-            b.append("\nRepository ").append(x.get("module")).append(":");
+            b.append("\nRepository ").append(x.get("module")).append(" (").append(x.get("database")).append(", ")
+                    .append(x.get("usageReports")).append(" usage reports):");
             List<Object> bs = (List<Object>) x.get("behaviours");
             if (bs.isEmpty()) {
                 b.append(" no affordances yet");
@@ -252,6 +274,12 @@ final class StatusReport {
                 Map<String, Object> bm = (Map<String, Object>) y;
                 b.append("\n  behaviour '").append(bm.get("behaviour")).append("': ")
                         .append(plural((Long) bm.get("affordances"), "affordance"));
+            }
+            for (Object y : (List<Object>) x.get("doubtful")) {
+                Map<String, Object> dm = (Map<String, Object>) y;
+                b.append("\n  doubtful: DSG ").append(dm.get("dsg")).append(" of '").append(dm.get("behaviour"))
+                        .append("' (run ").append(dm.get("run")).append("): ").append(dm.get("failures")).append(" of ")
+                        .append(dm.get("uses")).append(" predictions failed; re-partitioning is due");
             }
             b.append('\n');
         }

@@ -44,6 +44,7 @@ class ArchitectureCommandIT {
         ProcessBuilder pb = new ProcessBuilder(cmd);
         pb.directory(dir.toFile());
         pb.environment().put("MACS_CLASSPATH", System.getProperty("java.class.path"));
+        pb.environment().put("MACS_NO_BUILD", "1");
         pb.environment().put("MACS_JAVA_OPTS", "-Dmacs.rmi.registryPort=" + port
                 + " -Dmacs.child.jvmOptions=-Xmx256m,-XX:TieredStopAtLevel=1,-XX:+UseSerialGC");
         pb.redirectErrorStream(true);

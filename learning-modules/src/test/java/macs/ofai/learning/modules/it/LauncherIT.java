@@ -39,6 +39,7 @@ class LauncherIT {
     private Process launch(int port, String... cmd) throws IOException {
         ProcessBuilder pb = new ProcessBuilder(cmd);
         pb.environment().put("JAVA_HOME", System.getProperty("java.home"));
+        pb.environment().put("MACS_NO_BUILD", "1"); // never a build inside the build: the modules as packaged
         pb.environment().put("MACS_JAVA_OPTS", "-Dmacs.rmi.registryPort=" + port + " -Djava.rmi.server.hostname=127.0.0.1");
         pb.redirectErrorStream(true);
         pb.redirectOutput(dir.resolve("out-" + started.size() + ".txt").toFile());
