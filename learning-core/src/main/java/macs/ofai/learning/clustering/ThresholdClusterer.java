@@ -455,6 +455,7 @@ public final class ThresholdClusterer implements Clusterer {
 
     @Override
     public String toString() {
-        return "Clusterer[" + trajectoryID + " (" + comparator.getName() + "), " + clusters + " clusters]";
+        return "Clusterer[" + trajectoryID + " (" + comparator.getName() + "), " + clusters
+                + (clusters == 1 ? " cluster]" : " clusters]");
     }
 }

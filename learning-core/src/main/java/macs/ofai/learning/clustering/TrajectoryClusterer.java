@@ -132,7 +132,8 @@ public final class TrajectoryClusterer {
             ThresholdClusterer c = ThresholdClusterer.cluster(j.id(), j.comparator(), part,
                     thresholds.get(j.id(), j.comparator()), ids.get(j.id()), members.get(j.id()), pool);
             progress.accept("clustered " + j.id() + " (" + j.comparator().getName() + "): "
-                    + c.getNumberOfClusters() + " clusters in " + String.format(java.util.Locale.ROOT, "%.2f s",
+                    + c.getNumberOfClusters() + (c.getNumberOfClusters() == 1 ? " cluster in " : " clusters in ")
+                    + String.format(java.util.Locale.ROOT, "%.2f s",
                     (System.nanoTime() - t0) / 1e9) + " [" + done.incrementAndGet() + "/" + jobs.size() + "]");
             return c;
         };

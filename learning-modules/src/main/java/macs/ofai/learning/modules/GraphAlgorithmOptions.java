@@ -6,6 +6,7 @@ import java.util.Map;
 import java.util.Set;
 
 import macs.ofai.learning.clustering.ClusteringThresholds;
+import macs.ofai.learning.clustering.TrajectoryClusterer;
 import macs.ofai.learning.comparison.Comparator;
 import macs.ofai.learning.comparison.ComparatorFactory;
 import macs.ofai.learning.parameters.Parameter;
@@ -24,9 +25,10 @@ import macs.ofai.tools.ParameterProvider;
  * @param minimumSupport        {@link #MINIMUM_SUPPORT}
  * @param actionRelatedChannels {@link #ACTION_RELATED_CHANNELS}
  * @param comparatorPackages    {@link #COMPARATOR_PACKAGES}
+ * @param threads               {@link #THREADS}
  */
 record GraphAlgorithmOptions(ClusteringThresholds thresholds, int minimumSupport, Set<String> actionRelatedChannels,
-                             Set<String> comparatorPackages) {
+                             Set<String> comparatorPackages, int threads) {
 
     /** {@code MinimumSupport}: the least number of TrajectorySets a DSG must describe. */
     static final Parameter<Integer> MINIMUM_SUPPORT = Parameter.integer("MinimumSupport", 1, Integer.MAX_VALUE)
@@ -47,9 +49,13 @@ record GraphAlgorithmOptions(ClusteringThresholds thresholds, int minimumSupport
             ParameterType.decimal()).within(v -> v >= 0 && v <= 1, "[0, 1]")
             .description("the clustering threshold of a comparator (of one channel)");
 
+    /** {@code Threads}: the threads the clustering runs on. */
+    static final Parameter<Integer> THREADS = Parameter.integer("Threads", 1, 1024).absentMeans("every core")
+            .description("threads the clustering runs on (the result is the same on any number)");
+
     /** The options of the GraphPartitioner. */
     static final ParameterGroup PARTITIONER = new ParameterGroup("GraphPartitioner",
-            List.of(MINIMUM_SUPPORT, ACTION_RELATED_CHANNELS, COMPARATOR_PACKAGES), List.of(THRESHOLD));
+            List.of(MINIMUM_SUPPORT, ACTION_RELATED_CHANNELS, COMPARATOR_PACKAGES, THREADS), List.of(THRESHOLD));
 
     /**
      * Reads the options.
@@ -84,6 +90,7 @@ record GraphAlgorithmOptions(ClusteringThresholds thresholds, int minimumSupport
                 throw p.error(name, x.getMessage());
             }
         }
-        return new GraphAlgorithmOptions(thresholds, minimumSupport, actionRelated, packages);
+        int threads = THREADS.find(p).orElse(TrajectoryClusterer.defaultThreads());
+        return new GraphAlgorithmOptions(thresholds, minimumSupport, actionRelated, packages, threads);
     }
 }

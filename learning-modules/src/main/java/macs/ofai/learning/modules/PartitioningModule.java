@@ -73,7 +73,7 @@ public class PartitioningModule implements PartitioningModuleInterface {
     private Partitioner newPartitioner() {
         if (options != null) {
             return new GraphPartitioner(part, options.thresholds(), options.actionRelatedChannels(),
-                    options.minimumSupport(), options.comparatorPackages());
+                    options.minimumSupport(), options.comparatorPackages()).threads(options.threads());
         }
         return AdmittedClasses.instantiate(partitionerClass, Part.class, part, parameters, PARTITIONER.name());
     }

@@ -57,6 +57,11 @@ class GraphAlgorithmOptionsTest {
             assertEquals(0.15, g.getThresholds().get("Channel B", f.forName("java.lang.Double-Area").orElseThrow()));
             assertEquals(0, g.getNumberOfPartitions(), "MinimumSupport 3 leaves no DSG of the demo");
 
+            GraphPartitioner two = (GraphPartitioner) new PartitioningModule(ParameterProvider.of(partitioning(
+                    "Threads", "2"), "GraphPartitioner")).partition(asm, "Action A");
+            assertEquals(2, two.getThreads());
+            assertEquals(2, two.getNumberOfPartitions(), "the same DSGs on two threads");
+
             GraphPartitioner onlyB = (GraphPartitioner) new PartitioningModule(ParameterProvider.of(partitioning(
                     "ActionRelatedChannels", "Channel B"), "GraphPartitioner")).partition(asm, "Action A");
             assertEquals(0, onlyB.getNumberOfPartitions());
@@ -71,6 +76,7 @@ class GraphAlgorithmOptionsTest {
                 List.of("Threshold:java.lang.Double-Area", "wide", "Threshold:java.lang.Double-Area"),
                 List.of("Threshold:java.lang.Double-Area:", "0.2", "no channel"),
                 List.of("MinimumSupport", "0", "MinimumSupport"),
+                List.of("Threads", "0", "outside 1..1024"),
                 List.of("Thresholds", "0.2", "unknown parameter"))) {
             ParameterException e = assertThrows(ParameterException.class, () -> new PartitioningModule(
                     ParameterProvider.of(partitioning(bad.get(0), bad.get(1)), "GraphPartitioner")), bad.toString());
