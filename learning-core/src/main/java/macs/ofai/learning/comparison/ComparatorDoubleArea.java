@@ -10,7 +10,8 @@ import macs.ofai.learning.data.GenericTrajectory;
  * {@code d = Σ|a−b| / Σ max(|a|,|b|)} over the common time axis (DESIGN 4), 0 where both are all
  * zero, and capped at 1 (trajectories of opposite sign can exceed it).
  *
- * <p>Scale matters: 2·s and s are at distance 0.5. O(n) a pair. The batch form resamples each
+ * <p>Scale matters: 2·s and s are at distance 0.5. O(n) a pair; where neither trajectory has a
+ * negative value only {@code Σ|a−b|} is summed per pair (see {@link Kernels}). The batch form resamples each
  * trajectory once and stops summing as soon as {@code Σ|a−b|} exceeds
  * {@code t/(2−t)·(Σ|a|+Σ|b|)}, which proves {@code d > t} (see {@link #reach}; partial sums only
  * grow), and bounds whole clusters at once by boxes of block sums.
@@ -46,40 +47,13 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
         int n = TimeAxis.commonLength(a.size(), b.size());
         double[] x = TimeAxis.resample(a, n);
         double[] y = TimeAxis.resample(b, n);
-        return area(x, 0, y, 0, n, Double.POSITIVE_INFINITY);
-    }
-
-    /**
-     * The area distance of {@code x[xo..xo+n)} and {@code y[yo..yo+n)}; {@link Double#POSITIVE_INFINITY}
-     * as soon as the partial sum of |x−y| exceeds {@code exitAt}. The summation order does not
-     * depend on {@code exitAt}, so a result that is returned is the exact distance.
-     */
-    static double area(double[] x, int xo, double[] y, int yo, int n, double exitAt) {
-        // one accumulator each, in blocks: the simple loop is the one the JIT compiles best
-        double l1 = 0;
-        double max = 0;
-        int k = 0;
-        while (k < n) {
-            int end = Math.min(n, k + 64);
-            for (; k < end; k++) {
-                double a = x[xo + k];
-                double b = y[yo + k];
-                l1 += Math.abs(a - b);
-                max += Math.max(Math.abs(a), Math.abs(b));
-            }
-            if (l1 > exitAt) {
-                return Double.POSITIVE_INFINITY;
-            }
-        }
-        if (max == 0.0) {
-            return 0.0;
-        }
-        return Math.min(1.0, l1 / max);
+        Kernels k = Kernels.BEST;
+        return k.area(x, 0, k.nonNegativeSum(x, 0, n), y, 0, k.nonNegativeSum(y, 0, n), n, Double.POSITIVE_INFINITY);
     }
 
     @Override
     public DistanceBatch prepare(List<GenericTrajectory<Double>> trajectories) {
-        return new AreaBatch(trajectories);
+        return new AreaBatch(trajectories, Kernels.BEST);
     }
 
     /**
@@ -92,20 +66,25 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
         return threshold / (2.0 - threshold);
     }
 
-    private static final class AreaBatch extends NumericBatch {
+    static final class AreaBatch extends NumericBatch {
         private final double[] absSums;
+        /** Per row of the matrix: Σ|x| where the row has no negative value, else −1. */
+        private final double[] nonNegativeSums;
+        private final Kernels kernels;
 
-        AreaBatch(List<GenericTrajectory<Double>> ts) {
+        /** The batch of {@code ts}, summing with {@code kernels}. */
+        AreaBatch(List<GenericTrajectory<Double>> ts, Kernels kernels) {
             super(ts);
+            this.kernels = kernels;
             absSums = new double[ts.size()];
+            nonNegativeSums = new double[ts.size()];
             if (uniformLength()) {
                 int n = length();
                 for (int i = 0; i < ts.size(); i++) {
-                    double s = 0;
-                    for (int k = 0; k < n && sizeOf(i) > 0; k++) {
-                        s += Math.abs(matrix[i * n + k]);
+                    if (sizeOf(i) > 0) {
+                        absSums[i] = kernels.sumAbs(matrix, i * n, n);
+                        nonNegativeSums[i] = kernels.nonNegativeSum(matrix, i * n, n);
                     }
-                    absSums[i] = s;
                 }
             }
         }
@@ -113,6 +92,29 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
         @Override
         public double distance(int i, int j) {
             return compute(i, j, Double.POSITIVE_INFINITY);
+        }
+
+        /**
+         * Exact, with the early exit: {@code d ≤ t} needs {@code Σ|a−b| ≤ reach(t)·(Σ|a|+Σ|b|)}
+         * (see {@link ComparatorDoubleArea#reach}), so the sum stops once it passes that. The
+         * margin keeps the rounding of the three sums from ever deciding a case that is not
+         * certain; a distance that is returned is the exact one.
+         */
+        @Override
+        public boolean within(int i, int j, double threshold) {
+            if (threshold >= 1.0) {
+                return true;
+            }
+            return compute(i, j, exitAt(i, j, threshold)) <= threshold;
+        }
+
+        /** The bound on {@code Σ|a−b|} past which the pair is certainly not within {@code threshold}. */
+        double exitAt(int i, int j, double threshold) {
+            if (!uniformLength() || sizeOf(i) == 0 || sizeOf(j) == 0) {
+                return Double.POSITIVE_INFINITY;
+            }
+            // relative rounding of a sum of n terms stays below n·2⁻⁵³; twice that, plus 1e-9, is the margin
+            return reach(threshold) * (absSums[i] + absSums[j]) * (1 + 1e-9 + 2.3e-16 * length()) + Double.MIN_NORMAL;
         }
 
         /** Blocks of the group bound. */
@@ -159,22 +161,30 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
                 }
             }
             blockSums(0);
+            // a box is one flat array, lows and highs interleaved block by block, then the largest
+            // Σ|b|: clusters are scanned one after the other, and a test reads one short run of memory
             return new GroupBounds() {
                 @Override
                 public Object summary(int i) {
                     double[] b = blockSums(i);
-                    return new double[][] {b.clone(), b.clone(), {absSums[i]}};
+                    double[] box = new double[2 * BLOCKS + 1];
+                    for (int k = 0; k < BLOCKS; k++) {
+                        box[2 * k] = b[k];
+                        box[2 * k + 1] = b[k];
+                    }
+                    box[2 * BLOCKS] = absSums[i];
+                    return box;
                 }
 
                 @Override
                 public Object merge(Object into, Object other) {
-                    double[][] a = (double[][]) into;
-                    double[][] o = (double[][]) other;
+                    double[] a = (double[]) into;
+                    double[] o = (double[]) other;
                     for (int k = 0; k < BLOCKS; k++) {
-                        a[0][k] = Math.min(a[0][k], o[0][k]);
-                        a[1][k] = Math.max(a[1][k], o[1][k]);
+                        a[2 * k] = Math.min(a[2 * k], o[2 * k]);
+                        a[2 * k + 1] = Math.max(a[2 * k + 1], o[2 * k + 1]);
                     }
-                    a[2][0] = Math.max(a[2][0], o[2][0]);
+                    a[2 * BLOCKS] = Math.max(a[2 * BLOCKS], o[2 * BLOCKS]);
                     return a;
                 }
 
@@ -183,14 +193,16 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
                     if (threshold >= 1.0) {
                         return true;
                     }
-                    double[][] box = (double[][]) summary;
+                    double[] box = (double[]) summary;
                     double[] b = blockSums(i);
-                    double limit = reach(threshold) * (absSums[i] + box[2][0]) * (1 + 1e-9) + 1e-12;
+                    double limit = reach(threshold) * (absSums[i] + box[2 * BLOCKS]) * (1 + 1e-9) + 1e-12;
                     double lb = 0;
                     for (int k = 0; k < BLOCKS; k++) {
                         double v = b[k];
-                        double d = v < box[0][k] ? box[0][k] - v : (v > box[1][k] ? v - box[1][k] : 0.0);
-                        lb += d;
+                        double lo = box[2 * k];
+                        double hi = box[2 * k + 1];
+                        // the distance of v to [lo, hi], without branches: on noise they would be coin tosses
+                        lb += Math.max(0.0, Math.max(lo - v, v - hi));
                         if (lb > limit) {
                             return false;
                         }
@@ -208,10 +220,12 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
             }
             if (uniformLength()) {
                 int n = length();
-                return area(matrix, i * n, matrix, j * n, n, exitAt);
+                return kernels.area(matrix, i * n, nonNegativeSums[i], matrix, j * n, nonNegativeSums[j], n, exitAt);
             }
             int n = TimeAxis.commonLength(ni, nj);
-            return area(values(i, n), 0, values(j, n), 0, n, exitAt);
+            double[] x = values(i, n);
+            double[] y = values(j, n);
+            return kernels.area(x, 0, kernels.nonNegativeSum(x, 0, n), y, 0, kernels.nonNegativeSum(y, 0, n), n, exitAt);
         }
     }
 }
