@@ -23,13 +23,19 @@ import macs.ofai.tools.SerialFilter;
  * The learning architecture as one operable system (DESIGN 9), behind {@code bin/architecture}:
  *
  * <pre>
- * architecture up     &lt;deployment.xml&gt; [--host NAME]   start it, watch it, stay in the foreground
+ * architecture up     &lt;deployment.xml&gt; [--host NAME] [--tls FOLDER]
+ *                                                         start (one host's part of) it, watch it, stay in the foreground
  * architecture down   &lt;deployment.xml&gt;                 stop the one running (from another shell)
  * architecture status &lt;deployment.xml&gt; [--json] [--until &lt;space&gt;] [--timeout S]
  *                                                         ask every module (after the space's affordances are stored)
  * architecture add    &lt;deployment.xml&gt; [--to //host/ID] [--wait S] &lt;ApplicationSpace&gt; &lt;folder&gt;
  *                                                         feed TrajectorySets to its ApplicationSpacesModule
  * </pre>
+ *
+ * <p>Across hosts, {@code up --host NAME} starts the processes of one host (each host runs its own
+ * part and its own registry; they find each other by the URLs in their configs), over TLS with the
+ * host's certificate folder ({@code --tls}, by default {@code var/certs/<deployment>/<host>} as
+ * {@code bin/architecture certs} makes it); {@code status} and {@code add} take {@code --tls} too.
  *
  * <p>{@code up} starts the registry and the deployment's processes in dependency order
  * ({@link Supervisor}), prints a status table, and stops everything in reverse order on ENTER,
@@ -47,10 +53,12 @@ public final class Architecture {
     static final int SOME_FAILED = 4;
 
     private static final String USAGE_TEXT = """
-            usage: architecture up     <deployment.xml> [--host NAME]
-                   architecture down   <deployment.xml>
-                   architecture status <deployment.xml> [--json] [--until <ApplicationSpace>] [--timeout S]
-                   architecture add    <deployment.xml> [--to //host/ID] [--wait S] <ApplicationSpace> <folder>""";
+            usage: architecture up     <deployment.xml> [--host NAME] [--tls FOLDER]
+                   architecture down   <deployment.xml> [--host NAME]
+                   architecture status <deployment.xml> [--host NAME] [--json] [--until <ApplicationSpace>] [--timeout S]
+                                       [--tls FOLDER]
+                   architecture add    <deployment.xml> [--to //host/ID] [--wait S] [--tls FOLDER] <ApplicationSpace> <folder>
+            --tls FOLDER: a host's certificate folder (bin/architecture certs), for a deployment across hosts""";
 
     private Architecture() {
     }
@@ -79,10 +87,46 @@ public final class Architecture {
             err.println(e.getMessage());
             return CONFIG_ERROR;
         }
+        Path tls = null;
+        int t = rest.indexOf("--tls");
+        if (t >= 0) {
+            if (t + 1 >= rest.size()) {
+                return usage(err);
+            }
+            tls = Path.of(rest.get(t + 1));
+            rest.remove(t + 1);
+            rest.remove(t);
+        }
+        String host = null;
+        int h = rest.indexOf("--host");
+        if (h >= 0) {
+            if (h + 1 >= rest.size() || command.equals("add")) {
+                return usage(err);
+            }
+            host = rest.get(h + 1);
+            rest.remove(h + 1);
+            rest.remove(h);
+            if (!d.hosts().containsKey(host)) {
+                err.println(d.file() + ": no host '" + host + "' (hosts: " + d.hosts().keySet() + ")");
+                return CONFIG_ERROR;
+            }
+            Path folder = DeploymentCertificates.defaultFolder(d).resolve(host);
+            if (tls == null && command.equals("up") && java.nio.file.Files.isDirectory(folder)) {
+                tls = folder;
+            }
+        }
+        if (tls != null) {
+            try {
+                DeploymentTls.install(DeploymentTls.load(TlsSettings.fromFolder(tls)));
+            } catch (TlsSetupException e) {
+                err.println("--tls " + tls + ": " + e.getMessage());
+                return CONFIG_ERROR;
+            }
+        }
         return switch (command) {
-            case "up" -> up(d, rest, in, out, err);
-            case "down" -> rest.isEmpty() ? down(d, out, err) : usage(err);
-            case "status" -> status(d, rest, out, err);
+            case "up" -> rest.isEmpty() ? up(d, host, tls, in, out, err) : usage(err);
+            case "down" -> rest.isEmpty() ? down(d, host, out, err) : usage(err);
+            case "status" -> status(d, rest, host, out, err);
             default -> add(d, rest, out, err, terminal);
         };
     }
@@ -92,18 +136,19 @@ public final class Architecture {
         return USAGE;
     }
 
-    private static int up(Deployment d, List<String> options, InputStream in, PrintStream out, PrintStream err) {
-        String host = null;
-        if (options.size() == 2 && options.get(0).equals("--host")) {
-            host = options.get(1);
-            if (!d.hosts().containsKey(host)) {
-                err.println(d.file() + ": no host '" + host + "' (hosts: " + d.hosts().keySet() + ")");
-                return CONFIG_ERROR;
+    private static int up(Deployment d, String host, Path tls, InputStream in, PrintStream out, PrintStream err) {
+        String hostOption = host;
+        if (tls == null) {
+            for (RmiEndpoints.RegistryAddress a : d.registriesOn(host)) {
+                if (!RmiEndpoints.isLoopback(a.host())) {
+                    err.println(d.file() + ": host " + host + " binds at " + a + ", which is not loopback: it needs its"
+                            + " TLS folder (bin/architecture certs " + d.file() + " makes "
+                            + DeploymentCertificates.defaultFolder(d).resolve(String.valueOf(host)) + "; or give --tls)");
+                    return CONFIG_ERROR;
+                }
             }
-        } else if (!options.isEmpty()) {
-            return usage(err);
         }
-        Supervisor s = new Supervisor(d, host, Supervisor.Launch.ofThisJvm(), out);
+        Supervisor s = new Supervisor(d, host, tls, Supervisor.Launch.ofThisJvm(), out);
         out.println("starting deployment " + d.name() + " (" + d.file() + ")" + (host == null ? "" : " on host " + host)
                 + "; logs in " + d.logs());
         CountDownLatch stopped = new CountDownLatch(1);
@@ -120,7 +165,7 @@ public final class Architecture {
             return RUNTIME_ERROR;
         }
         out.println();
-        out.print(StatusReport.text(StatusReport.collect(d, Supervisor.readState(d))));
+        out.print(StatusReport.text(StatusReport.collect(d, Supervisor.readState(d, hostOption))));
         out.println("\ndeployment " + d.name() + " is up; ENTER, Ctrl-C or `bin/architecture down " + d.file()
                 + "` stops it");
         out.flush();
@@ -156,8 +201,8 @@ public final class Architecture {
         }
     }
 
-    private static int down(Deployment d, PrintStream out, PrintStream err) {
-        Map<String, Object> state = Supervisor.readState(d);
+    private static int down(Deployment d, String hostOption, PrintStream out, PrintStream err) {
+        Map<String, Object> state = Supervisor.readState(d, hostOption);
         Long pid = state == null ? null : (Long) state.get("pid");
         ProcessHandle up = pid == null ? null : ProcessHandle.of(pid).orElse(null);
         if (up == null || !up.isAlive()) {
@@ -176,7 +221,8 @@ public final class Architecture {
         return OK;
     }
 
-    private static int status(Deployment d, List<String> options, PrintStream out, PrintStream err) {
+    private static int status(Deployment d, List<String> options, String hostOption, PrintStream out,
+            PrintStream err) {
         boolean json = false;
         String until = null;
         long timeout = 300;
@@ -200,7 +246,7 @@ public final class Architecture {
                 }
             }
         }
-        Map<String, Object> report = StatusReport.collect(d, Supervisor.readState(d));
+        Map<String, Object> report = StatusReport.collect(d, Supervisor.readState(d, hostOption));
         if (until != null) {
             long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(timeout);
             while (!StatusReport.learned(report, until)) {
@@ -210,7 +256,7 @@ public final class Architecture {
                     return RUNTIME_ERROR;
                 }
                 sleep(500);
-                report = StatusReport.collect(d, Supervisor.readState(d));
+                report = StatusReport.collect(d, Supervisor.readState(d, hostOption));
             }
         }
         out.print(json ? Json.write(report) : StatusReport.text(report));

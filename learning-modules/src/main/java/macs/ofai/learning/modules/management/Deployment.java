@@ -116,8 +116,32 @@ public record Deployment(Path file, String name, String description, Path logs, 
         return processes.stream().filter(p -> Objects.equals(p.host(), host)).toList();
     }
 
-    /** Returns the URL of module {@code id} at the deployment's registry. */
+    /**
+     * Returns the registry module {@code m} binds in: its RegistryHost, with the deployment
+     * registry's port where it names none.
+     */
+    public RmiEndpoints.RegistryAddress registryOf(Module m) {
+        return RmiEndpoints.RegistryAddress.parse(m.config().registryHost(), registry.port());
+    }
+
+    /** Returns the URL of module {@code id} at its registry (the deployment's for an unknown ID). */
     public RmiEndpoints.ModuleURL urlOf(String id) {
+        for (Module m : modules()) {
+            if (m.id().equals(id)) {
+                return new RmiEndpoints.ModuleURL(registryOf(m), id);
+            }
+        }
         return new RmiEndpoints.ModuleURL(registry, id);
+    }
+
+    /** Returns the registries the modules of {@code host} (null: this machine's) bind in, in order. */
+    public List<RmiEndpoints.RegistryAddress> registriesOn(String host) {
+        List<RmiEndpoints.RegistryAddress> out = new ArrayList<>();
+        for (Process p : on(host)) {
+            if (p instanceof Module m && !out.contains(registryOf(m))) {
+                out.add(registryOf(m));
+            }
+        }
+        return out;
     }
 }

@@ -72,6 +72,14 @@ public final class RmiEndpoints {
          * @throws IllegalArgumentException for an empty host or a bad port
          */
         public static RegistryAddress parse(String text) {
+            return parse(text, -1);
+        }
+
+        /**
+         * Parses as {@link #parse(String)}; an address without a port takes {@code defaultPort}
+         * (the property's where that is negative).
+         */
+        public static RegistryAddress parse(String text, int defaultPort) {
             String s = text == null ? "" : text.strip();
             String host = s;
             int port = -1;
@@ -94,7 +102,7 @@ public final class RmiEndpoints {
             if (host.isEmpty() || host.chars().anyMatch(Character::isWhitespace) || host.contains("/")) {
                 throw new IllegalArgumentException("'" + s + "' is not a host[:port]");
             }
-            return new RegistryAddress(host, port < 0 ? defaultRegistryPort() : port);
+            return new RegistryAddress(host, port >= 0 ? port : defaultPort > 0 ? defaultPort : defaultRegistryPort());
         }
 
         @Override

@@ -60,7 +60,7 @@ final class StatusReport {
                 }
             }
         }
-        Set<String> bound = bound(d);
+        Map<RmiEndpoints.RegistryAddress, Set<String>> bound = new java.util.HashMap<>();
         List<Object> modules = new ArrayList<>();
         List<Object> spaces = new ArrayList<>();
         List<Object> repositories = new ArrayList<>();
@@ -72,7 +72,7 @@ final class StatusReport {
                 m.put("type", mod.config().type());
                 m.put("endpoint", d.urlOf(p.id()).toString());
                 m.put("host", p.host());
-                boolean up = bound.contains(p.id());
+                boolean up = bound.computeIfAbsent(d.registryOf(mod), StatusReport::bound).contains(p.id());
                 m.put("state", up ? "up" : "down");
                 if (up) {
                     ask(d, mod, m, spaces, repositories);
@@ -97,12 +97,13 @@ final class StatusReport {
         return out;
     }
 
-    private static Set<String> bound(Deployment d) {
+    /** The names bound in the registry at {@code a}, none where it does not answer. */
+    private static Set<String> bound(RmiEndpoints.RegistryAddress a) {
         try {
-            if (!RmiEndpoints.registryAnswers(d.registry(), 1000)) {
+            if (!RmiEndpoints.registryAnswers(a, 1000)) {
                 return Set.of();
             }
-            return Set.of(RmiEndpoints.registryAt(d.registry()).list());
+            return Set.of(RmiEndpoints.registryAt(a).list());
         } catch (RemoteException e) {
             return Set.of();
         }

@@ -78,21 +78,23 @@ final class Supervisor implements AutoCloseable {
     /** One process of the deployment under supervision. */
     private final class Child {
         final String id;
-        final Deployment.Process spec; // null for the registry
+        final Deployment.Process spec; // null for a registry
+        final RmiEndpoints.RegistryAddress registry; // for a registry
         final Path log;
         volatile java.lang.Process process;
         volatile State state = State.STARTING;
         volatile int restarts;
         volatile Integer lastExit;
 
-        Child(String id, Deployment.Process spec) {
+        Child(String id, Deployment.Process spec, RmiEndpoints.RegistryAddress registry) {
             this.id = id;
             this.spec = spec;
+            this.registry = registry;
             this.log = deployment.logs().resolve(id + ".log");
         }
 
         String kind() {
-            return spec == null ? "registry" : spec instanceof Deployment.Module m ? m.config().type() : "program "
+            return spec == null ? "registry at " + registry : spec instanceof Deployment.Module m ? m.config().type() : "program "
                     + ((Deployment.Program) spec).main();
         }
 
@@ -116,6 +118,7 @@ final class Supervisor implements AutoCloseable {
 
     private final Deployment deployment;
     private final String host;
+    private final Path tls;
     private final Launch launch;
     private final PrintStream out;
     private final List<Child> children = new ArrayList<>();
@@ -125,19 +128,22 @@ final class Supervisor implements AutoCloseable {
 
     /**
      * A supervisor of the processes of {@code deployment} that run on {@code host} (null: those
-     * without a host, i.e. this machine), writing its messages to {@code out}.
+     * without a host, i.e. this machine), writing its messages to {@code out}; {@code tls} is the
+     * host's certificate folder (the registries it starts speak TLS with it), or null for plain
+     * RMI on loopback.
      */
-    Supervisor(Deployment deployment, String host, Launch launch, PrintStream out) {
+    Supervisor(Deployment deployment, String host, Path tls, Launch launch, PrintStream out) {
         this.deployment = Objects.requireNonNull(deployment, "deployment");
         this.host = host;
+        this.tls = tls;
         this.launch = Objects.requireNonNull(launch, "launch");
         this.out = Objects.requireNonNull(out, "out");
-        this.stateFile = stateFile(deployment);
+        this.stateFile = stateFile(deployment, host);
     }
 
-    /** The state file of {@code d}'s running supervisor. */
-    static Path stateFile(Deployment d) {
-        return d.logs().resolveSibling("run").resolve(d.name() + ".json");
+    /** The state file of the supervisor of {@code d}'s part on {@code host} (null: this machine). */
+    static Path stateFile(Deployment d, String host) {
+        return d.logs().resolveSibling("run").resolve(d.name() + (host == null ? "" : "-" + host) + ".json");
     }
 
     /**
@@ -152,14 +158,21 @@ final class Supervisor implements AutoCloseable {
         Files.createDirectories(stateFile.getParent());
         refuseSecondSupervisor();
         try {
-            if (startsRegistry()) {
-                Child r = new Child(REGISTRY_ID, null);
-                children.add(r);
-                launch(r);
+            List<RmiEndpoints.RegistryAddress> registries = deployment.registriesOn(host);
+            if (registries.isEmpty() && host == null) {
+                registries = List.of(deployment.registry());
+            }
+            for (RmiEndpoints.RegistryAddress a : registries) {
+                if (startsRegistry(a)) {
+                    Child r = new Child(registries.size() == 1 ? REGISTRY_ID : REGISTRY_ID + "-" + a.host() + "-"
+                            + a.port(), null, a);
+                    children.add(r);
+                    launch(r);
+                }
             }
             for (Deployment.Process p : deployment.processes()) {
                 if (Objects.equals(p.host(), host)) {
-                    Child c = new Child(p.id(), p);
+                    Child c = new Child(p.id(), p, null);
                     children.add(c);
                     launch(c);
                 }
@@ -171,17 +184,17 @@ final class Supervisor implements AutoCloseable {
         writeState();
     }
 
-    private boolean startsRegistry() {
-        String registryHost = deployment.registry().host();
+    /** Whether a registry at {@code a} is this one's to start: on this machine, and none answers there. */
+    private static boolean startsRegistry(RmiEndpoints.RegistryAddress a) {
         try {
-            return RmiEndpoints.isLocal(registryHost) && !RmiEndpoints.registryAnswers(deployment.registry(), 500);
+            return RmiEndpoints.isLocal(a.host()) && !RmiEndpoints.registryAnswers(a, 500);
         } catch (java.net.UnknownHostException e) {
             return false;
         }
     }
 
     private void refuseSecondSupervisor() throws StartException {
-        Map<String, Object> state = readState(deployment);
+        Map<String, Object> state = readState(deployment, host);
         if (state != null && state.get("pid") instanceof Long pid && pid != ProcessHandle.current().pid()
                 && ProcessHandle.of(pid).map(ProcessHandle::isAlive).orElse(false)) {
             throw new StartException("deployment '" + deployment.name() + "' is already up (process " + pid
@@ -238,7 +251,10 @@ final class Supervisor implements AutoCloseable {
         cmd.add(launch.classPath());
         cmd.add(Supervised.class.getName());
         if (c.spec == null) {
-            cmd.addAll(List.of(ModuleManager.class.getName(), "--registry", deployment.registry().toString()));
+            cmd.addAll(List.of(ModuleManager.class.getName(), "--registry", c.registry.toString()));
+            if (tls != null) {
+                cmd.addAll(List.of("--tls", tls.toString()));
+            }
         } else if (c.spec instanceof Deployment.Module m) {
             cmd.add(ModuleManager.class.getName());
             cmd.add(m.config().file().toAbsolutePath().toString());
@@ -251,11 +267,11 @@ final class Supervisor implements AutoCloseable {
 
     private boolean isUp(Child c, long logOffset) throws IOException {
         if (c.spec == null) {
-            return RmiEndpoints.registryAnswers(deployment.registry(), 200);
+            return RmiEndpoints.registryAnswers(c.registry, 200);
         }
         if (c.spec instanceof Deployment.Module m) {
             try {
-                return Arrays.asList(RmiEndpoints.registryAt(deployment.registry()).list()).contains(m.id());
+                return Arrays.asList(RmiEndpoints.registryAt(deployment.registryOf(m)).list()).contains(m.id());
             } catch (RemoteException e) {
                 return false;
             }
@@ -423,10 +439,13 @@ final class Supervisor implements AutoCloseable {
         Files.move(tmp, stateFile, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
     }
 
-    /** The state file of {@code d}'s supervisor, or null where there is none (or it does not read). */
+    /**
+     * The state of the supervisor of {@code d}'s part on {@code host} (null: this machine), or null
+     * where there is none (or it does not read).
+     */
     @SuppressWarnings("unchecked")
-    static Map<String, Object> readState(Deployment d) {
-        Path f = stateFile(d);
+    static Map<String, Object> readState(Deployment d, String host) {
+        Path f = stateFile(d, host);
         try {
             return (Map<String, Object>) Json.parse(Files.readString(f, StandardCharsets.UTF_8));
         } catch (IOException | IllegalArgumentException | ClassCastException e) {
