@@ -30,6 +30,8 @@
     <jmh.version>1.37</jmh.version>
     <jacorb.version>3.9</jacorb.version>
     <jserialcomm.version>2.11.4</jserialcomm.version>
+    <sqlite-jdbc.version>3.54.1.0</sqlite-jdbc.version>
+    <postgresql.version>42.7.15</postgresql.version>
     <!-- The repository root, for tests that use dtd/, config/, demo/. -->
     <macs.root>${maven.multiModuleProjectDirectory}</macs.root>
   </properties>
@@ -70,6 +72,12 @@
         <version>${project.version}</version>
       </dependency>
       <dependency>
+        <groupId>macs.ofai</groupId>
+        <artifactId>learning-modules</artifactId>
+        <version>${project.version}</version>
+        <type>test-jar</type>
+      </dependency>
+      <dependency>
         <groupId>org.slf4j</groupId>
         <artifactId>slf4j-api</artifactId>
         <version>${slf4j.version}</version>
@@ -78,6 +86,17 @@
         <groupId>org.slf4j</groupId>
         <artifactId>slf4j-simple</artifactId>
         <version>${slf4j.version}</version>
+      </dependency>
+      <!-- The Affordance Representation Repository's databases (learning-modules) -->
+      <dependency>
+        <groupId>org.xerial</groupId>
+        <artifactId>sqlite-jdbc</artifactId>
+        <version>${sqlite-jdbc.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.postgresql</groupId>
+        <artifactId>postgresql</artifactId>
+        <version>${postgresql.version}</version>
       </dependency>
       <dependency>
         <groupId>org.slf4j</groupId>
@@ -144,12 +163,17 @@
               <java.rmi.server.hostname>127.0.0.1</java.rmi.server.hostname>
             </systemPropertyVariables>
             <trimStackTrace>false</trimStackTrace>
+            <!-- the comparators' vector kernels (learning-core falls back to scalar ones without) -->
+            <argLine>--add-modules jdk.incubator.vector</argLine>
           </configuration>
         </plugin>
         <plugin>
           <groupId>org.apache.maven.plugins</groupId>
           <artifactId>maven-failsafe-plugin</artifactId>
           <version>3.5.4</version>
+          <configuration>
+            <argLine>--add-modules jdk.incubator.vector</argLine>
+          </configuration>
         </plugin>
         <plugin>
           <groupId>org.apache.maven.plugins</groupId>

@@ -18,6 +18,15 @@
       <groupId>macs.ofai</groupId>
       <artifactId>learning-core</artifactId>
     </dependency>
+    <!-- The Affordance Representation Repository: SQLite embedded (the default), PostgreSQL shared -->
+    <dependency>
+      <groupId>org.xerial</groupId>
+      <artifactId>sqlite-jdbc</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.postgresql</groupId>
+      <artifactId>postgresql</artifactId>
+    </dependency>
     <!-- One logging facade: SLF4J; learning-core's System.Logger lines reach it through the JDK
          platform-logging bridge; slf4j-simple writes one line per event to stderr
          (src/main/resources/simplelogger.properties). -->
@@ -83,6 +92,8 @@
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-failsafe-plugin</artifactId>
         <configuration>
+          <!-- sqlite-jdbc loads its native library (the repository's embedded database) -->
+          <argLine>--enable-native-access=ALL-UNNAMED --add-modules jdk.incubator.vector</argLine>
           <systemPropertyVariables>
             <macs.root>${macs.root}</macs.root>
             <java.rmi.server.hostname>127.0.0.1</java.rmi.server.hostname>
@@ -97,6 +108,13 @@
             </goals>
           </execution>
         </executions>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-surefire-plugin</artifactId>
+        <configuration>
+          <argLine>--enable-native-access=ALL-UNNAMED --add-modules jdk.incubator.vector</argLine>
+        </configuration>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

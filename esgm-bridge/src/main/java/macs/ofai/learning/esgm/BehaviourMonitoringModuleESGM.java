@@ -25,11 +25,14 @@ import macs.ofai.esgm.PullResult;
 import macs.ofai.esgm.StampedFrame;
 import macs.ofai.esgm.StreamInfo;
 import macs.ofai.esgm.UnknownStream;
+import macs.ofai.learning.esgm.iiop.IiopTransport;
+import macs.ofai.learning.modules.management.DeploymentTls;
 import macs.ofai.learning.modules.management.RmiEndpoints;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.BehaviourMonitoringModule;
 import macs.ofai.learning.parameters.Parameter;
 import macs.ofai.learning.parameters.ParameterType;
+import macs.ofai.tools.ModuleParameters;
 import macs.ofai.tools.OutageReport;
 import macs.ofai.tools.ParameterException;
 import macs.ofai.tools.ParameterProvider;
@@ -136,13 +139,18 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
     /** {@code StartMonitoring}: whether to monitor from the start. */
     public static final Parameter<Boolean> START_MONITORING = Parameter.flag("StartMonitoring").withDefault(true)
             .description("monitor from the start");
+    /** {@code PlainIiopOnNetwork}: whether plain IIOP may reach an ESGM that is not on loopback. */
+    public static final Parameter<Boolean> PLAIN_IIOP_ON_NETWORK = Parameter.flag("PlainIiopOnNetwork")
+            .withDefault(false).description("true: plain IIOP to an ESGM or naming service that is not on loopback, for"
+                    + " a closed lab network only (a warning at start); otherwise across hosts the ESGM is reached by a"
+                    + " corbaloc:ssliop: URL over the deployment's TLS");
 
     /** The parameters this module accepts (ModuleManager -r checks config files against it). */
     public static final ParameterSchema PARAMETERS = ParameterSchema.of("BehaviourMonitoringModuleESGM", ESGM,
             NAMING_SERVICE, ESGM_NAME, APPLICATION_SPACES_MODULE, BEHAVIOUR_STATE_STREAM, STREAMS, START_AT,
             PULL_INTERVAL, PRE_APPLICATION_LENGTH, POST_APPLICATION_LENGTH, MAXIMUM_APPLICATION_LENGTH, CHANNEL_GRACE,
             MAXIMUM_FRAMES_PER_PULL, CONNECT_TIMEOUT, REPLY_TIMEOUT, RECONNECT_DELAY, MAXIMUM_RECONNECT_DELAY,
-            STORE_TIMEOUT, START_MONITORING)
+            STORE_TIMEOUT, START_MONITORING, PLAIN_IIOP_ON_NETWORK)
             .rule(p -> {
                 if (ESGM.isGiven(p) && NAMING_SERVICE.isGiven(p)) {
                     throw p.error(NAMING_SERVICE.name(),
@@ -231,8 +239,10 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
         maxReconnectDelay = Math.max(reconnectDelay, MAXIMUM_RECONNECT_DELAY.get(p));
         storeTimeout = STORE_TIMEOUT.get(p);
         boolean start = START_MONITORING.get(p);
+        boolean plainOnNetwork = PLAIN_IIOP_ON_NETWORK.get(p);
+        checkEsgmTransport(p, plainOnNetwork);
         recorder = new ApplicationRecorder(stateStream, pre, post, max, grace, this::warn);
-        orb = EsgmOrbs.newClientOrb(connectTimeout, replyTimeout);
+        orb = EsgmOrbs.newClientOrb(connectTimeout, replyTimeout, plainOnNetwork);
         esgm = NAMING_SERVICE.isGiven(p)
                 ? EsgmConnection.inNamingService(orb, NAMING_SERVICE.get(p), ESGM_NAME.get(p))
                 : EsgmConnection.atUrl(orb, ESGM.get(p));
@@ -256,6 +266,33 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
         storer.start();
         LOG.info("{}: monitoring ESGM {} (behaviour state: '{}'), storing into {}", id, esgm.location(), stateStream,
                 asmUrl);
+    }
+
+    /**
+     * Refuses at start an ESGM location this module would not be allowed to reach (DESIGN.md sections
+     * 9 and 10): a host that is not loopback over plain IIOP without {@code PlainIiopOnNetwork} (which
+     * is warned about), or TLS ({@code ssliop}) in a JVM without the deployment's TLS settings.
+     */
+    private void checkEsgmTransport(ParameterProvider p, boolean plainOnNetwork) {
+        Parameter<String> parameter = NAMING_SERVICE.isGiven(p) ? NAMING_SERVICE : ESGM;
+        String url = parameter.get(p);
+        for (IiopTransport.Endpoint e : IiopTransport.endpoints(url)) {
+            if (e.tls() && DeploymentTls.installed().isEmpty()) {
+                throw p.error(parameter.name(), "'" + url + "' asks for TLS (ssliop), and this JVM has no TLS settings:"
+                        + " give the module's config " + String.join(", ", ModuleParameters.TLS));
+            }
+            if (!e.tls() && !e.loopback()) {
+                if (!plainOnNetwork) {
+                    throw p.error(parameter.name(), "'" + url + "' names " + e.host() + ", which is not a loopback"
+                            + " address: across hosts the ESGM speaks IIOP over TLS (corbaloc:ssliop:" + e.host()
+                            + ":<port>/<key>, with this JVM's TLS settings), or set " + PLAIN_IIOP_ON_NETWORK.name()
+                            + " to true on a closed lab network");
+                }
+                LOG.warn("{}: {} is true: the ESGM at {} is read over plain IIOP; anyone on that network can read or"
+                        + " forge its frames. Use this on a closed lab network only.", id, PLAIN_IIOP_ON_NETWORK.name(),
+                        e.host());
+            }
+        }
     }
 
     // ------------------------------------------------------------------ pulling

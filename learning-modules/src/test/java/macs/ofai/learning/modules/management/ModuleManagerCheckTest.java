@@ -259,11 +259,13 @@ class ModuleManagerCheckTest {
     void createTestFailsWhereNoRegistryCanBeReached() throws IOException {
         Path f = dir.resolve("broken/remote-host.xml");
         Files.createDirectories(f.getParent());
-        // 192.0.2.1 (TEST-NET-1) is never this machine and never answers
+        // 192.0.2.1 (TEST-NET-1) is never this machine and never answers; plain RMI (the opt-out of
+        // a closed lab network), so that the registry is looked for rather than TLS settings asked for
         Files.writeString(f, HEAD + "  <Type>macs.ofai.learning.modules.PartitioningModule</Type>\n"
                 + "  <RegistryHost>192.0.2.1</RegistryHost>\n  <ID>GraphPartitioner</ID>\n  <Parameters>\n"
                 + "    <Parameter name=\"Part\">POST</Parameter>\n"
                 + "    <Parameter name=\"Partitioner\">macs.ofai.learning.partitioning.GraphPartitioner</Parameter>\n"
+                + "    <Parameter name=\"PlainRmiOnNetwork\">true</Parameter>\n"
                 + "  </Parameters>\n</LAModule>\n");
         Run r = run("-c", f.toString());
         assertEquals(ModuleManager.CONFIG_ERROR, r.status(), r.out() + r.err());
