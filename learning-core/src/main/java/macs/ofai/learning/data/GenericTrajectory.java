@@ -7,6 +7,7 @@ import java.io.Serializable;
 import java.util.Arrays;
 import java.util.Objects;
 
+import macs.ofai.learning.data.internal.StoredOrigins;
 import macs.ofai.learning.data.internal.TrajectoryArrays;
 
 /**
@@ -42,6 +43,11 @@ public final class GenericTrajectory<T> implements Serializable {
     private boolean endSet;
     private long beginOfApplication;
     private long endOfApplication;
+    /**
+     * The stored file this content was read from (see {@link StoredOrigins}); cleared by every
+     * change of the content, absent in copies and after deserialisation.
+     */
+    private transient Object storedOrigin;
 
     static {
         TrajectoryArrays.install(new TrajectoryArrays.Access() {
@@ -56,6 +62,17 @@ public final class GenericTrajectory<T> implements Serializable {
             @Override
             public long[] times(GenericTrajectory<?> t) {
                 return t.times;
+            }
+        });
+        StoredOrigins.install(new StoredOrigins.Access() {
+            @Override
+            public Object get(GenericTrajectory<?> t) {
+                return t.storedOrigin;
+            }
+
+            @Override
+            public void set(GenericTrajectory<?> t, Object origin) {
+                t.storedOrigin = origin;
             }
         });
     }
@@ -152,6 +169,7 @@ public final class GenericTrajectory<T> implements Serializable {
         }
         checkTime(time);
         grow();
+        storedOrigin = null;
         times[size] = time;
         objects[size] = datum;
         size++;
@@ -173,6 +191,7 @@ public final class GenericTrajectory<T> implements Serializable {
         }
         checkTime(time);
         grow();
+        storedOrigin = null;
         times[size] = time;
         doubles[size] = value;
         size++;
@@ -255,12 +274,18 @@ public final class GenericTrajectory<T> implements Serializable {
 
     /** Sets the (absolute, milliseconds) begin of the application of the causing behaviour. */
     public void setBeginOfApplication(long beginOfApplication) {
+        if (beginOfApplication != getBeginOfApplication()) {
+            storedOrigin = null;
+        }
         this.beginOfApplication = beginOfApplication;
         this.beginSet = true;
     }
 
     /** Sets the (absolute, milliseconds) end of the application of the causing behaviour. */
     public void setEndOfApplication(long endOfApplication) {
+        if (endOfApplication != getEndOfApplication()) {
+            storedOrigin = null;
+        }
         this.endOfApplication = endOfApplication;
         this.endSet = true;
     }

@@ -12,8 +12,9 @@ import macs.ofai.learning.data.ApplicationSpacesModule;
 import macs.ofai.learning.data.Part;
 import macs.ofai.learning.io.MediaType;
 import macs.ofai.learning.io.StorageException;
+import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleFileWriter;
 import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleReaderFactory;
-import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleWriterFactory;
+import macs.ofai.learning.io.applicationSpacesModule.ExistingModule;
 
 /**
  * The partitioning command of spec 5.4 (DESIGN 7):
@@ -25,6 +26,15 @@ import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleWrit
  * installed, and writes {@code <location>_new}: the old data and the new GraphPartitioner, stored
  * under the name {@value #PARTITIONER_NAME}. Progress goes to stderr.
  *
+ * <p>{@code <location>_new} appears whole or not at all: it is built beside under a hidden name
+ * (unchanged trajectory files hard-linked from {@code <location>}, not copied) and renamed into
+ * place, so that a kill at any moment leaves the old {@code _new} or the new one. An existing
+ * {@code _new} written by this program is kept as a dated backup
+ * {@code <location>_new.backup-<yyyyMMdd-HHmmss>} (or, with {@code --replace}, deleted once the new
+ * one is in place); anything else there — a folder that is no module written by this program, a
+ * file, a symbolic link — is refused before any work, and never emptied. A staging folder left by
+ * a killed run is removed by the next.
+ *
  * <p>Exit status: 0 done; 2 bad command line or bad input (the message names the file and line or
  * the parameter; nothing is written); 1 another failure.
  */
@@ -33,14 +43,22 @@ public final class PartitioningJob {
     public static final String PARTITIONER_NAME = "GraphPartitioner";
 
     private static final String USAGE = """
-            usage: PartitioningModule [--output DIR] [--no-png] <ApplicationSpacesModule location> <ApplicationSpace ID>
+            usage: PartitioningModule [--output DIR] [--no-png] [--replace] <ApplicationSpacesModule location> <ApplicationSpace ID>
               Partitions the ApplicationSpace with the GraphPartitioner (Part POST, spec 5.4) and writes
               SetPartitions.txt, TrajectoryClusters.txt, graph_before_sum_0.dot, graph.dot and dsg_<n>.dot
               into DIR (default: the current folder), PNGs where Graphviz is installed, and
-              <location>_new with the old data and the new partitioner.""";
+              <location>_new with the old data and the new partitioner. An existing <location>_new
+              is kept as <location>_new.backup-<date>, or with --replace deleted once the new one is in.""";
 
-    /** What a run produced. */
-    public record Result(GraphPartitioner partitioner, Path newLocation, List<Path> files) { }
+    /**
+     * What a run produced.
+     *
+     * @param partitioner the new partitioner
+     * @param newLocation {@code <location>_new}
+     * @param backup      the dated backup the previous {@code _new} was kept as, or null
+     * @param files       the text, dot and image files written
+     */
+    public record Result(GraphPartitioner partitioner, Path newLocation, Path backup, List<Path> files) { }
 
     private PartitioningJob() {
     }
@@ -53,6 +71,7 @@ public final class PartitioningJob {
     public static int run(String[] args, PrintStream out, PrintStream err) {
         Path output = Path.of("");
         boolean png = true;
+        ExistingModule ifExists = ExistingModule.BACKUP;
         List<String> positional = new ArrayList<>();
         for (int i = 0; i < args.length; i++) {
             switch (args[i]) {
@@ -68,6 +87,7 @@ public final class PartitioningJob {
                     output = Path.of(args[++i]);
                 }
                 case "--no-png" -> png = false;
+                case "--replace" -> ifExists = ExistingModule.REPLACE;
                 default -> {
                     if (args[i].startsWith("--") && positional.isEmpty()) {
                         err.println("PartitioningModule: unknown option " + args[i] + "\n" + USAGE);
@@ -82,10 +102,11 @@ public final class PartitioningJob {
             return 2;
         }
         try {
-            Result r = partition(Path.of(positional.get(0)), positional.get(1), output, png, err::println);
+            Result r = partition(Path.of(positional.get(0)), positional.get(1), output, png, ifExists, err::println);
             out.println("PartitioningModule: " + r.partitioner().getNumberOfPartitions() + " partitions of '"
                     + positional.get(1) + "'; " + r.files().size() + " files in "
-                    + output.toAbsolutePath().normalize() + "; new module at " + r.newLocation());
+                    + output.toAbsolutePath().normalize() + "; new module at " + r.newLocation()
+                    + (r.backup() != null ? "; the previous one kept as " + r.backup() : ""));
             return 0;
         } catch (StorageException | IllegalArgumentException e) {
             err.println("PartitioningModule: " + e.getMessage());
@@ -97,21 +118,38 @@ public final class PartitioningJob {
     }
 
     /**
+     * Partitions the space {@code spaceID} of the module at {@code location}, keeping an existing
+     * {@code <location>_new} as a dated backup; see
+     * {@link #partition(Path, String, Path, boolean, ExistingModule, java.util.function.Consumer)}.
+     */
+    public static Result partition(Path location, String spaceID, Path output, boolean render,
+                                   java.util.function.Consumer<String> progress) throws IOException {
+        return partition(location, spaceID, output, render, ExistingModule.BACKUP, progress);
+    }
+
+    /**
      * Partitions the space {@code spaceID} of the module at {@code location}.
      *
      * @param output   the folder for the text and dot files
      * @param render   whether to render PNGs where Graphviz is installed
+     * @param ifExists what to do with a {@code <location>_new} written before by this program
+     *                 ({@link ExistingModule#REFUSE} refuses before any work)
      * @param progress where progress lines go
-     * @throws StorageException         if the module cannot be read (file and line named) or the new
-     *                                  one cannot be written
+     * @throws StorageException         if the module cannot be read (file and line named), or
+     *                                  {@code <location>_new} may not be replaced (checked before
+     *                                  any work) or cannot be written
      * @throws IllegalArgumentException if the module has no such space
      */
     public static Result partition(Path location, String spaceID, Path output, boolean render,
-                                   java.util.function.Consumer<String> progress) throws IOException {
+                                   ExistingModule ifExists, java.util.function.Consumer<String> progress)
+            throws IOException {
         Path loc = location.toAbsolutePath().normalize();
         if (!Files.isDirectory(loc)) {
             throw new StorageException(loc.toString(), -1, "no ApplicationSpacesModule folder at " + location);
         }
+        Path newLocation = loc.resolveSibling(loc.getFileName() + "_new");
+        ApplicationSpacesModuleFileWriter writer = new ApplicationSpacesModuleFileWriter();
+        writer.checkWhole(newLocation, ifExists);
         progress.accept("reading " + loc);
         long t0 = System.nanoTime();
         ApplicationSpacesModule module = ApplicationSpacesModuleReaderFactory.getReader(MediaType.FILESYSTEM)
@@ -129,9 +167,11 @@ public final class PartitioningJob {
                 p.getNumberOfPartitions()));
         List<Path> files = new PartitioningOutputs(progress).write(output, space, p, render);
         space.addPartitioner(PARTITIONER_NAME, p);
-        Path newLocation = loc.resolveSibling(loc.getFileName() + "_new");
         progress.accept("writing " + newLocation);
-        ApplicationSpacesModuleWriterFactory.getWriter(MediaType.FILESYSTEM).write(module, newLocation.toString());
-        return new Result(p, newLocation, files);
+        long t2 = System.nanoTime();
+        Path backup = writer.writeWhole(module, newLocation, ifExists);
+        progress.accept(String.format("wrote %s in %.1f s%s", newLocation, (System.nanoTime() - t2) / 1e9,
+                backup != null ? "; the previous one is kept as " + backup : ""));
+        return new Result(p, newLocation, backup, files);
     }
 }

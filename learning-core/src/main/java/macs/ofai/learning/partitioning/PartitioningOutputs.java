@@ -34,7 +34,8 @@ import macs.ofai.learning.io.internal.AtomicFiles;
  *     {@code graph.dot}: after summarising and deleting one-way edges; {@code dsg_<n>.dot}: each
  *     DSG. Valid Graphviz; rendered to PNG where {@code dot} is installed.</li>
  * </ul>
- * Every file is replaced atomically.
+ * Every file is replaced atomically; the temporary files a killed run left beside them are
+ * removed first.
  */
 public final class PartitioningOutputs {
     /** Graphs with more edges than this are written but not rendered (Graphviz would take long). */
@@ -55,6 +56,7 @@ public final class PartitioningOutputs {
      */
     public List<Path> write(Path folder, ApplicationSpace space, GraphPartitioner p, boolean render) throws IOException {
         Files.createDirectories(folder);
+        removeStaleTemporaries(folder);
         List<Path> written = new ArrayList<>();
         written.add(text(folder.resolve("SetPartitions.txt"), setPartitions(space, p)));
         written.add(text(folder.resolve("TrajectoryClusters.txt"), trajectoryClusters(space, p)));
@@ -79,6 +81,20 @@ public final class PartitioningOutputs {
             written.addAll(render(dots));
         }
         return written;
+    }
+
+    /** The temporary files of this class's outputs ({@link AtomicFiles#temporarySibling}). */
+    private static final java.util.regex.Pattern TEMPORARY = java.util.regex.Pattern.compile(
+            "\\.(SetPartitions\\.txt|TrajectoryClusters\\.txt|(graph_before_sum_0|graph|dsg_\\d+)\\.(dot|png))"
+                    + "\\.tmp-[0-9a-f]{16}");
+
+    /** Removes the temporary files a killed run of this command left in {@code folder}. */
+    private static void removeStaleTemporaries(Path folder) throws IOException {
+        try (java.util.stream.Stream<Path> s = Files.list(folder)) {
+            for (Path f : s.filter(f -> TEMPORARY.matcher(f.getFileName().toString()).matches()).toList()) {
+                AtomicFiles.deleteTree(f);
+            }
+        }
     }
 
     private static Path text(Path file, String content) throws IOException {

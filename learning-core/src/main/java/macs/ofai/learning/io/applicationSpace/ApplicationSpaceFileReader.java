@@ -1,10 +1,10 @@
 package macs.ofai.learning.io.applicationSpace;
 
-import macs.ofai.learning.io.internal.SpaceLayout;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.LinkOption;
 import java.nio.file.Path;
+import java.nio.file.attribute.BasicFileAttributes;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
@@ -15,7 +15,11 @@ import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.GenericTrajectory;
 import macs.ofai.learning.data.TrajectoryDataException;
 import macs.ofai.learning.data.TrajectorySet;
+import macs.ofai.learning.data.internal.StoredOrigins;
 import macs.ofai.learning.io.internal.FolderNames;
+import macs.ofai.learning.io.internal.SpaceLayout;
+import macs.ofai.learning.io.internal.SpaceTransaction;
+import macs.ofai.learning.io.internal.StoredFile;
 import macs.ofai.learning.io.MediaType;
 import macs.ofai.learning.io.internal.ParallelIO;
 import macs.ofai.learning.io.StorageException;
@@ -170,11 +174,18 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
                 continue;
             }
             Path file = p.resolve(SpaceLayout.TRAJECTORY_FILE);
-            if (!Files.isRegularFile(file)) {
+            BasicFileAttributes before = StoredFile.attributes(file);
+            if (before == null || !(before.isRegularFile() || before.isSymbolicLink() && Files.isRegularFile(file))) {
                 throw new StorageException(file, "missing: trajectory folder '" + name + "' of TrajectorySet '"
                         + setID + "' holds no " + SpaceLayout.TRAJECTORY_FILE);
             }
             GenericTrajectory<?> t = trajectories.readFile(file);
+            // Remembered before the set may move its begin or end (which makes it forget): a
+            // writer links this very file instead of writing the trajectory again.
+            StoredFile origin = StoredFile.of(file, before);
+            if (origin != null && origin.sameAs(StoredFile.attributes(file))) {
+                StoredOrigins.set(t, origin);
+            }
             if (set.getTrajectory(t.getID()) != null) {
                 throw new StorageException(file, "trajectory '" + t.getID() + "' is stored twice in TrajectorySet '"
                         + setID + "'");
@@ -204,12 +215,6 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
     }
 
     private static List<Path> list(Path dir) throws StorageException {
-        try {
-            return ApplicationSpaceFileWriter.list(dir);
-        } catch (StorageException e) {
-            throw e;
-        } catch (IOException e) {
-            throw new StorageException(dir, "cannot list folder: " + e, e);
-        }
+        return SpaceTransaction.list(dir);
     }
 }

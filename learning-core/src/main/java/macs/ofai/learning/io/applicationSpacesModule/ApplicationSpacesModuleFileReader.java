@@ -11,6 +11,7 @@ import java.util.Objects;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.ApplicationSpacesModule;
 import macs.ofai.learning.io.internal.FolderNames;
+import macs.ofai.learning.io.internal.ModuleSwap;
 import macs.ofai.learning.io.MediaType;
 import macs.ofai.learning.io.StorageException;
 import macs.ofai.learning.io.applicationSpace.ApplicationSpaceFileReader;
@@ -54,9 +55,11 @@ public final class ApplicationSpacesModuleFileReader implements ApplicationSpace
      * @throws StorageException where the folder is missing, or anything in it is malformed
      */
     public ApplicationSpacesModule read(Path folder) throws StorageException {
-        requireFolder(folder);
         Path n = folder.toAbsolutePath().normalize().getFileName();
         ApplicationSpacesModule module = new ApplicationSpacesModule(n == null ? folder.toString() : n.toString());
+        // a writer killed while swapping a whole module in left the old one aside
+        folder = ModuleSwap.readable(folder);
+        requireFolder(folder);
         List<Path> entries = new ArrayList<>();
         try (DirectoryStream<Path> ds = Files.newDirectoryStream(folder)) {
             ds.forEach(entries::add);
@@ -91,6 +94,7 @@ public final class ApplicationSpacesModuleFileReader implements ApplicationSpace
      * @throws StorageException where the module folder or the space is missing, or anything is malformed
      */
     public ApplicationSpace readApplicationSpace(String spaceID, Path folder) throws StorageException {
+        folder = ModuleSwap.readable(folder);
         requireFolder(folder);
         String name;
         try {

@@ -2,7 +2,6 @@ package macs.ofai.learning.io.applicationSpacesModule;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
 import java.nio.file.LinkOption;
 import java.nio.file.Path;
@@ -15,29 +14,37 @@ import java.util.Set;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.ApplicationSpacesModule;
 import macs.ofai.learning.data.TrajectorySet;
-import macs.ofai.learning.io.internal.AtomicFiles;
-import macs.ofai.learning.io.internal.FolderNames;
 import macs.ofai.learning.io.MediaType;
 import macs.ofai.learning.io.StorageException;
-import macs.ofai.learning.io.applicationSpace.ApplicationSpaceFileWriter;
+import macs.ofai.learning.io.internal.AtomicFiles;
+import macs.ofai.learning.io.internal.FolderLocks;
+import macs.ofai.learning.io.internal.FolderNames;
+import macs.ofai.learning.io.internal.Forces;
+import macs.ofai.learning.io.internal.GroupCommit;
+import macs.ofai.learning.io.internal.ModuleSwap;
+import macs.ofai.learning.io.internal.SetFolderWriter;
 import macs.ofai.learning.io.internal.SpaceLayout;
+import macs.ofai.learning.io.internal.SpaceTransaction;
+import macs.ofai.learning.io.internal.StoredFile;
 import macs.ofai.learning.io.trajectory.GenericTrajectoryXMLFileWriter;
 
 /**
  * Writes an ApplicationSpacesModule into a module folder, one folder per ApplicationSpace (spec
- * 2.3, 3.3.1); whole, per space, or one TrajectorySet at a time. How a failure or a crash leaves
- * the stored module intact is described in the
- * {@linkplain macs.ofai.learning.io.applicationSpacesModule package description}.
+ * 2.3, 3.3.1): mirrored into place, whole and atomically beside ({@link #writeWhole}), per space,
+ * or one TrajectorySet at a time. How a failure or a crash leaves the stored module intact is
+ * described in the {@linkplain macs.ofai.learning.io.applicationSpacesModule package description}.
  *
- * <p>Thread-safe; the mutations of all writers in one process are serialised. One process at a
- * time may write a module folder.
+ * <p>Thread-safe: in this process, whole-module, per-space writes and removals of one module
+ * folder wait for each other and for the single-set writes, which run together and share their
+ * forces (group commit). One process at a time may write a module folder.
  */
 public final class ApplicationSpacesModuleFileWriter implements ApplicationSpacesModuleWriter {
     /** The marker file a written module folder carries. */
-    public static final String MARKER = ".ApplicationSpacesModule";
+    public static final String MARKER = SpaceLayout.MODULE_MARKER;
 
-    private final ApplicationSpaceFileWriter spaces;
+    private final SetFolderWriter sets;
     private final boolean durable;
+    private final GroupCommit commits = new GroupCommit();
 
     /** A writer forcing everything to the device before renaming it into place. */
     public ApplicationSpacesModuleFileWriter() {
@@ -51,7 +58,7 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
      *                     forces
      */
     public ApplicationSpacesModuleFileWriter(GenericTrajectoryXMLFileWriter trajectories, boolean durable) {
-        this.spaces = new ApplicationSpaceFileWriter(Objects.requireNonNull(trajectories), durable);
+        this.sets = new SetFolderWriter(Objects.requireNonNull(trajectories));
         this.durable = durable;
     }
 
@@ -72,44 +79,41 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
      */
     public void write(ApplicationSpacesModule module, Path folder) throws IOException {
         Objects.requireNonNull(module, "ApplicationSpacesModule");
-        ApplicationSpaceFileWriter.storageLock().lock();
-        try {
-            writeLocked(module, folder);
-        } finally {
-            ApplicationSpaceFileWriter.storageLock().unlock();
+        List<String> names = spaceFolders(module, folder);
+        try (FolderLocks.Held held = FolderLocks.exclusive(folder)) {
+            ModuleSwap.recover(folder);
+            if (!Files.exists(folder, LinkOption.NOFOLLOW_LINKS)) {
+                ModuleSwap.replace(folder, ExistingModule.REFUSE, durable, (staging, forces) ->
+                        writeInto(module, names, staging, folder, forces));
+                return;
+            }
+            mirror(module, names, folder);
         }
     }
 
-    private void writeLocked(ApplicationSpacesModule module, Path folder) throws IOException {
-        List<String> names = new ArrayList<>();
-        for (ApplicationSpace s : module.getApplicationSpaces()) {
-            names.add(spaceFolder(s.getID(), folder));
-        }
-        if (!Files.exists(folder, LinkOption.NOFOLLOW_LINKS)) {
-            writeNew(module, names, folder);
-            return;
-        }
+    private void mirror(ApplicationSpacesModule module, List<String> names, Path folder) throws IOException {
         requireModuleFolder(folder);
-        List<ApplicationSpaceFileWriter.Staged> staged = new ArrayList<>();
+        List<SpaceTransaction> staged = new ArrayList<>();
         try {
             int i = 0;
             for (ApplicationSpace s : module.getApplicationSpaces()) {
-                staged.add(spaces.stage(s, folder.resolve(names.get(i++))));
+                staged.add(SpaceTransaction.stage(sets, s, folder.resolve(names.get(i++)), durable));
             }
         } catch (IOException | RuntimeException e) {
-            staged.forEach(ApplicationSpaceFileWriter.Staged::abort);
+            staged.forEach(SpaceTransaction::abort);
             throw e;
         }
-        for (ApplicationSpaceFileWriter.Staged s : staged) {
+        for (SpaceTransaction s : staged) {
             s.commit();
         }
         Set<String> keep = new HashSet<>(names);
-        for (Path p : list(folder)) {
+        for (Path p : SpaceTransaction.list(folder)) {
             String name = p.getFileName().toString();
             if (!FolderNames.isInternal(name) && !keep.contains(name) && Files.isDirectory(p, LinkOption.NOFOLLOW_LINKS)) {
                 Path del = AtomicFiles.temporarySibling(p, "del");
                 AtomicFiles.moveAtomically(p, del);
                 AtomicFiles.deleteTree(del);
+                FolderLocks.forgetPrepared(p);
             } else if (FolderNames.isInternal(name) && name.matches("\\..+\\.(new|del|tmp)-[0-9a-f]{16}")) {
                 AtomicFiles.deleteTree(p);
             }
@@ -120,33 +124,59 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
         }
     }
 
-    private void writeNew(ApplicationSpacesModule module, List<String> names, Path folder) throws IOException {
-        Path parent = folder.toAbsolutePath().getParent();
-        ApplicationSpaceFileWriter.createDurably(parent);
-        Path tmp = AtomicFiles.temporarySibling(folder, "new");
+    /** Writes the whole module into the new folder {@code staging}, naming {@code shown} in errors. */
+    private void writeInto(ApplicationSpacesModule module, List<String> names, Path staging, Path shown,
+            Forces forces) throws IOException {
         try {
-            Files.createDirectory(tmp);
-            int i = 0;
-            for (ApplicationSpace s : module.getApplicationSpaces()) {
-                String name = names.get(i++);
-                spaces.writeInto(s, tmp.resolve(name), folder.resolve(name), durable);
-            }
-            writeMarker(tmp, module.getID());
-            if (durable) {
-                AtomicFiles.forceFolder(tmp);
-            }
-            AtomicFiles.moveAtomically(tmp, folder);
-        } catch (IOException | RuntimeException e) {
-            try {
-                AtomicFiles.deleteTree(tmp);
-            } catch (IOException ignored) {
-                // a hidden sibling is invisible to readers
-            }
-            throw e;
+            Files.createDirectory(staging);
+        } catch (IOException e) {
+            throw new StorageException(shown, "cannot create folder " + staging + ": " + AtomicFiles.describe(e), e);
         }
-        if (durable) {
-            AtomicFiles.forceFolder(parent);
+        int i = 0;
+        for (ApplicationSpace s : module.getApplicationSpaces()) {
+            String name = names.get(i++);
+            SpaceTransaction.writeInto(sets, s, staging.resolve(name), shown.resolve(name), forces);
         }
+        Path marker = staging.resolve(MARKER);
+        AtomicFiles.writeNew(marker, shown.resolve(MARKER), out -> out.write(markerText(module.getID())), false);
+        if (forces != null) {
+            forces.file(marker);
+        }
+    }
+
+    /**
+     * Writes {@code module} whole at {@code folder}, atomically: built complete beside it under a
+     * hidden name, made durable, then renamed into place, so that a reader — also after this
+     * process is killed at any moment — finds either what was there before or the new module,
+     * whole. Unchanged trajectory files are linked, not copied (see the class description of
+     * {@link macs.ofai.learning.io.applicationSpace.ApplicationSpaceFileWriter}). A staging folder
+     * left by a killed run of a writer of {@code folder} is removed first.
+     *
+     * @param ifExists what to do where {@code folder} already holds a module written by this
+     *                 program; anything else there (a folder without the marker, a file, a
+     *                 symbolic link) is always refused and left as it is
+     * @return the dated backup the old module was kept as ({@link ExistingModule#BACKUP}), or null
+     * @throws StorageException naming the folder where it may not be replaced, or what could not
+     *                          be written; then {@code folder} is as it was
+     */
+    public Path writeWhole(ApplicationSpacesModule module, Path folder, ExistingModule ifExists) throws IOException {
+        Objects.requireNonNull(module, "ApplicationSpacesModule");
+        Objects.requireNonNull(ifExists, "ifExists");
+        List<String> names = spaceFolders(module, folder);
+        try (FolderLocks.Held held = FolderLocks.exclusive(folder)) {
+            return ModuleSwap.replace(folder, ifExists, durable, (staging, forces) ->
+                    writeInto(module, names, staging, folder, forces));
+        }
+    }
+
+    /**
+     * Refuses, with the exception {@link #writeWhole} would throw, a {@code folder} that may not
+     * be replaced under {@code ifExists}; changes nothing (a check before long work).
+     *
+     * @throws StorageException naming {@code folder} where it may not be replaced
+     */
+    public void checkWhole(Path folder, ExistingModule ifExists) throws StorageException {
+        ModuleSwap.check(folder, Objects.requireNonNull(ifExists, "ifExists"));
     }
 
     @Override
@@ -161,12 +191,15 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
      */
     public void writeApplicationSpace(ApplicationSpace space, Path folder) throws IOException {
         String name = spaceFolder(space.getID(), folder);
-        ApplicationSpaceFileWriter.storageLock().lock();
-        try {
+        try (FolderLocks.Held held = FolderLocks.exclusive(folder)) {
             prepareModuleFolder(folder);
-            spaces.write(space, folder.resolve(name));
-        } finally {
-            ApplicationSpaceFileWriter.storageLock().unlock();
+            SpaceTransaction tx = SpaceTransaction.stage(sets, space, folder.resolve(name), durable);
+            try {
+                tx.commit();
+            } catch (IOException | RuntimeException e) {
+                tx.abort();
+                throw e;
+            }
         }
     }
 
@@ -177,18 +210,18 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
 
     /**
      * Stores one TrajectorySet into space {@code spaceID} of the module folder {@code folder}
-     * (both created where missing), durable on return; see the package description.
+     * (both created where missing), durable on return; see the package description. Concurrent
+     * calls share their forces.
      *
      * @throws StorageException naming what could not be stored; then nothing was changed
      */
     public void writeTrajectorySet(String spaceID, TrajectorySet set, Path folder) throws IOException {
+        Objects.requireNonNull(set, "TrajectorySet");
         String name = spaceFolder(spaceID, folder);
-        ApplicationSpaceFileWriter.storageLock().lock();
-        try {
+        try (FolderLocks.Held held = FolderLocks.shared(folder)) {
+            FolderLocks.prepareOnce(folder, () -> ModuleSwap.recover(folder));
             prepareModuleFolder(folder);
-            spaces.writeTrajectorySet(set, folder.resolve(name));
-        } finally {
-            ApplicationSpaceFileWriter.storageLock().unlock();
+            SpaceTransaction.storeSet(sets, commits, set, folder.resolve(name));
         }
     }
 
@@ -196,33 +229,84 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
     public boolean removeTrajectorySet(String spaceID, String setID, String location) throws IOException {
         Path folder = Path.of(location);
         Path space = folder.resolve(spaceFolder(spaceID, folder));
-        if (!Files.isDirectory(space)) {
-            return false;
+        try (FolderLocks.Held held = FolderLocks.exclusive(folder)) {
+            if (!Files.isDirectory(space, LinkOption.NOFOLLOW_LINKS)) {
+                return false;
+            }
+            return SpaceTransaction.removeSet(setID, space);
         }
-        return spaces.removeTrajectorySet(setID, space);
+    }
+
+    /**
+     * Whether {@code location} holds stored data: anything but a missing or empty folder
+     * (hidden working names of the writers aside).
+     *
+     * @throws StorageException naming the folder where it cannot be listed
+     */
+    @Override
+    public boolean holdsData(String location) throws IOException {
+        Path folder = Path.of(location);
+        if (StoredFile.attributes(folder) == null) {
+            // absent, unless a writer was killed while swapping a module in: then it is aside
+            return !ModuleSwap.readable(folder).equals(folder);
+        }
+        if (!Files.isDirectory(folder, LinkOption.NOFOLLOW_LINKS)) {
+            return true;
+        }
+        for (Path p : SpaceTransaction.list(folder)) {
+            String name = p.getFileName().toString();
+            if (!FolderNames.isInternal(name) || name.equals(MARKER)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * Renames what is stored at {@code location} to the dated backup
+     * {@code <location>.backup-<yyyyMMdd-HHmmss>} beside it (nothing is copied or deleted), durably.
+     *
+     * @return the backup's location
+     * @throws StorageException naming the folder where it cannot be renamed
+     */
+    @Override
+    public String keepAsBackup(String location) throws IOException {
+        Path folder = Path.of(location);
+        try (FolderLocks.Held held = FolderLocks.exclusive(folder)) {
+            ModuleSwap.recover(folder);
+            Path backup = ModuleSwap.keepAsBackup(folder);
+            return backup.toString();
+        }
     }
 
     private void prepareModuleFolder(Path folder) throws IOException {
         if (Files.exists(folder, LinkOption.NOFOLLOW_LINKS)) {
             requireModuleFolder(folder);
         } else {
-            ApplicationSpaceFileWriter.createDurably(folder);
+            SpaceTransaction.createDurably(folder);
         }
-        if (!Files.exists(folder.resolve(MARKER))) {
+        if (!Files.exists(folder.resolve(MARKER), LinkOption.NOFOLLOW_LINKS)) {
             Path n = folder.toAbsolutePath().normalize().getFileName();
             writeMarker(folder, n == null ? "module" : n.toString());
         }
     }
 
-    /** Refuses to mirror into a folder that is neither marked nor made of folders only. */
+    /**
+     * Refuses to mirror into a folder that is neither marked nor made of folders only (and a
+     * symbolic link to anything but a marked folder).
+     */
     private static void requireModuleFolder(Path folder) throws StorageException {
         if (!Files.isDirectory(folder)) {
             throw new StorageException(folder, "is not a folder; cannot store an ApplicationSpacesModule there");
         }
-        if (Files.exists(folder.resolve(MARKER))) {
+        if (ModuleSwap.isModule(folder)) {
             return;
         }
-        for (Path p : list(folder)) {
+        if (Files.isSymbolicLink(folder)) {
+            throw new StorageException(folder, "is a symbolic link to a folder that carries no " + MARKER
+                    + " marker: refusing to write (and thereby delete) through it");
+        }
+        for (Path p : SpaceTransaction.list(folder)) {
             String name = p.getFileName().toString();
             if (!FolderNames.isInternal(name) && !Files.isDirectory(p, LinkOption.NOFOLLOW_LINKS)) {
                 throw new StorageException(folder, "holds the file '" + name + "' and no " + MARKER
@@ -232,9 +316,21 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
         }
     }
 
-    private void writeMarker(Path folder, String moduleID) throws IOException {
-        byte[] text = ("ApplicationSpacesModule " + moduleID + "\n").getBytes(StandardCharsets.UTF_8);
+    private static byte[] markerText(String moduleID) {
+        return ("ApplicationSpacesModule " + moduleID + "\n").getBytes(StandardCharsets.UTF_8);
+    }
+
+    private static void writeMarker(Path folder, String moduleID) throws IOException {
+        byte[] text = markerText(moduleID);
         AtomicFiles.write(folder.resolve(MARKER), out -> out.write(text));
+    }
+
+    private static List<String> spaceFolders(ApplicationSpacesModule module, Path folder) throws StorageException {
+        List<String> names = new ArrayList<>();
+        for (ApplicationSpace s : module.getApplicationSpaces()) {
+            names.add(spaceFolder(s.getID(), folder));
+        }
+        return names;
     }
 
     private static String spaceFolder(String spaceID, Path folder) throws StorageException {
@@ -243,16 +339,5 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
         } catch (IllegalArgumentException e) {
             throw new StorageException(folder, "ApplicationSpace: " + e.getMessage(), e);
         }
-    }
-
-    private static List<Path> list(Path dir) throws StorageException {
-        List<Path> out = new ArrayList<>();
-        try (DirectoryStream<Path> ds = Files.newDirectoryStream(dir)) {
-            ds.forEach(out::add);
-        } catch (IOException e) {
-            throw new StorageException(dir, "cannot list folder: " + e, e);
-        }
-        out.sort(null);
-        return out;
     }
 }

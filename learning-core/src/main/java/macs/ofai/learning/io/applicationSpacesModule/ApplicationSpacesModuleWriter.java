@@ -56,4 +56,26 @@ public interface ApplicationSpacesModuleWriter {
      * @throws IOException where it cannot be removed
      */
     boolean removeTrajectorySet(String spaceID, String setID, String location) throws IOException;
+
+    /**
+     * Whether {@code location} already holds stored data, which a whole {@link #write} there
+     * would replace; callers that must not replace what the user did not name for replacement ask
+     * first. A writer that cannot tell says true, so that nothing is replaced unasked.
+     *
+     * @throws IOException where the location cannot be examined
+     */
+    default boolean holdsData(String location) throws IOException {
+        return true;
+    }
+
+    /**
+     * Moves what is stored at {@code location} aside to a dated backup (nothing is deleted) and
+     * returns the backup's location; afterwards {@code location} is free.
+     *
+     * @throws IOException where it cannot be moved; a writer that cannot keep backups says so
+     */
+    default String keepAsBackup(String location) throws IOException {
+        throw new IOException(getClass().getName() + " (media type " + getMediaType()
+                + ") cannot keep a backup of " + location);
+    }
 }

@@ -60,22 +60,79 @@ public final class AtomicFiles {
         Path dir = target.toAbsolutePath().getParent();
         Path tmp = temporarySibling(target, "tmp");
         boolean done = false;
-        try (FileChannel ch = FileChannel.open(tmp, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE)) {
+        try {
+            writeNew(tmp, target, content, force);
+            done = true;
+        } catch (NoSuchFileException e) {
+            throw new StorageException(dir, "folder does not exist", e);
+        } finally {
+            if (!done) {
+                deleteQuietly(tmp);
+            }
+        }
+        return tmp;
+    }
+
+    /**
+     * Writes what {@code content} writes into the new file {@code file} (which must not exist),
+     * forcing it to the device where {@code force}; errors name {@code shown}, the file's final
+     * place. On failure a partial {@code file} may remain: the caller removes it.
+     *
+     * @throws StorageException naming {@code shown} where the file system fails (a full disk, a
+     *                          missing folder, a file in the way); what {@code content} throws
+     *                          as a StorageException passes unchanged
+     */
+    public static void writeNew(Path file, Path shown, Content content, boolean force) throws IOException {
+        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE)) {
             OutputStream out = new BufferedOutputStream(Channels.newOutputStream(ch), BUFFER);
             content.writeTo(out);
             out.flush();
             if (force) {
                 ch.force(true);
             }
-            done = true;
+        } catch (StorageException e) {
+            throw e;
+        } catch (FileAlreadyExistsException e) {
+            throw new StorageException(shown, "cannot write: " + file + " already exists", e);
         } catch (NoSuchFileException e) {
-            throw new StorageException(dir, "folder does not exist", e);
-        } finally {
-            if (!done) {
-                Files.deleteIfExists(tmp);
-            }
+            throw new StorageException(shown, "cannot write: the folder " + file.toAbsolutePath().getParent()
+                    + " does not exist", e);
+        } catch (IOException e) {
+            throw new StorageException(shown, "cannot write: " + describe(e), e);
         }
-        return tmp;
+    }
+
+    /** An I/O error's own message, or its class where it has none ("No space left on device"). */
+    public static String describe(IOException e) {
+        String m = e.getMessage();
+        if (e instanceof java.nio.file.FileSystemException f && f.getReason() != null) {
+            m = f.getReason();
+        }
+        return m == null || m.isBlank() ? e.getClass().getSimpleName() : m;
+    }
+
+    /** Removes {@code p} (a file or a tree) where it can; a leftover is a hidden name the next writer removes. */
+    public static void deleteQuietly(Path p) {
+        try {
+            deleteTree(p);
+        } catch (IOException ignored) {
+            // hidden, and removed by the next writer's recovery
+        }
+    }
+
+    /**
+     * Forces a file's content to the device.
+     *
+     * @throws StorageException naming the file where it cannot be opened or forced
+     */
+    public static void forceFile(Path file) throws StorageException {
+        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.WRITE)) {
+            ch.force(true);
+        } catch (NoSuchFileException e) {
+            throw new StorageException(file, "file does not exist", e);
+        } catch (IOException e) {
+            throw new StorageException(file, "cannot force the file to the device: " + describe(e), e);
+        }
     }
 
     /**
@@ -86,11 +143,11 @@ public final class AtomicFiles {
         try {
             Files.move(tmp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
         } catch (AtomicMoveNotSupportedException e) {
-            Files.deleteIfExists(tmp);
+            deleteQuietly(tmp);
             throw new StorageException(target, "the file system cannot replace files atomically", e);
         } catch (IOException e) {
-            Files.deleteIfExists(tmp);
-            throw new StorageException(target, "cannot replace: " + e, e);
+            deleteQuietly(tmp);
+            throw new StorageException(target, "cannot replace: " + describe(e), e);
         }
         if (force) {
             forceFolder(target.toAbsolutePath().getParent());
@@ -107,7 +164,7 @@ public final class AtomicFiles {
         } catch (FileAlreadyExistsException e) {
             throw new StorageException(to, "already exists", e);
         } catch (IOException e) {
-            throw new StorageException(to, "cannot rename " + from + " to it: " + e, e);
+            throw new StorageException(to, "cannot rename " + from + " to it: " + describe(e), e);
         }
     }
 
@@ -124,7 +181,7 @@ public final class AtomicFiles {
             if (System.getProperty("os.name", "").startsWith("Windows")) {
                 return;
             }
-            throw new StorageException(folder, "cannot force folder to the device: " + e, e);
+            throw new StorageException(folder, "cannot force folder to the device: " + describe(e), e);
         }
     }
 
@@ -138,20 +195,38 @@ public final class AtomicFiles {
         return target.resolveSibling("." + name + "." + kind + "-" + r);
     }
 
-    /** Deletes {@code path} and, where it is a folder, everything below it; nothing where it is absent. */
-    public static void deleteTree(Path path) throws IOException {
-        if (!Files.exists(path, java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
+    /**
+     * Deletes {@code path} and, where it is a folder, everything below it; nothing where it is
+     * absent. A symbolic link is deleted itself, never followed.
+     *
+     * @throws StorageException naming the file or folder that could not be deleted
+     */
+    public static void deleteTree(Path path) throws StorageException {
+        BasicFileAttributes a;
+        try {
+            a = Files.readAttributes(path, BasicFileAttributes.class, java.nio.file.LinkOption.NOFOLLOW_LINKS);
+        } catch (NoSuchFileException e) {
             return;
+        } catch (IOException e) {
+            throw new StorageException(path, "cannot delete: " + describe(e), e);
         }
-        BasicFileAttributes a = Files.readAttributes(path, BasicFileAttributes.class,
-                java.nio.file.LinkOption.NOFOLLOW_LINKS);
         if (a.isDirectory()) {
             try (DirectoryStream<Path> ds = Files.newDirectoryStream(path)) {
                 for (Path p : ds) {
                     deleteTree(p);
                 }
+            } catch (NoSuchFileException e) {
+                return;
+            } catch (StorageException e) {
+                throw e;
+            } catch (IOException e) {
+                throw new StorageException(path, "cannot delete: " + describe(e), e);
             }
         }
-        Files.deleteIfExists(path);
+        try {
+            Files.deleteIfExists(path);
+        } catch (IOException e) {
+            throw new StorageException(path, "cannot delete: " + describe(e), e);
+        }
     }
 }

@@ -41,6 +41,86 @@ public final class ParallelIO {
     }
 
     /**
+     * The number of forces issued at once by {@link Forces}: 64 unless the system property
+     * {@code macs.storage.forceThreads} says otherwise. A force mostly waits for the device's
+     * cache flush, and forces waiting together are served by one flush.
+     */
+    public static int forceThreads() {
+        return Math.max(1, Integer.getInteger("macs.storage.forceThreads", 64));
+    }
+
+    /** Work on one item that may fail with an I/O error and returns nothing. */
+    @FunctionalInterface
+    public interface Action<A> {
+        void accept(A item) throws IOException;
+    }
+
+    /**
+     * Applies {@code action} to every item, up to {@code limit} at once, each on its own virtual
+     * thread: for work that blocks in the kernel (forcing files), where a thread per waiting call
+     * is what lets the calls wait together. Returns when all are done.
+     *
+     * @throws IOException the failure of the first failing item in the items' order (every item
+     *                     is still attempted, so that none is left half-done behind the caller)
+     */
+    public static <A> void forEachBlocking(List<A> items, Action<A> action, int limit) throws IOException {
+        if (items.isEmpty()) {
+            return;
+        }
+        if (items.size() == 1 || limit <= 1) {
+            for (A a : items) {
+                action.accept(a);
+            }
+            return;
+        }
+        java.util.concurrent.Semaphore slots = new java.util.concurrent.Semaphore(limit);
+        List<Future<?>> futures = new ArrayList<>(items.size());
+        try (ExecutorService pool = Executors.newVirtualThreadPerTaskExecutor()) {
+            for (A a : items) {
+                try {
+                    slots.acquire();
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                    throw new java.io.InterruptedIOException("interrupted while storing");
+                }
+                futures.add(pool.submit(() -> {
+                    try {
+                        action.accept(a);
+                    } catch (IOException e) {
+                        throw new UncheckedIOException(e);
+                    } finally {
+                        slots.release();
+                    }
+                    return null;
+                }));
+            }
+        }
+        for (Future<?> f : futures) {
+            try {
+                f.get();
+            } catch (ExecutionException e) {
+                rethrow(e.getCause());
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                throw new java.io.InterruptedIOException("interrupted while storing");
+            }
+        }
+    }
+
+    private static void rethrow(Throwable c) throws IOException {
+        if (c instanceof UncheckedIOException u) {
+            throw u.getCause();
+        }
+        if (c instanceof RuntimeException r) {
+            throw r;
+        }
+        if (c instanceof Error err) {
+            throw err;
+        }
+        throw new IOException(c);
+    }
+
+    /**
      * {@code task} applied to every item, in the items' order, with up to {@code threads} threads.
      *
      * @throws IOException the failure of the first failing item (the others are cancelled)
@@ -76,17 +156,7 @@ public final class ParallelIO {
                     out.add(f.get());
                 } catch (ExecutionException e) {
                     futures.forEach(x -> x.cancel(false));
-                    Throwable c = e.getCause();
-                    if (c instanceof UncheckedIOException u) {
-                        throw u.getCause();
-                    }
-                    if (c instanceof RuntimeException r) {
-                        throw r;
-                    }
-                    if (c instanceof Error err) {
-                        throw err;
-                    }
-                    throw new IOException(c);
+                    rethrow(e.getCause());
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                     futures.forEach(x -> x.cancel(true));

@@ -24,6 +24,11 @@ public final class SpaceLayout {
     public static final Set<String> RESERVED = Set.of(PARTITIONERS, CHANNEL_EXTRACTORS, EVENT_CHARACTERISERS);
     /** The file of a trajectory in its folder. */
     public static final String TRAJECTORY_FILE = GenericTrajectoryXMLFileWriter.FILE_NAME;
+    /**
+     * The marker file a module folder written by this program carries ("this folder is an
+     * ApplicationSpacesModule; the writers may mirror into it").
+     */
+    public static final String MODULE_MARKER = ".ApplicationSpacesModule";
     /** The extension of derived-object files. */
     public static final String OBJECT_EXTENSION = ".xml";
 

@@ -1,0 +1,138 @@
+package macs.ofai.bench.partitioning;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Comparator;
+import java.util.List;
+import java.util.Locale;
+import java.util.stream.Stream;
+
+import macs.ofai.learning.data.ApplicationSpace;
+import macs.ofai.learning.data.ApplicationSpacesModule;
+import macs.ofai.learning.demo.SyntheticSpaces;
+import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleFileReader;
+import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleFileWriter;
+import macs.ofai.learning.partitioning.PartitioningJob;
+
+/**
+ * The partitioning command of spec 5.4 ({@link PartitioningJob}) end to end on a stored synthetic
+ * module ({@link SyntheticSpaces#lift}, 16 channels × 256 samples a set), phase by phase: read,
+ * partition, the text and dot outputs, writing {@code <location>_new}. Each round first removes
+ * the {@code _new} of the round before, so that every round writes a new one (the "new" case);
+ * with {@code --existing} the {@code _new} of the round before stays and is replaced (the
+ * "existing" case). Prints every round, then the median of each phase and the load average, which
+ * on a shared machine says how much of the two cores the run had.
+ *
+ * <pre>
+ * java -Xmx16g -cp bench/target/benchmarks.jar macs.ofai.bench.partitioning.PartitioningCommandTimes \
+ *     [--existing] [--rounds N] [--dir FOLDER] SETS
+ * </pre>
+ * The module is generated once into {@code FOLDER/lift-SETS} (default: a folder under
+ * {@code java.io.tmpdir}, kept between runs) and reused.
+ */
+public final class PartitioningCommandTimes {
+    private PartitioningCommandTimes() {
+    }
+
+    public static void main(String[] args) throws IOException {
+        int sets = 10_000;
+        int rounds = 3;
+        boolean existing = false;
+        Path dir = Path.of(System.getProperty("java.io.tmpdir"), "macs-partitioning-times");
+        for (int i = 0; i < args.length; i++) {
+            switch (args[i]) {
+                case "--existing" -> existing = true;
+                case "--rounds" -> rounds = Integer.parseInt(args[++i]);
+                case "--dir" -> dir = Path.of(args[++i]);
+                default -> sets = Integer.parseInt(args[i]);
+            }
+        }
+        Path module = dir.resolve("lift-" + sets);
+        if (!Files.isDirectory(module)) {
+            System.out.printf("generating %d sets into %s%n", sets, module);
+            ApplicationSpacesModule m = new ApplicationSpacesModule(module.getFileName().toString());
+            m.addApplicationSpace(SyntheticSpaces.lift(sets, 16, 256, 0.01, 1));
+            Files.createDirectories(dir);
+            new ApplicationSpacesModuleFileWriter().write(m, module);
+            m = null;
+        }
+        Path out = dir.resolve("outputs");
+        Path newLocation = module.resolveSibling(module.getFileName() + "_new");
+        List<double[]> times = new ArrayList<>();
+        for (int r = 0; r < rounds; r++) {
+            if (!existing) {
+                delete(newLocation);
+            }
+            deleteBackups(module);
+            System.gc();
+            long[] marks = new long[5];
+            marks[0] = System.nanoTime();
+            PartitioningJob.partition(module, "lift", out, false, line -> {
+                long now = System.nanoTime();
+                if (line.startsWith("read ")) {
+                    marks[1] = now;
+                } else if (line.startsWith("partitioned ")) {
+                    marks[2] = now;
+                } else if (line.startsWith("writing ")) {
+                    marks[3] = now;
+                }
+            });
+            marks[4] = System.nanoTime();
+            double[] t = new double[5];
+            for (int k = 0; k < 4; k++) {
+                t[k] = (marks[k + 1] - marks[k]) / 1e9;
+            }
+            t[4] = (marks[4] - marks[0]) / 1e9;
+            times.add(t);
+            System.out.printf(Locale.ROOT, "round %d: read %.2f s, partition %.2f s, outputs %.2f s, write %.2f s,"
+                    + " total %.2f s (load %s)%n", r, t[0], t[1], t[2], t[3], t[4], load());
+        }
+        double[] med = new double[5];
+        for (int k = 0; k < 5; k++) {
+            double[] col = new double[times.size()];
+            for (int r = 0; r < col.length; r++) {
+                col[r] = times.get(r)[k];
+            }
+            Arrays.sort(col);
+            med[k] = col[col.length / 2];
+        }
+        System.out.printf(Locale.ROOT, "median of %d (%s _new): read %.2f s, partition %.2f s, outputs %.2f s,"
+                + " write %.2f s, total %.2f s; %d sets; load %s; %d processors%n", rounds,
+                existing ? "existing" : "new", med[0], med[1], med[2], med[3], med[4], sets, load(),
+                Runtime.getRuntime().availableProcessors());
+        ApplicationSpace check = new ApplicationSpacesModuleFileReader().read(newLocation).getApplicationSpace("lift");
+        System.out.printf("%s holds %d sets%n", newLocation, check.size());
+    }
+
+    private static String load() {
+        try {
+            return Files.readString(Path.of("/proc/loadavg")).strip();
+        } catch (IOException e) {
+            return "unknown";
+        }
+    }
+
+    private static void deleteBackups(Path module) throws IOException {
+        try (Stream<Path> s = Files.list(module.getParent())) {
+            for (Path p : s.toList()) {
+                if (p.getFileName().toString().startsWith(module.getFileName() + "_new.")) {
+                    delete(p);
+                }
+            }
+        }
+    }
+
+    private static void delete(Path root) throws IOException {
+        if (!Files.exists(root)) {
+            return;
+        }
+        try (Stream<Path> s = Files.walk(root)) {
+            for (Path p : s.sorted(Comparator.reverseOrder()).toList()) {
+                Files.delete(p);
+            }
+        }
+    }
+}
