@@ -11,6 +11,7 @@ import java.util.Map;
 import java.util.Set;
 import java.util.TreeMap;
 import java.util.TreeSet;
+import java.util.concurrent.locks.ReentrantLock;
 import java.util.concurrent.locks.ReentrantReadWriteLock;
 
 import macs.ofai.learning.channelExtraction.ChannelExtractor;
@@ -50,7 +51,17 @@ import macs.ofai.tools.ParameterSchema.Kind;
  * recovers what the killed process had acknowledged). Parameter {@code PersistEachTrajectorySet}
  * ({@code true} by default) turns this off, leaving the spec's behaviour: saved on stop only.
  *
- * <p>Thread-safe: any number of clients may add and read at once; adds are serialised.
+ * <p>Nothing stored is replaced unasked: where the module would replace what ModuleLocationWriter
+ * already holds — a new, empty module (parameter {@code ID}), or one read from another location —
+ * it refuses to start, naming the folder and parameter {@code ExistingWriterLocation}, unless that
+ * says {@code backup} (the old content is renamed to {@code <ModuleLocationWriter>.backup-<date>}
+ * before the first write) or {@code replace}. Reading and writing the same folder, and recovering
+ * after a kill, replace nothing.
+ *
+ * <p>Thread-safe: any number of clients may add and read at once. Durable adds of different
+ * TrajectorySets run together and share their forces (group commit in the writer), adds of the
+ * same set are applied in order; adding a derived object, saving and stopping wait for the adds
+ * in progress.
  */
 public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface, AutoCloseable {
 
@@ -64,6 +75,10 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
             .optional("MediatypeWriter", Kind.STRING, "the medium written to (filesystem)")
             .optional("ApplicationSpacesModuleWriterPackage", Kind.STRING, "the writer package (DEFAULT)")
             .optional("PersistEachTrajectorySet", Kind.BOOLEAN, "write each added set at once (default true)")
+            .choice("ExistingWriterLocation", false, "what to do where ModuleLocationWriter already holds data this"
+                    + " module would replace (a new module, or one read from elsewhere): refuse to start"
+                    + " (default), backup (rename it to <ModuleLocationWriter>.backup-<date> first) or replace",
+                    "refuse", "backup", "replace")
             .rule(ApplicationSpacesModule::checkTrios);
 
     private static final String[] READER = {"ModuleLocationReader", "MediatypeReader",
@@ -105,13 +120,22 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
     private final String writerLocation;
     private final Path marker;
     private final boolean persistEach;
+    /** Guards {@link #data} and the counters: readers share it, mutations hold it briefly. */
     private final ReentrantReadWriteLock lock = new ReentrantReadWriteLock();
+    /** Durable adds share it while they write; derived objects, save and stop take it alone. */
+    private final ReentrantReadWriteLock storeLock = new ReentrantReadWriteLock();
+    /** Adds of the same TrajectorySet (by hash of space and set ID) write and apply in order. */
+    private final ReentrantLock[] sameSet = new ReentrantLock[64];
+    private final Object initialising = new Object();
+    private final String existingWriterLocation;
     private final Map<String, Long> adds = new HashMap<>();
     private final Map<String, Map<String, Long>> partitionerRevisions = new HashMap<>();
     private final Map<String, Map<String, Long>> extractorRevisions = new HashMap<>();
     private final Map<String, Map<String, Long>> characteriserRevisions = new HashMap<>();
-    private boolean closed;
-    private boolean writerInitialised;
+    private volatile boolean closed;
+    private volatile boolean writerInitialised;
+    /** Whether the writer location was found free, or made free by its policy. */
+    private boolean writerLocationReady;
 
     /**
      * Creates the module: empty, or read from ModuleLocationReader (or, after an unclean stop,
@@ -122,7 +146,13 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
      */
     public ApplicationSpacesModule(ParameterProvider p) {
         PARAMETERS.check(p);
+        for (int i = 0; i < sameSet.length; i++) {
+            sameSet[i] = new ReentrantLock();
+        }
         this.persistEach = p.getBoolean("PersistEachTrajectorySet", true);
+        this.existingWriterLocation = p.has("ExistingWriterLocation")
+                ? p.getChoice("ExistingWriterLocation", "refuse", "backup", "replace").toLowerCase(java.util.Locale.ROOT)
+                : "refuse";
         if (p.has("ModuleLocationWriter")) {
             try {
                 this.writer = ApplicationSpacesModuleWriterFactory.getWriter(p.getString("MediatypeWriter"),
@@ -151,15 +181,64 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         // where the writer location is not the reader location, it must hold the whole module before
         // the first set is written there incrementally; done at the first add, so that a create
         // test (ModuleManager -c) writes nothing
-        this.writerInitialised = writer == null || !persistEach || recovering
-                || p.has("ModuleLocationReader")
-                        && p.getPath("ModuleLocationReader").equals(p.getPath("ModuleLocationWriter"));
+        boolean sameFolder = writer != null && p.has("ModuleLocationReader")
+                && samePlace(p.getPath("ModuleLocationReader"), p.getPath("ModuleLocationWriter"));
+        this.writerInitialised = writer == null || !persistEach || recovering || sameFolder;
+        // what the first write would replace: the writer location's content, unless it is this
+        // module's own store (read from there, or recovered from there)
+        this.writerLocationReady = writer == null || recovering || sameFolder
+                || !existingData(p) || existingWriterLocation.equals("replace");
         for (ApplicationSpace s : data.getApplicationSpaces()) {
             adds.put(s.getID(), 0L);
             s.getPartitioners().keySet().forEach(n -> revisions(partitionerRevisions, s.getID()).put(n, 1L));
             s.getChannelExtractors().keySet().forEach(n -> revisions(extractorRevisions, s.getID()).put(n, 1L));
             s.getEventCharacterisers().keySet().forEach(n -> revisions(characteriserRevisions, s.getID()).put(n, 1L));
         }
+    }
+
+    private static boolean samePlace(Path a, Path b) {
+        return a.toAbsolutePath().normalize().equals(b.toAbsolutePath().normalize());
+    }
+
+    /**
+     * Whether the writer location holds data that the first write would replace; refuses to start
+     * where it does and ExistingWriterLocation is {@code refuse}.
+     */
+    private boolean existingData(ParameterProvider p) {
+        boolean holds;
+        try {
+            holds = writer.holdsData(writerLocation);
+        } catch (IOException e) {
+            throw p.error("ModuleLocationWriter", "cannot examine " + writerLocation + ": " + e.getMessage(), e);
+        }
+        if (holds && existingWriterLocation.equals("refuse")) {
+            String what = p.has("ID") ? "this new, empty module '" + p.getString("ID") + "'"
+                    : "the module read from " + p.getPath("ModuleLocationReader");
+            throw p.error("ModuleLocationWriter", writerLocation + " already holds stored data (an"
+                    + " ApplicationSpacesModule), which " + what + " would replace: refusing to start. To continue"
+                    + " that module, read it (ModuleLocationReader = the same folder, as"
+                    + " config/ApplicationSpacesModuleLearned.xml does); to keep it and start anew, set parameter"
+                    + " ExistingWriterLocation to backup (it is renamed to " + writerLocation + ".backup-<date>)"
+                    + " or move it away; to delete it, set ExistingWriterLocation to replace");
+        }
+        return holds;
+    }
+
+    /**
+     * Makes the writer location ready for the first write that could replace its content: applies
+     * ExistingWriterLocation's {@code backup} (once). Called with the store lock or the
+     * initialisation monitor held.
+     */
+    private void prepareWriterLocation() throws IOException {
+        if (writerLocationReady) {
+            return;
+        }
+        if (existingWriterLocation.equals("backup") && writer.holdsData(writerLocation)) {
+            String backup = writer.keepAsBackup(writerLocation);
+            System.err.println("ApplicationSpacesModule " + data.getID() + ": kept what " + writerLocation
+                    + " held as " + backup + " (ExistingWriterLocation backup)");
+        }
+        writerLocationReady = true;
     }
 
     private static macs.ofai.learning.data.ApplicationSpacesModule read(ParameterProvider p, String location,
@@ -179,12 +258,23 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         }
     }
 
-    /** Copies the module whole to the writer location and marks it newer (once, under the write lock). */
+    /** Copies the module whole to the writer location and marks it newer (once; adds wait for it). */
     private void initialiseWriter() throws IOException {
-        if (!writerInitialised) {
-            writer.write(data, writerLocation);
-            createMarker();
-            writerInitialised = true;
+        if (writerInitialised) {
+            return;
+        }
+        synchronized (initialising) {
+            if (!writerInitialised) {
+                prepareWriterLocation();
+                lock.readLock().lock();
+                try {
+                    writer.write(data, writerLocation);
+                } finally {
+                    lock.readLock().unlock();
+                }
+                createMarker();
+                writerInitialised = true;
+            }
         }
     }
 
@@ -230,23 +320,35 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         if (set == null) {
             throw new IllegalArgumentException("no TrajectorySet given for ApplicationSpace '" + applicationSpaceID + "'");
         }
-        lock.writeLock().lock();
+        storeLock.readLock().lock();
         try {
             requireOpen();
-            if (writer != null && persistEach) {
-                try {
-                    initialiseWriter();
-                    writer.writeTrajectorySet(applicationSpaceID, set, writerLocation);
-                } catch (IOException e) {
-                    throw new RemoteException("ApplicationSpacesModule " + data.getID() + ": TrajectorySet '"
-                            + set.getID() + "' of '" + applicationSpaceID + "' could not be stored (not added): "
-                            + e.getMessage(), e);
+            ReentrantLock same = sameSet[Math.floorMod(applicationSpaceID.hashCode() * 31 + set.getID().hashCode(),
+                    sameSet.length)];
+            same.lock();
+            try {
+                if (writer != null && persistEach) {
+                    try {
+                        initialiseWriter();
+                        writer.writeTrajectorySet(applicationSpaceID, set, writerLocation);
+                    } catch (IOException e) {
+                        throw new RemoteException("ApplicationSpacesModule " + data.getID() + ": TrajectorySet '"
+                                + set.getID() + "' of '" + applicationSpaceID + "' could not be stored (not added): "
+                                + e.getMessage(), e);
+                    }
                 }
+                lock.writeLock().lock();
+                try {
+                    data.getOrCreateApplicationSpace(applicationSpaceID).addTrajectorySet(set);
+                    adds.merge(applicationSpaceID, 1L, Long::sum);
+                } finally {
+                    lock.writeLock().unlock();
+                }
+            } finally {
+                same.unlock();
             }
-            data.getOrCreateApplicationSpace(applicationSpaceID).addTrajectorySet(set);
-            adds.merge(applicationSpaceID, 1L, Long::sum);
         } finally {
-            lock.writeLock().unlock();
+            storeLock.readLock().unlock();
         }
     }
 
@@ -327,15 +429,22 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         if (name == null || name.isBlank() || object == null) {
             throw new IllegalArgumentException("a " + kind + " needs a name and an object");
         }
-        lock.writeLock().lock();
+        storeLock.writeLock().lock();
         try {
             requireOpen();
-            ApplicationSpace s = data.getApplicationSpace(spaceID);
-            if (s == null) {
-                throw new IllegalArgumentException("ApplicationSpacesModule " + data.getID()
-                        + " has no ApplicationSpace '" + spaceID + "'");
+            ApplicationSpace s;
+            ApplicationSpace updated;
+            lock.readLock().lock();
+            try {
+                s = data.getApplicationSpace(spaceID);
+                if (s == null) {
+                    throw new IllegalArgumentException("ApplicationSpacesModule " + data.getID()
+                            + " has no ApplicationSpace '" + spaceID + "'");
+                }
+                updated = copy(s);
+            } finally {
+                lock.readLock().unlock();
             }
-            ApplicationSpace updated = copy(s);
             store.into(updated);
             if (writer != null && persistEach) {
                 try {
@@ -346,10 +455,15 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
                             + "' of '" + spaceID + "' could not be stored (not added): " + e.getMessage(), e);
                 }
             }
-            store.into(s);
-            revisions(revisions, spaceID).merge(name, 1L, Long::sum);
+            lock.writeLock().lock();
+            try {
+                store.into(s);
+                revisions(revisions, spaceID).merge(name, 1L, Long::sum);
+            } finally {
+                lock.writeLock().unlock();
+            }
         } finally {
-            lock.writeLock().unlock();
+            storeLock.writeLock().unlock();
         }
     }
 
@@ -428,15 +542,23 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
             throw new IllegalStateException("ApplicationSpacesModule " + data.getID()
                     + " was configured without ModuleLocationWriter: nothing to save to");
         }
-        lock.writeLock().lock();
+        storeLock.writeLock().lock();
         try {
-            writer.write(data, writerLocation);
+            synchronized (initialising) {
+                prepareWriterLocation();
+            }
+            lock.readLock().lock();
+            try {
+                writer.write(data, writerLocation);
+            } finally {
+                lock.readLock().unlock();
+            }
             writerInitialised = true;
         } catch (IOException e) {
             throw new RemoteException("ApplicationSpacesModule " + data.getID() + ": saving to " + writerLocation
                     + " failed: " + e.getMessage(), e);
         } finally {
-            lock.writeLock().unlock();
+            storeLock.writeLock().unlock();
         }
     }
 
@@ -452,14 +574,14 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
      */
     public void stopModule() throws IOException {
         if (writer != null) {
-            lock.writeLock().lock();
+            storeLock.writeLock().lock();
             try {
                 save();
                 closed = true;
                 // the writer location now holds exactly the module: no longer newer than the reader's
                 Files.deleteIfExists(marker);
             } finally {
-                lock.writeLock().unlock();
+                storeLock.writeLock().unlock();
             }
         }
         close();
@@ -468,11 +590,11 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
     /** Stops taking adds without saving. */
     @Override
     public void close() {
-        lock.writeLock().lock();
+        storeLock.writeLock().lock();
         try {
             closed = true;
         } finally {
-            lock.writeLock().unlock();
+            storeLock.writeLock().unlock();
         }
     }
 }

@@ -238,8 +238,9 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
     }
 
     /**
-     * Whether {@code location} holds stored data: anything but a missing or empty folder
-     * (hidden working names of the writers aside).
+     * Whether {@code location} holds stored data: anything but a missing folder, an empty one, or
+     * an empty module (only the marker and the writers' hidden working names) — nothing that a
+     * write there could lose.
      *
      * @throws StorageException naming the folder where it cannot be listed
      */
@@ -255,7 +256,7 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
         }
         for (Path p : SpaceTransaction.list(folder)) {
             String name = p.getFileName().toString();
-            if (!FolderNames.isInternal(name) || name.equals(MARKER)) {
+            if (!FolderNames.isInternal(name)) {
                 return true;
             }
         }
