@@ -24,7 +24,10 @@ import macs.ofai.learning.partitioning.PartitioningJob;
  * the {@code _new} of the round before, so that every round writes a new one (the "new" case);
  * with {@code --existing} the {@code _new} of the round before stays and is replaced (the
  * "existing" case). Prints every round, then the median of each phase and the load average, which
- * on a shared machine says how much of the two cores the run had.
+ * on a shared machine says how much of the two cores the run had. For reading it also prints the
+ * XML read per second of wall time and per CPU second of the process (the latter hardly depends
+ * on how many other processes share the cores; compare it with the single-file parse rate per
+ * core of {@code TrajectoryXmlBenchmark}).
  *
  * <pre>
  * java -Xmx16g -cp bench/target/benchmarks.jar macs.ofai.bench.partitioning.PartitioningCommandTimes \
@@ -59,6 +62,14 @@ public final class PartitioningCommandTimes {
             new ApplicationSpacesModuleFileWriter().write(m, module);
             m = null;
         }
+        long xmlBytes;
+        try (Stream<Path> files = Files.walk(module)) {
+            xmlBytes = files.filter(f -> f.getFileName().toString().equals("trajectory.xml"))
+                    .mapToLong(f -> f.toFile().length()).sum();
+        }
+        System.out.printf(Locale.ROOT, "%s: %.0f MB of trajectory XML%n", module, xmlBytes / 1e6);
+        com.sun.management.OperatingSystemMXBean os = (com.sun.management.OperatingSystemMXBean)
+                java.lang.management.ManagementFactory.getOperatingSystemMXBean();
         Path out = dir.resolve("outputs");
         Path newLocation = module.resolveSibling(module.getFileName() + "_new");
         List<double[]> times = new ArrayList<>();
@@ -69,11 +80,14 @@ public final class PartitioningCommandTimes {
             deleteBackups(module);
             System.gc();
             long[] marks = new long[5];
+            long[] cpu = new long[2];
             marks[0] = System.nanoTime();
+            cpu[0] = os.getProcessCpuTime();
             PartitioningJob.partition(module, "lift", out, false, line -> {
                 long now = System.nanoTime();
                 if (line.startsWith("read ")) {
                     marks[1] = now;
+                    cpu[1] = os.getProcessCpuTime();
                 } else if (line.startsWith("partitioned ")) {
                     marks[2] = now;
                 } else if (line.startsWith("writing ")) {
@@ -81,17 +95,20 @@ public final class PartitioningCommandTimes {
                 }
             });
             marks[4] = System.nanoTime();
-            double[] t = new double[5];
+            double[] t = new double[7];
             for (int k = 0; k < 4; k++) {
                 t[k] = (marks[k + 1] - marks[k]) / 1e9;
             }
             t[4] = (marks[4] - marks[0]) / 1e9;
+            t[5] = xmlBytes / 1e6 / t[0];
+            t[6] = xmlBytes / 1e6 / ((cpu[1] - cpu[0]) / 1e9);
             times.add(t);
-            System.out.printf(Locale.ROOT, "round %d: read %.2f s, partition %.2f s, outputs %.2f s, write %.2f s,"
-                    + " total %.2f s (load %s)%n", r, t[0], t[1], t[2], t[3], t[4], load());
+            System.out.printf(Locale.ROOT, "round %d: read %.2f s (%.0f MB/s, %.0f MB per CPU second), partition %.2f s,"
+                    + " outputs %.2f s, write %.2f s, total %.2f s (load %s)%n", r, t[0], t[5], t[6], t[1], t[2], t[3],
+                    t[4], load());
         }
-        double[] med = new double[5];
-        for (int k = 0; k < 5; k++) {
+        double[] med = new double[7];
+        for (int k = 0; k < 7; k++) {
             double[] col = new double[times.size()];
             for (int r = 0; r < col.length; r++) {
                 col[r] = times.get(r)[k];
@@ -99,10 +116,10 @@ public final class PartitioningCommandTimes {
             Arrays.sort(col);
             med[k] = col[col.length / 2];
         }
-        System.out.printf(Locale.ROOT, "median of %d (%s _new): read %.2f s, partition %.2f s, outputs %.2f s,"
-                + " write %.2f s, total %.2f s; %d sets; load %s; %d processors%n", rounds,
-                existing ? "existing" : "new", med[0], med[1], med[2], med[3], med[4], sets, load(),
-                Runtime.getRuntime().availableProcessors());
+        System.out.printf(Locale.ROOT, "median of %d (%s _new): read %.2f s (%.0f MB/s, %.0f MB per CPU second),"
+                + " partition %.2f s, outputs %.2f s, write %.2f s, total %.2f s; %d sets; load %s; %d processors%n",
+                rounds, existing ? "existing" : "new", med[0], med[5], med[6], med[1], med[2], med[3], med[4], sets,
+                load(), Runtime.getRuntime().availableProcessors());
         ApplicationSpace check = new ApplicationSpacesModuleFileReader().read(newLocation).getApplicationSpace("lift");
         System.out.printf("%s holds %d sets%n", newLocation, check.size());
     }

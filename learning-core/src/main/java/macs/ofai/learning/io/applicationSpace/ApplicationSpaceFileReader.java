@@ -1,8 +1,10 @@
 package macs.ofai.learning.io.applicationSpace;
 
 import java.io.IOException;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.LinkOption;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.nio.file.attribute.BasicFileAttributes;
 import java.util.ArrayList;
@@ -16,6 +18,7 @@ import macs.ofai.learning.data.GenericTrajectory;
 import macs.ofai.learning.data.TrajectoryDataException;
 import macs.ofai.learning.data.TrajectorySet;
 import macs.ofai.learning.data.internal.StoredOrigins;
+import macs.ofai.learning.io.internal.AtomicFiles;
 import macs.ofai.learning.io.internal.FolderNames;
 import macs.ofai.learning.io.internal.SpaceLayout;
 import macs.ofai.learning.io.internal.SpaceTransaction;
@@ -170,14 +173,22 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
         TrajectorySet set = new TrajectorySet(setID);
         for (Path p : list(folder)) {
             String name = p.getFileName().toString();
-            if (FolderNames.isInternal(name) || !Files.isDirectory(p)) {
+            if (FolderNames.isInternal(name)) {
                 continue;
             }
             Path file = p.resolve(SpaceLayout.TRAJECTORY_FILE);
-            BasicFileAttributes before = StoredFile.attributes(file);
-            if (before == null || !(before.isRegularFile() || before.isSymbolicLink() && Files.isRegularFile(file))) {
+            // one look at the file tells a trajectory folder; only where it fails is p itself examined
+            BasicFileAttributes before = fileAttributes(file, p);
+            if (before == null) {
+                if (!Files.isDirectory(p)) {
+                    continue;
+                }
                 throw new StorageException(file, "missing: trajectory folder '" + name + "' of TrajectorySet '"
                         + setID + "' holds no " + SpaceLayout.TRAJECTORY_FILE);
+            }
+            if (!(before.isRegularFile() || before.isSymbolicLink() && Files.isRegularFile(file))) {
+                throw new StorageException(file, "missing: trajectory folder '" + name + "' of TrajectorySet '"
+                        + setID + "' holds no " + SpaceLayout.TRAJECTORY_FILE + " (not a regular file)");
             }
             GenericTrajectory<?> t = trajectories.readFile(file);
             // Remembered before the set may move its begin or end (which makes it forget): a
@@ -197,6 +208,25 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
             }
         }
         return set;
+    }
+
+    /**
+     * The attributes of {@code file} in the entry {@code entry} of a set folder, or null where it
+     * is missing or {@code entry} is no folder.
+     */
+    private static BasicFileAttributes fileAttributes(Path file, Path entry) throws StorageException {
+        try {
+            return Files.readAttributes(file, BasicFileAttributes.class, LinkOption.NOFOLLOW_LINKS);
+        } catch (NoSuchFileException e) {
+            return null;
+        } catch (FileSystemException e) {
+            if (!Files.isDirectory(entry)) {
+                return null; // "Not a directory": a plain file beside the trajectory folders
+            }
+            throw new StorageException(file, "cannot read: " + AtomicFiles.describe(e), e);
+        } catch (IOException e) {
+            throw new StorageException(file, "cannot read: " + AtomicFiles.describe(e), e);
+        }
     }
 
     private static void requireFolder(Path folder, String what) throws StorageException {

@@ -41,12 +41,14 @@ public final class ParallelIO {
     }
 
     /**
-     * The number of forces issued at once by {@link Forces}: 64 unless the system property
+     * The number of forces issued at once by {@link Forces}: 256 (the most the JDK's virtual-thread
+     * scheduler compensates for by default) unless the system property
      * {@code macs.storage.forceThreads} says otherwise. A force mostly waits for the device's
-     * cache flush, and forces waiting together are served by one flush.
+     * cache flush, and forces waiting together are served by one flush: forcing the 34,000 new
+     * folders of a 2,000-set module took 2.2 s at 256 at once against 4.3 s at 16 (loaded machine).
      */
     public static int forceThreads() {
-        return Math.max(1, Integer.getInteger("macs.storage.forceThreads", 64));
+        return Math.max(1, Integer.getInteger("macs.storage.forceThreads", 256));
     }
 
     /** Work on one item that may fail with an I/O error and returns nothing. */

@@ -90,18 +90,16 @@ public final class SetFolderWriter {
         if (!LINKS || !(StoredOrigins.get(t) instanceof StoredFile source)) {
             return false;
         }
-        if (!source.sameAs(StoredFile.attributes(source.path()))) {
-            return false;
-        }
         try {
             Files.createLink(file, source.path());
         } catch (FileAlreadyExistsException e) {
             throw new StorageException(file, "cannot link: already exists", e);
         } catch (FileSystemException | UnsupportedOperationException | SecurityException e) {
+            // gone, another file system, no hard links there, the link limit: written anew
             return false;
         }
-        // The name may have been replaced between the check and the link: the link must hold the
-        // inode that was read, or the file is written anew.
+        // The source's name may have been given another file since it was read: the link must
+        // hold the very inode that was read (same key, size and time), or the file is written anew.
         if (source.sameAs(StoredFile.attributes(file))) {
             return true;
         }
