@@ -6,7 +6,10 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
 import java.rmi.RemoteException;
+import java.time.Instant;
+import java.util.ArrayList;
 import java.util.HashMap;
+import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import java.util.TreeMap;
@@ -14,8 +17,12 @@ import java.util.TreeSet;
 import java.util.concurrent.locks.ReentrantLock;
 import java.util.concurrent.locks.ReentrantReadWriteLock;
 
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
 import macs.ofai.learning.channelExtraction.ChannelExtractor;
 import macs.ofai.learning.characterisation.EventCharacteriser;
+import macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.TrajectorySet;
 import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleReader;
@@ -24,10 +31,11 @@ import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleWrit
 import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleWriterFactory;
 import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
+import macs.ofai.learning.parameters.Parameter;
+import macs.ofai.learning.partitioning.GraphPartitioner;
 import macs.ofai.learning.partitioning.Partitioner;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
-import macs.ofai.tools.ParameterSchema.Kind;
 
 /**
  * The Application Spaces Module (spec 3.3.1): holds the ApplicationSpaces the learning works on
@@ -56,7 +64,7 @@ import macs.ofai.tools.ParameterSchema.Kind;
  * it refuses to start, naming the folder and parameter {@code ExistingWriterLocation}, unless that
  * says {@code backup} (the old content is renamed to {@code <ModuleLocationWriter>.backup-<date>}
  * before the first write) or {@code replace}. Reading and writing the same folder, and recovering
- * after a kill, replace nothing.
+ * after a kill, replace nothing; nor does writing into an empty module folder.
  *
  * <p>Thread-safe: any number of clients may add and read at once. Durable adds of different
  * TrajectorySets run together and share their forces (group commit in the writer), adds of the
@@ -65,54 +73,70 @@ import macs.ofai.tools.ParameterSchema.Kind;
  */
 public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface, AutoCloseable {
 
-    /** The accepted parameters. */
-    public static final ParameterSchema PARAMETERS = new ParameterSchema()
-            .optional("ID", Kind.STRING, "the ID of a new, empty module")
-            .optional("ModuleLocationReader", Kind.PATH, "where the module is read from")
-            .optional("MediatypeReader", Kind.STRING, "the medium read from (filesystem)")
-            .optional("ApplicationSpacesModuleReaderPackage", Kind.STRING, "the reader package (DEFAULT)")
-            .optional("ModuleLocationWriter", Kind.PATH, "where the module is written to")
-            .optional("MediatypeWriter", Kind.STRING, "the medium written to (filesystem)")
-            .optional("ApplicationSpacesModuleWriterPackage", Kind.STRING, "the writer package (DEFAULT)")
-            .optional("PersistEachTrajectorySet", Kind.BOOLEAN, "write each added set at once (default true)")
-            .choice("ExistingWriterLocation", false, "what to do where ModuleLocationWriter already holds data this"
-                    + " module would replace (a new module, or one read from elsewhere): refuse to start"
-                    + " (default), backup (rename it to <ModuleLocationWriter>.backup-<date> first) or replace",
-                    "refuse", "backup", "replace")
-            .rule(ApplicationSpacesModule::checkTrios);
+    private static final Logger LOG = LoggerFactory.getLogger(ApplicationSpacesModule.class);
 
-    private static final String[] READER = {"ModuleLocationReader", "MediatypeReader",
-        "ApplicationSpacesModuleReaderPackage"};
-    private static final String[] WRITER = {"ModuleLocationWriter", "MediatypeWriter",
-        "ApplicationSpacesModuleWriterPackage"};
+    /** {@code ID}: the ID of a new, empty module. */
+    public static final Parameter<String> ID = Parameter.string("ID").absentMeans("read the module")
+            .description("the ID of a new, empty module (instead of the reader parameters)");
+    /** {@code ModuleLocationReader}: the folder the module is read from. */
+    public static final Parameter<Path> LOCATION_READER = Parameter.path("ModuleLocationReader")
+            .absentMeans("a new module").description("the folder the module is read from");
+    /** {@code MediatypeReader}: the medium read from. */
+    public static final Parameter<String> MEDIUM_READER = Parameter.string("MediatypeReader")
+            .description("the medium read from (filesystem)");
+    /** {@code ApplicationSpacesModuleReaderPackage}: the reader package. */
+    public static final Parameter<String> PACKAGE_READER = Parameter.string("ApplicationSpacesModuleReaderPackage")
+            .description("the reader package (DEFAULT: the built-in readers)");
+    /** {@code ModuleLocationWriter}: the folder the module is written to. */
+    public static final Parameter<Path> LOCATION_WRITER = Parameter.path("ModuleLocationWriter")
+            .absentMeans("nothing is saved").description("the folder the module is written to");
+    /** {@code MediatypeWriter}: the medium written to. */
+    public static final Parameter<String> MEDIUM_WRITER = Parameter.string("MediatypeWriter")
+            .description("the medium written to (filesystem)");
+    /** {@code ApplicationSpacesModuleWriterPackage}: the writer package. */
+    public static final Parameter<String> PACKAGE_WRITER = Parameter.string("ApplicationSpacesModuleWriterPackage")
+            .description("the writer package (DEFAULT: the built-in writers)");
+    /** {@code PersistEachTrajectorySet}: write each added set before acknowledging it. */
+    public static final Parameter<Boolean> PERSIST_EACH = Parameter.flag("PersistEachTrajectorySet").withDefault(true)
+            .description("write every added TrajectorySet to ModuleLocationWriter before acknowledging it");
+    /** {@code ExistingWriterLocation}: what to do where the first write would replace stored data. */
+    public static final Parameter<String> EXISTING_WRITER_LOCATION = Parameter.choice("ExistingWriterLocation",
+            "refuse", "backup", "replace").withDefault("refuse")
+            .description("where ModuleLocationWriter already holds data this module would replace (a new module, or"
+                    + " one read from elsewhere): refuse to start, backup (rename it to <ModuleLocationWriter>.backup-<date>"
+                    + " first) or replace it");
+
+    private static final List<Parameter<?>> READER = List.of(LOCATION_READER, MEDIUM_READER, PACKAGE_READER);
+    private static final List<Parameter<?>> WRITER = List.of(LOCATION_WRITER, MEDIUM_WRITER, PACKAGE_WRITER);
+
+    /** The accepted parameters. */
+    public static final ParameterSchema PARAMETERS = ParameterSchema.of("ApplicationSpacesModule", ID,
+            LOCATION_READER, MEDIUM_READER, PACKAGE_READER, LOCATION_WRITER, MEDIUM_WRITER, PACKAGE_WRITER,
+            PERSIST_EACH, EXISTING_WRITER_LOCATION).rule(ApplicationSpacesModule::checkTrios);
 
     private static void checkTrios(ParameterProvider p) {
-        int readers = count(p, READER);
-        if (p.has("ID") && readers > 0) {
-            throw p.error("ID", "give ID (a new module) or the reader parameters "
-                    + String.join(", ", READER) + ", not both");
+        long readers = READER.stream().filter(x -> x.isGiven(p)).count();
+        String readerNames = names(READER);
+        if (ID.isGiven(p) && readers > 0) {
+            throw p.error(ID.name(), "give ID (a new module) or the reader parameters " + readerNames + ", not both");
         }
-        if (!p.has("ID") && readers == 0) {
-            throw p.error("ID", "is missing: give ID (a new module) or " + String.join(", ", READER));
+        if (!ID.isGiven(p) && readers == 0) {
+            throw p.error(ID.name(), "is missing: give ID (a new module) or " + readerNames);
         }
-        for (String[] trio : new String[][] {READER, WRITER}) {
-            int n = count(p, trio);
+        for (List<Parameter<?>> trio : List.of(READER, WRITER)) {
+            long n = trio.stream().filter(x -> x.isGiven(p)).count();
             if (n > 0 && n < 3) {
-                for (String name : trio) {
-                    if (!p.has(name)) {
-                        throw p.error(name, "is missing (" + String.join(", ", trio) + " go together)");
+                for (Parameter<?> x : trio) {
+                    if (!x.isGiven(p)) {
+                        throw p.error(x.name(), "is missing (" + names(trio) + " go together)");
                     }
                 }
             }
         }
     }
 
-    private static int count(ParameterProvider p, String[] names) {
-        int n = 0;
-        for (String s : names) {
-            n += p.has(s) ? 1 : 0;
-        }
-        return n;
+    private static String names(List<Parameter<?>> ps) {
+        return String.join(", ", ps.stream().map(Parameter::name).toList());
     }
 
     private final macs.ofai.learning.data.ApplicationSpacesModule data;
@@ -132,6 +156,8 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
     private final Map<String, Map<String, Long>> partitionerRevisions = new HashMap<>();
     private final Map<String, Map<String, Long>> extractorRevisions = new HashMap<>();
     private final Map<String, Map<String, Long>> characteriserRevisions = new HashMap<>();
+    /** When each derived object ("kind/space/name") was stored by this process. */
+    private final Map<String, Instant> storedAt = new HashMap<>();
     private volatile boolean closed;
     private volatile boolean writerInitialised;
     /** Whether the writer location was found free, or made free by its policy. */
@@ -149,18 +175,15 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         for (int i = 0; i < sameSet.length; i++) {
             sameSet[i] = new ReentrantLock();
         }
-        this.persistEach = p.getBoolean("PersistEachTrajectorySet", true);
-        this.existingWriterLocation = p.has("ExistingWriterLocation")
-                ? p.getChoice("ExistingWriterLocation", "refuse", "backup", "replace").toLowerCase(java.util.Locale.ROOT)
-                : "refuse";
-        if (p.has("ModuleLocationWriter")) {
+        this.persistEach = PERSIST_EACH.get(p);
+        this.existingWriterLocation = EXISTING_WRITER_LOCATION.get(p);
+        Path w = LOCATION_WRITER.get(p);
+        if (w != null) {
             try {
-                this.writer = ApplicationSpacesModuleWriterFactory.getWriter(p.getString("MediatypeWriter"),
-                        p.getString("ApplicationSpacesModuleWriterPackage"));
+                this.writer = ApplicationSpacesModuleWriterFactory.getWriter(MEDIUM_WRITER.get(p), PACKAGE_WRITER.get(p));
             } catch (IOException e) {
-                throw p.error("MediatypeWriter", e.getMessage(), e);
+                throw p.error(MEDIUM_WRITER.name(), e.getMessage(), e);
             }
-            Path w = p.getPath("ModuleLocationWriter");
             this.writerLocation = w.toString();
             this.marker = w.resolveSibling(w.getFileName() + ".open");
         } else {
@@ -170,19 +193,18 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         }
         boolean recovering = marker != null && Files.exists(marker);
         if (recovering) {
-            this.data = read(p, "ModuleLocationWriter", "MediatypeWriter", "ApplicationSpacesModuleWriterPackage");
-            System.err.println(p.getSource() + ": ApplicationSpacesModule recovered from " + writerLocation
-                    + " (the last run did not stop cleanly)");
-        } else if (p.has("ID")) {
-            this.data = new macs.ofai.learning.data.ApplicationSpacesModule(p.getString("ID"));
+            this.data = read(p, LOCATION_WRITER, MEDIUM_WRITER, PACKAGE_WRITER);
+            LOG.info("{}: ApplicationSpacesModule {} recovered from {} (the last run did not stop cleanly): {}",
+                    p.getSource(), data.getID(), writerLocation, summary(data));
+        } else if (ID.isGiven(p)) {
+            this.data = new macs.ofai.learning.data.ApplicationSpacesModule(ID.get(p));
         } else {
-            this.data = read(p, READER[0], READER[1], READER[2]);
+            this.data = read(p, LOCATION_READER, MEDIUM_READER, PACKAGE_READER);
         }
         // where the writer location is not the reader location, it must hold the whole module before
         // the first set is written there incrementally; done at the first add, so that a create
         // test (ModuleManager -c) writes nothing
-        boolean sameFolder = writer != null && p.has("ModuleLocationReader")
-                && samePlace(p.getPath("ModuleLocationReader"), p.getPath("ModuleLocationWriter"));
+        boolean sameFolder = writer != null && LOCATION_READER.isGiven(p) && samePlace(LOCATION_READER.get(p), w);
         this.writerInitialised = writer == null || !persistEach || recovering || sameFolder;
         // what the first write would replace: the writer location's content, unless it is this
         // module's own store (read from there, or recovered from there)
@@ -209,17 +231,18 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         try {
             holds = writer.holdsData(writerLocation);
         } catch (IOException e) {
-            throw p.error("ModuleLocationWriter", "cannot examine " + writerLocation + ": " + e.getMessage(), e);
+            throw p.error(LOCATION_WRITER.name(), "cannot examine " + writerLocation + ": " + e.getMessage(), e);
         }
         if (holds && existingWriterLocation.equals("refuse")) {
-            String what = p.has("ID") ? "this new, empty module '" + p.getString("ID") + "'"
-                    : "the module read from " + p.getPath("ModuleLocationReader");
-            throw p.error("ModuleLocationWriter", writerLocation + " already holds stored data (an"
+            String what = ID.isGiven(p) ? "this new, empty module '" + ID.get(p) + "'"
+                    : "the module read from " + LOCATION_READER.get(p);
+            throw p.error(LOCATION_WRITER.name(), writerLocation + " already holds stored data (an"
                     + " ApplicationSpacesModule), which " + what + " would replace: refusing to start. To continue"
                     + " that module, read it (ModuleLocationReader = the same folder, as"
-                    + " config/ApplicationSpacesModuleLearned.xml does); to keep it and start anew, set parameter"
-                    + " ExistingWriterLocation to backup (it is renamed to " + writerLocation + ".backup-<date>)"
-                    + " or move it away; to delete it, set ExistingWriterLocation to replace");
+                    + " config/ApplicationSpacesModuleLearned.xml does); to keep it and start anew, set parameter "
+                    + EXISTING_WRITER_LOCATION.name() + " to backup (it is renamed to " + writerLocation
+                    + ".backup-<date>) or move it away; to delete it, set " + EXISTING_WRITER_LOCATION.name()
+                    + " to replace");
         }
         return holds;
     }
@@ -235,26 +258,34 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         }
         if (existingWriterLocation.equals("backup") && writer.holdsData(writerLocation)) {
             String backup = writer.keepAsBackup(writerLocation);
-            System.err.println("ApplicationSpacesModule " + data.getID() + ": kept what " + writerLocation
-                    + " held as " + backup + " (ExistingWriterLocation backup)");
+            LOG.info("ApplicationSpacesModule {}: kept what {} held as {} ({} backup)", data.getID(), writerLocation,
+                    backup, EXISTING_WRITER_LOCATION.name());
         }
         writerLocationReady = true;
     }
 
-    private static macs.ofai.learning.data.ApplicationSpacesModule read(ParameterProvider p, String location,
-            String medium, String pkg) {
+    /** "2 ApplicationSpaces, 40 TrajectorySets", for the log. */
+    private static String summary(macs.ofai.learning.data.ApplicationSpacesModule m) {
+        int sets = 0;
+        for (ApplicationSpace s : m.getApplicationSpaces()) {
+            sets += s.size();
+        }
+        return m.getApplicationSpaces().size() + " ApplicationSpaces, " + sets + " TrajectorySets";
+    }
+
+    private static macs.ofai.learning.data.ApplicationSpacesModule read(ParameterProvider p, Parameter<Path> location,
+            Parameter<String> medium, Parameter<String> pkg) {
         ApplicationSpacesModuleReader reader;
         try {
-            reader = p.has(medium) ? ApplicationSpacesModuleReaderFactory.getReader(p.getString(medium), p.getString(pkg))
-                    : ApplicationSpacesModuleReaderFactory.getReader("filesystem");
+            reader = ApplicationSpacesModuleReaderFactory.getReader(medium.get(p), pkg.get(p));
         } catch (IOException e) {
-            throw p.error(medium, e.getMessage(), e);
+            throw p.error(medium.name(), e.getMessage(), e);
         }
-        Path where = p.getPath(location);
+        Path where = location.get(p);
         try {
             return reader.read(where.toString());
         } catch (IOException e) {
-            throw p.error(location, "cannot read the ApplicationSpacesModule at " + where + ": " + e.getMessage(), e);
+            throw p.error(location.name(), "cannot read the ApplicationSpacesModule at " + where + ": " + e.getMessage(), e);
         }
     }
 
@@ -459,6 +490,7 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
             try {
                 store.into(s);
                 revisions(revisions, spaceID).merge(name, 1L, Long::sum);
+                storedAt.put(kind + "/" + spaceID + "/" + name, Instant.now());
             } finally {
                 lock.writeLock().unlock();
             }
@@ -530,10 +562,47 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
             }
             return new ApplicationSpaceStatus(s.getID(), s.size(), adds.getOrDefault(s.getID(), 0L),
                     new TreeSet<>(s.getTrajectorySetIDs()), revisions(partitionerRevisions, s.getID()),
-                    revisions(extractorRevisions, s.getID()), revisions(characteriserRevisions, s.getID()));
+                    revisions(extractorRevisions, s.getID()), revisions(characteriserRevisions, s.getID()),
+                    learned(s));
         } finally {
             lock.readLock().unlock();
         }
+    }
+
+    /** What the space's derived objects learned, and when (under the read lock). */
+    private List<ApplicationSpaceStatus.Learned> learned(ApplicationSpace s) {
+        List<ApplicationSpaceStatus.Learned> out = new ArrayList<>();
+        s.getPartitioners().forEach((name, p) -> {
+            Instant when = storedAt.get("Partitioner/" + s.getID() + "/" + name);
+            int sets = -1;
+            if (p instanceof GraphPartitioner g && g.getProvenance() != null) {
+                when = when != null ? when : g.getProvenance().created();
+                sets = g.getProvenance().trajectorySets();
+            }
+            out.add(new ApplicationSpaceStatus.Learned(ApplicationSpaceStatus.Kind.PARTITIONER, name,
+                    revisions(partitionerRevisions, s.getID()).getOrDefault(name, 0L), when, p.getClass().getName(),
+                    p.getNumberOfPartitions(), Set.of(), null, sets));
+        });
+        s.getChannelExtractors().forEach((name, e) -> {
+            Set<String> channels = new TreeSet<>();
+            for (int k = 0; k < e.getNumberOfPartitions(); k++) {
+                channels.addAll(e.getRelevantChannels(k));
+            }
+            out.add(new ApplicationSpaceStatus.Learned(ApplicationSpaceStatus.Kind.CHANNEL_EXTRACTOR, name,
+                    revisions(extractorRevisions, s.getID()).getOrDefault(name, 0L),
+                    storedAt.get("ChannelExtractor/" + s.getID() + "/" + name), e.getClass().getName(),
+                    e.getNumberOfPartitions(), channels, null, -1));
+        });
+        s.getEventCharacterisers().forEach((name, c) -> {
+            Double accuracy = c instanceof NeuralNetworkEventCharacteriser n && n.isCharacterised()
+                    && n.getTestAccuracy().isPresent() ? n.getTestAccuracy().getAsDouble() : null;
+            int partitions = c.isCharacterised() ? c.getProvenance().numberOfPartitions() : 0;
+            out.add(new ApplicationSpaceStatus.Learned(ApplicationSpaceStatus.Kind.EVENT_CHARACTERISER, name,
+                    revisions(characteriserRevisions, s.getID()).getOrDefault(name, 0L),
+                    storedAt.get("EventCharacteriser/" + s.getID() + "/" + name), c.getClass().getName(), partitions,
+                    c.getCharacterisedChannels(), accuracy, -1));
+        });
+        return out;
     }
 
     @Override

@@ -211,6 +211,20 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
     }
 
     /**
+     * Returns the ID a stored folder (of an ApplicationSpace, a TrajectorySet or a trajectory)
+     * stands for: its name, decoded.
+     *
+     * @throws StorageException naming the folder if its name is no encoded ID
+     */
+    public static String idOfFolder(Path folder) throws StorageException {
+        Path name = folder.toAbsolutePath().normalize().getFileName();
+        if (name == null) {
+            throw new StorageException(folder, "is not a stored folder");
+        }
+        return decode(name.toString(), folder);
+    }
+
+    /**
      * The attributes of {@code file} in the entry {@code entry} of a set folder, or null where it
      * is missing or {@code entry} is no folder.
      */
