@@ -20,6 +20,7 @@ import macs.ofai.learning.data.TrajectorySet;
 import macs.ofai.learning.data.internal.StoredOrigins;
 import macs.ofai.learning.io.internal.AtomicFiles;
 import macs.ofai.learning.io.internal.FolderNames;
+import macs.ofai.learning.io.internal.SetJournal;
 import macs.ofai.learning.io.internal.SpaceLayout;
 import macs.ofai.learning.io.internal.SpaceTransaction;
 import macs.ofai.learning.io.internal.StoredFile;
@@ -88,6 +89,25 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
      * @throws StorageException where the folder is missing, or anything in it is malformed
      */
     public ApplicationSpace read(Path folder, String spaceID) throws StorageException {
+        return read(folder, spaceID, Map.of());
+    }
+
+    /**
+     * Reads the space in {@code folder} under the ID {@code spaceID}, taking the sets in
+     * {@code journaled} (by set folder name) from the module's journal instead of their folders:
+     * the module reader's view after a crash (see {@code io.internal.SetJournal}).
+     *
+     * @throws StorageException where the folder is missing, or anything in it is malformed
+     */
+    public ApplicationSpace read(Path folder, String spaceID, Map<String, SetJournal.Entry> journaled)
+            throws StorageException {
+        if (!journaled.isEmpty() && !Files.isDirectory(folder)) {
+            ApplicationSpace space = new ApplicationSpace(spaceID);
+            for (SetJournal.Entry e : journaled.values()) {
+                space.addTrajectorySet(readJournaled(e, folder));
+            }
+            return space;
+        }
         requireFolder(folder, "ApplicationSpace '" + spaceID + "'");
         Map<String, Path> setFolders = new TreeMap<>();
         Map<String, Path> aside = new TreeMap<>();
@@ -110,11 +130,15 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
                 setFolders.put(target, p);
             }
         });
+        setFolders.keySet().removeAll(journaled.keySet());
         List<Map.Entry<String, Path>> entries = new ArrayList<>(setFolders.entrySet());
         List<TrajectorySet> sets;
         try {
-            sets = ParallelIO.map(entries, e -> readTrajectorySet(e.getValue(), decode(e.getKey(), e.getValue())),
-                    ParallelIO.readThreads());
+            sets = new ArrayList<>(ParallelIO.map(entries, e -> readTrajectorySet(e.getValue(),
+                    decode(e.getKey(), e.getValue())), ParallelIO.readThreads()));
+            for (SetJournal.Entry e : journaled.values()) {
+                sets.add(readJournaled(e, folder));
+            }
         } catch (StorageException e) {
             throw e;
         } catch (IOException e) {
@@ -205,6 +229,22 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
                 set.add(t);
             } catch (TrajectoryDataException e) {
                 throw new StorageException(file, e.getMessage(), e);
+            }
+        }
+        return set;
+    }
+
+    /** Reads a set from its journal record; errors name the file it stands for, in the journal. */
+    private TrajectorySet readJournaled(SetJournal.Entry e, Path spaceFolder) throws StorageException {
+        Path setFolder = spaceFolder.resolve(e.setFolder());
+        TrajectorySet set = new TrajectorySet(decode(e.setFolder(), setFolder));
+        for (SetJournal.TrajectoryFile f : e.files()) {
+            String shown = setFolder.resolve(f.folder()).resolve(SpaceLayout.TRAJECTORY_FILE) + " (in the journal)";
+            GenericTrajectory<?> t = trajectories.read(SetJournal.stream(f), shown);
+            try {
+                set.add(t);
+            } catch (TrajectoryDataException x) {
+                throw new StorageException(shown, -1, x.getMessage(), x);
             }
         }
         return set;

@@ -6,12 +6,14 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
 import java.util.Objects;
 
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.ApplicationSpacesModule;
 import macs.ofai.learning.io.internal.FolderNames;
 import macs.ofai.learning.io.internal.ModuleSwap;
+import macs.ofai.learning.io.internal.SetJournal;
 import macs.ofai.learning.io.MediaType;
 import macs.ofai.learning.io.StorageException;
 import macs.ofai.learning.io.applicationSpace.ApplicationSpaceFileReader;
@@ -67,18 +69,20 @@ public final class ApplicationSpacesModuleFileReader implements ApplicationSpace
             throw new StorageException(folder, "cannot list folder: " + e, e);
         }
         entries.sort(null);
+        // sets acknowledged since the last checkpoint are read from the journal (after a crash of
+        // the machine their folders may be incomplete)
+        Map<String, Map<String, SetJournal.Entry>> journaled = new java.util.HashMap<>(SetJournal.read(folder));
         for (Path p : entries) {
             String name = p.getFileName().toString();
             if (FolderNames.isInternal(name) || !Files.isDirectory(p)) {
                 continue;
             }
-            String id;
-            try {
-                id = FolderNames.decode(name);
-            } catch (IllegalArgumentException e) {
-                throw new StorageException(p, e.getMessage(), e);
-            }
-            module.addApplicationSpace(spaces.read(p, id));
+            module.addApplicationSpace(spaces.read(p, decode(name, p), journaled.getOrDefault(name, Map.of())));
+            journaled.remove(name);
+        }
+        for (Map.Entry<String, Map<String, SetJournal.Entry>> e : journaled.entrySet()) {
+            Path p = folder.resolve(e.getKey());
+            module.addApplicationSpace(spaces.read(p, decode(e.getKey(), p), e.getValue()));
         }
         return module;
     }
@@ -103,10 +107,19 @@ public final class ApplicationSpacesModuleFileReader implements ApplicationSpace
             throw new StorageException(folder, "ApplicationSpace: " + e.getMessage(), e);
         }
         Path p = folder.resolve(name);
-        if (!Files.isDirectory(p)) {
+        Map<String, SetJournal.Entry> journaled = SetJournal.read(folder).getOrDefault(name, Map.of());
+        if (!Files.isDirectory(p) && journaled.isEmpty()) {
             throw new StorageException(p, "ApplicationSpace '" + spaceID + "' does not exist in module folder " + folder);
         }
-        return spaces.read(p, spaceID);
+        return spaces.read(p, spaceID, journaled);
+    }
+
+    private static String decode(String name, Path where) throws StorageException {
+        try {
+            return FolderNames.decode(name);
+        } catch (IllegalArgumentException e) {
+            throw new StorageException(where, e.getMessage(), e);
+        }
     }
 
     private static void requireFolder(Path folder) throws StorageException {

@@ -20,9 +20,9 @@ import macs.ofai.learning.io.internal.AtomicFiles;
 import macs.ofai.learning.io.internal.FolderLocks;
 import macs.ofai.learning.io.internal.FolderNames;
 import macs.ofai.learning.io.internal.Forces;
-import macs.ofai.learning.io.internal.GroupCommit;
 import macs.ofai.learning.io.internal.ModuleSwap;
 import macs.ofai.learning.io.internal.SetFolderWriter;
+import macs.ofai.learning.io.internal.SetJournal;
 import macs.ofai.learning.io.internal.SpaceLayout;
 import macs.ofai.learning.io.internal.SpaceTransaction;
 import macs.ofai.learning.io.internal.StoredFile;
@@ -44,7 +44,6 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
 
     private final SetFolderWriter sets;
     private final boolean durable;
-    private final GroupCommit commits = new GroupCommit();
 
     /** A writer forcing everything to the device before renaming it into place. */
     public ApplicationSpacesModuleFileWriter() {
@@ -82,6 +81,7 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
         List<String> names = spaceFolders(module, folder);
         try (FolderLocks.Held held = FolderLocks.exclusive(folder)) {
             ModuleSwap.recover(folder);
+            settle(folder);
             if (!Files.exists(folder, LinkOption.NOFOLLOW_LINKS)) {
                 ModuleSwap.replace(folder, ExistingModule.REFUSE, durable, (staging, forces) ->
                         writeInto(module, names, staging, folder, forces));
@@ -164,6 +164,10 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
         Objects.requireNonNull(ifExists, "ifExists");
         List<String> names = spaceFolders(module, folder);
         try (FolderLocks.Held held = FolderLocks.exclusive(folder)) {
+            ModuleSwap.recover(folder);
+            if (ModuleSwap.isModule(folder)) {
+                settle(folder);
+            }
             return ModuleSwap.replace(folder, ifExists, durable, (staging, forces) ->
                     writeInto(module, names, staging, folder, forces));
         }
@@ -192,6 +196,7 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
     public void writeApplicationSpace(ApplicationSpace space, Path folder) throws IOException {
         String name = spaceFolder(space.getID(), folder);
         try (FolderLocks.Held held = FolderLocks.exclusive(folder)) {
+            settle(folder);
             prepareModuleFolder(folder);
             SpaceTransaction tx = SpaceTransaction.stage(sets, space, folder.resolve(name), durable);
             try {
@@ -218,11 +223,91 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
     public void writeTrajectorySet(String spaceID, TrajectorySet set, Path folder) throws IOException {
         Objects.requireNonNull(set, "TrajectorySet");
         String name = spaceFolder(spaceID, folder);
+        Path space = folder.resolve(name);
+        String enc = SpaceTransaction.setFolderName(set.getID(), space);
+        Path target = space.resolve(enc);
+        SpaceTransaction.checkTrajectoryNames(set, target);
+        List<SetJournal.TrajectoryFile> files = sets.encode(set, target);
         try (FolderLocks.Held held = FolderLocks.shared(folder)) {
-            FolderLocks.prepareOnce(folder, () -> ModuleSwap.recover(folder));
+            prepareForSets(folder);
             prepareModuleFolder(folder);
-            SpaceTransaction.storeSet(sets, commits, set, folder.resolve(name));
+            SpaceTransaction.createDurably(space);
+            FolderLocks.prepareOnce(space, () -> SpaceTransaction.recover(space));
+            SetJournal journal = SetJournal.of(folder);
+            long generation = journal.append(new SetJournal.Entry(name, enc, files));
+            // durable now; the layout follows, forced at the journal's checkpoint
+            Forces forces = new Forces();
+            try {
+                publish(files, target, forces);
+            } finally {
+                journal.applied(generation, forces);
+            }
         }
+    }
+
+    /** Writes a set's files into a hidden folder and renames it to {@code target}, not forcing. */
+    private static void publish(List<SetJournal.TrajectoryFile> files, Path target, Forces forces) throws IOException {
+        Path tmp = AtomicFiles.temporarySibling(target, "new");
+        Forces staged = new Forces();
+        try {
+            SetFolderWriter.write(files, tmp, target, staged);
+        } catch (IOException | RuntimeException e) {
+            AtomicFiles.deleteQuietly(tmp);
+            throw e;
+        }
+        Path aside = null;
+        if (Files.exists(target, LinkOption.NOFOLLOW_LINKS)) {
+            aside = AtomicFiles.temporarySibling(target, "old");
+            AtomicFiles.moveAtomically(target, aside);
+        }
+        AtomicFiles.moveAtomically(tmp, target);
+        // what was written under the hidden name is forced later under its final one
+        for (Forces.Target t : staged.drain()) {
+            Path p = target.resolve(tmp.relativize(t.path()).toString());
+            if (t.file()) {
+                forces.file(p);
+            } else {
+                forces.folder(p);
+            }
+        }
+        forces.folder(target.toAbsolutePath().getParent());
+        if (aside != null) {
+            AtomicFiles.deleteTree(aside);
+        }
+    }
+
+    /**
+     * The first single-set write of this process to {@code folder}: puts back a module a killed
+     * swap left aside, and replays the journals a killed writer left.
+     */
+    private static void prepareForSets(Path folder) throws IOException {
+        FolderLocks.prepareOnce(folder, () -> {
+            ModuleSwap.recover(folder);
+            replayJournal(folder);
+        });
+    }
+
+    /** Replays the journals a killed writer of {@code folder} left into its layout, durably. */
+    private static void replayJournal(Path folder) throws IOException {
+        SetJournal.recover(folder, (entry, forces) -> {
+            Path space = folder.resolve(entry.spaceFolder());
+            SpaceTransaction.createDurably(space);
+            SpaceTransaction.recover(space);
+            publish(entry.files(), space.resolve(entry.setFolder()), forces);
+        });
+    }
+
+    /**
+     * Before a whole-folder write (the caller holds the folder exclusively): replays a killed
+     * writer's journals, and makes what this process journaled durable in the layout, so that no
+     * journal is left to override what the write puts in place.
+     */
+    private static void settle(Path folder) throws IOException {
+        if (!Files.isDirectory(folder, LinkOption.NOFOLLOW_LINKS)) {
+            return;
+        }
+        prepareForSets(folder);
+        SetJournal.of(folder).checkpointAll();
     }
 
     @Override
@@ -230,6 +315,7 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
         Path folder = Path.of(location);
         Path space = folder.resolve(spaceFolder(spaceID, folder));
         try (FolderLocks.Held held = FolderLocks.exclusive(folder)) {
+            settle(folder);
             if (!Files.isDirectory(space, LinkOption.NOFOLLOW_LINKS)) {
                 return false;
             }
@@ -275,6 +361,7 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
         Path folder = Path.of(location);
         try (FolderLocks.Held held = FolderLocks.exclusive(folder)) {
             ModuleSwap.recover(folder);
+            settle(folder);
             Path backup = ModuleSwap.keepAsBackup(folder);
             return backup.toString();
         }

@@ -46,6 +46,26 @@ public final class Forces {
         ParallelIO.forEachBlocking(drain(), Target::force, ParallelIO.forceThreads());
     }
 
+    /**
+     * As {@link #forceAll()}, skipping what no longer exists: for a journal's checkpoint, where a
+     * set written early may since have been replaced by a later version (journaled itself) or
+     * removed.
+     *
+     * @throws macs.ofai.learning.io.StorageException naming the first file or folder that exists
+     *                                                and could not be forced
+     */
+    public void forceAllExisting() throws IOException {
+        ParallelIO.forEachBlocking(drain(), t -> {
+            try {
+                t.force();
+            } catch (IOException e) {
+                if (!(e.getCause() instanceof java.nio.file.NoSuchFileException)) {
+                    throw e;
+                }
+            }
+        }, ParallelIO.forceThreads());
+    }
+
     /** Returns what was recorded, files first, and forgets it. */
     public List<Target> drain() {
         List<Target> all = new ArrayList<>(size());

@@ -8,8 +8,10 @@ import java.nio.file.Files;
 import java.nio.file.LinkOption;
 import java.nio.file.Path;
 import java.nio.file.attribute.BasicFileAttributes;
+import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.HashSet;
+import java.util.List;
 import java.util.Objects;
 import java.util.Set;
 
@@ -80,6 +82,48 @@ public final class SetFolderWriter {
         if (forces != null) {
             forces.folder(dir);
         }
+    }
+
+    /**
+     * Returns the files {@code set} is stored as — each trajectory's folder name and the bytes of
+     * its {@code trajectory.xml} — after checking that each reads back; errors name the files
+     * under {@code shownDir}, the set's final place.
+     *
+     * @throws StorageException naming the file and the datum that would not read back
+     */
+    public List<SetJournal.TrajectoryFile> encode(TrajectorySet set, Path shownDir) throws IOException {
+        List<SetJournal.TrajectoryFile> out = new ArrayList<>(set.size());
+        for (GenericTrajectory<?> t : set.getTrajectories()) {
+            String name = SpaceLayout.trajectoryFolder(t.getID());
+            String shown = shownDir.resolve(name).resolve(SpaceLayout.TRAJECTORY_FILE).toString();
+            trajectories.check(t, shown);
+            ByteArrayOutputStream bytes = new ByteArrayOutputStream(64 + 48 * t.size());
+            trajectories.write(t, bytes, shown);
+            out.add(new SetJournal.TrajectoryFile(name, bytes.toByteArray()));
+        }
+        return out;
+    }
+
+    /**
+     * Writes the files {@code files} (from {@link #encode}) as a set folder into {@code dir},
+     * which must not exist, recording every folder made and file written in {@code forces}.
+     *
+     * @throws StorageException naming the file or folder (under {@code shownDir}) that could not
+     *                          be written
+     */
+    public static void write(List<SetJournal.TrajectoryFile> files, Path dir, Path shownDir, Forces forces)
+            throws IOException {
+        createFolder(dir, shownDir);
+        for (SetJournal.TrajectoryFile f : files) {
+            Path td = dir.resolve(f.folder());
+            createFolder(td, shownDir.resolve(f.folder()));
+            Path file = td.resolve(SpaceLayout.TRAJECTORY_FILE);
+            AtomicFiles.writeNew(file, shownDir.resolve(f.folder()).resolve(SpaceLayout.TRAJECTORY_FILE),
+                    out -> out.write(f.xml()), false);
+            forces.file(file);
+            forces.folder(td);
+        }
+        forces.folder(dir);
     }
 
     /**

@@ -1,0 +1,541 @@
+package macs.ofai.learning.io.internal;
+
+import java.io.ByteArrayOutputStream;
+import java.io.DataInputStream;
+import java.io.DataOutputStream;
+import java.io.EOFException;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.ByteBuffer;
+import java.nio.channels.FileChannel;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.nio.file.StandardOpenOption;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import java.util.zip.CRC32C;
+
+import macs.ofai.learning.io.StorageException;
+
+/**
+ * The write-ahead journal of a module folder's single-set writes: what makes a durable add cost
+ * one shared force instead of one force per file and folder.
+ *
+ * <p>A durable add appends the set's files (their bytes, as they will be stored) to the journal
+ * {@code <module>/.journal-<16 hex>}; concurrent appends are written and forced together (group
+ * commit: one force acknowledges every set of the batch). Then the set is written into its place
+ * in the layout, renamed in as usual, but not forced: a process killed at any moment still leaves
+ * the layout complete (the kernel keeps what was written), and after a crash of the whole machine
+ * the journal holds every acknowledged set. Readers therefore read a set that is in the journal
+ * from the journal, not from its folder ({@link #read}). When the journal has grown past
+ * {@link #limit()} bytes it is closed and a new one begun; the layout written for the closed one
+ * is forced in the background (many forces at once) and the closed journal deleted
+ * (a checkpoint). Whole-folder writes checkpoint everything first ({@link #checkpointAll}); the
+ * first write of a process to a module folder replays and deletes the journals a killed writer
+ * left ({@link #recover}).
+ *
+ * <p>A record is {@code magic, length, CRC-32C, payload}; the payload names the space folder, the
+ * set folder and each trajectory folder (encoded names, as in the layout) with its file's bytes.
+ * A record cut short or failing its checksum ends the journal: it was being appended when the
+ * writer died, and was never acknowledged.
+ *
+ * <p>One instance per module folder and process ({@link #of}); thread-safe. One process at a time
+ * may write a module folder.
+ */
+public final class SetJournal {
+    private static final int MAGIC = 0x4D4A5231; // "MJR1"
+    private static final Pattern NAME = Pattern.compile("\\.journal-([0-9a-f]{16})");
+    private static final ConcurrentHashMap<Path, SetJournal> OPEN = new ConcurrentHashMap<>();
+
+    /** One trajectory file of a journaled set: its folder name and the file's bytes. */
+    public record TrajectoryFile(String folder, byte[] xml) {
+    }
+
+    /** One journaled set: its space and set folder names and its trajectory files. */
+    public record Entry(String spaceFolder, String setFolder, List<TrajectoryFile> files) {
+    }
+
+    private final Path folder;
+    private final Object appendLock = new Object();
+    private final List<Pending> queue = new ArrayList<>();
+    private boolean leading;
+    private FileChannel channel;
+    private long generation = -1;
+    private long size;
+    /** Open generations: layout writes in progress and what they wrote, to force at checkpoint. */
+    private final Map<Long, Generation> generations = new HashMap<>();
+    private Thread checkpointing;
+    /** Why the last background checkpoint failed, until an append has reported it. */
+    private IOException checkpointFailure;
+
+    private static final class Generation {
+        int inFlight;
+        final Forces forces = new Forces();
+        boolean closed;
+    }
+
+    private static final class Pending {
+        final byte[] record;
+        long generation = -1;
+        IOException failure;
+        boolean done;
+
+        Pending(byte[] record) {
+            this.record = record;
+        }
+    }
+
+    private SetJournal(Path folder) {
+        this.folder = folder;
+    }
+
+    /** Returns this process's journal of the module folder {@code moduleFolder}. */
+    public static SetJournal of(Path moduleFolder) {
+        return OPEN.computeIfAbsent(moduleFolder.toAbsolutePath().normalize(), SetJournal::new);
+    }
+
+    /**
+     * The journal size past which it is closed and checkpointed: the system property
+     * {@code macs.storage.journalBytes}, default 64 MB.
+     */
+    public static long limit() {
+        return Math.max(1, Long.getLong("macs.storage.journalBytes", 64L << 20));
+    }
+
+    // ------------------------------------------------------------------ writing
+
+    /**
+     * Appends {@code entry} and returns once it is durable in the journal, together with the
+     * entries other threads append meanwhile. The caller then writes the set into the layout and
+     * calls {@link #applied} with the generation returned, whatever happens.
+     *
+     * @return the generation (journal file) the entry went into
+     * @throws StorageException naming the journal where it cannot be written or forced
+     */
+    public long append(Entry entry) throws IOException {
+        Pending mine = new Pending(encode(entry));
+        List<Pending> batch = null;
+        boolean interrupted = false;
+        synchronized (appendLock) {
+            queue.add(mine);
+            while (!mine.done && batch == null) {
+                if (!leading) {
+                    leading = true;
+                    batch = new ArrayList<>(queue);
+                    queue.clear();
+                } else {
+                    try {
+                        appendLock.wait();
+                    } catch (InterruptedException e) {
+                        interrupted = true;
+                    }
+                }
+            }
+        }
+        if (batch != null) {
+            try {
+                writeBatch(batch);
+            } finally {
+                synchronized (appendLock) {
+                    leading = false;
+                    for (Pending p : batch) {
+                        p.done = true;
+                    }
+                    appendLock.notifyAll();
+                }
+            }
+        }
+        if (interrupted) {
+            Thread.currentThread().interrupt();
+        }
+        if (mine.failure != null) {
+            throw mine.failure;
+        }
+        return mine.generation;
+    }
+
+    /** Writes and forces one batch (the caller leads it; appends wait meanwhile). */
+    private void writeBatch(List<Pending> batch) {
+        try {
+            long g;
+            FileChannel ch;
+            synchronized (this) {
+                if (channel == null || size >= limit()) {
+                    rotate();
+                }
+                g = generation;
+                ch = channel;
+                generations.get(g).inFlight += batch.size();
+            }
+            int total = 0;
+            for (Pending p : batch) {
+                total += p.record.length;
+            }
+            ByteBuffer buf = ByteBuffer.allocate(total);
+            for (Pending p : batch) {
+                buf.put(p.record);
+            }
+            buf.flip();
+            try {
+                while (buf.hasRemaining()) {
+                    ch.write(buf);
+                }
+                ch.force(false);
+            } catch (IOException e) {
+                synchronized (this) {
+                    generations.get(g).inFlight -= batch.size();
+                    notifyAll();
+                }
+                throw new StorageException(journalFile(g), "cannot append to the journal: " + AtomicFiles.describe(e), e);
+            }
+            synchronized (this) {
+                size += total;
+            }
+            for (Pending p : batch) {
+                p.generation = g;
+            }
+        } catch (IOException e) {
+            for (Pending p : batch) {
+                p.failure = e;
+            }
+        }
+    }
+
+    /** Closes the current journal file (its checkpoint begins) and opens the next; holds this. */
+    private void rotate() throws IOException {
+        if (channel != null) {
+            long closing = generation;
+            try {
+                channel.close();
+            } catch (IOException e) {
+                throw new StorageException(journalFile(closing), "cannot close the journal: " + AtomicFiles.describe(e), e);
+            }
+            channel = null;
+            generations.get(closing).closed = true;
+            startCheckpoint();
+            // back-pressure: at most two closed journals wait for their checkpoint
+            while (generations.values().stream().filter(x -> x.closed).count() > 2) {
+                if (checkpointFailure != null) {
+                    IOException e = checkpointFailure;
+                    checkpointFailure = null;
+                    throw new StorageException(journalFile(closing), "the journals cannot be checkpointed: "
+                            + e.getMessage(), e);
+                }
+                try {
+                    wait();
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                    throw new java.io.InterruptedIOException("interrupted while waiting for the checkpoint of " + folder);
+                }
+                startCheckpoint();
+            }
+        }
+        long next = Math.max(generation + 1, nextGenerationOnDisk());
+        Path file = journalFile(next);
+        try {
+            channel = FileChannel.open(file, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE);
+        } catch (IOException e) {
+            throw new StorageException(file, "cannot create the journal: " + AtomicFiles.describe(e), e);
+        }
+        AtomicFiles.forceFolder(folder);
+        generation = next;
+        size = 0;
+        generations.put(next, new Generation());
+    }
+
+    /**
+     * Records that the set appended in generation {@code g} has been written into the layout (or
+     * could not be: {@code forces} null), with what must be forced before the journal may go.
+     */
+    public void applied(long g, Forces forces) {
+        synchronized (this) {
+            Generation gen = generations.get(g);
+            if (gen == null) {
+                return;
+            }
+            if (forces != null) {
+                for (Forces.Target t : forces.drain()) {
+                    if (t.file()) {
+                        gen.forces.file(t.path());
+                    } else {
+                        gen.forces.folder(t.path());
+                    }
+                }
+            }
+            gen.inFlight--;
+            notifyAll();
+        }
+    }
+
+    /** Starts the background checkpoint of the closed generations, unless one runs; holds this. */
+    private void startCheckpoint() {
+        if (checkpointing != null && checkpointing.isAlive()) {
+            return;
+        }
+        checkpointing = Thread.ofVirtual().name("macs-journal-checkpoint").start(() -> {
+            try {
+                checkpointClosed();
+            } catch (IOException e) {
+                // the journal stays (nothing acknowledged is lost); the next append that must wait
+                // for this checkpoint reports it
+                System.getLogger(SetJournal.class.getName()).log(System.Logger.Level.WARNING,
+                        "checkpoint of the journal in " + folder + " failed (it stays, and is replayed later): "
+                                + e.getMessage());
+                synchronized (this) {
+                    checkpointFailure = e;
+                    notifyAll();
+                }
+            }
+        });
+    }
+
+    /** Forces the layout of every closed generation once its writes are done, then deletes it. */
+    private void checkpointClosed() throws IOException {
+        while (true) {
+            long g;
+            Generation gen;
+            synchronized (this) {
+                g = -1;
+                gen = null;
+                for (Map.Entry<Long, Generation> e : new TreeMap<>(generations).entrySet()) {
+                    if (e.getValue().closed) {
+                        g = e.getKey();
+                        gen = e.getValue();
+                        break;
+                    }
+                }
+                if (gen == null) {
+                    return;
+                }
+                while (gen.inFlight > 0) {
+                    try {
+                        wait();
+                    } catch (InterruptedException e) {
+                        Thread.currentThread().interrupt();
+                        throw new java.io.InterruptedIOException("interrupted while checkpointing " + folder);
+                    }
+                }
+            }
+            gen.forces.forceAllExisting();
+            delete(journalFile(g));
+            AtomicFiles.forceFolder(folder);
+            synchronized (this) {
+                generations.remove(g);
+                notifyAll();
+            }
+        }
+    }
+
+    /**
+     * Makes everything journaled durable in the layout and deletes the journals: for a
+     * whole-folder write, which holds the folder exclusively (no append is in progress).
+     *
+     * @throws StorageException naming what could not be forced or deleted
+     */
+    public void checkpointAll() throws IOException {
+        synchronized (appendLock) {
+            synchronized (this) {
+                if (channel != null) {
+                    long closing = generation;
+                    try {
+                        channel.close();
+                    } catch (IOException e) {
+                        throw new StorageException(journalFile(closing), "cannot close the journal: "
+                                + AtomicFiles.describe(e), e);
+                    }
+                    channel = null;
+                    generations.get(closing).closed = true;
+                }
+            }
+            Thread running;
+            synchronized (this) {
+                running = checkpointing;
+            }
+            if (running != null) {
+                try {
+                    running.join();
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                    throw new java.io.InterruptedIOException("interrupted while checkpointing " + folder);
+                }
+            }
+            checkpointClosed();
+        }
+    }
+
+    private static void delete(Path journal) throws StorageException {
+        try {
+            Files.deleteIfExists(journal);
+        } catch (IOException e) {
+            throw new StorageException(journal, "cannot delete the journal: " + AtomicFiles.describe(e), e);
+        }
+    }
+
+    private long nextGenerationOnDisk() throws StorageException {
+        long max = -1;
+        if (Files.isDirectory(folder)) {
+            for (Path p : SpaceTransaction.list(folder)) {
+                Matcher m = NAME.matcher(p.getFileName().toString());
+                if (m.matches()) {
+                    max = Math.max(max, Long.parseUnsignedLong(m.group(1), 16));
+                }
+            }
+        }
+        return max + 1;
+    }
+
+    private Path journalFile(long g) {
+        return folder.resolve(String.format(".journal-%016x", g));
+    }
+
+    // ------------------------------------------------------------------ reading and recovery
+
+    /**
+     * Returns every set the journals of {@code moduleFolder} hold, by space folder and set folder
+     * name, the latest record of a set winning; empty where there is no journal.
+     *
+     * @throws StorageException naming a journal that cannot be read
+     */
+    public static Map<String, Map<String, Entry>> read(Path moduleFolder) throws StorageException {
+        Map<String, Map<String, Entry>> out = new LinkedHashMap<>();
+        for (Path file : journals(moduleFolder)) {
+            byte[] all;
+            try {
+                all = Files.readAllBytes(file);
+            } catch (NoSuchFileException e) {
+                continue; // checkpointed meanwhile: its sets are in the layout
+            } catch (IOException e) {
+                throw new StorageException(file, "cannot read the journal: " + AtomicFiles.describe(e), e);
+            }
+            ByteBuffer b = ByteBuffer.wrap(all);
+            while (b.remaining() >= 12) {
+                int magic = b.getInt();
+                int length = b.getInt();
+                int crc = b.getInt();
+                if (magic != MAGIC || length < 0 || length > b.remaining()) {
+                    break;
+                }
+                byte[] payload = new byte[length];
+                b.get(payload);
+                CRC32C c = new CRC32C();
+                c.update(payload);
+                if ((int) c.getValue() != crc) {
+                    break;
+                }
+                Entry e;
+                try {
+                    e = decode(payload);
+                } catch (IOException x) {
+                    break;
+                }
+                out.computeIfAbsent(e.spaceFolder(), k -> new LinkedHashMap<>()).put(e.setFolder(), e);
+            }
+        }
+        return out;
+    }
+
+    /** The journal files of {@code moduleFolder}, oldest first. */
+    static List<Path> journals(Path moduleFolder) throws StorageException {
+        List<Path> out = new ArrayList<>();
+        if (!Files.isDirectory(moduleFolder)) {
+            return out;
+        }
+        for (Path p : SpaceTransaction.list(moduleFolder)) {
+            if (NAME.matcher(p.getFileName().toString()).matches()) {
+                out.add(p);
+            }
+        }
+        return out;
+    }
+
+    /** Writes one journaled set into the layout (into a new hidden folder, then renamed in). */
+    @FunctionalInterface
+    public interface Replay {
+        void apply(Entry entry, Forces forces) throws IOException;
+    }
+
+    /**
+     * Replays the journals a killed writer left in {@code moduleFolder} into the layout, makes
+     * the layout durable and deletes the journals; nothing where there are none. For the first
+     * write of this process to the folder.
+     *
+     * @throws StorageException naming what could not be replayed
+     */
+    public static void recover(Path moduleFolder, Replay replay) throws IOException {
+        List<Path> files = journals(moduleFolder);
+        if (files.isEmpty()) {
+            return;
+        }
+        Forces forces = new Forces();
+        for (Map<String, Entry> sets : read(moduleFolder).values()) {
+            for (Entry e : sets.values()) {
+                replay.apply(e, forces);
+            }
+        }
+        forces.forceAll();
+        for (Path f : files) {
+            delete(f);
+        }
+        AtomicFiles.forceFolder(moduleFolder);
+    }
+
+    // ------------------------------------------------------------------ records
+
+    private static byte[] encode(Entry e) throws IOException {
+        ByteArrayOutputStream payload = new ByteArrayOutputStream(1024);
+        DataOutputStream d = new DataOutputStream(payload);
+        d.writeUTF(e.spaceFolder());
+        d.writeUTF(e.setFolder());
+        d.writeInt(e.files().size());
+        for (TrajectoryFile f : e.files()) {
+            d.writeUTF(f.folder());
+            d.writeInt(f.xml().length);
+            d.write(f.xml());
+        }
+        d.flush();
+        byte[] p = payload.toByteArray();
+        CRC32C c = new CRC32C();
+        c.update(p);
+        ByteBuffer r = ByteBuffer.allocate(12 + p.length);
+        r.putInt(MAGIC).putInt(p.length).putInt((int) c.getValue()).put(p);
+        return r.array();
+    }
+
+    private static Entry decode(byte[] payload) throws IOException {
+        try (DataInputStream d = new DataInputStream(new java.io.ByteArrayInputStream(payload))) {
+            String space = d.readUTF();
+            String set = d.readUTF();
+            int n = d.readInt();
+            if (n < 0 || n > payload.length) {
+                throw new EOFException("bad count");
+            }
+            List<TrajectoryFile> files = new ArrayList<>(n);
+            for (int i = 0; i < n; i++) {
+                String folder = d.readUTF();
+                int len = d.readInt();
+                if (len < 0 || len > payload.length) {
+                    throw new EOFException("bad length");
+                }
+                byte[] xml = d.readNBytes(len);
+                if (xml.length != len) {
+                    throw new EOFException("short");
+                }
+                files.add(new TrajectoryFile(folder, xml));
+            }
+            return new Entry(space, set, List.copyOf(files));
+        }
+    }
+
+    /** The bytes of a journaled trajectory file, as a stream (for the readers). */
+    public static InputStream stream(TrajectoryFile f) {
+        return new java.io.ByteArrayInputStream(f.xml());
+    }
+}
