@@ -102,6 +102,28 @@ public final class AtomicFiles {
         }
     }
 
+    /**
+     * Writes {@code bytes} into the new file {@code file} (which must not exist), unbuffered and
+     * not forced; errors name {@code shown}, the file's final place.
+     *
+     * @throws StorageException naming {@code shown} where the file system fails
+     */
+    public static void writeNew(Path file, Path shown, byte[] bytes) throws StorageException {
+        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE)) {
+            java.nio.ByteBuffer b = java.nio.ByteBuffer.wrap(bytes);
+            while (b.hasRemaining()) {
+                ch.write(b);
+            }
+        } catch (FileAlreadyExistsException e) {
+            throw new StorageException(shown, "cannot write: " + file + " already exists", e);
+        } catch (NoSuchFileException e) {
+            throw new StorageException(shown, "cannot write: the folder " + file.toAbsolutePath().getParent()
+                    + " does not exist", e);
+        } catch (IOException e) {
+            throw new StorageException(shown, "cannot write: " + describe(e), e);
+        }
+    }
+
     /** An I/O error's own message, or its class where it has none ("No space left on device"). */
     public static String describe(IOException e) {
         String m = e.getMessage();

@@ -118,8 +118,7 @@ public final class SetFolderWriter {
             Path td = dir.resolve(f.folder());
             createFolder(td, shownDir.resolve(f.folder()));
             Path file = td.resolve(SpaceLayout.TRAJECTORY_FILE);
-            AtomicFiles.writeNew(file, shownDir.resolve(f.folder()).resolve(SpaceLayout.TRAJECTORY_FILE),
-                    out -> out.write(f.xml()), false);
+            AtomicFiles.writeNew(file, shownDir.resolve(f.folder()).resolve(SpaceLayout.TRAJECTORY_FILE), f.xml());
             forces.file(file);
             forces.folder(td);
         }

@@ -149,8 +149,11 @@ public final class GenericTrajectoryXMLFileWriter implements TrajectoryWriter {
     public void write(GenericTrajectory<?> trajectory, OutputStream out, String fileName) throws IOException {
         DataType<?> type = typeOf(trajectory, fileName);
         Writer w = new OutputStreamWriter(out, StandardCharsets.UTF_8);
-        StringBuilder sb = new StringBuilder(CHUNK + 256);
-        char[] chunk = new char[CHUNK + 4096];
+        // buffers sized to the trajectory: a small one (a sensor's few hundred samples) is written
+        // often, one set at a time, and should not cost a 100 KB of buffers each time
+        int room = (int) Math.min(CHUNK, 512L + 64L * trajectory.size());
+        StringBuilder sb = new StringBuilder(room + 256);
+        char[] chunk = new char[room + 4096];
         sb.append("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n")
                 .append("<!DOCTYPE ").append(ROOT).append(" SYSTEM \"").append(DTD_SYSTEM_ID).append("\">\n")
                 .append('<').append(ROOT).append(">\n  <Id>");
@@ -166,7 +169,7 @@ public final class GenericTrajectoryXMLFileWriter implements TrajectoryWriter {
             for (int i = 0; i < n; i++) {
                 sb.append("    <Datum><Time>").append(times[i]).append("</Time><Data>")
                         .append(values[i]).append("</Data></Datum>\n");
-                if (sb.length() >= CHUNK) {
+                if (sb.length() >= room) {
                     drain(sb, chunk, w);
                 }
             }
@@ -175,7 +178,7 @@ public final class GenericTrajectoryXMLFileWriter implements TrajectoryWriter {
                 sb.append("    <Datum><Time>").append(times[i]).append("</Time><Data>");
                 text(sb, trajectory.getData(i).toString(), fileName, "Data", i);
                 sb.append("</Data></Datum>\n");
-                if (sb.length() >= CHUNK) {
+                if (sb.length() >= room) {
                     drain(sb, chunk, w);
                 }
             }
