@@ -21,16 +21,26 @@
  * ApplicationSpace as context.
  *
  * <p><b>Crash safety.</b> A TrajectorySet is written complete into a hidden folder
- * {@code .<set>.new-<random>} beside its final place (each file and folder forced to the device),
- * then renamed into place in one atomic step; so a set folder is either absent or complete.
- * Replacing a stored set renames the old folder aside to {@code .<set>.old-<random>} first, renames
- * the new one in, then deletes the old; should the process die between the two renames, readers
- * read the aside folder in its place (the previous complete version) and the next writer puts it
- * back. Sets to be removed are renamed to {@code .<set>.del-<random>} before being deleted, so a
- * half-deleted set is never visible. Derived-object files are replaced atomically. Writing a whole
- * space first stages every new or changed set and file (a set stored byte-identically is left
- * alone), and only when all are written renames them in; a failure while staging removes the
- * staged files and leaves what was stored untouched. One process
- * at a time may write a given folder.
+ * {@code .<set>.new-<random>} beside its final place, made durable, then renamed into place in
+ * one atomic step; so a set folder is either absent or complete. Replacing a stored set renames
+ * the old folder aside to {@code .<set>.old-<random>} first, renames the new one in, then deletes
+ * the old; should the process die between the two renames, readers read the aside folder in its
+ * place (the previous complete version) and the next writer puts it back. Sets to be removed are
+ * renamed to {@code .<set>.del-<random>} before being deleted, so a half-deleted set is never
+ * visible. Derived-object files are replaced atomically. Writing a whole space is one
+ * transaction ({@code io.internal.SpaceTransaction}): it first stages every new or changed set and
+ * file (a set stored byte-identically is left alone), forces what it staged to the device all at
+ * once, and only then renames it in; a failure while staging removes the staged files and leaves
+ * what was stored untouched. Single sets written by several threads at once share their forces
+ * (group commit, {@code io.internal.GroupCommit}).
+ *
+ * <p><b>Stored files are never changed in place.</b> Every file is written new under a hidden
+ * name and renamed into place (or into a folder that is renamed into place), which gives the name
+ * a new inode and leaves any other name of the old inode — a hard link — as it was. That is what
+ * lets a writer hard-link a trajectory file that is unchanged since it was read (same file key,
+ * size and time, and the trajectory unchanged in memory) instead of writing it again: a module
+ * written from one just read (the partitioning command's {@code <location>_new}) costs folders
+ * and links, not copies. Where a link cannot be made (another file system) the file is written
+ * anew. One process at a time may write a given folder.
  */
 package macs.ofai.learning.io.applicationSpace;

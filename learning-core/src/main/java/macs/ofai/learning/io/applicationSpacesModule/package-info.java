@@ -11,25 +11,43 @@
  * {@link macs.ofai.learning.io.internal.FolderNames}), each laid out as described in
  * {@link macs.ofai.learning.io.applicationSpace}. The module's ID is the folder's name.
  *
- * <p><b>Whole-module writes</b> mirror the module: spaces and sets no longer present are removed.
- * Into a folder that does not exist, the module is written complete into a hidden sibling
- * ({@code .<name>.new-<random>}) and renamed into place at once. Into an existing module folder,
- * every space is first staged (new set folders and object files beside the old ones, see
- * {@link macs.ofai.learning.io.applicationSpace.ApplicationSpaceFileWriter#stage}); only when all
- * spaces are staged are the staged folders and files renamed into place. A failure while staging
- * (a datum that does not read back, a full disk, a folder that cannot be written) removes what was
- * staged and leaves the stored module exactly as it was. Should the process die during the short
- * rename phase that follows, each set is in its old or its new version, complete, and the next
- * write completes the mirror. Sets stored byte-identically are left alone, so rewriting a large,
- * mostly unchanged module is cheap. An existing folder is only mirrored into
- * when it carries the module marker file {@code .ApplicationSpacesModule} (written by the writer)
- * or holds nothing but folders, so that a wrong location never has its content deleted.
+ * <p><b>Mirroring writes</b> ({@code write}) make the folder hold exactly the module: spaces and
+ * sets no longer present are removed. Into a folder that does not exist, the module is written
+ * complete into a hidden sibling ({@code .<name>.new-<random>}) and renamed into place at once.
+ * Into an existing module folder, every space is first staged (new set folders and object files
+ * beside the old ones, made durable); only when all spaces are staged are the staged folders and
+ * files renamed into place. A failure while staging (a datum that does not read back, a full
+ * disk, a folder that cannot be written) removes what was staged and leaves the stored module
+ * exactly as it was. Should the process die during the short rename phase that follows, each set
+ * is in its old or its new version, complete, and the next write completes the mirror. Sets
+ * stored byte-identically are left alone, so rewriting a large, mostly unchanged module is cheap.
+ * An existing folder is only mirrored into when it carries the module marker file
+ * {@code .ApplicationSpacesModule} (written by the writer) or holds nothing but folders, so that a
+ * wrong location never has its content deleted; a symbolic link only when it leads to a marked
+ * folder.
+ *
+ * <p><b>Whole writes</b> ({@code writeWhole}, the partitioning command's {@code <location>_new})
+ * are atomic as a whole: the new module is built complete beside the target under a hidden name,
+ * unchanged trajectory files hard-linked rather than copied, made durable, and swapped in by
+ * rename — a kill at any moment leaves the old module or the new one, whole (between the two
+ * renames the old one is aside, {@code .<name>.old-} or {@code .keep-<random>}, and readers read
+ * it in its place). An existing target is refused unless it is a module written by this program
+ * (never emptied, a symbolic link never followed), and then refused, kept as a dated backup
+ * {@code <name>.backup-<yyyyMMdd-HHmmss>} or replaced, as the caller says
+ * ({@link macs.ofai.learning.io.applicationSpacesModule.ExistingModule}). Staging folders of a
+ * killed run are removed by the next writer of the same target.
  *
  * <p><b>Incremental writes</b> ({@code writeTrajectorySet}) persist one TrajectorySet as it
- * arrives: written complete into a hidden folder, forced to the device, renamed into place, the
- * space folder forced — durable on return. A process killed at any moment leaves the set either
- * invisible (only a hidden folder, which readers skip and the next writer deletes) or complete;
- * a set being replaced stays readable in its previous version. Readers therefore read a module
- * folder holding incrementally written sets cleanly at any time after a crash.
+ * arrives, durable on return, through the module's write-ahead journal
+ * ({@code <module>/.journal-<n>}, see {@code io.internal.SetJournal}): the set's files are
+ * appended to the journal and forced together with the sets other threads add meanwhile (one
+ * force acknowledges the batch), then written into the layout (a hidden folder renamed into
+ * place) without forcing. A process killed at any moment leaves the layout complete — the set
+ * absent (only a hidden folder, which readers skip and the next writer deletes) or complete, a
+ * set being replaced readable in its previous version — and after a crash of the whole machine
+ * the journal still holds every acknowledged set: the reader takes journaled sets from the
+ * journal, and the next writer replays it into the layout. Journals are checkpointed (the layout
+ * forced, the journal deleted) in the background as they grow and before every whole-folder
+ * write, so that a module whose writer stopped cleanly has none.
  */
 package macs.ofai.learning.io.applicationSpacesModule;
