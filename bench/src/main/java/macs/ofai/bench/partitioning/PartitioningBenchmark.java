@@ -80,7 +80,8 @@ public class PartitioningBenchmark {
         delete(folder);
     }
 
-    private static void delete(Path root) throws IOException {
+    /** Deletes the tree {@code root}; nothing where it is absent. */
+    static void delete(Path root) throws IOException {
         if (!Files.exists(root)) {
             return;
         }

@@ -157,4 +157,42 @@ public final class IoTestData {
         };
         return DataTypeRegistry.load(loader);
     }
+
+    /** Every file and folder below {@code root} with the bytes of each file, to prove nothing changed. */
+    public static java.util.TreeMap<String, String> snapshot(java.nio.file.Path root) throws IOException {
+        java.util.TreeMap<String, String> m = new java.util.TreeMap<>();
+        try (java.util.stream.Stream<java.nio.file.Path> all = java.nio.file.Files.walk(root)) {
+            for (java.nio.file.Path p : all.toList()) {
+                m.put(root.relativize(p).toString(),
+                        java.nio.file.Files.isRegularFile(p) ? java.nio.file.Files.readString(p) : "<dir>");
+            }
+        }
+        return m;
+    }
+
+    /** Copies the tree {@code from} to {@code to} (files copied, not linked). */
+    public static void copyTree(java.nio.file.Path from, java.nio.file.Path to) throws IOException {
+        try (java.util.stream.Stream<java.nio.file.Path> s = java.nio.file.Files.walk(from)) {
+            for (java.nio.file.Path p : s.toList()) {
+                java.nio.file.Path t = to.resolve(from.relativize(p).toString());
+                if (java.nio.file.Files.isDirectory(p)) {
+                    java.nio.file.Files.createDirectories(t);
+                } else {
+                    java.nio.file.Files.copy(p, t);
+                }
+            }
+        }
+    }
+
+    /** Deletes the tree {@code root}; nothing where it is absent. */
+    public static void deleteTree(java.nio.file.Path root) throws IOException {
+        if (!java.nio.file.Files.exists(root, java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
+            return;
+        }
+        try (java.util.stream.Stream<java.nio.file.Path> s = java.nio.file.Files.walk(root)) {
+            for (java.nio.file.Path p : s.sorted(java.util.Comparator.reverseOrder()).toList()) {
+                java.nio.file.Files.delete(p);
+            }
+        }
+    }
 }

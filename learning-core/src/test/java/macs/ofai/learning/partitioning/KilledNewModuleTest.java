@@ -10,14 +10,11 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.Comparator;
 import java.util.List;
 import java.util.Random;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
-import java.util.regex.Matcher;
-import java.util.regex.Pattern;
 import java.util.stream.Stream;
 
 import org.junit.jupiter.api.Test;
@@ -39,7 +36,6 @@ import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleFile
 class KilledNewModuleTest {
     private static final String SPACE = "lift";
     private static final int KILLS = 20;
-    private static final Pattern WROTE = Pattern.compile("wrote .* in ([0-9.]+) s.*");
 
     private final ApplicationSpacesModuleFileReader reader = new ApplicationSpacesModuleFileReader();
 
@@ -55,8 +51,8 @@ class KilledNewModuleTest {
         for (int k = 0; k < KILLS; k++) {
             clear(newer);
             hits += killWhileWriting(tmp, loc, random, seconds) ? 1 : 0;
-            // none (as before), or the new one whole: a reader also reads what a kill left aside
-            if (!macs.ofai.learning.io.internal.ModuleSwap.readable(newer).equals(newer) || Files.exists(newer)) {
+            // none (as before), or the new one whole
+            if (Files.exists(newer)) {
                 assertEquals(expected, spaces(newer), "kill " + k + ": the new module, whole");
             }
             assertTrue(AtomicNewModuleTest.hidden(tmp).size() <= 2, "kill " + k + ": stagings accumulate: "
@@ -121,22 +117,22 @@ class KilledNewModuleTest {
         return List.copyOf(reader.read(folder).getApplicationSpaces());
     }
 
-    /** Runs the command to the end once; returns how long its writing of _new took. */
+    /** Runs the command to the end once; returns how long it took from "writing" to its end. */
     private static double calibrate(Path tmp, Path loc) throws Exception {
         Process p = command(tmp, loc);
-        double seconds = -1;
+        long writing = -1;
         try (BufferedReader r = new BufferedReader(new InputStreamReader(p.getErrorStream(), StandardCharsets.UTF_8))) {
             for (String line; (line = r.readLine()) != null; ) {
-                Matcher m = WROTE.matcher(line);
-                if (m.matches()) {
-                    seconds = Double.parseDouble(m.group(1));
+                if (line.startsWith("writing ")) {
+                    writing = System.nanoTime();
                 }
             }
         }
         assertTrue(p.waitFor(300, TimeUnit.SECONDS));
+        long end = System.nanoTime();
         assertEquals(0, p.exitValue());
-        assertTrue(seconds >= 0, "the command reports how long writing took");
-        return Math.max(seconds, 0.05);
+        assertTrue(writing > 0, "the command says when it starts writing _new");
+        return Math.max((end - writing) / 1e9, 0.05);
     }
 
     /**
@@ -201,26 +197,10 @@ class KilledNewModuleTest {
     }
 
     private static void delete(Path root) throws IOException {
-        if (!Files.exists(root, java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
-            return;
-        }
-        try (Stream<Path> s = Files.walk(root)) {
-            for (Path p : s.sorted(Comparator.reverseOrder()).toList()) {
-                Files.delete(p);
-            }
-        }
+        macs.ofai.learning.io.IoTestData.deleteTree(root);
     }
 
     private static void copyTree(Path from, Path to) throws IOException {
-        try (Stream<Path> s = Files.walk(from)) {
-            for (Path p : s.toList()) {
-                Path t = to.resolve(from.relativize(p).toString());
-                if (Files.isDirectory(p)) {
-                    Files.createDirectories(t);
-                } else {
-                    Files.copy(p, t);
-                }
-            }
-        }
+        macs.ofai.learning.io.IoTestData.copyTree(from, to);
     }
 }

@@ -46,16 +46,7 @@ class PartitioningJobTest {
     }
 
     static void copyTree(Path from, Path to) throws IOException {
-        try (Stream<Path> s = Files.walk(from)) {
-            for (Path p : s.toList()) {
-                Path t = to.resolve(from.relativize(p).toString());
-                if (Files.isDirectory(p)) {
-                    Files.createDirectories(t);
-                } else {
-                    Files.copy(p, t);
-                }
-            }
-        }
+        macs.ofai.learning.io.IoTestData.copyTree(from, to);
     }
 
     record Run(int status, String out, String err) { }

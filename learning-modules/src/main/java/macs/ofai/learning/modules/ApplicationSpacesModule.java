@@ -297,15 +297,20 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         synchronized (initialising) {
             if (!writerInitialised) {
                 prepareWriterLocation();
-                lock.readLock().lock();
-                try {
-                    writer.write(data, writerLocation);
-                } finally {
-                    lock.readLock().unlock();
-                }
+                writeModule();
                 createMarker();
                 writerInitialised = true;
             }
+        }
+    }
+
+    /** Writes the whole module to the writer location (mutations wait meanwhile). */
+    private void writeModule() throws IOException {
+        lock.readLock().lock();
+        try {
+            writer.write(data, writerLocation);
+        } finally {
+            lock.readLock().unlock();
         }
     }
 
@@ -616,12 +621,7 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
             synchronized (initialising) {
                 prepareWriterLocation();
             }
-            lock.readLock().lock();
-            try {
-                writer.write(data, writerLocation);
-            } finally {
-                lock.readLock().unlock();
-            }
+            writeModule();
             writerInitialised = true;
         } catch (IOException e) {
             throw new RemoteException("ApplicationSpacesModule " + data.getID() + ": saving to " + writerLocation

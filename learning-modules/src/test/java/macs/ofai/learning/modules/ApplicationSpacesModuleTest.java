@@ -124,13 +124,7 @@ class ApplicationSpacesModuleTest {
 
     /** Every file and folder below {@code root} with the bytes of each file. */
     private static TreeMap<String, String> snapshot(Path root) throws IOException {
-        TreeMap<String, String> m = new TreeMap<>();
-        try (Stream<Path> all = Files.walk(root)) {
-            for (Path p : all.toList()) {
-                m.put(root.relativize(p).toString(), Files.isRegularFile(p) ? Files.readString(p) : "<dir>");
-            }
-        }
-        return m;
+        return macs.ofai.learning.io.IoTestData.snapshot(root);
     }
 
     /** A store written by a module that stopped cleanly: sets a and b of space lift. */

@@ -92,14 +92,21 @@ public final class AtomicFiles {
             }
         } catch (StorageException e) {
             throw e;
-        } catch (FileAlreadyExistsException e) {
-            throw new StorageException(shown, "cannot write: " + file + " already exists", e);
-        } catch (NoSuchFileException e) {
-            throw new StorageException(shown, "cannot write: the folder " + file.toAbsolutePath().getParent()
-                    + " does not exist", e);
         } catch (IOException e) {
-            throw new StorageException(shown, "cannot write: " + describe(e), e);
+            throw writeFailure(file, shown, e);
         }
+    }
+
+    /** The StorageException naming {@code shown} for a failure {@code e} to write the new {@code file}. */
+    private static StorageException writeFailure(Path file, Path shown, IOException e) {
+        if (e instanceof FileAlreadyExistsException) {
+            return new StorageException(shown, "cannot write: " + file + " already exists", e);
+        }
+        if (e instanceof NoSuchFileException) {
+            return new StorageException(shown, "cannot write: the folder " + file.toAbsolutePath().getParent()
+                    + " does not exist", e);
+        }
+        return new StorageException(shown, "cannot write: " + describe(e), e);
     }
 
     /**
@@ -114,13 +121,8 @@ public final class AtomicFiles {
             while (b.hasRemaining()) {
                 ch.write(b);
             }
-        } catch (FileAlreadyExistsException e) {
-            throw new StorageException(shown, "cannot write: " + file + " already exists", e);
-        } catch (NoSuchFileException e) {
-            throw new StorageException(shown, "cannot write: the folder " + file.toAbsolutePath().getParent()
-                    + " does not exist", e);
         } catch (IOException e) {
-            throw new StorageException(shown, "cannot write: " + describe(e), e);
+            throw writeFailure(file, shown, e);
         }
     }
 

@@ -32,8 +32,7 @@ import macs.ofai.learning.io.StorageException;
  * return, so that no whole-folder write runs in between.
  */
 public final class GroupCommit {
-    private final List<Entry> queue = new ArrayList<>();
-    private boolean leading;
+    private final Batches<Entry> batches = new Batches<>(GroupCommit::commit);
 
     /** One staged set: its hidden folder, its final place, and what must be forced first. */
     private static final class Entry {
@@ -41,7 +40,6 @@ public final class GroupCommit {
         final Path target;
         final Forces forces;
         IOException failure;
-        boolean done;
 
         Entry(Path staged, Path target, Forces forces) {
             this.staged = staged;
@@ -68,42 +66,7 @@ public final class GroupCommit {
      */
     public void publish(Path staged, Path target, Forces forces) throws IOException {
         Entry mine = new Entry(staged, target, forces);
-        List<Entry> batch = null;
-        boolean interrupted = false;
-        synchronized (this) {
-            queue.add(mine);
-            while (!mine.done && batch == null) {
-                if (!leading) {
-                    // the queue holds this writer's set and every set that arrived meanwhile
-                    leading = true;
-                    batch = new ArrayList<>(queue);
-                    queue.clear();
-                } else {
-                    try {
-                        wait();
-                    } catch (InterruptedException e) {
-                        // the set may be in a batch already: finish, and pass the interrupt on
-                        interrupted = true;
-                    }
-                }
-            }
-        }
-        if (batch != null) {
-            try {
-                commit(batch);
-            } finally {
-                synchronized (this) {
-                    leading = false;
-                    for (Entry e : batch) {
-                        e.done = true;
-                    }
-                    notifyAll();
-                }
-            }
-        }
-        if (interrupted) {
-            Thread.currentThread().interrupt();
-        }
+        batches.submit(mine);
         if (mine.failure != null) {
             throw mine.failure;
         }

@@ -48,7 +48,8 @@ import macs.ofai.learning.io.StorageException;
  * writer died, and was never acknowledged.
  *
  * <p>One instance per module folder and process ({@link #of}); thread-safe. One process at a time
- * may write a module folder.
+ * may write a module folder; {@link #checkpointAll} is called with the folder held exclusively
+ * (no append in progress).
  */
 public final class SetJournal {
     private static final int MAGIC = 0x4D4A5231; // "MJR1"
@@ -64,9 +65,7 @@ public final class SetJournal {
     }
 
     private final Path folder;
-    private final Object appendLock = new Object();
-    private final List<Pending> queue = new ArrayList<>();
-    private boolean leading;
+    private final Batches<Pending> batches = new Batches<>(this::writeBatch);
     private FileChannel channel;
     private long generation = -1;
     private long size;
@@ -86,7 +85,6 @@ public final class SetJournal {
         final byte[] record;
         long generation = -1;
         IOException failure;
-        boolean done;
 
         Pending(byte[] record) {
             this.record = record;
@@ -122,40 +120,7 @@ public final class SetJournal {
      */
     public long append(Entry entry) throws IOException {
         Pending mine = new Pending(encode(entry));
-        List<Pending> batch = null;
-        boolean interrupted = false;
-        synchronized (appendLock) {
-            queue.add(mine);
-            while (!mine.done && batch == null) {
-                if (!leading) {
-                    leading = true;
-                    batch = new ArrayList<>(queue);
-                    queue.clear();
-                } else {
-                    try {
-                        appendLock.wait();
-                    } catch (InterruptedException e) {
-                        interrupted = true;
-                    }
-                }
-            }
-        }
-        if (batch != null) {
-            try {
-                writeBatch(batch);
-            } finally {
-                synchronized (appendLock) {
-                    leading = false;
-                    for (Pending p : batch) {
-                        p.done = true;
-                    }
-                    appendLock.notifyAll();
-                }
-            }
-        }
-        if (interrupted) {
-            Thread.currentThread().interrupt();
-        }
+        batches.submit(mine);
         if (mine.failure != null) {
             throw mine.failure;
         }
@@ -341,34 +306,30 @@ public final class SetJournal {
      * @throws StorageException naming what could not be forced or deleted
      */
     public void checkpointAll() throws IOException {
-        synchronized (appendLock) {
-            synchronized (this) {
-                if (channel != null) {
-                    long closing = generation;
-                    try {
-                        channel.close();
-                    } catch (IOException e) {
-                        throw new StorageException(journalFile(closing), "cannot close the journal: "
-                                + AtomicFiles.describe(e), e);
-                    }
-                    channel = null;
-                    generations.get(closing).closed = true;
-                }
-            }
-            Thread running;
-            synchronized (this) {
-                running = checkpointing;
-            }
-            if (running != null) {
+        Thread running;
+        synchronized (this) {
+            if (channel != null) {
+                long closing = generation;
                 try {
-                    running.join();
-                } catch (InterruptedException e) {
-                    Thread.currentThread().interrupt();
-                    throw new java.io.InterruptedIOException("interrupted while checkpointing " + folder);
+                    channel.close();
+                } catch (IOException e) {
+                    throw new StorageException(journalFile(closing), "cannot close the journal: "
+                            + AtomicFiles.describe(e), e);
                 }
+                channel = null;
+                generations.get(closing).closed = true;
             }
-            checkpointClosed();
+            running = checkpointing;
         }
+        if (running != null) {
+            try {
+                running.join();
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                throw new java.io.InterruptedIOException("interrupted while checkpointing " + folder);
+            }
+        }
+        checkpointClosed();
     }
 
     private static void delete(Path journal) throws StorageException {

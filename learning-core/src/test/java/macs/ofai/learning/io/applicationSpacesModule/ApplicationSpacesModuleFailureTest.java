@@ -43,13 +43,7 @@ class ApplicationSpacesModuleFailureTest {
 
     /** Every file below {@code folder} with its bytes, to prove nothing changed. */
     private static TreeMap<String, String> snapshot(Path folder) throws IOException {
-        TreeMap<String, String> m = new TreeMap<>();
-        try (Stream<Path> all = Files.walk(folder)) {
-            for (Path p : all.toList()) {
-                m.put(folder.relativize(p).toString(), Files.isRegularFile(p) ? Files.readString(p) : "<dir>");
-            }
-        }
-        return m;
+        return IoTestData.snapshot(folder);
     }
 
     private static ApplicationSpacesModule stored(Path folder) throws IOException {
