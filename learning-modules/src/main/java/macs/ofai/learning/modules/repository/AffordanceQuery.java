@@ -36,6 +36,8 @@ public final class AffordanceQuery {
     public static final int USAGE = 2;
     /** Exit status: the behaviour or event named is not in the repository. */
     public static final int NOT_FOUND = 3;
+    /** Exit status: a cue TrajectorySet cannot be read or lacks a cue channel. */
+    public static final int BAD_CUES = 4;
 
     static final String HELP = """
             AffordanceQuery: the questions a planner asks the Affordance Representation Repository
@@ -61,11 +63,18 @@ public final class AffordanceQuery {
               behaviours                               the behaviours with a current learning
               list <behaviour>                         its affordances, with their track records
               predict [--behaviour <b>] <cue event>... the outcomes these cue events predict
+              predict <behaviour> --cues <TrajectorySet folder>...
+                                         for each new TrajectorySet (a folder of <trajectory ID>/
+                                         trajectory.xml, as an ApplicationSpacesModule stores it):
+                                         the cue event whose pre-application prototypes its
+                                         trajectories are nearest (RMS z-score), and the outcomes
+                                         that cue predicts
               history <behaviour>                      its learning runs, oldest first
               doubtful                                 the DSGs whose predictions failed too often
 
             exit status: 0 answered, 1 the repository cannot be read, 2 wrong usage,
-                         3 the behaviour or event named is not in the repository
+                         3 the behaviour or event named is not in the repository,
+                         4 a cue TrajectorySet cannot be read or lacks a cue channel
             """;
 
     private AffordanceQuery() {
@@ -202,6 +211,9 @@ public final class AffordanceQuery {
                 return OK;
             }
             case "predict" -> {
+                if (args.size() >= 2 && args.get(1).equals("--cues")) {
+                    return predictFromCues(source, args.get(0), args.subList(2, args.size()), out, err);
+                }
                 String behaviour = null;
                 List<String> cueArgs = args;
                 if (args.size() >= 2 && args.get(0).equals("--behaviour")) {
@@ -263,6 +275,45 @@ public final class AffordanceQuery {
             }
             default -> throw new UsageException("unknown question '" + question + "'");
         }
+    }
+
+    /**
+     * {@code predict <behaviour> --cues <folder>...}: a line per folder, in the order given; the
+     * first folder that cannot be read or compared ends the answer (exit {@link #BAD_CUES}).
+     */
+    private static int predictFromCues(AffordanceRepresentationRepositoryInterface source, String behaviour,
+            List<String> folders, PrintStream out, PrintStream err) throws UsageException, IOException {
+        if (folders.isEmpty()) {
+            throw new UsageException("predict " + behaviour + " --cues: name at least one TrajectorySet folder");
+        }
+        if (!known(source, behaviour, err)) {
+            return NOT_FOUND;
+        }
+        BehaviourAffordances entry = source.getBehaviourAffordances(behaviour);
+        // Read and compare every set before printing: an answer appears whole or not at all.
+        List<String> lines = new ArrayList<>();
+        for (String f : folders) {
+            CueMatch m;
+            try {
+                m = CueMatch.nearest(entry, CueMatch.readSet(Path.of(f)), "TrajectorySet folder " + f);
+            } catch (CueMatch.CueException e) {
+                err.println("AffordanceQuery: " + e.getMessage());
+                return BAD_CUES;
+            }
+            List<OutcomePrediction> predicted = source.predictOutcomes(behaviour, Set.of(m.event().id()));
+            String head = f + "\t" + m.event().id() + "\t" + String.format(java.util.Locale.ROOT, "%.3f", m.distance())
+                    + "\t" + (m.next() == null ? "-\t-" : m.next().id() + "\t"
+                    + String.format(java.util.Locale.ROOT, "%.3f", m.nextDistance()));
+            if (predicted.isEmpty()) {
+                lines.add(head + "\t-\t-\t-");
+            }
+            for (OutcomePrediction p : predicted) {
+                lines.add(head + "\t" + p.outcome().id() + "\t" + p.support() + "\t" + list(p.outcome().channels()));
+            }
+        }
+        out.println("cues\tcue_event\tdistance\tnext_cue_event\tnext_distance\toutcome_event\tsupport\toutcome_channels");
+        lines.forEach(out::println);
+        return OK;
     }
 
     private static boolean known(AffordanceRepresentationRepositoryInterface source, String behaviour, PrintStream err)

@@ -131,4 +131,64 @@ class AffordanceQueryTest {
         assertEquals(2, r.lines().size(), r.out());
         assertTrue(r.lines().get(1).startsWith("wave/P/0/CUE\twave\twave/P/0/OUTCOME\t3"), r.out());
     }
+
+    /** One numeric PRE prototype of {@code channel} in {@code partition}: mean {@code m}, spread {@code sd} at 4 points. */
+    private static macs.ofai.learning.characterisation.NumericPrototype flat(int partition, String channel, double m, double sd) {
+        return new macs.ofai.learning.characterisation.NumericPrototype(partition, channel, macs.ofai.learning.data.Part.PRE,
+                "java.lang.Double", List.of("value"), new double[][] {{m, m, m, m}}, new double[][] {{sd, sd, sd, sd}}, 5);
+    }
+
+    /** A TrajectorySet folder with one trajectory: {@code value} at 0..9 ms, the application beginning at 10 ms. */
+    private static Path cueFolder(Path parent, String name, String channel, double value) throws Exception {
+        macs.ofai.learning.data.GenericTrajectory<Double> t = new macs.ofai.learning.data.GenericTrajectory<>(channel, Double.class);
+        for (int k = 0; k < 10; k++) {
+            t.add(k, value);
+        }
+        t.setBeginOfApplication(10);
+        Path file = parent.resolve(name).resolve("t0").resolve("trajectory.xml");
+        Files.createDirectories(file.getParent());
+        new macs.ofai.learning.io.trajectory.GenericTrajectoryXMLFileWriter().writeFile(t, file);
+        return file.getParent().getParent();
+    }
+
+    @Test
+    void predictsFromTheCueTrajectoriesOfANewSetByTheStoredPrototypes() throws Exception {
+        // Two partitions of 'drive': the cue of 0 is "range near 20 cm" (sd 5), of 1 "range near 100 cm" (sd 10).
+        var provenance = new macs.ofai.learning.characterisation.Provenance("drive", "P", "x.P", "POST", "Cue", "x.C", "CUE", 2, 10);
+        var prototypes = macs.ofai.learning.characterisation.PrototypeEventCharacteriser.of(4, provenance,
+                List.of(flat(0, "range", 20, 5), flat(1, "range", 100, 10)), List.of());
+        List<AffordanceEvent> events = new ArrayList<>();
+        List<AffordanceRelation> relations = new ArrayList<>();
+        for (int k = 0; k < 2; k++) {
+            events.add(new AffordanceEvent("drive/P/" + k + "/OUTCOME", AffordanceEvent.Kind.OUTCOME, "drive", "P", k,
+                    java.util.Set.of("bumpers"), 5, List.of()));
+            events.add(new AffordanceEvent("drive/P/" + k + "/CUE", AffordanceEvent.Kind.CUE, "drive", "P", k,
+                    java.util.Set.of("range"), 5, List.of("M-Cue")));
+            relations.add(new AffordanceRelation("drive/P/" + k + "/CUE", "drive", "drive/P/" + k + "/OUTCOME", 5));
+        }
+        DatabaseLocation l = DatabaseLocation.sqlite(dir.resolve("store"));
+        try (AffordanceDatabase db = AffordanceDatabase.open(l, FeedbackPolicy.DEFAULT)) {
+            db.put(new BehaviourAffordances("drive", "asm", "P", 1, 10, events, relations, Map.of("M-Cue", prototypes)));
+        }
+        List<String> source = List.of("--store", dir.resolve("store").toString());
+        Path near = cueFolder(dir, "near", "range", 25);
+        Path far = cueFolder(dir, "far", "range", 90);
+        Ran ran = run(Map.of(), source, "predict", "drive", "--cues", near.toString(), far.toString());
+        assertEquals(0, ran.status(), ran.err());
+        // 25 cm: z 1 from partition 0's prototype, 7.5 from 1's; 90 cm: z 1 from 1's, 14 from 0's.
+        assertEquals(List.of("cues\tcue_event\tdistance\tnext_cue_event\tnext_distance\toutcome_event\tsupport\toutcome_channels",
+                near + "\tdrive/P/0/CUE\t1.000\tdrive/P/1/CUE\t7.500\tdrive/P/0/OUTCOME\t5\tbumpers",
+                far + "\tdrive/P/1/CUE\t1.000\tdrive/P/0/CUE\t14.000\tdrive/P/1/OUTCOME\t5\tbumpers"), ran.lines());
+
+        Path wrongChannel = cueFolder(dir, "elsewhere", "light", 25);
+        Ran lacking = run(Map.of(), source, "predict", "drive", "--cues", near.toString(), wrongChannel.toString());
+        assertEquals(AffordanceQuery.BAD_CUES, lacking.status(), lacking.err());
+        assertEquals("", lacking.out(), "nothing printed when one folder fails");
+        assertTrue(lacking.err().contains("TrajectorySet folder " + wrongChannel + ": no trajectory 'range'"), lacking.err());
+        Ran missing = run(Map.of(), source, "predict", "drive", "--cues", dir.resolve("nowhere").toString());
+        assertEquals(AffordanceQuery.BAD_CUES, missing.status());
+        assertTrue(missing.err().contains("nowhere: does not exist"), missing.err());
+        assertEquals(3, run(Map.of(), source, "predict", "fly", "--cues", near.toString()).status());
+        assertEquals(2, run(Map.of(), source, "predict", "drive", "--cues").status());
+    }
 }
