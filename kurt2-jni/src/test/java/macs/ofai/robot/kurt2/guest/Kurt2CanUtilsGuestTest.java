@@ -73,7 +73,8 @@ class Kurt2CanUtilsGuestTest {
             send("00D#87AE70A401020304"); // roll asin(0.5), pitch -90 degrees
             send("00A#0580000000000000");
             send("006#025801F41234FFFF");
-            Thread.sleep(300);
+            // The frames are on the bus once cansend has ended; under TCG the driver's receiver may take a while.
+            awaitTrue(() -> base.latest(Kurt2Sensor.Adc.class) != null, 5000);
             assertEquals(new Kurt2Sensor.Encoder(100, -100), base.latest(Kurt2Sensor.Encoder.class));
             assertEquals(90.0, base.latest(Kurt2Sensor.Gyro.class).angleDegrees(), 1e-9);
             assertEquals(Math.PI / 6, base.latest(Kurt2Sensor.Tilt.class).roll(), 1e-12);
@@ -82,9 +83,18 @@ class Kurt2CanUtilsGuestTest {
             // One encoder frame of -100/+100 ticks turns the base clockwise by 2 * 0.379 * 100 / 21950 / 0.28 * 0.69.
             assertEquals(-2 * 0.379 * 100 / 21950 / 0.28 * 0.69, base.pose().theta(), 1e-12);
             send("009#0102"); // too short for an ENCODER frame: counted and skipped, not fatal
-            Thread.sleep(200);
+            awaitTrue(() -> base.malformedFrames() > 0, 5000);
+            Thread.sleep(100);
             assertEquals(1, base.malformedFrames());
             assertEquals(Kurt2.State.RUNNING, base.state());
+        }
+    }
+
+    /** Waits up to {@code millis} for {@code condition}; the assertion after it says what was expected. */
+    private static void awaitTrue(java.util.function.BooleanSupplier condition, long millis) throws InterruptedException {
+        long deadline = System.nanoTime() + millis * 1_000_000L;
+        while (!condition.getAsBoolean() && System.nanoTime() < deadline) {
+            Thread.sleep(10);
         }
     }
 
