@@ -16,14 +16,22 @@ import java.util.Set;
 import java.util.TreeMap;
 
 import macs.ofai.learning.channelExtraction.ChannelExtractor;
+import macs.ofai.learning.characterisation.PrototypeEventCharacteriser;
 import macs.ofai.learning.data.ApplicationSpace;
+import macs.ofai.learning.data.GenericTrajectory;
 import macs.ofai.learning.data.TrajectorySet;
 import macs.ofai.learning.esgm.BehaviourMonitoringModuleESGM;
 import macs.ofai.learning.esgm.simulator.EsgmSimulator;
+import macs.ofai.learning.io.trajectory.GenericTrajectoryXMLFileWriter;
 import macs.ofai.learning.modules.ApplicationSpacesModule;
+import macs.ofai.learning.modules.EventCharacterisationModule;
 import macs.ofai.learning.modules.PartitioningModule;
 import macs.ofai.learning.modules.RelevantSensorChannelExtractionModule;
+import macs.ofai.learning.modules.learningcontrol.DataSupplyControl;
 import macs.ofai.learning.modules.management.RmiEndpoints;
+import macs.ofai.learning.modules.repository.AffordanceQuery;
+import macs.ofai.learning.modules.repository.AffordanceRepresentationRepository;
+import macs.ofai.learning.modules.repository.BehaviourAffordances;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.partitioning.GraphPartitioner;
 import macs.ofai.learning.partitioning.Partitioner;
@@ -41,7 +49,10 @@ import org.junit.jupiter.api.io.TempDir;
  * IIOP; the real BehaviourMonitoringModuleESGM records every application as a TrajectorySet into a
  * real ApplicationSpacesModule over RMI; the real PartitioningModule (GraphPartitioner, POST)
  * partitions the drive-forward applications, the real RelevantSensorChannelExtractionModule (CUE)
- * names the cue channels, and held-out applications are predicted from their cue trajectories.
+ * names the cue channels, the real EventCharacterisationModule describes the events with
+ * trajectory prototypes, a real repository stores them, and the planner's command
+ * ({@code AffordanceQuery --store DIR predict BEHAVIOUR --cues FOLDER...}) predicts held-out
+ * applications from their pre-application trajectories alone.
  * Learned partitions and predictions are checked against the simulator's ground truth (free,
  * blocked, pushed a carton), which the learning never sees.
  */
@@ -71,7 +82,7 @@ class RobotLearnsTraversabilityTest {
         registry.rebind("ApplicationSpacesModule", RmiEndpoints.export(asm, "127.0.0.1"));
         String asmUrl = "//127.0.0.1:" + port + "/ApplicationSpacesModule";
         try {
-            learn(RmiEndpoints.ModuleURL.parse(asmUrl).lookup(ApplicationSpacesModuleInterface.class), asmUrl);
+            learn(RmiEndpoints.ModuleURL.parse(asmUrl).lookup(ApplicationSpacesModuleInterface.class), asmUrl, dir);
         } finally {
             UnicastRemoteObject.unexportObject(asm, true);
             asm.stopModule();
@@ -79,7 +90,7 @@ class RobotLearnsTraversabilityTest {
         }
     }
 
-    private static void learn(ApplicationSpacesModuleInterface stub, String asmUrl) throws Exception {
+    private static void learn(ApplicationSpacesModuleInterface stub, String asmUrl, Path dir) throws Exception {
         List<SimulatedRobot.Applied> drives;
         long wall0 = System.nanoTime();
         long simulated;
@@ -136,7 +147,9 @@ class RobotLearnsTraversabilityTest {
         // Partitioning over RMI, as the PartitioningControlModule would ask for it.
         PartitioningModule partitioning = new PartitioningModule(ParameterProvider.of(Map.of("Part", "POST",
                 "Partitioner", GraphPartitioner.class.getName(), "ActionRelatedChannels", ACTION_CHANNELS), "GraphPartitioner"));
+        long partitioned = System.nanoTime();
         Partitioner partitioner = partitioning.partition(stub, TRAINING_SPACE);
+        System.out.printf(Locale.ROOT, "partitioned %d sets in %.0f s%n", TRAINING, (System.nanoTime() - partitioned) / 1e9);
         ApplicationSpace trainingSpace = stub.getApplicationSpace(TRAINING_SPACE);
         Map<Integer, Map<Kurt2Physics.Outcome, Integer>> byPartition = new TreeMap<>();
         for (TrajectorySet s : trainingSpace.getTrajectorySets()) {
@@ -194,7 +207,9 @@ class RobotLearnsTraversabilityTest {
         RelevantSensorChannelExtractionModule extraction = new RelevantSensorChannelExtractionModule(ParameterProvider.of(
                 Map.of("Type", "CUE", "ChannelExtractor", "macs.ofai.learning.channelExtraction.GraphChannelExtractor"),
                 "RelevantSensorChannelExtractionModuleCue"));
+        long extracted = System.nanoTime();
         ChannelExtractor cues = extraction.extractRelevantSensorChannels(stub, TRAINING_SPACE, "GraphPartitioner");
+        System.out.printf(Locale.ROOT, "cue channels extracted in %.0f s%n", (System.nanoTime() - extracted) / 1e9);
         Map<String, Set<String>> cueChannels = new TreeMap<>();
         Set<String> named = new java.util.TreeSet<>();
         for (int q = 0; q < cues.getNumberOfPartitions(); q++) {
@@ -209,22 +224,79 @@ class RobotLearnsTraversabilityTest {
         assertTrue(cueChannels.get(TRAVERSABLE).containsAll(Set.of("IR left front", "IR right front")),
                 "the traversable DSG's cues " + cueChannels);
 
-        // Held-out applications predicted from their cue trajectories.
-        CuePredictor predictor = new CuePredictor(trainingSpace, partitioner, cues);
-        Map<String, Integer> confusion = new TreeMap<>();
-        int right = 0;
+        // The events characterised with trajectory prototypes (as the deployment's
+        // EventCharacterisationModule does) and stored in a real repository as DataSupplyControl
+        // transfers them.
+        long characterised = System.nanoTime();
+        new EventCharacterisationModule(ParameterProvider.of(Map.of("EventCharacteriser",
+                PrototypeEventCharacteriser.class.getName()), "EventCharacteriserModule"))
+                .characteriseEvents(stub, TRAINING_SPACE, "GraphPartitioner", extraction.getID());
+        BehaviourAffordances entry = DataSupplyControl.affordancesOf(stub.getApplicationSpace(TRAINING_SPACE),
+                "GraphPartitioner", "robot");
+        Path repository = dir.resolve("repository");
+        AffordanceRepresentationRepository repo = new AffordanceRepresentationRepository(ParameterProvider.of(
+                Map.of("RepositoryLocation", repository.toString()), "AffordanceRepresentationRepository"));
+        try {
+            repo.putBehaviourAffordances(entry);
+        } finally {
+            repo.close();
+        }
+
+        // Held-out applications predicted by the planner's command from their pre-application
+        // trajectories alone (written as TrajectorySet folders: nothing after the begin of
+        // application goes in): AffordanceQuery --store DIR predict BEHAVIOUR --cues FOLDER...
+        Path cueFolders = dir.resolve("held-out cues");
+        Map<String, TrajectorySet> byFolder = new HashMap<>();
+        List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-cp", System.getProperty("java.class.path"), AffordanceQuery.class.getName(), "--store",
+                repository.toString(), "predict", TRAINING_SPACE, "--cues"));
+        GenericTrajectoryXMLFileWriter writer = new GenericTrajectoryXMLFileWriter();
         for (TrajectorySet s : heldOut) {
-            int q = predictor.predict(s);
-            Kurt2Physics.Outcome predicted = label.get(q);
-            confusion.merge(truth.get(s.getID()) + " as " + (predicted == null ? "unknown" : predicted), 1, Integer::sum);
+            Path folder = cueFolders.resolve(String.format(Locale.ROOT, "pose-%03d", byFolder.size()));
+            int c = 0;
+            for (GenericTrajectory<?> t : s.getTrajectories()) {
+                Path file = folder.resolve("trajectory-" + c++).resolve(GenericTrajectoryXMLFileWriter.FILE_NAME);
+                java.nio.file.Files.createDirectories(file.getParent());
+                writer.writeFile(t.getPreApplicationTrajectory(), file);
+            }
+            byFolder.put(folder.toString(), s);
+            command.add(folder.toString());
+        }
+        Process query = new ProcessBuilder(command).redirectError(ProcessBuilder.Redirect.INHERIT).start();
+        List<String> answer = new String(query.getInputStream().readAllBytes(), java.nio.charset.StandardCharsets.UTF_8)
+                .lines().toList();
+        assertEquals(0, query.waitFor(), "AffordanceQuery predict --cues: " + answer);
+        assertEquals("cues\tcue_event\tdistance\tnext_cue_event\tnext_distance\toutcome_event\tsupport\toutcome_channels",
+                answer.get(0));
+        // An outcome event stands for the ground truth most of its partition's training sets had.
+        Map<String, Kurt2Physics.Outcome> outcomeOf = new HashMap<>();
+        for (int q = 0; q < partitioner.getNumberOfPartitions(); q++) {
+            Map<Kurt2Physics.Outcome, Integer> counts = new EnumMap<>(Kurt2Physics.Outcome.class);
+            partitioner.getMembers(q).forEach(id -> counts.merge(truth.get(id), 1, Integer::sum));
+            outcomeOf.put(entry.behaviour() + "/GraphPartitioner/" + q + "/OUTCOME",
+                    counts.entrySet().stream().max(Map.Entry.comparingByValue()).orElseThrow().getKey());
+        }
+        Map<String, Integer> confusion = new TreeMap<>();
+        Map<String, Integer> cuesUsed = new TreeMap<>();
+        int right = 0;
+        for (String line : answer.subList(1, answer.size())) {
+            String[] f = line.split("\t");
+            TrajectorySet s = byFolder.remove(f[0]);
+            assertTrue(s != null, "an answer for no folder asked, or twice: " + line);
+            Kurt2Physics.Outcome predicted = outcomeOf.get(f[5]);
+            cuesUsed.merge(f[1], 1, Integer::sum);
+            confusion.merge(truth.get(s.getID()) + " as " + predicted, 1, Integer::sum);
             if (predicted == truth.get(s.getID())) {
                 right++;
             }
         }
+        assertEquals(Map.of(), byFolder, "held-out poses without an answer");
         double accuracy = right / (double) HELD_OUT;
-        System.out.printf(Locale.ROOT, "held-out predictions from %s: %s; right %.3f%n", predictor.signatureChannels(),
-                confusion, accuracy);
-        assertTrue(accuracy >= 0.90, "held-out predictions right on " + accuracy + ": " + confusion);
+        System.out.printf(Locale.ROOT, "held-out predictions by AffordanceQuery predict --cues (nearest cue events %s): %s; "
+                + "right %.3f; characterised, stored and predicted in %.0f s%n", cuesUsed, confusion, accuracy,
+                (System.nanoTime() - characterised) / 1e9);
+        assertTrue(accuracy >= 0.90, "held-out predictions right on " + accuracy + ": " + confusion + "\n"
+                + String.join("\n", answer));
 
         // The picture: where each training application began, coloured by its learned partition.
         WorldPicture picture = new WorldPicture(World.read(WORLD));
