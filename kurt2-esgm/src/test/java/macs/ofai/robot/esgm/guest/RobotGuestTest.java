@@ -39,11 +39,15 @@ import org.junit.jupiter.api.Test;
 /**
  * In the qemu guest: the robot's learning loop with the board simulator and the driver on two
  * sockets of vcan0 (every frame through the kernel), candump watching the bus, the robot's ESGM,
- * the BehaviourMonitoringModuleESGM and an ApplicationSpacesModule over RMI; a shorter run (40
- * drive-forward applications) than the host's, partitioned afterwards.
+ * the BehaviourMonitoringModuleESGM and an ApplicationSpacesModule over RMI; a shorter run (15
+ * drive-forward applications) than the host's, partitioned afterwards. The guest runs simulated
+ * time at about real time (every frame through the emulated kernel), so the run is short, and the
+ * exploration's seed is one whose first 15 drives end free, blocked and pushed a carton (12, 2, 1
+ * by the simulator's ground truth, in-process as over vcan0): all three outcomes to partition.
  */
 class RobotGuestTest {
-    static final int DRIVES = 40;
+    static final int DRIVES = 15;
+    static final long SEED = 11;
 
     @Test
     void theLoopRunsOverVcan0AndCandumpSeesTheDriver() throws Exception {
@@ -76,7 +80,7 @@ class RobotGuestTest {
         registry.rebind("ApplicationSpacesModule", RmiEndpoints.export(asm, "127.0.0.1"));
         String asmUrl = "//127.0.0.1:" + port + "/ApplicationSpacesModule";
         List<SimulatedRobot.Applied> drives;
-        try (SimulatedRobot robot = SimulatedRobot.onInterface("vcan0", World.read(world), 2, 30_000,
+        try (SimulatedRobot robot = SimulatedRobot.onInterface("vcan0", World.read(world), SEED, 30_000,
                 System.currentTimeMillis()).maxBacklog(2000);
                 RobotEsgmServer server = RobotEsgmServer.start(robot.esgm(), "127.0.0.1", 0)) {
             BehaviourMonitoringModuleESGM monitor = new BehaviourMonitoringModuleESGM(ParameterProvider.of(Map.of(
