@@ -62,7 +62,8 @@ class RobotLearnsTraversabilityTest {
     static final int HELD_OUT = 100;
     static final long SEED = 2;
     static final String SPACE = Behaviour.DriveForward.NAME;
-    static final String TRAINING_SPACE = "drive-forward-training";
+    /** The training sets' space, in the learner's ApplicationSpacesModule. */
+    static final String TRAINING_SPACE = SPACE;
     /** Free or pushed: the base got through. */
     static final String TRAVERSABLE = "TRAVERSABLE";
     /** The channels of the base's own action: DSGs without one (a wall beside the path, the pose) are not outcomes. */
@@ -81,16 +82,25 @@ class RobotLearnsTraversabilityTest {
                 "ApplicationSpacesModuleWriterPackage", "DEFAULT"), "ApplicationSpacesModule"));
         registry.rebind("ApplicationSpacesModule", RmiEndpoints.export(asm, "127.0.0.1"));
         String asmUrl = "//127.0.0.1:" + port + "/ApplicationSpacesModule";
+        // The learner's module holds the training sets only (in memory: the recording is on disk already).
+        ApplicationSpacesModule learner = new ApplicationSpacesModule(ParameterProvider.of(Map.of("ID", "learner"),
+                "LearnerApplicationSpacesModule"));
+        registry.rebind("LearnerApplicationSpacesModule", RmiEndpoints.export(learner, "127.0.0.1"));
         try {
-            learn(RmiEndpoints.ModuleURL.parse(asmUrl).lookup(ApplicationSpacesModuleInterface.class), asmUrl, dir);
+            learn(RmiEndpoints.ModuleURL.parse(asmUrl).lookup(ApplicationSpacesModuleInterface.class), asmUrl,
+                    RmiEndpoints.ModuleURL.parse("//127.0.0.1:" + port + "/LearnerApplicationSpacesModule")
+                            .lookup(ApplicationSpacesModuleInterface.class), dir);
         } finally {
+            UnicastRemoteObject.unexportObject(learner, true);
+            learner.stopModule();
             UnicastRemoteObject.unexportObject(asm, true);
             asm.stopModule();
             UnicastRemoteObject.unexportObject(registry, true);
         }
     }
 
-    private static void learn(ApplicationSpacesModuleInterface stub, String asmUrl, Path dir) throws Exception {
+    private static void learn(ApplicationSpacesModuleInterface stub, String asmUrl, ApplicationSpacesModuleInterface learner,
+            Path dir) throws Exception {
         List<SimulatedRobot.Applied> drives;
         long wall0 = System.nanoTime();
         long simulated;
@@ -140,17 +150,20 @@ class RobotLearnsTraversabilityTest {
         ordered.sort(java.util.Comparator.comparing(TrajectorySet::getID));
         List<TrajectorySet> training = ordered.subList(0, TRAINING);
         List<TrajectorySet> heldOut = ordered.subList(TRAINING, TRAINING + HELD_OUT);
+        long copied = System.nanoTime();
         for (TrajectorySet s : training) {
-            stub.addTrajectorySet(TRAINING_SPACE, s);
+            learner.addTrajectorySet(TRAINING_SPACE, s);
         }
+        System.out.printf(Locale.ROOT, "the training sets copied to the learner in %.0f s%n",
+                (System.nanoTime() - copied) / 1e9);
 
         // Partitioning over RMI, as the PartitioningControlModule would ask for it.
         PartitioningModule partitioning = new PartitioningModule(ParameterProvider.of(Map.of("Part", "POST",
                 "Partitioner", GraphPartitioner.class.getName(), "ActionRelatedChannels", ACTION_CHANNELS), "GraphPartitioner"));
         long partitioned = System.nanoTime();
-        Partitioner partitioner = partitioning.partition(stub, TRAINING_SPACE);
+        Partitioner partitioner = partitioning.partition(learner, TRAINING_SPACE);
         System.out.printf(Locale.ROOT, "partitioned %d sets in %.0f s%n", TRAINING, (System.nanoTime() - partitioned) / 1e9);
-        ApplicationSpace trainingSpace = stub.getApplicationSpace(TRAINING_SPACE);
+        ApplicationSpace trainingSpace = learner.getApplicationSpace(TRAINING_SPACE);
         Map<Integer, Map<Kurt2Physics.Outcome, Integer>> byPartition = new TreeMap<>();
         for (TrajectorySet s : trainingSpace.getTrajectorySets()) {
             byPartition.computeIfAbsent(partitioner.partitionOf(s), k -> new EnumMap<>(Kurt2Physics.Outcome.class))
@@ -208,7 +221,7 @@ class RobotLearnsTraversabilityTest {
                 Map.of("Type", "CUE", "ChannelExtractor", "macs.ofai.learning.channelExtraction.GraphChannelExtractor"),
                 "RelevantSensorChannelExtractionModuleCue"));
         long extracted = System.nanoTime();
-        ChannelExtractor cues = extraction.extractRelevantSensorChannels(stub, TRAINING_SPACE, "GraphPartitioner");
+        ChannelExtractor cues = extraction.extractRelevantSensorChannels(learner, TRAINING_SPACE, "GraphPartitioner");
         System.out.printf(Locale.ROOT, "cue channels extracted in %.0f s%n", (System.nanoTime() - extracted) / 1e9);
         Map<String, Set<String>> cueChannels = new TreeMap<>();
         Set<String> named = new java.util.TreeSet<>();
@@ -230,9 +243,9 @@ class RobotLearnsTraversabilityTest {
         long characterised = System.nanoTime();
         new EventCharacterisationModule(ParameterProvider.of(Map.of("EventCharacteriser",
                 PrototypeEventCharacteriser.class.getName()), "EventCharacteriserModule"))
-                .characteriseEvents(stub, TRAINING_SPACE, "GraphPartitioner", extraction.getID());
-        BehaviourAffordances entry = DataSupplyControl.affordancesOf(stub.getApplicationSpace(TRAINING_SPACE),
-                "GraphPartitioner", "robot");
+                .characteriseEvents(learner, TRAINING_SPACE, "GraphPartitioner", extraction.getID());
+        BehaviourAffordances entry = DataSupplyControl.affordancesOf(learner.getApplicationSpace(TRAINING_SPACE),
+                "GraphPartitioner", "learner");
         Path repository = dir.resolve("repository");
         AffordanceRepresentationRepository repo = new AffordanceRepresentationRepository(ParameterProvider.of(
                 Map.of("RepositoryLocation", repository.toString()), "AffordanceRepresentationRepository"));
@@ -295,6 +308,7 @@ class RobotLearnsTraversabilityTest {
         System.out.printf(Locale.ROOT, "held-out predictions by AffordanceQuery predict --cues (nearest cue events %s): %s; "
                 + "right %.3f; characterised, stored and predicted in %.0f s%n", cuesUsed, confusion, accuracy,
                 (System.nanoTime() - characterised) / 1e9);
+        System.out.println("the first answers:\n" + String.join("\n", answer.subList(0, Math.min(4, answer.size()))));
         assertTrue(accuracy >= 0.90, "held-out predictions right on " + accuracy + ": " + confusion + "\n"
                 + String.join("\n", answer));
 

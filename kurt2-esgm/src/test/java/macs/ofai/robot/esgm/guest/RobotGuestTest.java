@@ -80,6 +80,7 @@ class RobotGuestTest {
         registry.rebind("ApplicationSpacesModule", RmiEndpoints.export(asm, "127.0.0.1"));
         String asmUrl = "//127.0.0.1:" + port + "/ApplicationSpacesModule";
         List<SimulatedRobot.Applied> drives;
+        long wall0 = System.nanoTime();
         try (SimulatedRobot robot = SimulatedRobot.onInterface("vcan0", World.read(world), SEED, 30_000,
                 System.currentTimeMillis()).maxBacklog(2000);
                 RobotEsgmServer server = RobotEsgmServer.start(robot.esgm(), "127.0.0.1", 0)) {
@@ -102,8 +103,8 @@ class RobotGuestTest {
             }
             assertEquals(0, robot.loop().lostFrames(), "frames that did not cross vcan0");
             drives = robot.applied().stream().filter(a -> a.application().behaviour() instanceof Behaviour.DriveForward).toList();
-            System.out.println("guest: " + robot.applied().size() + " applications, " + robot.loop().steps() / 100
-                    + " s simulated over vcan0");
+            System.out.printf(java.util.Locale.ROOT, "guest: %d applications, %d s simulated over vcan0 in %.0f s%n",
+                    robot.applied().size(), robot.loop().steps() / 100, (System.nanoTime() - wall0) / 1e9);
             ApplicationSpace space = stub.getApplicationSpace(Behaviour.DriveForward.NAME);
             assertTrue(space.size() >= DRIVES, space.size() + " drive-forward sets");
             for (TrajectorySet s : space.getTrajectorySets()) {
@@ -129,7 +130,8 @@ class RobotGuestTest {
                     agree += e.getValue().values().stream().max(Integer::compare).orElse(0);
                 }
             }
-            System.out.println("guest partitions: " + byPartition);
+            System.out.printf(java.util.Locale.ROOT, "guest partitions: %s (%.0f s since the start)%n", byPartition,
+                    (System.nanoTime() - wall0) / 1e9);
             assertTrue(agree >= 0.9 * space.size(), "partitions against the ground truth: " + byPartition);
         } finally {
             UnicastRemoteObject.unexportObject(asm, true);

@@ -8,12 +8,24 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
+import java.util.Set;
+import java.util.TreeMap;
 import java.util.concurrent.TimeUnit;
+import java.util.stream.Collectors;
 import java.util.stream.Stream;
 
+import macs.ofai.learning.data.TrajectorySet;
 import macs.ofai.learning.esgm.simulator.EsgmSimulator;
+import macs.ofai.learning.modules.repository.AffordanceDatabase;
+import macs.ofai.learning.modules.repository.AffordanceQuery;
+import macs.ofai.learning.modules.repository.BehaviourAffordances;
+import macs.ofai.learning.modules.repository.CueMatch;
+import macs.ofai.learning.modules.repository.DatabaseLocation;
+import macs.ofai.learning.modules.repository.LearnedPartition;
 import macs.ofai.tools.Json;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
@@ -22,13 +34,20 @@ import org.junit.jupiter.api.io.TempDir;
 /**
  * {@code bin/architecture up config/deployments/kurt2-sim.xml} as a user runs it, in a temporary
  * copy of config/, dtd/ and the world: the robot program, its monitor and the whole learning
- * architecture, each in its own JVM; the robot explores until it has applied drive-forward 300
- * times (the copy runs it at 50 times real time instead of 20, on free ports), and the test waits
- * on {@code status --json} until the drive-forward space is partitioned on all 300 and the
- * repository holds its affordances, one with a cue on a front range sensor; SIGTERM then stops
- * every process it started.
+ * architecture, each in its own JVM; the robot explores until it has applied drive-forward
+ * {@value #DRIVES} times (the copy runs it at 50 times real time instead of 20, for 150 drives
+ * instead of 300, on free ports), and the test waits on {@code status --json} until the
+ * drive-forward space is partitioned on all of them and the repository holds its affordances, one
+ * with a cue on a front range sensor. The planner's command then predicts every recorded
+ * drive-forward application from its TrajectorySet folder in the module's store
+ * ({@code AffordanceQuery --store DIR predict drive-forward --cues FOLDER...}, by the cue events'
+ * trajectory prototypes the deployment's EventCharacterisationModule made); each answer is checked
+ * against the simulator's ground truth in {@code var/kurt2-applications.tsv} (these are the
+ * training sets: the held-out check is RobotLearnsTraversabilityTest's). SIGTERM then stops every
+ * process it started.
  */
 class Kurt2DeploymentIT {
+    static final int DRIVES = 150;
     static final Path ROOT = Path.of(System.getProperty("macs.root", "..")).toAbsolutePath().normalize();
 
     private static void copyTree(Path from, Path to) throws IOException {
@@ -58,8 +77,11 @@ class Kurt2DeploymentIT {
         cmd.addAll(List.of(args).subList(1, args.length));
         ProcessBuilder pb = new ProcessBuilder(cmd).directory(dir.toFile()).redirectErrorStream(true);
         pb.environment().put("MACS_CLASSPATH", System.getProperty("java.class.path"));
+        // The partitioning module holds the whole space: 384 MB was too little for 300 sets (full GCs for
+        // minutes). The children log at INFO, as a user's do (the test class path's simplelogger says warn).
         pb.environment().put("MACS_JAVA_OPTS", "-Dmacs.rmi.registryPort=" + registry
-                + " -Dmacs.child.jvmOptions=-Xmx384m,-XX:TieredStopAtLevel=1,-XX:+UseSerialGC");
+                + " -Dmacs.child.jvmOptions=-Xmx768m,-XX:TieredStopAtLevel=1,-XX:+UseSerialGC,"
+                + "-Dorg.slf4j.simpleLogger.defaultLogLevel=info");
         return pb;
     }
 
@@ -99,6 +121,7 @@ class Kurt2DeploymentIT {
         int esgm = EsgmSimulator.freePort("127.0.0.1");
         Path deployment = dir.resolve("config/deployments/kurt2-sim.xml");
         replace(deployment, "<Arg>20</Arg>", "<Arg>50</Arg>");
+        replace(deployment, "<Arg>300</Arg>", "<Arg>" + DRIVES + "</Arg>");
         replace(deployment, "ready=\"port:20571\"", "ready=\"port:" + esgm + "\"");
         replace(deployment, "<Arg>--world</Arg>", "<Arg>--port</Arg>\n    <Arg>" + esgm + "</Arg>\n    <Arg>--world</Arg>");
         replace(dir.resolve("config/BehaviourMonitoringModuleESGMKurt2.xml"), "127.0.0.1:20571", "127.0.0.1:" + esgm);
@@ -140,10 +163,10 @@ class Kurt2DeploymentIT {
                         }
                     }
                 }
-                // The control module partitions every 50 new sets: the last time at 300.
+                // The control module partitions every 50 new sets: the last time at DRIVES.
                 List<Object> partitioners = space == null ? List.of() : (List<Object>) space.get("partitioners");
                 boolean learned = !partitioners.isEmpty()
-                        && (Long) ((Map<String, Object>) partitioners.get(0)).getOrDefault("sets", 0L) >= 300;
+                        && (Long) ((Map<String, Object>) partitioners.get(0)).getOrDefault("sets", 0L) >= DRIVES;
                 if (learned && affordances > 0) {
                     list = affordances(dir);
                     if (frontCue(list)) {
@@ -151,13 +174,14 @@ class Kurt2DeploymentIT {
                     }
                 }
             }
-            assertTrue(space != null && (Long) space.get("trajectorySets") >= 300, "drive-forward: " + space + "\n"
+            assertTrue(space != null && (Long) space.get("trajectorySets") >= DRIVES, "drive-forward: " + space + "\n"
                     + Files.readString(log));
             assertTrue(affordances > 0, "no drive-forward affordances in the repository: " + space);
             Map<String, Object> partitioner = (Map<String, Object>) ((List<Object>) space.get("partitioners")).get(0);
             assertTrue((Long) partitioner.get("dsgs") >= 3, "DSGs of drive-forward: " + partitioner);
             System.out.println("the robot's drive-forward affordances:\n" + list);
             assertTrue(frontCue(list), "no affordance has a cue on a front range sensor:\n" + list);
+            predictTheRecordedApplications(dir);
         } finally {
             up.destroy(); // SIGTERM: the supervisor stops everything in reverse order
             assertTrue(up.waitFor(120, TimeUnit.SECONDS), "bin/architecture up did not stop on SIGTERM");
@@ -165,7 +189,77 @@ class Kurt2DeploymentIT {
         for (long pid : children) {
             assertTrue(ProcessHandle.of(pid).map(h -> !h.isAlive()).orElse(true), "process " + pid + " outlived the deployment");
         }
-        assertTrue(Files.readString(dir.resolve("var/log/Kurt2Robot.log")).contains("300 drive-forward applications"),
+        assertTrue(Files.readString(dir.resolve("var/log/Kurt2Robot.log")).contains(DRIVES + " drive-forward applications"),
                 "the robot's log");
+    }
+
+    /**
+     * {@code AffordanceQuery predict drive-forward --cues} on every recorded drive-forward set; an
+     * answer is right where most training sets of the outcome event's partition had the set's own
+     * ground truth.
+     */
+    private static void predictTheRecordedApplications(Path dir) throws Exception {
+        Path store = dir.resolve("var/applicationSpacesModules/kurt2/drive-forward");
+        List<Path> folders;
+        try (Stream<Path> s = Files.list(store)) {
+            folders = s.filter(p -> Files.isDirectory(p) && !p.getFileName().toString().startsWith(".")
+                    && !Set.of("partitioners", "channelExtractors", "eventCharacterisers").contains(p.getFileName().toString()))
+                    .sorted().toList();
+        }
+        // The ground truth by begin of application; a set's begin is that of its trajectories.
+        Map<Long, String> truthAt = new HashMap<>();
+        for (String line : Files.readAllLines(dir.resolve("var/kurt2-applications.tsv"))) {
+            String[] f = line.split("\t");
+            if (f[0].equals("drive-forward") && f.length > 4) {
+                truthAt.put(Long.parseLong(f[1]), f[4]);
+            }
+        }
+        Map<String, String> truthOf = new HashMap<>();
+        Map<String, String> folderTruth = new HashMap<>();
+        for (Path folder : folders) {
+            TrajectorySet set = CueMatch.readSet(folder);
+            String truth = truthAt.entrySet().stream().filter(e -> Math.abs(e.getKey() - set.getBeginOfApplication()) <= 20)
+                    .map(Map.Entry::getValue).findFirst().orElseThrow(() -> new AssertionError("no drive-forward began at "
+                            + set.getBeginOfApplication() + " (" + folder + ")"));
+            truthOf.put(set.getID(), truth);
+            folderTruth.put(folder.toString(), truth);
+        }
+        BehaviourAffordances entry;
+        try (AffordanceDatabase db = AffordanceDatabase.openForReading(DatabaseLocation.sqlite(
+                dir.resolve("var/affordanceRepositoryKurt2")))) {
+            entry = db.get("drive-forward");
+        }
+        Map<String, String> outcomeTruth = new HashMap<>();
+        for (LearnedPartition p : entry.partitions()) {
+            Map<String, Long> counts = p.members().stream().filter(truthOf::containsKey)
+                    .collect(Collectors.groupingBy(truthOf::get, Collectors.counting()));
+            counts.entrySet().stream().max(Map.Entry.comparingByValue()).ifPresent(e -> outcomeTruth.put(
+                    "drive-forward/" + entry.partitioner() + "/" + p.number() + "/OUTCOME", e.getKey()));
+        }
+        List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-cp", System.getProperty("java.class.path"), AffordanceQuery.class.getName(), "--store",
+                dir.resolve("var/affordanceRepositoryKurt2").toString(), "predict", "drive-forward", "--cues"));
+        folders.forEach(f -> command.add(f.toString()));
+        Process q = new ProcessBuilder(command).redirectError(ProcessBuilder.Redirect.INHERIT).start();
+        List<String> answer = new String(q.getInputStream().readAllBytes(), StandardCharsets.UTF_8).lines().toList();
+        assertTrue(q.waitFor(120, TimeUnit.SECONDS));
+        assertEquals(0, q.exitValue(), "AffordanceQuery predict --cues: " + answer);
+        assertEquals(folders.size() + 1, answer.size(), "a line per set: " + answer);
+        Map<String, Integer> confusion = new TreeMap<>();
+        int right = 0;
+        for (String line : answer.subList(1, answer.size())) {
+            String[] f = line.split("\t");
+            assertTrue(f[1].startsWith("drive-forward/") && f[1].endsWith("/CUE"), line);
+            String truth = folderTruth.get(f[0]);
+            String predicted = outcomeTruth.get(f[5]);
+            confusion.merge(truth + " as " + predicted, 1, Integer::sum);
+            if (truth.equals(predicted)) {
+                right++;
+            }
+        }
+        double share = right / (double) folders.size();
+        System.out.printf(Locale.ROOT, "the deployment's %d drive-forward applications predicted by their cues: %s; right %.3f%n",
+                folders.size(), confusion, share);
+        assertTrue(share >= 0.90, "predictions right on " + share + ": " + confusion);
     }
 }
