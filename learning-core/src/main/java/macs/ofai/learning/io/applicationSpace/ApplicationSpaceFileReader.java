@@ -1,10 +1,12 @@
 package macs.ofai.learning.io.applicationSpace;
 
-import macs.ofai.learning.io.internal.SpaceLayout;
 import java.io.IOException;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.LinkOption;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.nio.file.attribute.BasicFileAttributes;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
@@ -15,7 +17,13 @@ import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.GenericTrajectory;
 import macs.ofai.learning.data.TrajectoryDataException;
 import macs.ofai.learning.data.TrajectorySet;
+import macs.ofai.learning.data.internal.StoredOrigins;
+import macs.ofai.learning.io.internal.AtomicFiles;
 import macs.ofai.learning.io.internal.FolderNames;
+import macs.ofai.learning.io.internal.SetJournal;
+import macs.ofai.learning.io.internal.SpaceLayout;
+import macs.ofai.learning.io.internal.SpaceTransaction;
+import macs.ofai.learning.io.internal.StoredFile;
 import macs.ofai.learning.io.MediaType;
 import macs.ofai.learning.io.internal.ParallelIO;
 import macs.ofai.learning.io.StorageException;
@@ -81,6 +89,25 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
      * @throws StorageException where the folder is missing, or anything in it is malformed
      */
     public ApplicationSpace read(Path folder, String spaceID) throws StorageException {
+        return read(folder, spaceID, Map.of());
+    }
+
+    /**
+     * Reads the space in {@code folder} under the ID {@code spaceID}, taking the sets in
+     * {@code journaled} (by set folder name) from the module's journal instead of their folders:
+     * the module reader's view after a crash (see {@code io.internal.SetJournal}).
+     *
+     * @throws StorageException where the folder is missing, or anything in it is malformed
+     */
+    public ApplicationSpace read(Path folder, String spaceID, Map<String, SetJournal.Entry> journaled)
+            throws StorageException {
+        if (!journaled.isEmpty() && !Files.isDirectory(folder)) {
+            ApplicationSpace space = new ApplicationSpace(spaceID);
+            for (SetJournal.Entry e : journaled.values()) {
+                space.addTrajectorySet(readJournaled(e, folder));
+            }
+            return space;
+        }
         requireFolder(folder, "ApplicationSpace '" + spaceID + "'");
         Map<String, Path> setFolders = new TreeMap<>();
         Map<String, Path> aside = new TreeMap<>();
@@ -103,11 +130,15 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
                 setFolders.put(target, p);
             }
         });
+        setFolders.keySet().removeAll(journaled.keySet());
         List<Map.Entry<String, Path>> entries = new ArrayList<>(setFolders.entrySet());
         List<TrajectorySet> sets;
         try {
-            sets = ParallelIO.map(entries, e -> readTrajectorySet(e.getValue(), decode(e.getKey(), e.getValue())),
-                    ParallelIO.readThreads());
+            sets = new ArrayList<>(ParallelIO.map(entries, e -> readTrajectorySet(e.getValue(),
+                    decode(e.getKey(), e.getValue())), ParallelIO.readThreads()));
+            for (SetJournal.Entry e : journaled.values()) {
+                sets.add(readJournaled(e, folder));
+            }
         } catch (StorageException e) {
             throw e;
         } catch (IOException e) {
@@ -166,15 +197,30 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
         TrajectorySet set = new TrajectorySet(setID);
         for (Path p : list(folder)) {
             String name = p.getFileName().toString();
-            if (FolderNames.isInternal(name) || !Files.isDirectory(p)) {
+            if (FolderNames.isInternal(name)) {
                 continue;
             }
             Path file = p.resolve(SpaceLayout.TRAJECTORY_FILE);
-            if (!Files.isRegularFile(file)) {
+            // one look at the file tells a trajectory folder; only where it fails is p itself examined
+            BasicFileAttributes before = fileAttributes(file, p);
+            if (before == null) {
+                if (!Files.isDirectory(p)) {
+                    continue;
+                }
                 throw new StorageException(file, "missing: trajectory folder '" + name + "' of TrajectorySet '"
                         + setID + "' holds no " + SpaceLayout.TRAJECTORY_FILE);
             }
+            if (!(before.isRegularFile() || before.isSymbolicLink() && Files.isRegularFile(file))) {
+                throw new StorageException(file, "missing: trajectory folder '" + name + "' of TrajectorySet '"
+                        + setID + "' holds no " + SpaceLayout.TRAJECTORY_FILE + " (not a regular file)");
+            }
             GenericTrajectory<?> t = trajectories.readFile(file);
+            // Remembered before the set may move its begin or end (which makes it forget): a
+            // writer links this very file instead of writing the trajectory again.
+            StoredFile origin = StoredFile.of(file, before);
+            if (origin != null && origin.sameAs(StoredFile.attributes(file))) {
+                StoredOrigins.set(t, origin);
+            }
             if (set.getTrajectory(t.getID()) != null) {
                 throw new StorageException(file, "trajectory '" + t.getID() + "' is stored twice in TrajectorySet '"
                         + setID + "'");
@@ -183,6 +229,22 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
                 set.add(t);
             } catch (TrajectoryDataException e) {
                 throw new StorageException(file, e.getMessage(), e);
+            }
+        }
+        return set;
+    }
+
+    /** Reads a set from its journal record; errors name the file it stands for, in the journal. */
+    private TrajectorySet readJournaled(SetJournal.Entry e, Path spaceFolder) throws StorageException {
+        Path setFolder = spaceFolder.resolve(e.setFolder());
+        TrajectorySet set = new TrajectorySet(decode(e.setFolder(), setFolder));
+        for (SetJournal.TrajectoryFile f : e.files()) {
+            String shown = setFolder.resolve(f.folder()).resolve(SpaceLayout.TRAJECTORY_FILE) + " (in the journal)";
+            GenericTrajectory<?> t = trajectories.read(SetJournal.stream(f), shown);
+            try {
+                set.add(t);
+            } catch (TrajectoryDataException x) {
+                throw new StorageException(shown, -1, x.getMessage(), x);
             }
         }
         return set;
@@ -202,6 +264,25 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
         return decode(name.toString(), folder);
     }
 
+    /**
+     * The attributes of {@code file} in the entry {@code entry} of a set folder, or null where it
+     * is missing or {@code entry} is no folder.
+     */
+    private static BasicFileAttributes fileAttributes(Path file, Path entry) throws StorageException {
+        try {
+            return Files.readAttributes(file, BasicFileAttributes.class, LinkOption.NOFOLLOW_LINKS);
+        } catch (NoSuchFileException e) {
+            return null;
+        } catch (FileSystemException e) {
+            if (!Files.isDirectory(entry)) {
+                return null; // "Not a directory": a plain file beside the trajectory folders
+            }
+            throw new StorageException(file, "cannot read: " + AtomicFiles.describe(e), e);
+        } catch (IOException e) {
+            throw new StorageException(file, "cannot read: " + AtomicFiles.describe(e), e);
+        }
+    }
+
     private static void requireFolder(Path folder, String what) throws StorageException {
         if (!Files.isDirectory(folder)) {
             throw new StorageException(folder, Files.exists(folder) ? "is not a folder (" + what + ")"
@@ -218,12 +299,6 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
     }
 
     private static List<Path> list(Path dir) throws StorageException {
-        try {
-            return ApplicationSpaceFileWriter.list(dir);
-        } catch (StorageException e) {
-            throw e;
-        } catch (IOException e) {
-            throw new StorageException(dir, "cannot list folder: " + e, e);
-        }
+        return SpaceTransaction.list(dir);
     }
 }
