@@ -77,8 +77,10 @@ public final class MultilayerPerceptron implements Serializable {
             throw new IllegalArgumentException("a perceptron needs at least 1 input, 1 hidden unit and 2 outputs, not "
                     + inputs + ", " + hidden + ", " + outputs);
         }
-        if ((long) size(inputs, hidden, outputs) != (long) hidden * inputs + hidden + (long) outputs * hidden + outputs) {
-            throw new IllegalArgumentException("perceptron too large: " + inputs + " inputs, " + hidden + " hidden");
+        if (parameters(inputs, hidden, outputs) > MAX_PARAMETERS) {
+            throw new IllegalArgumentException("perceptron too large: " + inputs + " inputs, " + hidden + " hidden, "
+                    + outputs + " outputs need " + parameters(inputs, hidden, outputs) + " parameters, at most "
+                    + MAX_PARAMETERS);
         }
     }
 
@@ -92,6 +94,14 @@ public final class MultilayerPerceptron implements Serializable {
                 throw new IllegalArgumentException("perceptron: parameter " + i + " is " + theta[i]);
             }
         }
+    }
+
+    /** The most parameters (weights and biases) a perceptron may have: 2<sup>22</sup> (32 MiB of doubles). */
+    public static final int MAX_PARAMETERS = 1 << 22;
+
+    /** The number of parameters of a perceptron of that shape (a long: it may exceed an int). */
+    public static long parameters(int inputs, int hidden, int outputs) {
+        return (long) hidden * inputs + hidden + (long) outputs * hidden + outputs;
     }
 
     private static int size(int inputs, int hidden, int outputs) {

@@ -146,7 +146,7 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
                 return dflt;
             }
             try {
-                return Integer.parseInt(v.strip());
+                return macs.ofai.learning.data.PlainNumbers.parseInt(v);
             } catch (NumberFormatException e) {
                 throw new IllegalArgumentException("parameter " + name + ": '" + v + "' is not an integer");
             }
@@ -158,7 +158,7 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
                 return dflt;
             }
             try {
-                return Long.parseLong(v.strip());
+                return macs.ofai.learning.data.PlainNumbers.parseLong(v);
             } catch (NumberFormatException e) {
                 throw new IllegalArgumentException("parameter " + name + ": '" + v + "' is not an integer");
             }
@@ -170,9 +170,9 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
                 return dflt;
             }
             try {
-                return Double.parseDouble(v.strip());
+                return macs.ofai.learning.data.PlainNumbers.parseDouble(v, "parameter " + name);
             } catch (NumberFormatException e) {
-                throw new IllegalArgumentException("parameter " + name + ": '" + v + "' is not a number");
+                throw new IllegalArgumentException(e.getMessage());
             }
         }
 

@@ -87,7 +87,7 @@ public final class PrototypeEventCharacteriser implements EventCharacteriser {
             return new PrototypeEventCharacteriser();
         }
         try {
-            return new PrototypeEventCharacteriser(Integer.parseInt(v.strip()));
+            return new PrototypeEventCharacteriser(macs.ofai.learning.data.PlainNumbers.parseInt(v));
         } catch (NumberFormatException e) {
             throw new IllegalArgumentException("parameter Resolution: '" + v + "' is not an integer");
         }

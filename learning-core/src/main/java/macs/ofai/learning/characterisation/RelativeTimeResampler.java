@@ -2,6 +2,7 @@ package macs.ofai.learning.characterisation;
 
 import java.util.List;
 
+import macs.ofai.learning.data.internal.ExactProducts;
 import macs.ofai.learning.data.internal.TrajectoryArrays;
 import macs.ofai.learning.data.GenericTrajectory;
 import macs.ofai.learning.data.types.ColorBlob;
@@ -21,7 +22,8 @@ import macs.ofai.learning.data.types.Point2dFeature;
  * sample (the earlier one on a tie), in its string form (spec 2.2.1), which round-trips.
  *
  * <p>A single sample gives a constant. Positions are compared in integer arithmetic, so a point
- * that falls on a stamp takes that sample's value exactly.
+ * that falls on a stamp takes that sample's value exactly; in 128 bits where the products of a
+ * wide span of stamps and the number of points would overflow a long ({@link ExactProducts}).
  */
 public final class RelativeTimeResampler {
     /** The largest number of points a prototype or network input may have. */
@@ -149,6 +151,9 @@ public final class RelativeTimeResampler {
         long t0 = times[0];
         long span = times[size - 1] - t0;
         long steps = m - 1;
+        if (ExactProducts.mayOverflow(span, steps)) {
+            return locateWide(times, size, k, steps);
+        }
         long target = k * span; // point k lies at (time - t0) * steps == k * span
         int lo = 0;
         int hi = size - 1;
@@ -168,6 +173,27 @@ public final class RelativeTimeResampler {
             return new Segment(lo, 0.0);
         }
         double w = (double) (target - at) / (double) ((times[lo + 1] - times[lo]) * steps);
+        return w >= 1.0 ? new Segment(lo + 1, 0.0) : new Segment(lo, w);
+    }
+
+    /** {@link #locate} where the products need 128 bits (stamps spanning more than 2^63 / steps ms). */
+    private static Segment locateWide(long[] times, int size, int k, long steps) {
+        long t0 = times[0];
+        long span = times[size - 1] - t0;
+        int lo = 0;
+        int hi = size - 1;
+        while (hi - lo > 1) {
+            int mid = (lo + hi) >>> 1;
+            if (ExactProducts.compare(times[mid] - t0, steps, k, span) <= 0) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        if (ExactProducts.compare(times[lo] - t0, steps, k, span) == 0 || lo == size - 1) {
+            return new Segment(lo, 0.0);
+        }
+        double w = ExactProducts.fraction(times[lo] - t0, steps, k, span, times[lo + 1] - times[lo], steps);
         return w >= 1.0 ? new Segment(lo + 1, 0.0) : new Segment(lo, w);
     }
 

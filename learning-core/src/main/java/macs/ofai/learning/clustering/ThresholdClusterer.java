@@ -111,6 +111,16 @@ public final class ThresholdClusterer implements Clusterer {
         if (setIDs.size() != members.size() || labels.length != members.size()) {
             throw new IllegalArgumentException("clusterer '" + trajectoryID + "': sizes differ");
         }
+        if (!(threshold >= 0.0 && threshold <= 1.0)) {
+            throw new IllegalArgumentException("clusterer '" + trajectoryID + "': threshold " + threshold
+                    + " is outside [0, 1]");
+        }
+        for (int i = 1; i < setIDs.size(); i++) {
+            if (setIDs.get(i - 1).compareTo(setIDs.get(i)) >= 0) {
+                throw new IllegalArgumentException("clusterer '" + trajectoryID + "': TrajectorySet IDs are not"
+                        + " strictly ascending at '" + setIDs.get(i) + "'");
+            }
+        }
         int next = 0;
         for (int l : labels) {
             if (l < 0 || l > next) {

@@ -1,5 +1,6 @@
 package macs.ofai.learning.comparison;
 
+import macs.ofai.learning.data.internal.ExactProducts;
 import macs.ofai.learning.data.internal.TrajectoryArrays;
 import macs.ofai.learning.data.GenericTrajectory;
 
@@ -9,8 +10,11 @@ import macs.ofai.learning.data.GenericTrajectory;
  *
  * <p>Numeric data is linearly interpolated, categorical data takes the nearest sample (the earlier
  * one on a tie). Positions are compared in exact integer arithmetic, so a trajectory with evenly
- * spaced stamps sampled at its own length comes back unchanged, bit for bit. (Products of a time
- * offset and a length stay far inside a long for any real recording: 10¹³ ms × 10⁵ samples.)
+ * spaced stamps sampled at its own length comes back unchanged, bit for bit. Products of a time
+ * offset and a number of points that could overflow a long (stamps spanning more than
+ * 2<sup>63</sup> ms divided by the number of points) are compared in 128 bits
+ * ({@link ExactProducts}), so no stamp within {@link GenericTrajectory#MAX_STAMP} gives a wrong
+ * value.
  */
 public final class TimeAxis {
     private TimeAxis() {
@@ -32,8 +36,9 @@ public final class TimeAxis {
         long t0 = times[0];
         long span = times[size - 1] - t0;
         long m = size - 1;
+        boolean wide = ExactProducts.mayOverflow(span, m);
         for (int i = 1; i < size - 1; i++) {
-            if ((times[i] - t0) * m != i * span) {
+            if (wide ? ExactProducts.compare(times[i] - t0, m, i, span) != 0 : (times[i] - t0) * m != i * span) {
                 return false;
             }
         }
@@ -63,6 +68,9 @@ public final class TimeAxis {
         long t0 = times[0];
         long span = times[size - 1] - t0;
         long m = n - 1;
+        if (ExactProducts.mayOverflow(span, m)) {
+            return resampleWide(times, v, size, n, out);
+        }
         int i = 0;
         for (int k = 0; k < n; k++) {
             // target position k/m of the span, compared as (time - t0) * m against k * span
@@ -77,6 +85,29 @@ public final class TimeAxis {
                 out[k] = v[i + 1];
             } else {
                 double w = (double) (target - at) / (double) ((times[i + 1] - times[i]) * m);
+                out[k] = v[i] + w * (v[i + 1] - v[i]);
+            }
+        }
+        return out;
+    }
+
+    /** {@link #resample} where the products of the position arithmetic need 128 bits. */
+    private static double[] resampleWide(long[] times, double[] v, int size, int n, double[] out) {
+        long t0 = times[0];
+        long span = times[size - 1] - t0;
+        long m = n - 1;
+        int i = 0;
+        for (int k = 0; k < n; k++) {
+            while (i < size - 2 && ExactProducts.compare(times[i + 1] - t0, m, k, span) <= 0) {
+                i++;
+            }
+            int at = ExactProducts.compare(times[i] - t0, m, k, span);
+            if (at == 0) {
+                out[k] = v[i];
+            } else if (ExactProducts.compare(times[i + 1] - t0, m, k, span) == 0) {
+                out[k] = v[i + 1];
+            } else {
+                double w = ExactProducts.fraction(times[i] - t0, m, k, span, times[i + 1] - times[i], m);
                 out[k] = v[i] + w * (v[i + 1] - v[i]);
             }
         }
@@ -100,8 +131,18 @@ public final class TimeAxis {
         long t0 = times[0];
         long span = times[size - 1] - t0;
         long m = n - 1;
+        boolean wide = ExactProducts.mayOverflow(span, 2 * m);
         int i = 0;
         for (int k = 0; k < n; k++) {
+            if (wide) {
+                while (i < size - 2 && ExactProducts.compare(times[i + 1] - t0, m, k, span) <= 0) {
+                    i++;
+                }
+                // after < before  ⟺  ((t[i+1] − t0) + (t[i] − t0)) · m < 2k · span
+                long both = (times[i + 1] - t0) + (times[i] - t0);
+                out[k] = ExactProducts.compare(both, m, 2L * k, span) < 0 ? i + 1 : i;
+                continue;
+            }
             long target = (long) k * span;
             while (i < size - 2 && (times[i + 1] - t0) * m <= target) {
                 i++;

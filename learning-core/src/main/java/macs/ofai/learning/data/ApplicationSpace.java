@@ -1,5 +1,8 @@
 package macs.ofai.learning.data;
 
+import java.io.IOException;
+import java.io.InvalidObjectException;
+import java.io.ObjectInputStream;
 import java.io.Serial;
 import java.io.Serializable;
 import java.util.Collection;
@@ -19,7 +22,10 @@ import macs.ofai.learning.partitioning.Partitioner;
  * applying one behaviour, and the Partitioners, ChannelExtractors and EventCharacterisers derived
  * from them, each under a name (the storage file name, usually the ID of the module that made it).
  *
- * <p>TrajectorySets are kept in ID order, which is the order every algorithm sees them in.
+ * <p>TrajectorySets are kept in ID order, which is the order every algorithm sees them in. IDs
+ * and names obey {@link Identifiers}; a set, or a derived object, whose ID differs from one
+ * already held only in case is refused (they would share a folder or file on a case-insensitive
+ * file system).
  */
 public final class ApplicationSpace implements Serializable {
     @Serial
@@ -30,14 +36,13 @@ public final class ApplicationSpace implements Serializable {
     private final TreeMap<String, Partitioner> partitioners = new TreeMap<>();
     private final TreeMap<String, ChannelExtractor> channelExtractors = new TreeMap<>();
     private final TreeMap<String, EventCharacteriser> eventCharacterisers = new TreeMap<>();
+    /** Fold key to set ID ({@link Identifiers#foldKey}); rebuilt after deserialisation. */
+    private transient Map<String, String> setFolds;
 
-    /** An empty space for the behaviour {@code id} (e.g. "Action A", "lift"). */
+    /** An empty space for the behaviour {@code id} (e.g. "Action A", "lift"), in NFC. */
     public ApplicationSpace(String id) {
         Objects.requireNonNull(id, "ApplicationSpace ID");
-        if (id.isBlank()) {
-            throw new IllegalArgumentException("an ApplicationSpace ID must not be blank");
-        }
-        this.id = id;
+        this.id = Identifiers.normalize("ApplicationSpace ID", id);
     }
 
     /** The ID of the behaviour this space belongs to. */
@@ -45,9 +50,29 @@ public final class ApplicationSpace implements Serializable {
         return id;
     }
 
-    /** Adds a TrajectorySet; one with the same ID is replaced. */
+    /**
+     * Adds a TrajectorySet; one with the same ID is replaced.
+     *
+     * @throws IdentifierException if its ID differs from a held set's only in case
+     */
     public void addTrajectorySet(TrajectorySet set) {
-        sets.put(set.getID(), Objects.requireNonNull(set, "TrajectorySet"));
+        Objects.requireNonNull(set, "TrajectorySet");
+        Map<String, String> folds = setFolds();
+        Identifiers.requireNoFoldCollision("TrajectorySet ID", set.getID(), folds,
+                "ApplicationSpace '" + Identifiers.printable(id) + "'");
+        sets.put(set.getID(), set);
+        folds.put(Identifiers.foldKey(set.getID()), set.getID());
+    }
+
+    private Map<String, String> setFolds() {
+        if (setFolds == null) {
+            Map<String, String> m = new java.util.HashMap<>();
+            for (String s : sets.keySet()) {
+                m.put(Identifiers.foldKey(s), s);
+            }
+            setFolds = m;
+        }
+        return setFolds;
     }
 
     public TrajectorySet getTrajectorySet(String setID) {
@@ -55,7 +80,11 @@ public final class ApplicationSpace implements Serializable {
     }
 
     public boolean removeTrajectorySet(String setID) {
-        return sets.remove(setID) != null;
+        if (sets.remove(setID) == null) {
+            return false;
+        }
+        setFolds().remove(Identifiers.foldKey(setID));
+        return true;
     }
 
     /** The TrajectorySets in ID order. */
@@ -77,7 +106,7 @@ public final class ApplicationSpace implements Serializable {
     }
 
     public void addPartitioner(String name, Partitioner p) {
-        partitioners.put(requireName(name), Objects.requireNonNull(p, "Partitioner"));
+        partitioners.put(requireName(name, partitioners, "Partitioner"), Objects.requireNonNull(p, "Partitioner"));
     }
 
     public Partitioner getPartitioner(String name) {
@@ -89,7 +118,8 @@ public final class ApplicationSpace implements Serializable {
     }
 
     public void addChannelExtractor(String name, ChannelExtractor c) {
-        channelExtractors.put(requireName(name), Objects.requireNonNull(c, "ChannelExtractor"));
+        channelExtractors.put(requireName(name, channelExtractors, "ChannelExtractor"),
+                Objects.requireNonNull(c, "ChannelExtractor"));
     }
 
     public ChannelExtractor getChannelExtractor(String name) {
@@ -101,7 +131,8 @@ public final class ApplicationSpace implements Serializable {
     }
 
     public void addEventCharacteriser(String name, EventCharacteriser c) {
-        eventCharacterisers.put(requireName(name), Objects.requireNonNull(c, "EventCharacteriser"));
+        eventCharacterisers.put(requireName(name, eventCharacterisers, "EventCharacteriser"),
+                Objects.requireNonNull(c, "EventCharacteriser"));
     }
 
     public EventCharacteriser getEventCharacteriser(String name) {
@@ -112,11 +143,20 @@ public final class ApplicationSpace implements Serializable {
         return Collections.unmodifiableMap(eventCharacterisers);
     }
 
-    private static String requireName(String name) {
-        if (name == null || name.isBlank()) {
-            throw new IllegalArgumentException("a name must not be blank");
+    /** The name, checked (and NFC), where it does not differ from a held one only in case. */
+    private String requireName(String name, Map<String, ?> held, String kind) {
+        String n = Identifiers.normalize(kind + " name", name);
+        if (!held.containsKey(n)) {
+            String key = Identifiers.foldKey(n);
+            for (String other : held.keySet()) {
+                if (Identifiers.foldKey(other).equals(key)) {
+                    throw new IdentifierException(kind + " name '" + Identifiers.printable(n) + "' differs from '"
+                            + Identifiers.printable(other) + "' of ApplicationSpace '" + Identifiers.printable(id)
+                            + "' only in case: the two would share one file on a case-insensitive file system");
+                }
+            }
         }
-        return name;
+        return n;
     }
 
     /**
@@ -139,5 +179,32 @@ public final class ApplicationSpace implements Serializable {
     public String toString() {
         return "ApplicationSpace[" + id + ", " + sets.size() + " TrajectorySets, partitioners "
                 + partitioners.keySet() + "]";
+    }
+
+    @Serial
+    private void readObject(ObjectInputStream in) throws IOException, ClassNotFoundException {
+        in.defaultReadObject();
+        if (!Identifiers.isValid(id) || sets == null || partitioners == null || channelExtractors == null
+                || eventCharacterisers == null) {
+            throw new InvalidObjectException("ApplicationSpace: invalid ID '" + Identifiers.printable(id) + "'");
+        }
+        Map<String, String> folds = new java.util.HashMap<>();
+        for (Map.Entry<String, TrajectorySet> e : sets.entrySet()) {
+            if (e.getValue() == null || !e.getKey().equals(e.getValue().getID())
+                    || folds.put(Identifiers.foldKey(e.getKey()), e.getKey()) != null) {
+                throw new InvalidObjectException("ApplicationSpace '" + Identifiers.printable(id) + "': TrajectorySet '"
+                        + Identifiers.printable(e.getKey()) + "' is missing, filed under another ID, or differs from"
+                        + " another only in case");
+            }
+        }
+        for (Map<String, ?> m : List.of(partitioners, channelExtractors, eventCharacterisers)) {
+            for (Map.Entry<String, ?> e : m.entrySet()) {
+                if (!Identifiers.isValid(e.getKey()) || e.getValue() == null) {
+                    throw new InvalidObjectException("ApplicationSpace '" + Identifiers.printable(id)
+                            + "': invalid derived object '" + Identifiers.printable(e.getKey()) + "'");
+                }
+            }
+        }
+        setFolds = folds;
     }
 }

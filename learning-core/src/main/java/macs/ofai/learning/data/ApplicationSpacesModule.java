@@ -20,21 +20,38 @@ public final class ApplicationSpacesModule implements Serializable {
     private final String id;
     private final TreeMap<String, ApplicationSpace> spaces = new TreeMap<>();
 
+    /** An empty module of ID {@code id} (in NFC; see {@link Identifiers}). */
     public ApplicationSpacesModule(String id) {
         Objects.requireNonNull(id, "ApplicationSpacesModule ID");
-        if (id.isBlank()) {
-            throw new IllegalArgumentException("an ApplicationSpacesModule ID must not be blank");
-        }
-        this.id = id;
+        this.id = Identifiers.normalize("ApplicationSpacesModule ID", id);
     }
 
     public String getID() {
         return id;
     }
 
-    /** Adds a space; one with the same ID is replaced. */
+    /**
+     * Adds a space; one with the same ID is replaced.
+     *
+     * @throws IdentifierException if its ID differs from a held space's only in case
+     */
     public void addApplicationSpace(ApplicationSpace space) {
+        requireNoFoldCollision(space.getID());
         spaces.put(space.getID(), space);
+    }
+
+    private void requireNoFoldCollision(String spaceID) {
+        if (spaces.containsKey(spaceID)) {
+            return;
+        }
+        String key = Identifiers.foldKey(spaceID);
+        for (String other : spaces.keySet()) {
+            if (Identifiers.foldKey(other).equals(key)) {
+                throw new IdentifierException("ApplicationSpace ID '" + Identifiers.printable(spaceID) + "' differs from '"
+                        + Identifiers.printable(other) + "' of ApplicationSpacesModule '" + Identifiers.printable(id)
+                        + "' only in case: the two would share one folder on a case-insensitive file system");
+            }
+        }
     }
 
     /** The space of that ID, or null. */
@@ -42,9 +59,20 @@ public final class ApplicationSpacesModule implements Serializable {
         return spaces.get(spaceID);
     }
 
-    /** The space of that ID, created empty where there is none. */
+    /**
+     * The space of that ID (normalised to NFC), created empty where there is none.
+     *
+     * @throws IdentifierException if the ID is invalid or differs from a held space's only in case
+     */
     public ApplicationSpace getOrCreateApplicationSpace(String spaceID) {
-        return spaces.computeIfAbsent(spaceID, ApplicationSpace::new);
+        String id = Identifiers.normalize("ApplicationSpace ID", spaceID);
+        ApplicationSpace s = spaces.get(id);
+        if (s == null) {
+            requireNoFoldCollision(id);
+            s = new ApplicationSpace(id);
+            spaces.put(id, s);
+        }
+        return s;
     }
 
     public boolean removeApplicationSpace(String spaceID) {
@@ -73,5 +101,21 @@ public final class ApplicationSpacesModule implements Serializable {
     @Override
     public String toString() {
         return "ApplicationSpacesModule[" + id + ", spaces " + spaces.keySet() + "]";
+    }
+
+    @Serial
+    private void readObject(java.io.ObjectInputStream in) throws java.io.IOException, ClassNotFoundException {
+        in.defaultReadObject();
+        if (!Identifiers.isValid(id) || spaces == null) {
+            throw new java.io.InvalidObjectException("ApplicationSpacesModule: invalid ID '" + Identifiers.printable(id) + "'");
+        }
+        Set<String> folds = new java.util.HashSet<>();
+        for (var e : spaces.entrySet()) {
+            if (e.getValue() == null || !e.getKey().equals(e.getValue().getID()) || !folds.add(Identifiers.foldKey(e.getKey()))) {
+                throw new java.io.InvalidObjectException("ApplicationSpacesModule '" + Identifiers.printable(id)
+                        + "': ApplicationSpace '" + Identifiers.printable(e.getKey()) + "' is missing, filed under"
+                        + " another ID, or differs from another only in case");
+            }
+        }
     }
 }

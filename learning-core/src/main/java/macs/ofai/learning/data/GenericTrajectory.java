@@ -1,7 +1,9 @@
 package macs.ofai.learning.data;
 
 import java.io.IOException;
+import java.io.InvalidObjectException;
 import java.io.ObjectInputStream;
+import java.io.ObjectOutputStream;
 import java.io.Serial;
 import java.io.Serializable;
 import java.util.Arrays;
@@ -20,23 +22,44 @@ import macs.ofai.learning.data.internal.TrajectoryArrays;
  * last one: the whole trajectory is then the application.
  *
  * <p>Values of type {@link Double} are held in a primitive {@code double[]} (no boxing on the hot
- * path: see {@link #doubleValues()}); every other type in an {@code Object[]}. NaN is refused.
+ * path: see {@link #doubleValues()}); every other type in an {@code Object[]}. NaN and the
+ * infinities are refused (they could not be stored as plain decimal numbers).
  *
- * <p>Not thread-safe. Serializable, so that it crosses RMI by value.
+ * <p>Limits (DESIGN 2): at most {@link #MAX_SAMPLES} samples, stamps and application markers
+ * within ±{@link #MAX_STAMP} ms, so that the integer arithmetic of resampling cannot overflow;
+ * the ID obeys {@link Identifiers} (NFC, no control characters). Anything beyond is refused with
+ * a {@link TrajectoryDataException} naming the trajectory and the limit.
+ *
+ * <p>Not thread-safe. Serializable, so that it crosses RMI by value. The serial form sends the
+ * samples in chunks of at most {@link #SERIAL_CHUNK} ({@code long[]} stamps, then
+ * {@code double[]} or {@code Object[]} values), so that a reader allocates memory only as the
+ * data arrives, never on the word of a length field.
  *
  * @param <T> the data type: a class with a {@code String} constructor and a round-tripping
  *            {@code toString()} (spec 2.2.1), registered in {@link macs.ofai.learning.data.types.DataTypeRegistry}
  */
 public final class GenericTrajectory<T> implements Serializable {
     @Serial
-    private static final long serialVersionUID = 2L;
+    private static final long serialVersionUID = 3L;
+
+    /** The most samples one trajectory may hold: 2<sup>20</sup> = 1,048,576. */
+    public static final int MAX_SAMPLES = 1 << 20;
+
+    /**
+     * The largest magnitude of a time stamp or application marker, in milliseconds:
+     * 2<sup>53</sup> (about 285,000 years either side of 1970, and exact as a double).
+     */
+    public static final long MAX_STAMP = 1L << 53;
+
+    /** The most samples one chunk of the serial form carries. */
+    public static final int SERIAL_CHUNK = 8192;
 
     private final String id;
     private final Class<T> type;
     private final boolean numeric;
-    private long[] times;
-    private double[] doubles;   // when numeric
-    private Object[] objects;   // otherwise
+    private transient long[] times;
+    private transient double[] doubles;   // when numeric
+    private transient Object[] objects;   // otherwise
     private int size;
     private boolean beginSet;
     private boolean endSet;
@@ -97,10 +120,7 @@ public final class GenericTrajectory<T> implements Serializable {
 
     private static String requireId(String id) {
         Objects.requireNonNull(id, "trajectory ID");
-        if (id.isBlank()) {
-            throw new IllegalArgumentException("a trajectory ID must not be blank");
-        }
-        return id;
+        return Identifiers.normalize("trajectory ID", id);
     }
 
     // ------------------------------------------------------------------ identity
@@ -146,6 +166,10 @@ public final class GenericTrajectory<T> implements Serializable {
             throw new TrajectoryDataException("trajectory '" + id + "': datum of "
                     + datum.getClass().getName() + " where " + type.getName() + " was expected");
         }
+        if (datum instanceof Float f && !Float.isFinite(f)) {
+            throw new TrajectoryDataException("trajectory '" + Identifiers.printable(id) + "': " + f + " at time " + time
+                    + " is not a finite number");
+        }
         if (numeric) {
             addDouble(time, (Double) datum);
             return;
@@ -168,8 +192,9 @@ public final class GenericTrajectory<T> implements Serializable {
             throw new IllegalStateException("trajectory '" + id + "' holds " + type.getName()
                     + ", not java.lang.Double");
         }
-        if (Double.isNaN(value)) {
-            throw new TrajectoryDataException("trajectory '" + id + "': NaN at time " + time);
+        if (!Double.isFinite(value)) {
+            throw new TrajectoryDataException("trajectory '" + Identifiers.printable(id) + "': "
+                    + (Double.isNaN(value) ? "NaN" : value + ", not a finite number,") + " at time " + time);
         }
         checkTime(time);
         grow();
@@ -179,6 +204,14 @@ public final class GenericTrajectory<T> implements Serializable {
     }
 
     private void checkTime(long time) {
+        if (time > MAX_STAMP || time < -MAX_STAMP) {
+            throw new TrajectoryDataException("trajectory '" + Identifiers.printable(id) + "': time stamp " + time
+                    + " is outside the range of stamps, ±" + MAX_STAMP + " ms");
+        }
+        if (size >= MAX_SAMPLES) {
+            throw new TrajectoryDataException("trajectory '" + Identifiers.printable(id) + "' would hold more than "
+                    + MAX_SAMPLES + " samples, the most a trajectory may hold");
+        }
         if (size > 0 && time <= times[size - 1]) {
             throw new TrajectoryDataException("trajectory '" + id + "': time stamp " + time
                     + (time == times[size - 1] ? " repeats" : " falls behind") + " the previous stamp "
@@ -253,16 +286,32 @@ public final class GenericTrajectory<T> implements Serializable {
         return size == 0 ? 0L : times[size - 1];
     }
 
-    /** Sets the (absolute, milliseconds) begin of the application of the causing behaviour. */
+    /**
+     * Sets the (absolute, milliseconds) begin of the application of the causing behaviour.
+     *
+     * @throws TrajectoryDataException if it lies outside ±{@link #MAX_STAMP}
+     */
     public void setBeginOfApplication(long beginOfApplication) {
-        this.beginOfApplication = beginOfApplication;
+        this.beginOfApplication = checkMarker(beginOfApplication, "begin");
         this.beginSet = true;
     }
 
-    /** Sets the (absolute, milliseconds) end of the application of the causing behaviour. */
+    /**
+     * Sets the (absolute, milliseconds) end of the application of the causing behaviour.
+     *
+     * @throws TrajectoryDataException if it lies outside ±{@link #MAX_STAMP}
+     */
     public void setEndOfApplication(long endOfApplication) {
-        this.endOfApplication = endOfApplication;
+        this.endOfApplication = checkMarker(endOfApplication, "end");
         this.endSet = true;
+    }
+
+    private long checkMarker(long t, String what) {
+        if (t > MAX_STAMP || t < -MAX_STAMP) {
+            throw new TrajectoryDataException("trajectory '" + Identifiers.printable(id) + "': " + what
+                    + " of application " + t + " is outside the range of stamps, ±" + MAX_STAMP + " ms");
+        }
+        return t;
     }
 
     /** The begin of the application; the first stamp where none was set. */
@@ -442,21 +491,77 @@ public final class GenericTrajectory<T> implements Serializable {
     }
 
     @Serial
+    private void writeObject(ObjectOutputStream out) throws IOException {
+        out.defaultWriteObject();
+        for (int from = 0; from < size; from += SERIAL_CHUNK) {
+            int to = Math.min(size, from + SERIAL_CHUNK);
+            out.writeUnshared(Arrays.copyOfRange(times, from, to));
+            out.writeUnshared(numeric ? Arrays.copyOfRange(doubles, from, to) : Arrays.copyOfRange(objects, from, to));
+        }
+    }
+
+    @Serial
     private void readObject(ObjectInputStream in) throws IOException, ClassNotFoundException {
         in.defaultReadObject();
         // A stream is input like a file: check what the constructor and add() would have refused.
-        if (id == null || id.isBlank() || type == null || times == null || size < 0 || size > times.length
-                || (numeric != (type == Double.class))
-                || (numeric ? doubles == null || doubles.length < size : objects == null || objects.length < size)) {
-            throw new java.io.InvalidObjectException("corrupt GenericTrajectory '" + id + "'");
+        if (!Identifiers.isValid(id)) {
+            throw new InvalidObjectException("GenericTrajectory: invalid ID '" + Identifiers.printable(id) + "'");
         }
-        for (int i = 0; i < size; i++) {
-            if (i > 0 && times[i] <= times[i - 1]) {
-                throw new java.io.InvalidObjectException("GenericTrajectory '" + id + "': stamps do not increase at " + i);
-            }
-            if (numeric ? Double.isNaN(doubles[i]) : !type.isInstance(objects[i])) {
-                throw new java.io.InvalidObjectException("GenericTrajectory '" + id + "': bad datum at " + i);
-            }
+        if (type == null || size < 0 || size > MAX_SAMPLES || (numeric != (type == Double.class))) {
+            throw new InvalidObjectException("corrupt GenericTrajectory '" + Identifiers.printable(id) + "' ("
+                    + size + " samples, at most " + MAX_SAMPLES + ")");
         }
+        if (beginSet && (beginOfApplication > MAX_STAMP || beginOfApplication < -MAX_STAMP)
+                || endSet && (endOfApplication > MAX_STAMP || endOfApplication < -MAX_STAMP)) {
+            throw new InvalidObjectException("GenericTrajectory '" + Identifiers.printable(id)
+                    + "': application marker outside ±" + MAX_STAMP + " ms");
+        }
+        // grow with the data received, never to a length the stream merely claims
+        int capacity = Math.max(1, Math.min(size, SERIAL_CHUNK));
+        times = new long[capacity];
+        if (numeric) {
+            doubles = new double[capacity];
+        } else {
+            objects = new Object[capacity];
+        }
+        for (int from = 0; from < size; ) {
+            int n = Math.min(SERIAL_CHUNK, size - from);
+            long[] t = chunk(in.readUnshared(), long[].class, n);
+            Object v = in.readUnshared();
+            if (from + n > times.length) {
+                int c = (int) Math.min(size, Math.max((long) times.length * 2, from + n));
+                times = Arrays.copyOf(times, c);
+                if (numeric) {
+                    doubles = Arrays.copyOf(doubles, c);
+                } else {
+                    objects = Arrays.copyOf(objects, c);
+                }
+            }
+            System.arraycopy(t, 0, times, from, n);
+            if (numeric) {
+                System.arraycopy(chunk(v, double[].class, n), 0, doubles, from, n);
+            } else {
+                System.arraycopy(chunk(v, Object[].class, n), 0, objects, from, n);
+            }
+            for (int i = from; i < from + n; i++) {
+                if (times[i] > MAX_STAMP || times[i] < -MAX_STAMP || (i > 0 && times[i] <= times[i - 1])) {
+                    throw new InvalidObjectException("GenericTrajectory '" + Identifiers.printable(id)
+                            + "': stamps do not increase within ±" + MAX_STAMP + " ms at " + i);
+                }
+                if (numeric ? !Double.isFinite(doubles[i]) : !type.isInstance(objects[i])
+                        || objects[i] instanceof Float f && !Float.isFinite(f)) {
+                    throw new InvalidObjectException("GenericTrajectory '" + Identifiers.printable(id) + "': bad datum at " + i);
+                }
+            }
+            from += n;
+        }
+    }
+
+    private <A> A chunk(Object o, Class<A> arrayType, int n) throws InvalidObjectException {
+        if (!arrayType.isInstance(o) || java.lang.reflect.Array.getLength(o) != n) {
+            throw new InvalidObjectException("GenericTrajectory '" + Identifiers.printable(id)
+                    + "': the serial form lacks a chunk of " + n + " " + arrayType.getComponentType().getName() + "s");
+        }
+        return arrayType.cast(o);
     }
 }

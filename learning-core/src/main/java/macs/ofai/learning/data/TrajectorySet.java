@@ -1,5 +1,8 @@
 package macs.ofai.learning.data;
 
+import java.io.IOException;
+import java.io.InvalidObjectException;
+import java.io.ObjectInputStream;
 import java.io.Serial;
 import java.io.Serializable;
 import java.util.Collection;
@@ -15,10 +18,31 @@ import java.util.TreeMap;
  *
  * <p>Setting the begin or end on the set sets it on every member. A member added with a begin or
  * end that disagrees with the set's is refused; a member without one takes the set's.
+ *
+ * <p>The documented maximum of a TrajectorySet (DESIGN 2): at most {@link #MAX_TRAJECTORIES}
+ * trajectories, of at most {@link GenericTrajectory#MAX_SAMPLES} samples each and at most
+ * {@link #MAX_SAMPLES} samples in all (16 MiB of stamps and values where they are numeric); its
+ * serial form then takes at most {@link #MAX_SERIAL_BYTES} bytes, the budget the RMI endpoints
+ * grant one {@code addTrajectorySet} call. The ID and every member's ID obey
+ * {@link Identifiers}; two members whose IDs differ only in case are refused. The limits are
+ * checked as members are added and again when a set is deserialised.
  */
 public final class TrajectorySet implements Serializable {
     @Serial
-    private static final long serialVersionUID = 2L;
+    private static final long serialVersionUID = 3L;
+
+    /** The most trajectories one set may hold. */
+    public static final int MAX_TRAJECTORIES = 1024;
+
+    /** The most samples all trajectories of one set may hold together: 2<sup>20</sup>. */
+    public static final int MAX_SAMPLES = 1 << 20;
+
+    /**
+     * The most bytes the serial form of a set within the limits takes: 80 bytes a sample (a stamp
+     * and the largest built-in datum, a ColorBlob, with its object header) and 4 KiB a trajectory
+     * (ID, type, chunk headers), plus 1 MiB for the rest.
+     */
+    public static final long MAX_SERIAL_BYTES = 80L * MAX_SAMPLES + 4096L * MAX_TRAJECTORIES + (1L << 20);
 
     private final String id;
     private final TreeMap<String, GenericTrajectory<?>> trajectories = new TreeMap<>();
@@ -27,10 +51,7 @@ public final class TrajectorySet implements Serializable {
 
     public TrajectorySet(String id) {
         Objects.requireNonNull(id, "TrajectorySet ID");
-        if (id.isBlank()) {
-            throw new IllegalArgumentException("a TrajectorySet ID must not be blank");
-        }
-        this.id = id;
+        this.id = Identifiers.normalize("TrajectorySet ID", id);
     }
 
     /** The set's individual ID, e.g. the trial number or the time of recording. */
@@ -45,6 +66,27 @@ public final class TrajectorySet implements Serializable {
      */
     public void add(GenericTrajectory<?> t) {
         Objects.requireNonNull(t, "trajectory");
+        GenericTrajectory<?> replaced = trajectories.get(t.getID());
+        if (replaced == null) {
+            if (trajectories.size() >= MAX_TRAJECTORIES) {
+                throw new TrajectoryDataException("TrajectorySet '" + Identifiers.printable(id) + "' would hold more than "
+                        + MAX_TRAJECTORIES + " trajectories, the most a set may hold");
+            }
+            String key = Identifiers.foldKey(t.getID());
+            for (String other : trajectories.keySet()) {
+                if (Identifiers.foldKey(other).equals(key)) {
+                    throw new IdentifierException("trajectory ID '" + Identifiers.printable(t.getID()) + "' differs from '"
+                            + Identifiers.printable(other) + "' of TrajectorySet '" + Identifiers.printable(id)
+                            + "' only in case: the two would share one folder on a case-insensitive file system");
+                }
+            }
+        }
+        long samples = totalSamples() - (replaced == null ? 0 : replaced.size()) + t.size();
+        if (samples > MAX_SAMPLES) {
+            throw new TrajectoryDataException("TrajectorySet '" + Identifiers.printable(id) + "' would hold " + samples
+                    + " samples with trajectory '" + Identifiers.printable(t.getID()) + "', more than " + MAX_SAMPLES
+                    + ", the most a set may hold");
+        }
         if (beginOfApplication != null) {
             if (t.hasBeginOfApplication() && t.getBeginOfApplication() != beginOfApplication) {
                 throw disagreement(t, "begin", t.getBeginOfApplication(), beginOfApplication);
@@ -103,6 +145,15 @@ public final class TrajectorySet implements Serializable {
 
     public int size() {
         return trajectories.size();
+    }
+
+    /** The number of samples of all trajectories together. */
+    public long totalSamples() {
+        long n = 0;
+        for (GenericTrajectory<?> t : trajectories.values()) {
+            n += t.size();
+        }
+        return n;
     }
 
     /** Sets the begin of application on the set and every member. */
@@ -212,5 +263,33 @@ public final class TrajectorySet implements Serializable {
     @Override
     public String toString() {
         return "TrajectorySet[" + id + ", " + trajectories.keySet() + "]";
+    }
+
+    @Serial
+    private void readObject(ObjectInputStream in) throws IOException, ClassNotFoundException {
+        in.defaultReadObject();
+        // A stream is input like a file: the constructor's and add()'s rules hold for it too.
+        if (!Identifiers.isValid(id) || trajectories == null) {
+            throw new InvalidObjectException("TrajectorySet: invalid ID '" + Identifiers.printable(id) + "'");
+        }
+        if (trajectories.size() > MAX_TRAJECTORIES || totalSamples() > MAX_SAMPLES) {
+            throw new InvalidObjectException("TrajectorySet '" + Identifiers.printable(id) + "' exceeds the limits ("
+                    + trajectories.size() + " trajectories, " + totalSamples() + " samples; at most "
+                    + MAX_TRAJECTORIES + " and " + MAX_SAMPLES + ")");
+        }
+        java.util.Set<String> folds = new java.util.HashSet<>();
+        for (Map.Entry<String, GenericTrajectory<?>> e : trajectories.entrySet()) {
+            GenericTrajectory<?> t = e.getValue();
+            if (t == null || !e.getKey().equals(t.getID()) || !folds.add(Identifiers.foldKey(t.getID()))) {
+                throw new InvalidObjectException("TrajectorySet '" + Identifiers.printable(id) + "': member '"
+                        + Identifiers.printable(e.getKey()) + "' is missing, filed under another ID, or differs from"
+                        + " another only in case");
+            }
+            if (beginOfApplication != null && t.getBeginOfApplication() != beginOfApplication
+                    || endOfApplication != null && t.getEndOfApplication() != endOfApplication) {
+                throw new InvalidObjectException("TrajectorySet '" + Identifiers.printable(id) + "': member '"
+                        + Identifiers.printable(t.getID()) + "' disagrees with the set's application");
+            }
+        }
     }
 }

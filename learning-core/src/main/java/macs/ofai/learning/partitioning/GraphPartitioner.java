@@ -133,21 +133,71 @@ public final class GraphPartitioner implements Partitioner {
      */
     public void restore(List<ThresholdClusterer> clusterers, List<DependencySubGraph> dsgs, Provenance provenance) {
         Map<String, Clusterer> byKey = new HashMap<>();
-        clusterers.forEach(c -> byKey.put(key(c.getTrajectoryID(), c.getComparatorName()), c));
-        for (DependencySubGraph d : dsgs) {
-            for (DependencyNode n : d.nodes()) {
-                Clusterer c = byKey.get(key(n.trajectoryID(), n.comparatorName()));
-                if (c == null || n.clusters().last() >= c.getNumberOfClusters()) {
-                    throw new IllegalArgumentException("DSG " + d.number() + " names " + n
-                            + " but there is no such Clusterer cluster");
-                }
+        for (ThresholdClusterer c : clusterers) {
+            if (byKey.put(key(c.getTrajectoryID(), c.getComparatorName()), c) != null) {
+                throw new IllegalArgumentException("Clusterer " + c.getTrajectoryID() + " (" + c.getComparatorName()
+                        + ") is given twice");
             }
+        }
+        for (int i = 0; i < dsgs.size(); i++) {
+            checkDsg(dsgs.get(i), i, byKey);
+        }
+        if (provenance != null && (provenance.trajectorySets() < 0 || provenance.applicationSpaceID() == null
+                || provenance.created() == null)) {
+            throw new IllegalArgumentException("provenance " + provenance + " is incomplete or counts "
+                    + provenance.trajectorySets() + " TrajectorySets");
         }
         this.clusterers = List.copyOf(clusterers);
         this.dsgs = List.copyOf(dsgs);
         this.provenance = provenance;
         this.graph = null;
         this.clustererByKey = null;
+    }
+
+    /**
+     * Checks what every DSG this partitioner makes satisfies (DESIGN 6): numbered in order, nodes
+     * of stored Clusterers and existing clusters, one node per Clusterer, at least two trajectory
+     * IDs, one extension shared by all nodes and holding at least MinimumSupport sets, and a node
+     * of an action-related channel where such channels are named.
+     */
+    private void checkDsg(DependencySubGraph d, int index, Map<String, Clusterer> byKey) {
+        String what = "DSG " + d.number();
+        if (d.number() != index) {
+            throw new IllegalArgumentException(what + " is numbered " + d.number() + " where " + index + " was expected");
+        }
+        java.util.Set<String> clusterersSeen = new java.util.HashSet<>();
+        for (DependencyNode n : d.nodes()) {
+            Clusterer c = byKey.get(key(n.trajectoryID(), n.comparatorName()));
+            if (c == null || n.clusters().first() < 0 || n.clusters().last() >= c.getNumberOfClusters()) {
+                throw new IllegalArgumentException(what + " names " + n + " but there is no such Clusterer cluster");
+            }
+            if (!clusterersSeen.add(key(n.trajectoryID(), n.comparatorName()))) {
+                throw new IllegalArgumentException(what + " holds two nodes of Clusterer " + n.clustererLabel()
+                        + " (a DSG has one node per Clusterer)");
+            }
+            java.util.SortedSet<String> ext = new TreeSet<>();
+            c.getAssignments().forEach((set, label) -> {
+                if (n.clusters().contains(label)) {
+                    ext.add(set);
+                }
+            });
+            if (!ext.equals(d.extension())) {
+                throw new IllegalArgumentException(what + ": node " + n + " describes other TrajectorySets than the DSG");
+            }
+        }
+        if (d.trajectoryIDs().size() < 2) {
+            throw new IllegalArgumentException(what + " has nodes of " + d.trajectoryIDs().size()
+                    + " trajectory ID only " + d.trajectoryIDs() + " (a DSG links at least two channels)");
+        }
+        if (d.extension().size() < minimumSupport) {
+            throw new IllegalArgumentException(what + " describes " + d.extension().size()
+                    + " TrajectorySets, fewer than MinimumSupport " + minimumSupport);
+        }
+        if (!actionRelatedChannels.isEmpty()
+                && d.trajectoryIDs().stream().noneMatch(actionRelatedChannels::contains)) {
+            throw new IllegalArgumentException(what + " has no node of the ActionRelatedChannels "
+                    + actionRelatedChannels);
+        }
     }
 
     private static String key(String id, String comparator) {
@@ -292,6 +342,19 @@ public final class GraphPartitioner implements Partitioner {
         in.defaultReadObject();
         if (part == null || thresholds == null || clusterers == null || dsgs == null || minimumSupport < 1) {
             throw new java.io.InvalidObjectException("corrupt GraphPartitioner");
+        }
+        Map<String, Clusterer> byKey = new HashMap<>();
+        for (Clusterer c : clusterers) {
+            if (c == null || byKey.put(key(c.getTrajectoryID(), c.getComparatorName()), c) != null) {
+                throw new java.io.InvalidObjectException("corrupt GraphPartitioner: a Clusterer is missing or twice");
+            }
+        }
+        try {
+            for (int i = 0; i < dsgs.size(); i++) {
+                checkDsg(dsgs.get(i), i, byKey);
+            }
+        } catch (IllegalArgumentException | NullPointerException e) {
+            throw new java.io.InvalidObjectException("corrupt GraphPartitioner: " + e.getMessage());
         }
     }
 }

@@ -11,6 +11,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 
 import macs.ofai.learning.data.GenericTrajectory;
+import macs.ofai.learning.data.TrajectoryDataException;
 import macs.ofai.learning.data.types.Action;
 import macs.ofai.learning.data.types.ColorBlob;
 import macs.ofai.learning.data.types.Index;
@@ -84,9 +85,8 @@ class RelativeTimeResamplerTest {
         assertThrows(EventCharacterisationException.class, () -> RelativeTimeResampler.resampleNumeric(a, 3));
         GenericTrajectory<Float> f = new GenericTrajectory<>("f", Float.class);
         f.add(0, 1f);
-        f.add(5, Float.POSITIVE_INFINITY);
-        String msg = assertThrows(EventCharacterisationException.class,
-                () -> RelativeTimeResampler.resampleNumeric(f, 3)).getMessage();
+        // an infinite value never enters a trajectory, so it never reaches the resampler
+        String msg = assertThrows(TrajectoryDataException.class, () -> f.add(5, Float.POSITIVE_INFINITY)).getMessage();
         assertTrue(msg.contains("'f'") && msg.contains("time 5"), msg);
         assertThrows(IllegalArgumentException.class, () -> RelativeTimeResampler.resampleNumeric(
                 GenericTrajectory.ofDoubles("x", new long[] {0}, new double[] {1}), 1));

@@ -29,10 +29,13 @@ public final class IoTestData {
             " ", "", "tab\there", "line\nbreak", "carriage\rreturn\r\n", "ünïcödé ✓ 日本語", "emoji 😀 pair",
             "&amp; literally", "<!-- not a comment -->", "%41%", "back\\slash/and/slash", "\u00a0nbsp\u2028");
 
-    /** IDs that must become safe folder names. */
+    /**
+     * IDs that must become safe folder names (valid IDs: no control characters, no two that differ
+     * only in case; a reserved folder name in another case is among them).
+     */
     public static final List<String> AWKWARD_IDS = List.of(
             "Action A", "a/b", "..", ".", "../escape", "%2E%2E", "100% sure", "ünïcödé ✓", "back\\slash",
-            " spaced ", ".hidden", "partitioners", "Partitioners", "colon:star*?", "tab\tid");
+            " spaced ", ".hidden", "partitioners", "EVENTCHARACTERISERS", "colon:star*?", "tab and space");
 
     private IoTestData() {
     }
@@ -72,7 +75,7 @@ public final class IoTestData {
         return List.of(
                 doubles("Channel A", t0, 50, t0),
                 of("Float channel", Float.class, t0, List.of(1.5f, -0.0f, Float.MAX_VALUE, Float.MIN_VALUE, 3.1415927f,
-                        Float.NEGATIVE_INFINITY)),
+                        -Float.MAX_VALUE)),
                 of("Integer channel", Integer.class, t0, List.of(0, -1, Integer.MAX_VALUE, Integer.MIN_VALUE)),
                 of("Long channel", Long.class, t0, List.of(0L, Long.MAX_VALUE, Long.MIN_VALUE, 42L)),
                 of("Boolean channel", Boolean.class, t0, List.of(true, false, true)),

@@ -45,11 +45,12 @@ final class Fields {
     }
 
     static double number(String v, String type, String key) {
-        try {
-            return Double.parseDouble(v);
-        } catch (NumberFormatException e) {
-            throw new IllegalArgumentException(type + ": field '" + key + "' is not a number: '" + v + "'");
+        double d = macs.ofai.learning.data.PlainNumbers.parseDouble(v);
+        if (Double.isNaN(d)) {
+            throw new IllegalArgumentException(type + ": field '" + key + "' is not a finite plain decimal number: '"
+                    + v + "'");
         }
+        return d;
     }
 
     static int rgb(String v, int shift) {

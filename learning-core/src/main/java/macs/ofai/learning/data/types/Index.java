@@ -17,7 +17,7 @@ public record Index(int value) implements Serializable {
 
     private static int parse(String s) {
         try {
-            return Integer.parseInt(s.strip());
+            return macs.ofai.learning.data.PlainNumbers.parseInt(s);
         } catch (NumberFormatException | NullPointerException e) {
             throw new IllegalArgumentException("not an Index: '" + s + "'");
         }

@@ -13,6 +13,7 @@ import java.util.TreeMap;
 
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.GenericTrajectory;
+import macs.ofai.learning.data.Identifiers;
 import macs.ofai.learning.data.TrajectoryDataException;
 import macs.ofai.learning.data.TrajectorySet;
 import macs.ofai.learning.io.internal.FolderNames;
@@ -106,19 +107,31 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
         List<Map.Entry<String, Path>> entries = new ArrayList<>(setFolders.entrySet());
         List<TrajectorySet> sets;
         try {
-            sets = ParallelIO.map(entries, e -> readTrajectorySet(e.getValue(), decode(e.getKey(), e.getValue())),
+            sets = ParallelIO.map(entries, e -> readTrajectorySet(e.getValue(), setID(e.getKey(), e.getValue())),
                     ParallelIO.readThreads());
         } catch (StorageException e) {
             throw e;
         } catch (IOException e) {
             throw new StorageException(folder, e.toString(), e);
         }
-        ApplicationSpace space = new ApplicationSpace(spaceID);
-        for (TrajectorySet s : sets) {
+        ApplicationSpace space;
+        try {
+            space = new ApplicationSpace(spaceID);
+        } catch (IllegalArgumentException e) {
+            throw new StorageException(folder, e.getMessage(), e);
+        }
+        for (int i = 0; i < sets.size(); i++) {
+            TrajectorySet s = sets.get(i);
+            Path where = entries.get(i).getValue();
             if (space.getTrajectorySet(s.getID()) != null) {
-                throw new StorageException(folder, "TrajectorySet '" + s.getID() + "' is stored twice");
+                throw new StorageException(where, "TrajectorySet '" + Identifiers.printable(s.getID())
+                        + "' is stored twice (in folders whose names differ only in Unicode normalisation)");
             }
-            space.addTrajectorySet(s);
+            try {
+                space.addTrajectorySet(s);
+            } catch (IllegalArgumentException e) {
+                throw new StorageException(where, e.getMessage(), e);
+            }
         }
         readObjects(folder.resolve(SpaceLayout.PARTITIONERS), space, Kind.PARTITIONER);
         readObjects(folder.resolve(SpaceLayout.CHANNEL_EXTRACTORS), space, Kind.CHANNEL_EXTRACTOR);
@@ -146,11 +159,15 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
             if (name == null) {
                 continue;
             }
-            switch (kind) {
-                case PARTITIONER -> space.addPartitioner(name, PartitionerStorage.FORMAT.read(p, space));
-                case CHANNEL_EXTRACTOR -> space.addChannelExtractor(name, ChannelExtractorStorage.FORMAT.read(p, space));
-                case EVENT_CHARACTERISER -> space.addEventCharacteriser(name,
-                        EventCharacteriserStorage.FORMAT.read(p, space));
+            try {
+                switch (kind) {
+                    case PARTITIONER -> space.addPartitioner(name, PartitionerStorage.FORMAT.read(p, space));
+                    case CHANNEL_EXTRACTOR -> space.addChannelExtractor(name, ChannelExtractorStorage.FORMAT.read(p, space));
+                    case EVENT_CHARACTERISER -> space.addEventCharacteriser(name,
+                            EventCharacteriserStorage.FORMAT.read(p, space));
+                }
+            } catch (IllegalArgumentException e) {
+                throw new StorageException(p, e.getMessage(), e);
             }
         }
     }
@@ -163,7 +180,12 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
      */
     public TrajectorySet readTrajectorySet(Path folder, String setID) throws StorageException {
         requireFolder(folder, "TrajectorySet '" + setID + "'");
-        TrajectorySet set = new TrajectorySet(setID);
+        TrajectorySet set;
+        try {
+            set = new TrajectorySet(setID);
+        } catch (IllegalArgumentException e) {
+            throw new StorageException(folder, e.getMessage(), e);
+        }
         for (Path p : list(folder)) {
             String name = p.getFileName().toString();
             if (FolderNames.isInternal(name) || !Files.isDirectory(p)) {
@@ -181,7 +203,7 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
             }
             try {
                 set.add(t);
-            } catch (TrajectoryDataException e) {
+            } catch (IllegalArgumentException e) {
                 throw new StorageException(file, e.getMessage(), e);
             }
         }
@@ -198,6 +220,14 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
     static String decode(String name, Path where) throws StorageException {
         try {
             return FolderNames.decode(name);
+        } catch (IllegalArgumentException e) {
+            throw new StorageException(where, e.getMessage(), e);
+        }
+    }
+
+    private static String setID(String name, Path where) throws StorageException {
+        try {
+            return SpaceLayout.setID(name);
         } catch (IllegalArgumentException e) {
             throw new StorageException(where, e.getMessage(), e);
         }

@@ -56,7 +56,12 @@ public final class ApplicationSpacesModuleFileReader implements ApplicationSpace
     public ApplicationSpacesModule read(Path folder) throws StorageException {
         requireFolder(folder);
         Path n = folder.toAbsolutePath().normalize().getFileName();
-        ApplicationSpacesModule module = new ApplicationSpacesModule(n == null ? folder.toString() : n.toString());
+        ApplicationSpacesModule module;
+        try {
+            module = new ApplicationSpacesModule(n == null ? folder.toString() : n.toString());
+        } catch (IllegalArgumentException e) {
+            throw new StorageException(folder, "the module's ID is its folder name: " + e.getMessage(), e);
+        }
         List<Path> entries = new ArrayList<>();
         try (DirectoryStream<Path> ds = Files.newDirectoryStream(folder)) {
             ds.forEach(entries::add);
@@ -75,7 +80,16 @@ public final class ApplicationSpacesModuleFileReader implements ApplicationSpace
             } catch (IllegalArgumentException e) {
                 throw new StorageException(p, e.getMessage(), e);
             }
-            module.addApplicationSpace(spaces.read(p, id));
+            ApplicationSpace space = spaces.read(p, id);
+            if (module.getApplicationSpace(space.getID()) != null) {
+                throw new StorageException(p, "ApplicationSpace '" + space.getID() + "' is stored twice (in folders"
+                        + " whose names differ only in Unicode normalisation)");
+            }
+            try {
+                module.addApplicationSpace(space);
+            } catch (IllegalArgumentException e) {
+                throw new StorageException(p, e.getMessage(), e);
+            }
         }
         return module;
     }

@@ -9,6 +9,8 @@ import macs.ofai.learning.channelExtraction.ChannelExtractor;
 import macs.ofai.learning.channelExtraction.GraphChannelExtractor;
 import macs.ofai.learning.clustering.ClusteringThresholds;
 import macs.ofai.learning.data.ApplicationSpace;
+import macs.ofai.learning.data.Identifiers;
+import macs.ofai.learning.data.PlainNumbers;
 import macs.ofai.learning.io.StorageException;
 import macs.ofai.learning.io.partitioner.ThresholdsXml;
 import macs.ofai.learning.io.xml.XmlInput;
@@ -37,7 +39,12 @@ public final class GraphChannelExtractorReader implements ChannelExtractorReader
                 if (!in.name().equals("Partition")) {
                     throw in.error("expected <Partition>, found <" + in.name() + ">");
                 }
-                int number = Integer.parseInt(in.attribute("number").strip());
+                int number;
+                try {
+                    number = PlainNumbers.parseInt(in.attribute("number"));
+                } catch (NumberFormatException e) {
+                    throw in.error("<Partition> attribute number is not an integer: '" + in.attribute("number") + "'");
+                }
                 if (number != channels.size()) {
                     throw in.error("Partition number " + number + " where " + channels.size() + " was expected");
                 }
@@ -46,7 +53,7 @@ public final class GraphChannelExtractorReader implements ChannelExtractorReader
                     if (!in.name().equals("Channel")) {
                         throw in.error("expected <Channel>, found <" + in.name() + ">");
                     }
-                    cs.add(in.text());
+                    cs.add(Identifiers.check("<Channel>", in.text()));
                 }
                 channels.add(cs);
             }

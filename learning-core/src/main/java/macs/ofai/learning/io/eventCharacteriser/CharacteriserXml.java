@@ -17,6 +17,9 @@ import macs.ofai.learning.io.xml.XmlOutput;
  * back to the same double), and data type names checked against the {@link DataTypeRegistry}.
  */
 final class CharacteriserXml {
+    /** Room for one stored double: the longest shortest form ("-2.2250738585072014E-308") and a space. */
+    static final int CHARS_PER_NUMBER = 32;
+
     private CharacteriserXml() {
     }
 
@@ -103,8 +106,16 @@ final class CharacteriserXml {
      * @param expected the number of values there must be, or -1 for any
      */
     static double[] readDoubles(XmlInput in, int expected) throws StorageException {
+        return readDoubles(in, expected, expected);
+    }
+
+    /**
+     * As {@link #readDoubles(XmlInput, int)}, where the element may hold at most {@code most}
+     * numbers (its text at most {@value #CHARS_PER_NUMBER} characters a number).
+     */
+    static double[] readDoubles(XmlInput in, int expected, long most) throws StorageException {
         String name = in.name();
-        String text = in.text().strip();
+        String text = in.text(Math.max(most, 0) * CHARS_PER_NUMBER + 64).strip();
         String[] tokens = text.isEmpty() ? new String[0] : text.split("\\s+");
         if (expected >= 0 && tokens.length != expected) {
             throw in.error("<" + name + "> holds " + tokens.length + " numbers, expected " + expected);
@@ -129,7 +140,7 @@ final class CharacteriserXml {
     static int intAttribute(XmlInput in, String name) throws StorageException {
         String v = in.attribute(name);
         try {
-            return Integer.parseInt(v.strip());
+            return macs.ofai.learning.data.PlainNumbers.parseInt(v);
         } catch (NumberFormatException e) {
             throw in.error("<" + in.name() + "> attribute " + name + " is not an integer: '" + v + "'");
         }

@@ -107,7 +107,7 @@ public final class NeuralNetworkEventCharacteriserReader implements EventCharact
             channels.add(in.text());
         }
         in.requireChild("FeatureMean");
-        double[] mean = CharacteriserXml.readDoubles(in, -1);
+        double[] mean = CharacteriserXml.readDoubles(in, -1, MultilayerPerceptron.MAX_PARAMETERS);
         in.requireChild("FeatureScale");
         double[] scale = CharacteriserXml.readDoubles(in, mean.length);
         in.requireChild("Network");
@@ -115,7 +115,13 @@ public final class NeuralNetworkEventCharacteriserReader implements EventCharact
         int hidden = CharacteriserXml.intAttribute(in, "hidden");
         int outputs = CharacteriserXml.intAttribute(in, "outputs");
         int networkLine = in.line();
-        double[] theta = CharacteriserXml.readDoubles(in, -1);
+        long parameters = MultilayerPerceptron.parameters(inputs, hidden, outputs);
+        if (inputs < 1 || hidden < 1 || outputs < 2 || parameters > MultilayerPerceptron.MAX_PARAMETERS) {
+            throw new StorageException(in.file(), networkLine, "<Network> of " + inputs + " inputs, " + hidden
+                    + " hidden units and " + outputs + " outputs: not a perceptron of 1 to "
+                    + MultilayerPerceptron.MAX_PARAMETERS + " parameters with at least 2 outputs");
+        }
+        double[] theta = CharacteriserXml.readDoubles(in, -1, parameters);
         MultilayerPerceptron net;
         try {
             net = MultilayerPerceptron.of(inputs, hidden, outputs, theta);

@@ -7,6 +7,9 @@ import java.nio.charset.CodingErrorAction;
 import java.nio.charset.StandardCharsets;
 import java.util.Set;
 
+import macs.ofai.learning.data.IdentifierException;
+import macs.ofai.learning.data.Identifiers;
+
 /**
  * The file or folder name of an ID (DESIGN.md section 3): the ID itself, spaces and unicode kept,
  * with every character that is unsafe in a file name percent-encoded as the {@code %XX} of its
@@ -20,8 +23,13 @@ import java.util.Set;
  * pass reserved names (such as {@code partitioners}): an ID equal to one of them, ignoring case,
  * gets its first character encoded, so it cannot be confused with the reserved folder.
  *
- * <p>{@link #decode(String)} is the exact inverse and refuses a {@code '%'} that is not followed by
- * two hex digits or bytes that are not UTF-8.
+ * <p>{@link #decode(String, Set)} is the exact inverse on the names {@code encode} gives, and
+ * refuses every other name: a {@code '%'} not followed by two hex digits, bytes that are not
+ * UTF-8, and any name that is not the canonical encoding of the ID it decodes to — lower-case hex
+ * ({@code ts%2f03}, where {@code encode} writes {@code ts%2F03}), a character encoded that needs
+ * no encoding ({@code %41}), one left plain that must be encoded — so that one ID has exactly one
+ * folder name. The decoded ID must obey {@link Identifiers}; one in another normalisation form
+ * than NFC (as macOS stores names) is returned in NFC.
  */
 public final class FolderNames {
     /**
@@ -103,12 +111,42 @@ public final class FolderNames {
     }
 
     /**
-     * The ID whose folder name is {@code name}: the inverse of {@link #encode(String, Set)}.
-     *
-     * @throws IllegalArgumentException if a {@code '%'} is not followed by two hex digits, or the
-     *                                  encoded bytes are not UTF-8
+     * The ID whose folder name is {@code name}, encoded without reserved names: see
+     * {@link #decode(String, Set)}.
      */
     public static String decode(String name) {
+        return decode(name, Set.of());
+    }
+
+    /**
+     * The ID whose folder name is {@code name}: the inverse of {@link #encode(String, Set)} with
+     * the same {@code reserved} names, in NFC.
+     *
+     * @throws IllegalArgumentException if a {@code '%'} is not followed by two hex digits, the
+     *                                  encoded bytes are not UTF-8, the name is not the canonical
+     *                                  encoding of its ID, or the ID is not valid ({@link Identifiers})
+     */
+    public static String decode(String name, Set<String> reserved) {
+        String raw = percentDecode(name);
+        String canonical;
+        try {
+            canonical = encode(raw, reserved);
+        } catch (IllegalArgumentException e) {
+            throw new IllegalArgumentException("folder name '" + Identifiers.printable(name) + "': " + e.getMessage(), e);
+        }
+        if (!canonical.equals(name)) {
+            throw new IllegalArgumentException("folder name '" + Identifiers.printable(name)
+                    + "' is not the canonical encoding of its ID (that is '" + Identifiers.printable(canonical)
+                    + "'): not written by this program; rename it");
+        }
+        try {
+            return Identifiers.normalize("ID", raw);
+        } catch (IdentifierException e) {
+            throw new IllegalArgumentException("folder name '" + Identifiers.printable(name) + "': " + e.getMessage(), e);
+        }
+    }
+
+    private static String percentDecode(String name) {
         if (name.indexOf('%') < 0) {
             return name;
         }

@@ -42,6 +42,15 @@ public final class SpaceLayout {
         return FolderNames.encode(setID, RESERVED);
     }
 
+    /**
+     * The ID of the TrajectorySet in folder {@code name} (the inverse of {@link #setFolder}).
+     *
+     * @throws IllegalArgumentException if the name is not the canonical encoding of a valid ID
+     */
+    public static String setID(String folderName) {
+        return FolderNames.decode(folderName, RESERVED);
+    }
+
     /** The folder name of a trajectory. */
     public static String trajectoryFolder(String trajectoryID) {
         return FolderNames.encode(trajectoryID);

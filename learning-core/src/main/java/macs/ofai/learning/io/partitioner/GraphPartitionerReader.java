@@ -14,6 +14,9 @@ import macs.ofai.learning.comparison.Comparator;
 import macs.ofai.learning.comparison.ComparatorFactory;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.GenericTrajectory;
+import macs.ofai.learning.data.IdentifierException;
+import macs.ofai.learning.data.Identifiers;
+import macs.ofai.learning.data.PlainNumbers;
 import macs.ofai.learning.data.Part;
 import macs.ofai.learning.data.TrajectorySet;
 import macs.ofai.learning.io.StorageException;
@@ -51,7 +54,11 @@ public final class GraphPartitionerReader implements PartitionerReader {
         Set<String> actionRelated = new TreeSet<>();
         while (in.nextChild()) {
             expect(in, "Channel");
-            actionRelated.add(in.text());
+            try {
+                actionRelated.add(Identifiers.check("<Channel>", in.text()));
+            } catch (IdentifierException e) {
+                throw in.error(e.getMessage());
+            }
         }
         in.requireChild("ComparatorPackages");
         Set<String> packages = new TreeSet<>();
@@ -66,9 +73,13 @@ public final class GraphPartitionerReader implements PartitionerReader {
         GraphPartitioner.Provenance provenance = null;
         if (in.name().equals("Provenance")) {
             try {
-                provenance = new GraphPartitioner.Provenance(in.attribute("space"),
-                        Integer.parseInt(in.attribute("sets").strip()), Instant.parse(in.attribute("created").strip()));
-            } catch (NumberFormatException | DateTimeParseException e) {
+                int count = PlainNumbers.parseInt(in.attribute("sets"));
+                if (count < 0) {
+                    throw in.error("<Provenance> sets=\"" + count + "\" is negative");
+                }
+                provenance = new GraphPartitioner.Provenance(Identifiers.check("<Provenance> space", in.attribute("space")),
+                        count, Instant.parse(in.attribute("created").strip()));
+            } catch (NumberFormatException | DateTimeParseException | IdentifierException e) {
                 throw in.error("bad <Provenance>: " + e.getMessage());
             }
             in.requireEnd();
@@ -87,6 +98,10 @@ public final class GraphPartitionerReader implements PartitionerReader {
                 throw in.error("<Set> IDs are not strictly ascending at '" + id + "'");
             }
             sets.add(id);
+        }
+        if (provenance != null && provenance.trajectorySets() < sets.size()) {
+            throw in.error("<Provenance> counts " + provenance.trajectorySets() + " TrajectorySets, but "
+                    + sets.size() + " are clustered");
         }
         GraphPartitioner g;
         try {
@@ -116,12 +131,16 @@ public final class GraphPartitionerReader implements PartitionerReader {
             for (int i = 0; i < tokens.length; i++) {
                 int label;
                 try {
-                    label = Integer.parseInt(tokens[i]);
+                    label = PlainNumbers.parseInt(tokens[i]);
                 } catch (NumberFormatException e) {
                     throw in.error("Clusterer " + trajectory + ": label '" + tokens[i] + "' is not an integer");
                 }
-                if (label < 0) {
+                if (label == ThresholdClusterer.UNKNOWN) {
                     continue;
+                }
+                if (label < 0) {
+                    throw in.error("Clusterer " + trajectory + ": label " + label + " is neither a cluster (0, 1, …)"
+                            + " nor " + ThresholdClusterer.UNKNOWN + " (no such trajectory)");
                 }
                 TrajectorySet s = space.getTrajectorySet(sets.get(i));
                 GenericTrajectory<?> t = s.trajectory(trajectory);
@@ -142,9 +161,10 @@ public final class GraphPartitionerReader implements PartitionerReader {
         }
         in.requireChild("DSGs");
         List<DependencySubGraph> dsgs = new ArrayList<>();
+        List<Integer> dsgLines = new ArrayList<>();
         while (in.nextChild()) {
             expect(in, "DSG");
-            int number = Integer.parseInt(in.attribute("number").strip());
+            int number = intAttribute(in, "number");
             if (number != dsgs.size()) {
                 throw in.error("DSG number " + number + " where " + dsgs.size() + " was expected");
             }
@@ -156,11 +176,16 @@ public final class GraphPartitionerReader implements PartitionerReader {
                 String comparatorName = in.attribute("comparator");
                 TreeSet<Integer> cs = new TreeSet<>();
                 for (String tok : in.text().strip().split("\\s+")) {
+                    int cluster;
                     try {
-                        cs.add(Integer.parseInt(tok));
+                        cluster = PlainNumbers.parseInt(tok);
                     } catch (NumberFormatException e) {
                         throw in.error("DSG " + number + ": cluster '" + tok + "' is not an integer");
                     }
+                    if (cluster < 0) {
+                        throw in.error("DSG " + number + ": cluster " + cluster + " is negative");
+                    }
+                    cs.add(cluster);
                 }
                 DependencyNode node = new DependencyNode(trajectory, comparatorName, cs);
                 ThresholdClusterer c = clusterers.stream().filter(x -> x.getTrajectoryID().equals(trajectory)
@@ -183,15 +208,36 @@ public final class GraphPartitionerReader implements PartitionerReader {
             if (nodes.size() < 2 || extension == null) {
                 throw in.error("DSG " + number + " has fewer than two nodes");
             }
-            dsgs.add(new DependencySubGraph(number, nodes, new TreeSet<>(extension)));
+            DependencySubGraph dsg = new DependencySubGraph(number, nodes, new TreeSet<>(extension));
+            if (dsg.nodes().size() != nodes.size()) {
+                throw in.error("DSG " + number + " names one node twice");
+            }
+            dsgLines.add(in.line());
+            dsgs.add(dsg);
         }
         in.requireEnd();
         try {
             g.restore(clusterers, dsgs, provenance);
         } catch (IllegalArgumentException e) {
-            throw in.error(e.getMessage());
+            // name the line of the DSG at fault where the message names one
+            int line = in.line();
+            for (int i = 0; i < dsgLines.size(); i++) {
+                if (e.getMessage() != null && e.getMessage().startsWith("DSG " + i + " ")) {
+                    line = dsgLines.get(i);
+                }
+            }
+            throw new StorageException(in.file(), line, e.getMessage(), e);
         }
         return g;
+    }
+
+    private static int intAttribute(XmlInput in, String name) throws StorageException {
+        String v = in.attribute(name);
+        try {
+            return PlainNumbers.parseInt(v);
+        } catch (NumberFormatException e) {
+            throw in.error("<" + in.name() + "> attribute " + name + " is not an integer: '" + v + "'");
+        }
     }
 
     private static void expect(XmlInput in, String name) throws StorageException {

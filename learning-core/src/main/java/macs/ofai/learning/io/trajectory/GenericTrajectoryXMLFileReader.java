@@ -5,6 +5,8 @@ import java.nio.file.Path;
 import java.util.Objects;
 
 import macs.ofai.learning.data.GenericTrajectory;
+import macs.ofai.learning.data.IdentifierException;
+import macs.ofai.learning.data.Identifiers;
 import macs.ofai.learning.data.TrajectoryDataException;
 import macs.ofai.learning.data.types.DataType;
 import macs.ofai.learning.data.types.DataTypeRegistry;
@@ -22,8 +24,10 @@ import macs.ofai.learning.io.xml.XmlInput;
  * {@code <!DOCTYPE GenericTrajectory SYSTEM "…GenericTrajectory.dtd">} without internal subset,
  * and nothing is ever resolved or fetched (see {@link XmlInput}). {@code Type} is looked up in the
  * {@link DataTypeRegistry} only. Every fault — malformed XML, refused DOCTYPE, unknown type,
- * missing element, equal or falling stamps, NaN, a datum that does not parse — is a
- * {@link StorageException} naming file and line.
+ * missing element, equal or falling stamps, NaN, a datum that does not parse, an ID that
+ * {@link Identifiers} refuses, more than {@link GenericTrajectory#MAX_SAMPLES} samples, a stamp
+ * beyond {@link GenericTrajectory#MAX_STAMP}, a text longer than {@link XmlInput#MAX_TEXT_CHARS}
+ * — is a {@link StorageException} naming file and line.
  *
  * <p>{@code Id} and {@code Data} are taken exactly as written (white space kept: a String datum
  * may begin or end with spaces); numbers may have white space around them. Double data is parsed
@@ -85,6 +89,11 @@ public final class GenericTrajectoryXMLFileReader implements TrajectoryReader {
         if (id.isBlank()) {
             throw in.error("<Id> is empty");
         }
+        try {
+            id = Identifiers.normalize("<Id>", id);
+        } catch (IdentifierException e) {
+            throw in.error(e.getMessage());
+        }
         child(in, "Type");
         String typeName = in.text().strip();
         DataType<?> type = registry.forName(typeName).orElseThrow(() -> in.error("unknown <Type> '" + typeName
@@ -97,11 +106,15 @@ public final class GenericTrajectoryXMLFileReader implements TrajectoryReader {
         GenericTrajectory<?> t = type.type() == Double.class ? readDoubles(in, id) : readObjects(in, id, type);
         in.requireEnd();
         in.requireDocumentEnd();
-        if (begin != t.getAbsoluteBegin()) {
-            t.setBeginOfApplication(begin);
-        }
-        if (end != t.getAbsoluteEnd()) {
-            t.setEndOfApplication(end);
+        try {
+            if (begin != t.getAbsoluteBegin()) {
+                t.setBeginOfApplication(begin);
+            }
+            if (end != t.getAbsoluteEnd()) {
+                t.setEndOfApplication(end);
+            }
+        } catch (TrajectoryDataException e) {
+            throw in.error(e.getMessage(), e);
         }
         t.trimToSize();
         return t;

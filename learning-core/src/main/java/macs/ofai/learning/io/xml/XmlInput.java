@@ -15,6 +15,7 @@ import javax.xml.stream.XMLStreamConstants;
 import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamReader;
 
+import macs.ofai.learning.data.PlainNumbers;
 import macs.ofai.learning.io.StorageException;
 
 /**
@@ -44,6 +45,12 @@ import macs.ofai.learning.io.StorageException;
  * in.requireDocumentEnd();
  * }</pre>
  *
+ * <p>Bounds: the document is decoded and bounded by {@link XmlSource} (encoding per the XML
+ * declaration, invalid bytes an error naming the line, no attribute value, comment or other
+ * token longer than {@link XmlSource#MAX_TOKEN_CHARS}), and no element's text is collected beyond
+ * {@link #MAX_TEXT_CHARS} characters unless the reader asks for more: no input makes the reader
+ * hold more than a few MiB beyond what the document's data need.
+ *
  * <p>Not thread-safe; close it (or use try-with-resources).
  */
 public final class XmlInput implements AutoCloseable {
@@ -57,13 +64,23 @@ public final class XmlInput implements AutoCloseable {
     private final String dtdName;
     private final StringBuilder buf = new StringBuilder(64);
 
+    /**
+     * The longest text of an element read by {@link #text()}: 1 Mi characters. Readers of elements
+     * that hold more (arrays of numbers) say how much with {@link #text(StringBuilder, long)}.
+     */
+    public static final int MAX_TEXT_CHARS = 1 << 20;
+
     private XmlInput(InputStream stream, String file, String doctypeRoot, String dtdName) throws StorageException {
         this.stream = stream;
         this.file = file;
         this.doctypeRoot = doctypeRoot;
         this.dtdName = dtdName;
         try {
-            this.r = factory().createXMLStreamReader(stream);
+            this.r = factory().createXMLStreamReader(XmlSource.reader(stream, file));
+        } catch (XmlSource.SourceException e) {
+            throw new StorageException(file, e.line(), e.problem(), e);
+        } catch (IOException e) {
+            throw new StorageException(file, 1, "cannot be read: " + e.getMessage(), e);
         } catch (XMLStreamException e) {
             throw fault(e);
         }
@@ -152,6 +169,10 @@ public final class XmlInput implements AutoCloseable {
     }
 
     private StorageException fault(XMLStreamException e) {
+        XmlSource.SourceException source = sourceFault(e);
+        if (source != null) {
+            return new StorageException(file, source.line(), source.problem(), e);
+        }
         Location l = e.getLocation();
         int line = l != null ? l.getLineNumber() : line();
         String msg = e.getMessage();
@@ -164,6 +185,19 @@ public final class XmlInput implements AutoCloseable {
         return new StorageException(file, line, "malformed XML: " + msg, e);
     }
 
+    /** The bad bytes or oversized token behind a parser fault, if that is what it is. */
+    private static XmlSource.SourceException sourceFault(Throwable e) {
+        Throwable t = e;
+        for (int i = 0; t != null && i < 16; i++) {
+            if (t instanceof XmlSource.SourceException s) {
+                return s;
+            }
+            Throwable nested = t instanceof XMLStreamException x ? x.getNestedException() : null;
+            t = nested != null && nested != t ? nested : t.getCause();
+        }
+        return null;
+    }
+
     private int next() throws StorageException {
         try {
             return r.next();
@@ -171,6 +205,10 @@ public final class XmlInput implements AutoCloseable {
             throw fault(e);
         } catch (RuntimeException e) {
             // The JDK parser reports some faults unchecked (e.g. bad encodings).
+            XmlSource.SourceException source = sourceFault(e);
+            if (source != null) {
+                throw new StorageException(file, source.line(), source.problem(), e);
+            }
             throw new StorageException(file, line(), "malformed XML: " + e.getMessage(), e);
         }
     }
@@ -353,12 +391,29 @@ public final class XmlInput implements AutoCloseable {
      * @throws StorageException if the element has child elements or the XML is malformed
      */
     public void text(StringBuilder into) throws StorageException {
+        text(into, MAX_TEXT_CHARS);
+    }
+
+    /**
+     * As {@link #text(StringBuilder)}, for an element that may hold up to {@code maxChars}
+     * characters (an array of numbers, say).
+     *
+     * @throws StorageException also if the text is longer
+     */
+    public void text(StringBuilder into, long maxChars) throws StorageException {
         String name = r.getLocalName();
+        int line = line();
+        long start = into.length();
         while (true) {
             int e = next();
             switch (e) {
-                case XMLStreamConstants.CHARACTERS, XMLStreamConstants.CDATA, XMLStreamConstants.SPACE ->
-                        into.append(r.getTextCharacters(), r.getTextStart(), r.getTextLength());
+                case XMLStreamConstants.CHARACTERS, XMLStreamConstants.CDATA, XMLStreamConstants.SPACE -> {
+                    if (into.length() - start + r.getTextLength() > maxChars) {
+                        throw new StorageException(file, line, "the text of <" + name + "> is longer than "
+                                + maxChars + " characters, the most it may hold");
+                    }
+                    into.append(r.getTextCharacters(), r.getTextStart(), r.getTextLength());
+                }
                 case XMLStreamConstants.END_ELEMENT -> {
                     return;
                 }
@@ -378,6 +433,13 @@ public final class XmlInput implements AutoCloseable {
         buf.setLength(0);
         text(buf);
         return buf.toString();
+    }
+
+    /** The text of the current element, of at most {@code maxChars} characters; moves to its end. */
+    public String text(long maxChars) throws StorageException {
+        StringBuilder b = new StringBuilder();
+        text(b, maxChars);
+        return b.toString();
     }
 
     /**
@@ -403,9 +465,10 @@ public final class XmlInput implements AutoCloseable {
             to--;
         }
         try {
-            return Long.parseLong(s, from, to, 10);
+            return PlainNumbers.parseLong(s, from, to);
         } catch (NumberFormatException e) {
-            throw error("<" + element + "> is not an integer: '" + abbreviate(s.toString().strip()) + "'");
+            throw error("<" + element + "> is not an integer (plain ASCII digits within the range of a long): '"
+                    + abbreviate(s.toString().strip()) + "'");
         }
     }
 
@@ -436,17 +499,21 @@ public final class XmlInput implements AutoCloseable {
     }
 
     /**
-     * Parses a double from {@code s} (white space around it ignored), naming {@code element}; NaN
-     * is refused.
+     * Parses a plain decimal number from {@code s} (white space around it ignored), naming
+     * {@code element}: NaN, Infinity, overflowing literals, hexadecimal, Java suffixes and other
+     * scripts' digits are refused ({@link PlainNumbers}).
      */
     public double parseDouble(CharSequence s, String element) throws StorageException {
-        double d = NumberText.parseDouble(s);
+        double d = PlainNumbers.parseDouble(s);
         if (Double.isNaN(d)) {
             String t = s.toString().strip();
             if (t.equals("NaN")) {
                 throw error("<" + element + "> is NaN, which is not allowed");
             }
-            throw error("<" + element + "> is not a number: '" + abbreviate(t) + "'");
+            if (PlainNumbers.isPlainDecimal(t)) {
+                throw error("<" + element + "> is too large for a double: '" + abbreviate(t) + "'");
+            }
+            throw error("<" + element + "> is not a number: '" + abbreviate(t) + "' (plain decimal digits only)");
         }
         return d;
     }

@@ -162,19 +162,16 @@ class ApplicationSpacesModuleFailureTest {
     @Test
     void idsCannotEscapeTheirFolder(@TempDir Path dir) throws Exception {
         Path folder = dir.resolve("m").resolve("module");
-        List<String> ids = List.of("../../../escaped", "/etc/passwd", "..", ".", "a/../../b", "..\\..\\win", "\u0000nul");
+        List<String> ids = List.of("../../../escaped", "/etc/passwd", "..", ".", "a/../../b", "..\\..\\win");
         for (String id : ids) {
-            // NUL cannot be in XML: that ID names a space and a set (folders) only.
-            String trajectoryID = id.indexOf(0) >= 0 ? "channel" : id;
-            TrajectorySet s = IoTestData.set(id, List.of(IoTestData.doubles(trajectoryID, 0, 3, 1)), null, null);
+            TrajectorySet s = IoTestData.set(id, List.of(IoTestData.doubles(id, 0, 3, 1)), null, null);
             writer.writeTrajectorySet(id, s, folder);
         }
         ApplicationSpacesModule back = reader.read(folder);
         assertEquals(Set.copyOf(ids), back.getApplicationSpaceIDs());
         for (String id : ids) {
             assertEquals(Set.of(id), back.getApplicationSpace(id).getTrajectorySetIDs());
-            assertEquals(Set.of(id.indexOf(0) >= 0 ? "channel" : id),
-                    back.getApplicationSpace(id).getTrajectorySet(id).getTrajectoryIDs());
+            assertEquals(Set.of(id), back.getApplicationSpace(id).getTrajectorySet(id).getTrajectoryIDs());
         }
         try (Stream<Path> all = Files.walk(dir)) {
             for (Path p : all.toList()) {
@@ -201,7 +198,8 @@ class ApplicationSpacesModuleFailureTest {
         ApplicationSpacesModule m = new ApplicationSpacesModule("m");
         ApplicationSpace s = new ApplicationSpace("s");
         s.addTrajectorySet(IoTestData.set("ok", List.of(IoTestData.doubles("c", 0, 3, 1)), null, null));
-        s.addTrajectorySet(IoTestData.set("x".repeat(300), List.of(IoTestData.doubles("c", 0, 3, 1)), null, null));
+        // a valid ID (71 bytes) whose folder name is too long (every '/' takes three bytes encoded)
+        s.addTrajectorySet(IoTestData.set("/".repeat(70) + "x", List.of(IoTestData.doubles("c", 0, 3, 1)), null, null));
         m.addApplicationSpace(s);
         StorageException e = assertThrows(StorageException.class, () -> writer.write(m, folder));
         assertTrue(e.getMessage().contains("too long"), e.getMessage());

@@ -71,7 +71,7 @@ class ApplicationSpacesModuleRoundTripTest {
         assertTrue(Files.isRegularFile(folder.resolve("Action A/partitioners/second%2Fone ...xml")));
         // The set named "partitioners" is not the partitioners folder.
         assertTrue(Files.isDirectory(folder.resolve("space partitioners/%70artitioners/partitioners/")));
-        assertTrue(Files.isDirectory(folder.resolve("space Partitioners/%50artitioners")));
+        assertTrue(Files.isDirectory(folder.resolve("space EVENTCHARACTERISERS/%45VENTCHARACTERISERS")));
         assertTrue(Files.isDirectory(folder.resolve("space a%2Fb/a%2Fb/a%2Fb")));
         assertTrue(Files.isDirectory(folder.resolve("space ../%2E.")));
         assertTrue(Files.isDirectory(folder.resolve("%2E.%2F..%2Foutside/%2E.%2Fescape")));

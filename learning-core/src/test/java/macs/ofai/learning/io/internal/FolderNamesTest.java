@@ -13,6 +13,7 @@ import java.util.Set;
 
 import org.junit.jupiter.api.Test;
 
+import macs.ofai.learning.data.Identifiers;
 import macs.ofai.learning.io.IoTestData;
 
 /** IDs become safe, reversible folder names. */
@@ -56,7 +57,12 @@ class FolderNamesTest {
             }
             String id = sb.toString();
             String name = FolderNames.encode(id, Set.of("partitioners"));
-            assertEquals(id, FolderNames.decode(name), id);
+            if (Identifiers.isValid(id)) {
+                assertEquals(id, FolderNames.decode(name, Set.of("partitioners")), id);
+            } else {
+                // names of IDs with control characters are refused: such IDs cannot be stored
+                assertThrows(IllegalArgumentException.class, () -> FolderNames.decode(name, Set.of("partitioners")), id);
+            }
             assertFalse(name.contains("/") || name.contains("\\") || name.indexOf(0) >= 0, name);
             assertFalse(name.startsWith("."), name);
             assertNotEquals("..", name);

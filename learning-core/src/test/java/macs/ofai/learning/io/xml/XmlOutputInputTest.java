@@ -12,6 +12,8 @@ import java.util.Random;
 
 import org.junit.jupiter.api.Test;
 
+import macs.ofai.learning.data.PlainNumbers;
+
 import macs.ofai.learning.io.IoTestData;
 import macs.ofai.learning.io.StorageException;
 
@@ -118,16 +120,16 @@ class XmlOutputInputTest {
             String s = i % 12 < 6 ? Double.toString(d) : String.valueOf(r.nextInt(100000)) + "." + r.nextInt(1000)
                     + (r.nextBoolean() ? "e" + (r.nextInt(60) - 30) : "");
             double expected = Double.parseDouble(s);
-            assertEquals(Double.doubleToRawLongBits(expected), Double.doubleToRawLongBits(NumberText.parseDouble(s)), s);
+            assertEquals(Double.doubleToRawLongBits(expected), Double.doubleToRawLongBits(PlainNumbers.parseDouble(s)), s);
             assertEquals(Double.doubleToRawLongBits(expected),
-                    Double.doubleToRawLongBits(NumberText.parseDouble(" \n" + s + "\t")), s);
+                    Double.doubleToRawLongBits(PlainNumbers.parseDouble(" \n" + s + "\t")), s);
         }
         for (String bad : new String[] {"", " ", "-", ".", "e5", "1e", "1.2.3", "0x", "one", "1,5", "NaN"}) {
-            assertTrue(Double.isNaN(NumberText.parseDouble(bad)), bad);
+            assertTrue(Double.isNaN(PlainNumbers.parseDouble(bad)), bad);
         }
-        assertEquals(Double.POSITIVE_INFINITY, NumberText.parseDouble("Infinity"));
-        assertEquals(-0.0, NumberText.parseDouble("-0"));
-        assertFalse(Double.isNaN(NumberText.parseDouble("+1.5E-3")));
-        assertEquals(1.5e-3, NumberText.parseDouble("+1.5E-3"));
+        assertTrue(Double.isNaN(PlainNumbers.parseDouble("Infinity")), "Infinity is not a plain decimal number");
+        assertEquals(-0.0, PlainNumbers.parseDouble("-0"));
+        assertFalse(Double.isNaN(PlainNumbers.parseDouble("+1.5E-3")));
+        assertEquals(1.5e-3, PlainNumbers.parseDouble("+1.5E-3"));
     }
 }

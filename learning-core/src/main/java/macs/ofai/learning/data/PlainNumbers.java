@@ -1,21 +1,172 @@
-package macs.ofai.learning.io.xml;
+package macs.ofai.learning.data;
 
 /**
- * Parsing numbers from character sequences without building a String on the common path: the
- * reading of {@code trajectory.xml} parses millions of them.
+ * The numbers of the learning architecture's files and parameters: plain decimal numbers only.
+ *
+ * <p>A number is {@code [+-]? (digits [. digits*] | . digits) ([eE] [+-]? digits)?} in ASCII
+ * digits, with white space around it ignored. Refused, though Java's own parsers accept them:
+ * {@code NaN}, {@code Infinity}, literals that overflow a double ({@code 1e400}; underflow to
+ * zero is accepted), hexadecimal ({@code 0x1p3}), Java's type suffixes ({@code 1d}, {@code 2f},
+ * {@code 3L}), and digits of other scripts ({@code ٣}, {@code ３}). Integers are
+ * {@code [+-]? digits} in ASCII within the range of their type.
+ *
+ * <p>Doubles are parsed without building a String on the common path: the reading of
+ * {@code trajectory.xml} parses millions of them.
  */
-final class NumberText {
+public final class PlainNumbers {
     private static final double[] POW10 = {
         1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
         1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
     };
 
-    private NumberText() {
+    private PlainNumbers() {
+    }
+
+    /**
+     * The double written in {@code s}, a plain decimal number (see the class description).
+     *
+     * @param what what the number is, for the message ("parameter Threshold")
+     * @throws NumberFormatException naming {@code what} and the text, saying why it is refused
+     */
+    public static double parseDouble(String s, String what) {
+        double d = parseDouble(s);
+        if (Double.isNaN(d)) {
+            throw new NumberFormatException(what + ": '" + abbreviate(s.strip()) + "' is "
+                    + (isPlainDecimal(s) ? "too large for a double" : "not a number (plain decimal digits only)"));
+        }
+        return d;
+    }
+
+    /** Whether {@code s} (white space around it ignored) has the grammar of a plain decimal number. */
+    public static boolean isPlainDecimal(CharSequence s) {
+        int from = 0;
+        int to = s.length();
+        while (from < to && s.charAt(from) <= ' ') {
+            from++;
+        }
+        while (to > from && s.charAt(to - 1) <= ' ') {
+            to--;
+        }
+        return isPlainDecimal(s, from, to);
+    }
+
+    private static boolean isPlainDecimal(CharSequence s, int from, int to) {
+        int i = from;
+        if (i < to && (s.charAt(i) == '-' || s.charAt(i) == '+')) {
+            i++;
+        }
+        int digits = 0;
+        while (i < to && isDigit(s.charAt(i))) {
+            i++;
+            digits++;
+        }
+        if (i < to && s.charAt(i) == '.') {
+            i++;
+            while (i < to && isDigit(s.charAt(i))) {
+                i++;
+                digits++;
+            }
+        }
+        if (digits == 0) {
+            return false;
+        }
+        if (i < to && (s.charAt(i) == 'e' || s.charAt(i) == 'E')) {
+            i++;
+            if (i < to && (s.charAt(i) == '-' || s.charAt(i) == '+')) {
+                i++;
+            }
+            int e = 0;
+            while (i < to && isDigit(s.charAt(i))) {
+                i++;
+                e++;
+            }
+            if (e == 0) {
+                return false;
+            }
+        }
+        return i == to;
+    }
+
+    private static boolean isDigit(char c) {
+        return c >= '0' && c <= '9';
+    }
+
+    /**
+     * The long written in {@code s[from, to)}: {@code [+-]? digits} in ASCII, nothing around it.
+     *
+     * @throws NumberFormatException if it is anything else or out of the range of a long
+     */
+    public static long parseLong(CharSequence s, int from, int to) {
+        int i = from;
+        boolean negative = false;
+        if (i < to && (s.charAt(i) == '-' || s.charAt(i) == '+')) {
+            negative = s.charAt(i) == '-';
+            i++;
+        }
+        if (i == to) {
+            throw new NumberFormatException("'" + abbreviate(s.subSequence(from, to).toString()) + "' is not an integer");
+        }
+        long v = 0; // accumulated negatively: the range of a long is one larger below zero
+        for (; i < to; i++) {
+            char c = s.charAt(i);
+            if (!isDigit(c)) {
+                throw new NumberFormatException("'" + abbreviate(s.subSequence(from, to).toString())
+                        + "' is not an integer (plain ASCII digits)");
+            }
+            int d = c - '0';
+            if (v < (Long.MIN_VALUE + d) / 10) {
+                throw new NumberFormatException("'" + abbreviate(s.subSequence(from, to).toString())
+                        + "' is out of the range of a long");
+            }
+            v = v * 10 - d;
+        }
+        if (!negative) {
+            if (v == Long.MIN_VALUE) {
+                throw new NumberFormatException("'" + abbreviate(s.subSequence(from, to).toString())
+                        + "' is out of the range of a long");
+            }
+            v = -v;
+        }
+        return v;
+    }
+
+    /**
+     * The long written in {@code s}, white space around it ignored.
+     *
+     * @throws NumberFormatException if it is not {@code [+-]? digits} in ASCII within the range
+     */
+    public static long parseLong(CharSequence s) {
+        int from = 0;
+        int to = s.length();
+        while (from < to && s.charAt(from) <= ' ') {
+            from++;
+        }
+        while (to > from && s.charAt(to - 1) <= ' ') {
+            to--;
+        }
+        return parseLong(s, from, to);
+    }
+
+    /**
+     * The int written in {@code s}, white space around it ignored.
+     *
+     * @throws NumberFormatException if it is not {@code [+-]? digits} in ASCII within the range
+     */
+    public static int parseInt(CharSequence s) {
+        long v = parseLong(s);
+        if (v < Integer.MIN_VALUE || v > Integer.MAX_VALUE) {
+            throw new NumberFormatException("'" + abbreviate(s.toString().strip()) + "' is out of the range of an int");
+        }
+        return (int) v;
+    }
+
+    private static String abbreviate(String s) {
+        return s.length() <= 60 ? s : s.substring(0, 57) + "...";
     }
 
     /**
      * The double written in {@code s} (white space around it ignored), or NaN where {@code s} is
-     * not a number (or is "NaN").
+     * not a plain decimal number (see the class description) or overflows a double.
      *
      * <p>Decimals of at most 15 significant digits and a decimal exponent within ±22 are computed
      * exactly as one correctly rounded multiplication or division of two exactly representable
@@ -23,7 +174,7 @@ final class NumberText {
      * {@link #productOfPowerOfFive}; both give the same double as {@link Double#parseDouble},
      * which decides everything else.
      */
-    static double parseDouble(CharSequence s) {
+    public static double parseDouble(CharSequence s) {
         int from = 0;
         int to = s.length();
         while (from < to && s.charAt(from) <= ' ') {
@@ -39,8 +190,12 @@ final class NumberText {
         if (!Double.isNaN(fast)) {
             return fast;
         }
+        if (!isPlainDecimal(s, from, to)) {
+            return Double.NaN; // no hex, suffixes, Infinity, NaN or other scripts' digits reach the JDK
+        }
         try {
-            return Double.parseDouble(s.subSequence(from, to).toString());
+            double d = Double.parseDouble(s.subSequence(from, to).toString());
+            return Double.isInfinite(d) ? Double.NaN : d;
         } catch (NumberFormatException e) {
             return Double.NaN;
         }

@@ -1,4 +1,4 @@
-package macs.ofai.learning.io.xml;
+package macs.ofai.learning.data;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -8,12 +8,19 @@ import java.util.Random;
 
 import org.junit.jupiter.api.Test;
 
-/** The fast number parsing gives the JDK's double, bit for bit, on millions of awkward inputs. */
-class NumberTextTest {
+/**
+ * The fast number parsing gives the JDK's double, bit for bit, on millions of awkward inputs,
+ * except that a literal the JDK reads as infinite (it overflows a double) is refused.
+ */
+class PlainNumbersTest {
 
     private static void same(String s) {
         double expected = Double.parseDouble(s);
-        double got = NumberText.parseDouble(s);
+        double got = PlainNumbers.parseDouble(s);
+        if (Double.isInfinite(expected)) {
+            assertTrue(Double.isNaN(got), () -> s + " overflows a double and must be refused, got " + got);
+            return;
+        }
         assertEquals(Double.doubleToRawLongBits(expected), Double.doubleToRawLongBits(got),
                 () -> s + ": expected " + expected + " got " + got);
     }
@@ -80,7 +87,7 @@ class NumberTextTest {
         for (int i = 0; i < n; i++) {
             long w = 10_000_000_000_000_000L + (r.nextLong() & Long.MAX_VALUE) % 90_000_000_000_000_000L;
             int q = r.nextInt(590) - 300; // results in the normal range (larger q overflow)
-            double v = NumberText.productOfPowerOfFive(w, q);
+            double v = PlainNumbers.productOfPowerOfFive(w, q);
             if (!Double.isNaN(v)) {
                 decided++;
                 assertEquals(Double.parseDouble(w + "e" + q), v, w + "e" + q);
