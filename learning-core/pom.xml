@@ -36,7 +36,8 @@
         </configuration>
       </plugin>
       <plugin>
-        <!-- Tests are compiled into the module (patched); they also use the JDK's HTTP server. -->
+        <!-- Tests are compiled into the module (patched); they also use the JDK's HTTP server and
+             its management beans (allocation counters). -->
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-compiler-plugin</artifactId>
         <executions>
@@ -44,8 +45,8 @@
             <id>default-testCompile</id>
             <configuration>
               <compilerArgs combine.children="append">
-                <arg>--add-modules=jdk.httpserver</arg>
-                <arg>--add-reads=macs.learning.core=jdk.httpserver</arg>
+                <arg>--add-modules=jdk.httpserver,jdk.management</arg>
+                <arg>--add-reads=macs.learning.core=jdk.httpserver,java.management,jdk.management</arg>
               </compilerArgs>
             </configuration>
           </execution>

@@ -99,22 +99,26 @@ public final class GenericTrajectoryXMLFileReader implements TrajectoryReader {
         DataType<?> type = registry.forName(typeName).orElseThrow(() -> in.error("unknown <Type> '" + typeName
                 + "': not a data type of the DataTypeRegistry (registered: " + registry.names() + ")"));
         child(in, "BeginOfActionApplication");
+        int beginLine = in.line();
         long begin = in.longText();
         child(in, "EndOfActionApplication");
+        int endLine = in.line();
         long end = in.longText();
         child(in, "DataSets");
         GenericTrajectory<?> t = type.type() == Double.class ? readDoubles(in, id) : readObjects(in, id, type);
         in.requireEnd();
         in.requireDocumentEnd();
+        int at = beginLine;
         try {
             if (begin != t.getAbsoluteBegin()) {
                 t.setBeginOfApplication(begin);
             }
+            at = endLine;
             if (end != t.getAbsoluteEnd()) {
                 t.setEndOfApplication(end);
             }
         } catch (TrajectoryDataException e) {
-            throw in.error(e.getMessage(), e);
+            throw new StorageException(in.file(), at, e.getMessage(), e);
         }
         t.trimToSize();
         return t;

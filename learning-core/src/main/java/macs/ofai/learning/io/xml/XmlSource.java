@@ -185,21 +185,35 @@ public final class XmlSource {
         return new Detected(c, dflt.bomLength);
     }
 
-    /** Decoded characters, with the line counted and the bounded tokens measured as they pass. */
+    /**
+     * Decoded characters, with the line counted and the bounded tokens measured as they pass. Each
+     * state scans ahead for the few characters that end it, so that the common case costs a tight
+     * loop a character, not a dispatch.
+     */
     private static final class Guarded extends Reader {
-        private enum State { TEXT, OPEN, BANG, BANG_DASH, COMMENT, PI, CDATA_START, CDATA, TAG, DOCTYPE }
+        private static final int TEXT = 0;
+        private static final int OPEN = 1;        // after '<'
+        private static final int BANG = 2;        // after "<!"
+        private static final int BANG_DASH = 3;   // after "<!-"
+        private static final int COMMENT = 4;
+        private static final int PI = 5;
+        private static final int CDATA_START = 6; // after "<![" up to the second '['
+        private static final int CDATA = 7;
+        private static final int TAG = 8;
+        private static final int DOCTYPE = 9;
 
         private final Reader in;
         private final String file;
         private final Charset charset;
         private int line = 1;
-        private State state = State.TEXT;
+        private int state = TEXT;
         private long tokenLength;
         private int tokenLine;
         private char quote;
-        private int run;      // dashes before '>' in a comment, '?' before '>', ']' before '>' in CDATA
+        private int run;      // '-' before '>' in a comment, '?' before '>', ']' before '>' in CDATA
         private int depth;    // '[' nesting of a DOCTYPE
-        private boolean crPending;
+        private int start;    // where the chunk being scanned begins
+        private char last;    // the last character of the previous chunk
 
         Guarded(Reader in, String file, Charset charset) {
             this.in = in;
@@ -216,120 +230,181 @@ public final class XmlSource {
                 throw new SourceException(file, line, "bytes that are not valid " + charset.name()
                         + " (decoding follows the XML declaration; without one the file must be UTF-8)", e);
             }
-            for (int i = off; i < off + n; i++) {
-                step(buf[i]);
+            if (n > 0) {
+                start = off;
+                scan(buf, off, off + n);
+                last = buf[off + n - 1];
             }
             return n;
         }
 
-        private void step(char c) throws SourceException {
-            if (c == '\n') {
-                if (!crPending) {
-                    line++;
-                }
-                crPending = false;
-            } else if (c == '\r') {
+        /** Counts a line end; called for every '\\n' and '\\r' with the character before it (CR LF is one). */
+        private void newline(char c, char previous) {
+            if (c == '\r' || previous != '\r') {
                 line++;
-                crPending = true;
-            } else {
-                crPending = false;
             }
-            switch (state) {
-                case TEXT -> {
-                    if (c == '<') {
-                        state = State.OPEN;
-                        tokenLine = line;
-                        tokenLength = 1;
+        }
+
+        private void scan(char[] b, int i, int end) throws SourceException {
+            while (i < end) {
+                if (state == TEXT) {
+                    i = text(b, i, end);
+                } else if (state == TAG) {
+                    int j = tagEnd(b, i, end);
+                    grow(j - i, quote != 0 ? "attribute value" : "tag");
+                    if (j < end) {
+                        state = TEXT;
+                        j++;
                     }
+                    i = j;
+                } else {
+                    char c = b[i];
+                    if (c == '\n' || c == '\r') {
+                        newline(c, i > start ? b[i - 1] : last);
+                    }
+                    step(c);
+                    i++;
                 }
+            }
+        }
+
+        /**
+         * Text and ordinary tags, the bulk of a document, in one loop; returns where another state
+         * begins (or {@code end}).
+         */
+        private int text(char[] b, int i, int end) throws SourceException {
+            while (i < end) {
+                char c = b[i];
+                if (c != '<') {
+                    if (c == '\n' || c == '\r') {
+                        newline(c, i > start ? b[i - 1] : last);
+                    }
+                    i++;
+                    continue;
+                }
+                tokenLine = line;
+                if (i + 1 < end && b[i + 1] != '!' && b[i + 1] != '?') {
+                    quote = 0;
+                    int j = tagEnd(b, i + 1, end);
+                    if (j < end) {
+                        if (j - i >= MAX_TOKEN_CHARS) {
+                            tokenLength = j - i;
+                            grow(1, "tag");
+                        }
+                        i = j + 1;
+                        continue;
+                    }
+                    tokenLength = j - i;
+                    grow(0, quote != 0 ? "attribute value" : "tag");
+                    state = TAG;
+                    return j;
+                }
+                tokenLength = 1;
+                state = OPEN;
+                return i + 1;
+            }
+            return i;
+        }
+
+        /** The position of the '>' that ends the tag (outside quotes), or {@code end}; updates {@link #quote}. */
+        private int tagEnd(char[] b, int j, int end) {
+            char q = quote;
+            while (j < end) {
+                char c = b[j];
+                if (c <= '\'') {
+                    if (c == '\n' || c == '\r') {
+                        newline(c, j > start ? b[j - 1] : last);
+                    } else if (q == 0 && (c == '"' || c == '\'')) {
+                        q = c;
+                    } else if (c == q) {
+                        q = 0;
+                    }
+                } else if (c == '>' && q == 0) {
+                    break;
+                }
+                j++;
+            }
+            quote = q;
+            return j;
+        }
+
+        private void step(char c) throws SourceException {
+            switch (state) {
                 case OPEN -> {
-                    grow("tag");
+                    grow(1, "tag");
                     if (c == '!') {
-                        state = State.BANG;
+                        state = BANG;
                     } else if (c == '?') {
-                        state = State.PI;
+                        state = PI;
                         run = 0;
                     } else {
-                        state = State.TAG;
-                        quote = 0;
-                        tag(c);
+                        state = TAG;
+                        quote = c == '"' || c == '\'' ? c : 0;
+                        if (c == '>') {
+                            state = TEXT;
+                        }
                     }
                 }
                 case BANG -> {
-                    grow("declaration");
+                    grow(1, "declaration");
                     if (c == '-') {
-                        state = State.BANG_DASH;
+                        state = BANG_DASH;
                     } else if (c == '[') {
-                        state = State.CDATA_START;
+                        state = CDATA_START;
                     } else {
-                        state = State.DOCTYPE;
+                        state = DOCTYPE;
                         depth = 0;
                         quote = 0;
                         doctype(c);
                     }
                 }
                 case BANG_DASH -> {
-                    grow("comment");
-                    state = c == '-' ? State.COMMENT : State.TAG;
+                    grow(1, "comment");
+                    state = c == '-' ? COMMENT : TAG;
                     run = 0;
+                    quote = 0;
                 }
                 case COMMENT -> {
-                    grow("comment");
+                    grow(1, "comment");
                     if (c == '-') {
                         run++;
                     } else {
                         if (c == '>' && run >= 2) {
-                            state = State.TEXT;
+                            state = TEXT;
                         }
                         run = 0;
                     }
                 }
                 case PI -> {
-                    grow("processing instruction");
+                    grow(1, "processing instruction");
                     if (c == '>' && run > 0) {
-                        state = State.TEXT;
+                        state = TEXT;
                     }
                     run = c == '?' ? 1 : 0;
                 }
                 case CDATA_START -> {
-                    grow("CDATA section");
+                    grow(1, "CDATA section");
                     if (c == '[') {
-                        state = State.CDATA;
+                        state = CDATA;
                         run = 0;
                     }
                 }
                 case CDATA -> {
-                    grow("CDATA section");
+                    grow(1, "CDATA section");
                     if (c == ']') {
                         run++;
                     } else {
                         if (c == '>' && run >= 2) {
-                            state = State.TEXT;
+                            state = TEXT;
                         }
                         run = 0;
                     }
                 }
-                case TAG -> {
-                    grow(quote != 0 ? "attribute value" : "tag");
-                    tag(c);
-                }
                 case DOCTYPE -> {
-                    grow("DOCTYPE");
+                    grow(1, "DOCTYPE");
                     doctype(c);
                 }
-                default -> throw new IllegalStateException(state.name());
-            }
-        }
-
-        private void tag(char c) {
-            if (quote != 0) {
-                if (c == quote) {
-                    quote = 0;
-                }
-            } else if (c == '"' || c == '\'') {
-                quote = c;
-            } else if (c == '>') {
-                state = State.TEXT;
+                default -> throw new IllegalStateException("state " + state);
             }
         }
 
@@ -345,12 +420,13 @@ public final class XmlSource {
             } else if (c == ']') {
                 depth--;
             } else if (c == '>' && depth <= 0) {
-                state = State.TEXT;
+                state = TEXT;
             }
         }
 
-        private void grow(String what) throws SourceException {
-            if (++tokenLength > MAX_TOKEN_CHARS) {
+        private void grow(int by, String what) throws SourceException {
+            tokenLength += by;
+            if (tokenLength > MAX_TOKEN_CHARS) {
                 throw new SourceException(file, tokenLine, "a " + what + " (or the tag holding it) longer than "
                         + MAX_TOKEN_CHARS + " characters begins here; nothing this long is read", null);
             }
