@@ -7,7 +7,11 @@ import java.util.List;
  * Loads the classes a config names (a module's Type, a Partitioner, a ChannelExtractor, …) only
  * from the project's packages ({@code macs.ofai}) or from the packages the config admits with
  * parameter {@code AdmittedPackages} (DESIGN.md section 9): a config never makes a JVM load an
- * arbitrary class.
+ * arbitrary class. A package may be admitted only outside the JDK's and the platform's
+ * namespaces ({@link SerialFilter#checkAdmissible}: not {@code java}, {@code javax}, {@code jdk},
+ * {@code sun}, {@code com.sun}, {@code org.w3c}, {@code org.xml}, {@code org.omg}, …, nor a
+ * prefix of one such as {@code com} or {@code org}); anything else is a config error naming the
+ * parameter, found by {@code ModuleManager -r}.
  */
 public final class AdmittedClasses {
 
@@ -23,14 +27,11 @@ public final class AdmittedClasses {
                 if (pkg.isBlank()) {
                     continue;
                 }
-                String q = pkg.endsWith(".*") ? pkg.substring(0, pkg.length() - 2) : pkg;
-                if (!q.matches("[A-Za-z_$][\\w$]*(\\.[A-Za-z_$][\\w$]*)*") || q.startsWith("java.")
-                        || q.startsWith("javax.") || q.startsWith("jdk.") || q.startsWith("sun.")
-                        || q.startsWith("com.sun.")) {
-                    throw p.error(ModuleParameters.ADMITTED_PACKAGES, "'" + pkg
-                            + "' is not a package that can be admitted (the JDK's cannot)");
+                try {
+                    out.add(SerialFilter.checkAdmissible(pkg) + ".");
+                } catch (IllegalArgumentException e) {
+                    throw p.error(ModuleParameters.ADMITTED_PACKAGES, e.getMessage());
                 }
-                out.add(q + ".");
             }
         });
         return out;

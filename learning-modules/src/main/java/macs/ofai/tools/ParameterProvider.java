@@ -8,6 +8,8 @@ import java.util.Objects;
 import java.util.Optional;
 import java.util.Set;
 
+import macs.ofai.learning.data.PlainNumbers;
+
 /**
  * The parameters of one learning-architecture module (spec 3.2): the {@code Parameter} elements of
  * an {@code LAModule} config file, with the file's {@code Type}, {@code ID} and {@code RegistryHost}.
@@ -16,7 +18,8 @@ import java.util.Set;
  * <p>Every getter names the parameter in its error, and, where the parameters came from a file,
  * that file and the line of the parameter ({@code config/x.xml line 12: parameter Threshold: 'abc'
  * is not an integer}). Values are stripped of surrounding white space (the spec's examples put
- * values on lines of their own). Relative paths ({@link #getPath}) are resolved against the
+ * values on lines of their own). Numbers are plain decimal numbers ({@link PlainNumbers}): ASCII
+ * digits, no hex, no Java suffixes, no Infinity or NaN, nothing that overflows its type. Relative paths ({@link #getPath}) are resolved against the
  * directory of the config file, or the working directory where there is no file.
  */
 public final class ParameterProvider {
@@ -138,7 +141,7 @@ public final class ParameterProvider {
     public int getInt(String name) {
         String s = getString(name);
         try {
-            return Integer.parseInt(s);
+            return PlainNumbers.parseInt(s);
         } catch (NumberFormatException e) {
             throw wrong(name, s, "an integer", e);
         }
@@ -157,7 +160,7 @@ public final class ParameterProvider {
     public long getLong(String name) {
         String s = getString(name);
         try {
-            return Long.parseLong(s);
+            return PlainNumbers.parseLong(s);
         } catch (NumberFormatException e) {
             throw wrong(name, s, "an integer", e);
         }
@@ -171,17 +174,18 @@ public final class ParameterProvider {
         return has(name) ? getLong(name) : fallback;
     }
 
-    /** @throws ParameterException if absent or not a finite number */
+    /**
+     * The value of {@code name} as a plain decimal number ({@link PlainNumbers}).
+     *
+     * @throws ParameterException if absent, not a plain decimal number (Infinity, NaN, hex, Java
+     *         suffixes and other scripts' digits are not) or too large for a double
+     */
     public double getDouble(String name) {
         String s = getString(name);
-        double d;
-        try {
-            d = Double.parseDouble(s);
-        } catch (NumberFormatException e) {
-            throw wrong(name, s, "a number", e);
-        }
-        if (!Double.isFinite(d)) {
-            throw wrong(name, s, "a finite number", null);
+        double d = PlainNumbers.parseDouble(s);
+        if (Double.isNaN(d)) {
+            throw wrong(name, s, PlainNumbers.isPlainDecimal(s) ? "a finite number (it is too large for a double)"
+                    : "a number (plain decimal digits only)", null);
         }
         return d;
     }

@@ -9,6 +9,8 @@ import java.util.Arrays;
 import java.util.Objects;
 import java.util.Random;
 
+import macs.ofai.learning.data.internal.ChunkedArray;
+
 /**
  * A multilayer perceptron with one hidden layer of tanh units and a softmax output, trained by
  * mini-batch gradient descent with momentum on the mean cross-entropy (the network of spec 4.2,
@@ -374,14 +376,29 @@ public final class MultilayerPerceptron implements Serializable {
         return "MultilayerPerceptron[" + inputs + "-" + hidden + "-" + outputs + "]";
     }
 
+    /** The serial form: a proxy whose parameters travel in chunks ({@link ChunkedArray}), checked as {@link #of} checks. */
+    @Serial
+    private Object writeReplace() {
+        return new SerialForm(inputs, hidden, outputs, ChunkedArray.of(theta));
+    }
+
+    private record SerialForm(int inputs, int hidden, int outputs, ChunkedArray theta) implements Serializable {
+        @Serial
+        private static final long serialVersionUID = 1L;
+
+        @Serial
+        private Object readResolve() throws InvalidObjectException {
+            try {
+                return new MultilayerPerceptron(inputs, hidden, outputs,
+                        theta.get(double[].class, MAX_PARAMETERS), true);
+            } catch (RuntimeException e) {
+                throw new InvalidObjectException("corrupt MultilayerPerceptron: " + e.getMessage());
+            }
+        }
+    }
+
     @Serial
     private void readObject(ObjectInputStream in) throws IOException, ClassNotFoundException {
-        in.defaultReadObject();
-        try {
-            checkShape(inputs, hidden, outputs);
-            checkParameters(theta, size(inputs, hidden, outputs));
-        } catch (RuntimeException e) {
-            throw new InvalidObjectException("corrupt MultilayerPerceptron: " + e.getMessage());
-        }
+        throw new InvalidObjectException("a MultilayerPerceptron is read through its serial form only");
     }
 }

@@ -21,6 +21,7 @@ import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.GenericTrajectory;
 import macs.ofai.learning.data.Part;
 import macs.ofai.learning.data.TrajectorySet;
+import macs.ofai.learning.data.internal.ChunkedArray;
 import macs.ofai.learning.data.types.DataTypeRegistry;
 import macs.ofai.learning.partitioning.Partitioner;
 
@@ -257,6 +258,14 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
 
         private static MultilayerPerceptron copy(MultilayerPerceptron n) {
             return MultilayerPerceptron.of(n.getInputs(), n.getHidden(), n.getOutputs(), n.getParameters());
+        }
+
+        /** The serial form: the arrays and the test set IDs travel in chunks ({@link ChunkedArray}). */
+        @Serial
+        private Object writeReplace() {
+            return new ModelSerialForm(inputChannels, inputTypes, ChunkedArray.of(featureMean),
+                    ChunkedArray.of(featureScale), network, trainingSize, trainingCorrect,
+                    ChunkedArray.of(testSetIDs.toArray(String[]::new)), testCorrect, testMajority, epochs, trainingLoss);
         }
 
         /** The trained network (a copy). */
@@ -695,6 +704,29 @@ public final class NeuralNetworkEventCharacteriser implements EventCharacteriser
     @Override
     public String toString() {
         return "NeuralNetworkEventCharacteriser[" + (model == null ? "untrained" : model.toString()) + "]";
+    }
+
+    private record ModelSerialForm(List<String> inputChannels, List<String> inputTypes, ChunkedArray featureMean,
+            ChunkedArray featureScale, MultilayerPerceptron network, int trainingSize, int trainingCorrect,
+            ChunkedArray testSetIDs, int testCorrect, int testMajority, int epochs, double trainingLoss)
+            implements Serializable {
+        @Serial
+        private static final long serialVersionUID = 1L;
+
+        @Serial
+        private Object readResolve() throws InvalidObjectException {
+            try {
+                List<String> tests = new ArrayList<>();
+                for (Object o : testSetIDs.get(Object[].class, Integer.MAX_VALUE)) {
+                    tests.add((String) Objects.requireNonNull(o, "test set ID"));
+                }
+                return new Model(inputChannels, inputTypes, featureMean.get(double[].class, MultilayerPerceptron.MAX_PARAMETERS),
+                        featureScale.get(double[].class, MultilayerPerceptron.MAX_PARAMETERS), network, trainingSize,
+                        trainingCorrect, tests, testCorrect, testMajority, epochs, trainingLoss);
+            } catch (RuntimeException e) {
+                throw new InvalidObjectException("corrupt NeuralNetworkEventCharacteriser.Model: " + e.getMessage());
+            }
+        }
     }
 
     @Serial

@@ -12,6 +12,7 @@ import java.util.Objects;
 import macs.ofai.learning.comparison.Comparator;
 import macs.ofai.learning.comparison.DistanceBatch;
 import macs.ofai.learning.data.GenericTrajectory;
+import macs.ofai.learning.data.internal.ChunkedArray;
 import macs.ofai.learning.data.Part;
 
 /**
@@ -365,5 +366,48 @@ public final class ThresholdClusterer implements Clusterer {
     @Override
     public String toString() {
         return "Clusterer[" + trajectoryID + " (" + comparator.getName() + "), " + clusters + " clusters]";
+    }
+
+    /**
+     * The serial form: a proxy whose arrays travel in chunks ({@link ChunkedArray}) and which is
+     * restored through {@link #restore}, so a stream is checked as a stored file is.
+     */
+    @Serial
+    private Object writeReplace() {
+        return new SerialForm(trajectoryID, comparator, part, threshold, ChunkedArray.of(setIDs),
+                ChunkedArray.of(members), ChunkedArray.of(labels));
+    }
+
+    @Serial
+    private void readObject(java.io.ObjectInputStream in) throws java.io.InvalidObjectException {
+        throw new java.io.InvalidObjectException("a ThresholdClusterer is read through its serial form only");
+    }
+
+    private record SerialForm(String trajectoryID, Comparator<?> comparator, Part part, double threshold,
+                              ChunkedArray setIDs, ChunkedArray members, ChunkedArray labels) implements java.io.Serializable {
+        @Serial
+        private static final long serialVersionUID = 1L;
+
+        @Serial
+        private Object readResolve() throws java.io.ObjectStreamException {
+            try {
+                Object[] ids = setIDs.get(Object[].class, Integer.MAX_VALUE);
+                Object[] ms = members.get(Object[].class, ids.length);
+                int[] ls = labels.get(int[].class, ids.length);
+                List<String> idList = new java.util.ArrayList<>(ids.length);
+                List<GenericTrajectory<?>> memberList = new java.util.ArrayList<>(ms.length);
+                for (Object o : ids) {
+                    idList.add((String) java.util.Objects.requireNonNull(o, "set ID"));
+                }
+                for (Object o : ms) {
+                    memberList.add((GenericTrajectory<?>) java.util.Objects.requireNonNull(o, "member"));
+                }
+                return restore(java.util.Objects.requireNonNull(trajectoryID, "trajectory ID"),
+                        java.util.Objects.requireNonNull(comparator, "comparator"), java.util.Objects.requireNonNull(part, "part"),
+                        threshold, idList, memberList, ls);
+            } catch (RuntimeException e) {
+                throw new java.io.InvalidObjectException("corrupt ThresholdClusterer: " + e.getMessage());
+            }
+        }
     }
 }

@@ -11,6 +11,7 @@ import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.ApplicationSpacesModule;
 import macs.ofai.learning.data.Part;
 import macs.ofai.learning.io.MediaType;
+import macs.ofai.learning.io.OutOfMemoryReport;
 import macs.ofai.learning.io.StorageException;
 import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleReaderFactory;
 import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleWriterFactory;
@@ -26,7 +27,8 @@ import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleWrit
  * under the name {@value #PARTITIONER_NAME}. Progress goes to stderr.
  *
  * <p>Exit status: 0 done; 2 bad command line or bad input (the message names the file and line or
- * the parameter; nothing is written); 1 another failure.
+ * the parameter; nothing is written); 1 another failure — also running out of memory, reported in
+ * one line naming the input and the heap's limit ({@link OutOfMemoryReport}), not as a stack trace.
  */
 public final class PartitioningJob {
     /** The name the new partitioner is stored under in the ApplicationSpace. */
@@ -81,8 +83,12 @@ public final class PartitioningJob {
             err.println("PartitioningModule: expected 2 arguments, got " + positional.size() + "\n" + USAGE);
             return 2;
         }
+        String[] stage = {"reading the ApplicationSpacesModule at " + positional.get(0)};
         try {
-            Result r = partition(Path.of(positional.get(0)), positional.get(1), output, png, err::println);
+            Result r = partition(Path.of(positional.get(0)), positional.get(1), output, png, line -> {
+                stage[0] = stageOf(line, positional.get(0), positional.get(1), stage[0]);
+                err.println(line);
+            });
             out.println("PartitioningModule: " + r.partitioner().getNumberOfPartitions() + " partitions of '"
                     + positional.get(1) + "'; " + r.files().size() + " files in "
                     + output.toAbsolutePath().normalize() + "; new module at " + r.newLocation());
@@ -93,7 +99,21 @@ public final class PartitioningJob {
         } catch (IOException | RuntimeException e) {
             err.println("PartitioningModule: failed: " + e);
             return 1;
+        } catch (OutOfMemoryError e) {
+            err.println("PartitioningModule: " + OutOfMemoryReport.message(stage[0]));
+            return 1;
         }
+    }
+
+    /** What the job does after printing progress line {@code line}, naming its input. */
+    private static String stageOf(String line, String location, String space, String current) {
+        if (line.startsWith("read ")) {
+            return "partitioning ApplicationSpace '" + space + "' of " + location;
+        }
+        if (line.startsWith("partitioned ")) {
+            return "writing the results of ApplicationSpace '" + space + "' of " + location;
+        }
+        return current;
     }
 
     /**

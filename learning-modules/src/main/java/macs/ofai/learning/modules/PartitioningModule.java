@@ -4,6 +4,7 @@ import java.rmi.RemoteException;
 
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.Part;
+import macs.ofai.learning.io.OutOfMemoryReport;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.PartitioningModuleInterface;
 import macs.ofai.learning.partitioning.GraphPartitioner;
@@ -89,9 +90,15 @@ public class PartitioningModule implements PartitioningModuleInterface {
     @Override
     public Partitioner partition(ApplicationSpacesModuleInterface appModule, String applicationSpaceID)
             throws RemoteException {
-        ApplicationSpace space = ModuleSupport.space(appModule, applicationSpaceID);
-        Partitioner p = newPartitioner();
-        p.partition(space);
+        Partitioner p;
+        try {
+            ApplicationSpace space = ModuleSupport.space(appModule, applicationSpaceID);
+            p = newPartitioner();
+            p.partition(space);
+        } catch (OutOfMemoryError e) {
+            throw new RemoteException("PartitioningModule " + id + ": "
+                    + OutOfMemoryReport.message("partitioning ApplicationSpace '" + applicationSpaceID + "'"));
+        }
         appModule.addPartitioner(applicationSpaceID, id, p);
         return p;
     }

@@ -71,18 +71,18 @@ public final class DataSupplyControl extends PollingControlModule implements Dat
             if (fingerprint.equals(transferred.get(spaceID))) {
                 continue;
             }
-            try {
+            if (runFor(spaceID, "transferring '" + spaceID + "'", () -> {
                 ApplicationSpace space = asm.getApplicationSpace(spaceID);
                 if (space == null || space.getPartitioner(name) == null) {
-                    continue;
+                    return false;
                 }
                 BehaviourAffordances a = affordancesOf(space, name, asm.getID());
                 lookup(repositoryURL, AffordanceRepresentationRepositoryInterface.class).putBehaviourAffordances(a);
                 transferred.put(spaceID, fingerprint);
                 invoked();
+                return true;
+            })) {
                 acted.add(spaceID);
-            } catch (RemoteException | NotBoundException | RuntimeException e) {
-                failed("transferring '" + spaceID + "'", e);
             }
         }
         return acted;

@@ -48,20 +48,31 @@ public final class EventCharacteriserControlModulePrototype extends PollingContr
             String spaceID = f.spaceID();
             ApplicationSpaceStatus status = f.status();
             String name = f.partitioner();
+            Map<String, Long> due = new java.util.TreeMap<>();
             for (Map.Entry<String, Long> e : status.channelExtractors().entrySet()) {
-                String key = spaceID + "\u0000" + e.getKey();
-                if (done.getOrDefault(key, 0L).equals(e.getValue())) {
-                    continue;
+                if (!done.getOrDefault(spaceID + "\u0000" + e.getKey(), 0L).equals(e.getValue())) {
+                    due.put(e.getKey(), e.getValue());
                 }
-                try {
-                    lookup(characterisation, EventCharacterisationModuleInterface.class)
-                            .characteriseEvents(asm, spaceID, name, e.getKey());
-                    done.put(key, e.getValue());
-                    invoked();
-                    acted.add(spaceID);
-                } catch (RemoteException | NotBoundException | RuntimeException x) {
-                    failed("characterising '" + spaceID + "' on " + e.getKey(), x);
+            }
+            if (due.isEmpty()) {
+                continue;
+            }
+            if (runFor(spaceID, "characterising '" + spaceID + "'", () -> {
+                boolean any = false;
+                for (Map.Entry<String, Long> e : due.entrySet()) {
+                    try {
+                        lookup(characterisation, EventCharacterisationModuleInterface.class)
+                                .characteriseEvents(asm, spaceID, name, e.getKey());
+                        done.put(spaceID + "\u0000" + e.getKey(), e.getValue());
+                        invoked();
+                        any = true;
+                    } catch (RemoteException | NotBoundException | RuntimeException x) {
+                        failed("characterising '" + spaceID + "' on " + e.getKey(), x);
+                    }
                 }
+                return any;
+            })) {
+                acted.add(spaceID);
             }
         }
         return acted;

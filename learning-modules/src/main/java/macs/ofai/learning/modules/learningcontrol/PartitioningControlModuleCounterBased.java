@@ -27,7 +27,8 @@ import macs.ofai.tools.ParameterSchema;
  * already holds a Partitioner of the partitioning module's ID when first seen counts its
  * present sets as included; one without starts from none, so its first {@code Threshold} sets
  * trigger the first partitioning. (The spec says "exceeds"; we partition when the count reaches
- * the Threshold, so that Threshold 4 partitions at the 4th new set.)
+ * the Threshold, so that Threshold 4 partitions at the 4th new set.) Spaces are partitioned side by
+ * side ({@link PollingControlModule#runFor}): one long partitioning keeps no other space waiting.
  */
 public final class PartitioningControlModuleCounterBased extends PollingControlModule implements PartitioningControlModule {
 
@@ -71,14 +72,15 @@ public final class PartitioningControlModuleCounterBased extends PollingControlM
             if (fresh < threshold) {
                 continue;
             }
-            try {
+            Set<String> present = new HashSet<>(status.trajectorySetIDs());
+            if (runFor(spaceID, "partitioning '" + spaceID + "'", () -> {
                 pm.partition(asm, spaceID);
-                included.put(spaceID, new HashSet<>(status.trajectorySetIDs()));
+                included.put(spaceID, present);
                 partitionings.merge(spaceID, 1L, Long::sum);
                 invoked();
+                return true;
+            })) {
                 acted.add(spaceID);
-            } catch (RemoteException | RuntimeException e) {
-                failed("partitioning '" + spaceID + "'", e);
             }
         }
         return acted;

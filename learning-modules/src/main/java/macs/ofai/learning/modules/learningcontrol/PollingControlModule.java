@@ -5,13 +5,19 @@ import java.rmi.Remote;
 import java.rmi.RemoteException;
 import java.util.Map;
 import java.util.Set;
+import java.util.concurrent.Callable;
 import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.concurrent.locks.ReentrantLock;
 
+import macs.ofai.learning.io.OutOfMemoryReport;
 import macs.ofai.learning.modules.management.RmiEndpoints;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.ControlModule;
@@ -26,6 +32,13 @@ import macs.ofai.tools.ParameterSchema;
  * and again after a failure, so the modules can be started in any order and restarted; a failing
  * check is recorded ({@link #getLastError()}) and retried at the next interval. A check never
  * runs twice at once ({@link #checkNow()} waits for a running periodic one).
+ *
+ * <p>The invocations a check makes run per space ({@link #runFor}): on worker threads, at most
+ * {@value #CONCURRENT_INVOCATIONS} at once and one per space, so that a space whose partitioning
+ * takes minutes keeps no other space waiting; a periodic check does not wait for them, and skips
+ * a space whose last invocation still runs. {@link #checkNow()} waits for the invocations it made.
+ * An OutOfMemoryError of a check or an invocation is recorded as such, naming the space, and the
+ * checks go on.
  */
 public abstract class PollingControlModule implements ControlModule, AutoCloseable {
 
@@ -56,6 +69,13 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
     private final RmiEndpoints.ModuleURL appModuleURL;
     private final Map<RmiEndpoints.ModuleURL, Remote> stubs = new ConcurrentHashMap<>();
     private final ScheduledExecutorService timer;
+    private final ExecutorService workers;
+    private final Set<String> busy = ConcurrentHashMap.newKeySet();
+    /** Set while {@link #checkNow()} runs a check: its invocations are waited for. */
+    private final ThreadLocal<Boolean> waiting = ThreadLocal.withInitial(() -> false);
+
+    /** The most invocations of the controlled module running at once (each for another space). */
+    public static final int CONCURRENT_INVOCATIONS = 4;
     private final ReentrantLock checking = new ReentrantLock();
     private final AtomicLong invocations = new AtomicLong();
     private volatile String lastError;
@@ -74,6 +94,62 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
             t.setDaemon(true);
             return t;
         });
+        AtomicLong workerCount = new AtomicLong();
+        this.workers = Executors.newFixedThreadPool(CONCURRENT_INVOCATIONS, r -> {
+            Thread t = new Thread(r, id + "-invoke-" + workerCount.incrementAndGet());
+            t.setDaemon(true);
+            return t;
+        });
+    }
+
+    /**
+     * Runs one space's invocation {@code work} on a worker thread, unless one for {@code spaceID}
+     * still runs. Within {@link #checkNow()} the call waits for it and returns whether it acted;
+     * within a periodic check it returns false at once (the work goes on).
+     *
+     * @param what what the work does, for the error recorded where it fails ("partitioning 'lift'")
+     * @param work returns whether it acted; its failures are recorded with {@link #failed}
+     */
+    protected final boolean runFor(String spaceID, String what, Callable<Boolean> work) {
+        if (!busy.add(spaceID)) {
+            return false;
+        }
+        Future<Boolean> f;
+        try {
+            f = workers.submit(() -> {
+                try {
+                    return work.call();
+                } catch (OutOfMemoryError e) {
+                    failed(what, new RemoteException(OutOfMemoryReport.message(what)));
+                    return false;
+                } catch (Exception e) {
+                    failed(what, e);
+                    return false;
+                } finally {
+                    busy.remove(spaceID);
+                }
+            });
+        } catch (RejectedExecutionException e) {
+            busy.remove(spaceID);
+            return false;
+        }
+        if (!waiting.get()) {
+            return false;
+        }
+        try {
+            return f.get();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return false;
+        } catch (ExecutionException e) {
+            failed(what, e.getCause() instanceof Exception x ? x : e);
+            return false;
+        }
+    }
+
+    /** Whether an invocation for {@code spaceID} runs now. */
+    public boolean isBusy(String spaceID) {
+        return busy.contains(spaceID);
     }
 
     /** Starts the periodic checks; subclasses call it last in their constructor. */
@@ -103,18 +179,22 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
             return;
         }
         try {
-            checkNowInternal();
+            check(false);
         } catch (RuntimeException e) {
-            // recorded by checkNowInternal; the next interval retries
+            // recorded by check; the next interval retries
         }
     }
 
-    /** Runs one check now. @return the spaces acted on */
+    /** Runs one check now and waits for the invocations it makes. @return the spaces acted on */
     protected final Set<String> checkNowInternal() {
+        return check(true);
+    }
+
+    private Set<String> check(boolean wait) {
         checking.lock();
         try {
-            Set<String> acted = check();
-            return acted;
+            waiting.set(wait);
+            return check();
         } catch (RemoteException | NotBoundException e) {
             stubs.clear(); // look everything up again next time: a module may have been restarted
             lastError = e.toString();
@@ -122,7 +202,11 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
         } catch (RuntimeException e) {
             lastError = e.toString();
             throw e;
+        } catch (OutOfMemoryError e) {
+            lastError = OutOfMemoryReport.message("checking " + appModuleURL);
+            return Set.of();
         } finally {
+            waiting.remove();
             checking.unlock();
         }
     }
@@ -197,12 +281,17 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
     public void close() {
         running = false;
         timer.shutdown();
+        workers.shutdown();
         try {
             if (!timer.awaitTermination(30, TimeUnit.SECONDS)) {
                 timer.shutdownNow();
             }
+            if (!workers.awaitTermination(30, TimeUnit.SECONDS)) {
+                workers.shutdownNow();
+            }
         } catch (InterruptedException e) {
             timer.shutdownNow();
+            workers.shutdownNow();
             Thread.currentThread().interrupt();
         }
     }

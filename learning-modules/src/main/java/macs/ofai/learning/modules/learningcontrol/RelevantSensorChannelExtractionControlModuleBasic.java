@@ -51,20 +51,31 @@ public final class RelevantSensorChannelExtractionControlModuleBasic extends Pol
             ApplicationSpaceStatus status = f.status();
             String name = f.partitioner();
             long revision = status.partitioners().get(name);
+            List<RmiEndpoints.ModuleURL> due = new java.util.ArrayList<>();
             for (RmiEndpoints.ModuleURL url : extractors) {
-                String key = spaceID + "\u0000" + url;
-                if (done.getOrDefault(key, 0L) == revision) {
-                    continue;
+                if (done.getOrDefault(spaceID + "\u0000" + url, 0L) != revision) {
+                    due.add(url);
                 }
-                try {
-                    lookup(url, RelevantSensorChannelExtractionModuleInterface.class)
-                            .extractRelevantSensorChannels(asm, spaceID, name);
-                    done.put(key, revision);
-                    invoked();
-                    acted.add(spaceID);
-                } catch (RemoteException | NotBoundException | RuntimeException e) {
-                    failed("extracting channels of '" + spaceID + "' with " + url, e);
+            }
+            if (due.isEmpty()) {
+                continue;
+            }
+            if (runFor(spaceID, "extracting channels of '" + spaceID + "'", () -> {
+                boolean any = false;
+                for (RmiEndpoints.ModuleURL url : due) {
+                    try {
+                        lookup(url, RelevantSensorChannelExtractionModuleInterface.class)
+                                .extractRelevantSensorChannels(asm, spaceID, name);
+                        done.put(spaceID + "\u0000" + url, revision);
+                        invoked();
+                        any = true;
+                    } catch (RemoteException | NotBoundException | RuntimeException e) {
+                        failed("extracting channels of '" + spaceID + "' with " + url, e);
+                    }
                 }
+                return any;
+            })) {
+                acted.add(spaceID);
             }
         }
         return acted;

@@ -3,7 +3,7 @@ package macs.ofai.learning.modules.management;
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.io.InputStream;
-import java.nio.charset.StandardCharsets;
+import java.io.StringReader;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
@@ -24,6 +24,7 @@ import org.xml.sax.SAXException;
 import org.xml.sax.SAXParseException;
 import org.xml.sax.ext.DefaultHandler2;
 
+import macs.ofai.learning.io.xml.XmlSource;
 import macs.ofai.tools.ParameterProvider;
 
 /**
@@ -33,12 +34,19 @@ import macs.ofai.tools.ParameterProvider;
  * stay those of the file). Nothing is fetched: the only external entity resolved is the DTD, from
  * the class path; a file that declares entities or an internal DTD subset is refused.
  *
+ * <p>The file is decoded as its XML declaration says (UTF-8 without one), strictly: bytes that are
+ * not valid in that encoding are an error naming their line, never replacement characters
+ * ({@link XmlSource}). It may hold at most {@link #MAX_BYTES} bytes.
+ *
  * <p>Every error names the file and line, and where it concerns one parameter (a misspelt
  * {@code Partameter} element, say) that parameter's name.
  */
 public final class ModuleConfigReader {
 
     static final String DTD_RESOURCE = "moduleConfig.dtd";
+
+    /** The largest config file: 1 MiB (the spec's are a few hundred bytes; this keeps /dev/zero out). */
+    public static final int MAX_BYTES = 1 << 20;
     private static final String DTD_SYSTEM_ID = "moduleConfig.dtd";
 
     private ModuleConfigReader() {
@@ -61,18 +69,28 @@ public final class ModuleConfigReader {
      */
     public static ModuleConfig read(Path file) throws ModuleConfigException {
         byte[] bytes;
-        try {
-            bytes = Files.readAllBytes(file);
+        try (InputStream in = Files.newInputStream(file)) {
+            bytes = in.readNBytes(MAX_BYTES + 1);
         } catch (NoSuchFileException e) {
             throw new ModuleConfigException(file + ": no such config file");
         } catch (IOException e) {
             throw new ModuleConfigException(file + ": cannot be read: " + e.getMessage(), e);
         }
-        byte[] withDoctype = withDoctype(bytes, file);
+        if (bytes.length > MAX_BYTES) {
+            throw new ModuleConfigException(file + ": is larger than " + MAX_BYTES + " bytes, the most a config"
+                    + " file may hold (is it a config file?)");
+        }
+        String text;
+        try {
+            text = XmlSource.decode(bytes, file.toString());
+        } catch (XmlSource.SourceException e) {
+            throw new ModuleConfigException(file + " line " + e.line() + ": " + e.problem(), e);
+        }
+        String withDoctype = withDoctype(text, file);
         Handler h = new Handler(file);
         try {
             SAXParser parser = newParser();
-            InputSource src = new InputSource(new ByteArrayInputStream(withDoctype));
+            InputSource src = new InputSource(new StringReader(withDoctype));
             src.setSystemId(file.toAbsolutePath().toUri().toString());
             parser.setProperty("http://xml.org/sax/properties/lexical-handler", h);
             parser.setProperty("http://xml.org/sax/properties/declaration-handler", h);
@@ -110,13 +128,13 @@ public final class ModuleConfigReader {
      * The file with {@code <!DOCTYPE LAModule SYSTEM "moduleConfig.dtd">} added on its first line
      * (after the XML declaration) where it has no DOCTYPE.
      */
-    private static byte[] withDoctype(byte[] bytes, Path file) throws ModuleConfigException {
-        String s = new String(bytes, StandardCharsets.UTF_8);
+    private static String withDoctype(String text, Path file) throws ModuleConfigException {
+        String s = text;
         if (s.startsWith("\uFEFF")) {
             s = s.substring(1);
         }
         if (s.contains("<!DOCTYPE")) {
-            return s.getBytes(StandardCharsets.UTF_8);
+            return s;
         }
         String doctype = "<!DOCTYPE LAModule SYSTEM \"" + DTD_SYSTEM_ID + "\">";
         if (s.startsWith("<?xml")) {
@@ -128,7 +146,7 @@ public final class ModuleConfigReader {
         } else {
             s = doctype + s;
         }
-        return s.getBytes(StandardCharsets.UTF_8);
+        return s;
     }
 
     private static final class Handler extends DefaultHandler2 {

@@ -21,6 +21,7 @@ import java.rmi.server.UnicastRemoteObject;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.atomic.AtomicBoolean;
 
+import macs.ofai.learning.io.OutOfMemoryReport;
 import macs.ofai.tools.AdmittedClasses;
 import macs.ofai.tools.ModuleParameters;
 import macs.ofai.tools.ParameterException;
@@ -52,7 +53,10 @@ import macs.ofai.tools.SerialFilter;
  *
  * <p>Exit status: 0 success, 1 a config error (the message names file, line and parameter),
  * 2 wrong usage, 3 a failure at run time (registry unreachable, bind refused).
- * Every JVM it runs in deserialises through {@link SerialFilter}.
+ * Every JVM it runs in deserialises through {@link SerialFilter}, closes connections that send
+ * nothing for {@value #DEFAULT_READ_TIMEOUT_MILLIS} ms (system property
+ * {@code sun.rmi.transport.tcp.readTimeout}, which a {@code -D} option overrides), and reports
+ * running out of memory in one line naming what it was doing and the heap's limit.
  */
 public final class ModuleManager {
 
@@ -67,9 +71,36 @@ public final class ModuleManager {
     private ModuleManager() {
     }
 
+    /**
+     * The JDK RMI transport's system property: how long (ms) a connection may send nothing before
+     * the module closes it and frees what its half-read request holds.
+     */
+    public static final String READ_TIMEOUT_PROPERTY = "sun.rmi.transport.tcp.readTimeout";
+
+    /** The read timeout of every module's connections where the JVM is not given another: 30 s. */
+    public static final long DEFAULT_READ_TIMEOUT_MILLIS = 30_000;
+
     public static void main(String[] args) {
+        // before any RMI class is loaded: the transport reads the property once
+        if (System.getProperty(READ_TIMEOUT_PROPERTY) == null) {
+            System.setProperty(READ_TIMEOUT_PROPERTY, Long.toString(DEFAULT_READ_TIMEOUT_MILLIS));
+        }
         SerialFilter.install();
-        int status = run(args, System.in, System.out, System.err);
+        Thread.setDefaultUncaughtExceptionHandler((t, e) -> {
+            if (e instanceof OutOfMemoryError) {
+                System.err.println("ModuleManager: thread " + t.getName() + ": "
+                        + OutOfMemoryReport.message("running " + String.join(" ", args)));
+            } else {
+                System.err.println("ModuleManager: thread " + t.getName() + " failed: " + e);
+            }
+        });
+        int status;
+        try {
+            status = run(args, System.in, System.out, System.err);
+        } catch (OutOfMemoryError e) {
+            System.err.println("ModuleManager: " + OutOfMemoryReport.message("running " + String.join(" ", args)));
+            status = RUNTIME_ERROR;
+        }
         System.exit(status);
     }
 
@@ -106,6 +137,9 @@ public final class ModuleManager {
         } catch (ParameterException e) {
             err.println(e.getMessage());
             return CONFIG_ERROR;
+        } catch (OutOfMemoryError e) {
+            err.println(OutOfMemoryReport.message("reading the config file " + path));
+            return CONFIG_ERROR;
         }
         if ("-r".equals(mode)) {
             out.println(path + ": OK (read test): " + config.type() + " '" + config.id() + "' at "
@@ -135,6 +169,10 @@ public final class ModuleManager {
         } catch (ModuleConfigException e) {
             err.println(e.getMessage());
             return CONFIG_ERROR;
+        } catch (OutOfMemoryError e) {
+            err.println(config.at(config.typeLine()) + OutOfMemoryReport.message("creating " + config.type() + " '"
+                    + config.id() + "' (reading what its parameters name)"));
+            return RUNTIME_ERROR;
         }
         if ("-c".equals(mode)) {
             release(module, err);

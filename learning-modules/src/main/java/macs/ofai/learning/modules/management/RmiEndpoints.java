@@ -17,6 +17,8 @@ import java.rmi.server.RMIClientSocketFactory;
 import java.rmi.server.RMIServerSocketFactory;
 import java.rmi.server.UnicastRemoteObject;
 
+import macs.ofai.tools.SerialFilter;
+
 /**
  * Where the modules meet (spec 3.2, DESIGN.md section 9): registry addresses ({@code host} or
  * {@code host:port}), module URLs ({@code //host[:port]/ID} as in the spec's configs), starting a
@@ -240,7 +242,9 @@ public final class RmiEndpoints {
     /**
      * Exports {@code module} on an anonymous port bound to the address of {@code registryHost}
      * where that is this machine (to every address otherwise, as a module bound at another
-     * host's registry must be reachable from there).
+     * host's registry must be reachable from there). Its incoming calls are read through
+     * {@link SerialFilter#forExportOf}: a remote stub is accepted only where one of its remote
+     * interfaces takes one.
      */
     public static Remote export(Remote module, String registryHost) throws RemoteException {
         String bind;
@@ -249,6 +253,7 @@ public final class RmiEndpoints {
         } catch (UnknownHostException e) {
             throw new RemoteException("RegistryHost " + registryHost + " is unknown", e);
         }
-        return UnicastRemoteObject.exportObject(module, 0, null, new BoundServerSocketFactory(bind));
+        return UnicastRemoteObject.exportObject(module, 0, null, new BoundServerSocketFactory(bind),
+                SerialFilter.forExportOf(module));
     }
 }

@@ -211,7 +211,7 @@ public final class AffordanceStore implements Closeable {
 
     private static Change deserialise(byte[] payload) throws IOException, ClassNotFoundException {
         try (ObjectInputStream in = new ObjectInputStream(new ByteArrayInputStream(payload))) {
-            in.setObjectInputFilter(SerialFilter.INSTANCE);
+            in.setObjectInputFilter(SerialFilter.forStoredRecord(payload.length));
             return (Change) in.readObject();
         }
     }

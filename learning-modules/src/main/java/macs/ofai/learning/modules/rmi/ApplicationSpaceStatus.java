@@ -26,7 +26,9 @@ public record ApplicationSpaceStatus(String applicationSpaceID, int trajectorySe
     private static final long serialVersionUID = 1L;
 
     public ApplicationSpaceStatus {
-        trajectorySetIDs = Set.copyOf(trajectorySetIDs);
+        // a sorted set travels element by element; Set.copyOf's form claims one array of them all,
+        // which the deserialisation filter bounds (SerialFilter.MAX_ARRAY)
+        trajectorySetIDs = java.util.Collections.unmodifiableSortedSet(new java.util.TreeSet<>(trajectorySetIDs));
         partitioners = Map.copyOf(partitioners);
         channelExtractors = Map.copyOf(channelExtractors);
         eventCharacterisers = Map.copyOf(eventCharacterisers);

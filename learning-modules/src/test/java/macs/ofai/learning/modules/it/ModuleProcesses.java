@@ -64,6 +64,7 @@ public final class ModuleProcesses implements AutoCloseable {
     private final Path logs;
     private final int port;
     private final List<Launched> started = new ArrayList<>();
+    private final List<String> jvmOptions = new ArrayList<>();
     private int count;
 
     public ModuleProcesses(Path logs) throws IOException {
@@ -74,6 +75,11 @@ public final class ModuleProcesses implements AutoCloseable {
 
     public int port() {
         return port;
+    }
+
+    /** Extra options of the JVMs started from now on (e.g. a system property); may be changed. */
+    public List<String> jvmOptions() {
+        return jvmOptions;
     }
 
     public static int freePort() throws IOException {
@@ -93,6 +99,7 @@ public final class ModuleProcesses implements AutoCloseable {
         cmd.add("-Xmx256m");
         cmd.add("-XX:TieredStopAtLevel=1");
         cmd.add("-XX:+UseSerialGC");
+        cmd.addAll(jvmOptions);
         cmd.add(mainClass);
         cmd.addAll(List.of(args));
         return cmd;

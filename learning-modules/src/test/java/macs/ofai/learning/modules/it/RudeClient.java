@@ -42,7 +42,7 @@ public final class RudeClient {
             }
         });
         ApplicationSpacesModuleInterface m = RmiEndpoints.ModuleURL.parse(args[0]).lookup(ApplicationSpacesModuleInterface.class);
-        m.addTrajectorySet(args[1], TestSets.of("rude", 8, 200_000));
+        m.addTrajectorySet(args[1], TestSets.of("rude", 4, 200_000)); // 1,000,000 samples: within a set's maximum
         System.out.println("DONE (should have been killed)");
     }
 
