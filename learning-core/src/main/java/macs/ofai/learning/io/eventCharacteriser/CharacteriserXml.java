@@ -5,6 +5,7 @@ import java.util.ArrayList;
 import java.util.List;
 
 import macs.ofai.learning.characterisation.Provenance;
+import macs.ofai.learning.data.Identifiers;
 import macs.ofai.learning.data.types.DataType;
 import macs.ofai.learning.data.types.DataTypeRegistry;
 import macs.ofai.learning.io.StorageException;
@@ -134,6 +135,15 @@ final class CharacteriserXml {
     static DataType<?> dataType(XmlInput in, String name) throws StorageException {
         return DataTypeRegistry.getDefault().forName(name).orElseThrow(() -> in.error("data type '" + name
                 + "' is not registered (known: " + DataTypeRegistry.getDefault().names() + ")"));
+    }
+
+    /** {@code id}, a channel's or set's ID, where it obeys {@link Identifiers}; else a StorageException. */
+    static String id(XmlInput in, String what, String id) throws StorageException {
+        try {
+            return Identifiers.check(what, id);
+        } catch (IllegalArgumentException e) {
+            throw in.error(e.getMessage());
+        }
     }
 
     /** The int value of attribute {@code name}, or a StorageException naming it. */

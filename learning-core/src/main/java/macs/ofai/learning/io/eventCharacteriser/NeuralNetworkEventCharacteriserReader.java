@@ -82,7 +82,7 @@ public final class NeuralNetworkEventCharacteriserReader implements EventCharact
             if (!in.name().equals("Channel")) {
                 throw in.error("expected <Channel> in <CueChannels>, found <" + in.name() + ">");
             }
-            cues.add(in.text());
+            cues.add(CharacteriserXml.id(in, "<Channel>", in.text()));
         }
         in.requireEnd();
         try {
@@ -104,7 +104,7 @@ public final class NeuralNetworkEventCharacteriserReader implements EventCharact
             String type = in.attribute("type").strip();
             CharacteriserXml.dataType(in, type);
             types.add(type);
-            channels.add(in.text());
+            channels.add(CharacteriserXml.id(in, "<Channel>", in.text()));
         }
         in.requireChild("FeatureMean");
         double[] mean = CharacteriserXml.readDoubles(in, -1, MultilayerPerceptron.MAX_PARAMETERS);

@@ -60,7 +60,7 @@ public final class PrototypeEventCharacteriserReader implements EventCharacteris
             String element = in.name();
             int line = in.line();
             int partition = CharacteriserXml.intAttribute(in, "partition");
-            String channel = in.attribute("channel");
+            String channel = CharacteriserXml.id(in, "channel", in.attribute("channel"));
             Part part;
             try {
                 part = Part.valueOf(in.attribute("part").strip());

@@ -4,12 +4,14 @@ import java.io.BufferedInputStream;
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.io.InputStream;
-import java.io.InputStreamReader;
 import java.io.Reader;
 import java.io.Serial;
+import java.nio.ByteBuffer;
+import java.nio.CharBuffer;
 import java.nio.charset.CharacterCodingException;
 import java.nio.charset.Charset;
 import java.nio.charset.CharsetDecoder;
+import java.nio.charset.CoderResult;
 import java.nio.charset.CodingErrorAction;
 import java.nio.charset.IllegalCharsetNameException;
 import java.nio.charset.StandardCharsets;
@@ -89,10 +91,7 @@ public final class XmlSource {
         b.reset();
         Detected d = detect(head, file);
         b.skipNBytes(d.bomLength);
-        CharsetDecoder decoder = d.charset.newDecoder()
-                .onMalformedInput(CodingErrorAction.REPORT)
-                .onUnmappableCharacter(CodingErrorAction.REPORT);
-        return new Guarded(new InputStreamReader(b, decoder), file, d.charset);
+        return new Guarded(new StrictDecoder(b, d.charset), file, d.charset);
     }
 
     /**
@@ -103,10 +102,8 @@ public final class XmlSource {
      */
     public static String decode(byte[] bytes, String file) throws SourceException {
         Detected d = detect(bytes, file);
-        try (Reader r = new Guarded(new InputStreamReader(new ByteArrayInputStream(bytes, d.bomLength,
-                bytes.length - d.bomLength), d.charset.newDecoder()
-                .onMalformedInput(CodingErrorAction.REPORT)
-                .onUnmappableCharacter(CodingErrorAction.REPORT)), file, d.charset)) {
+        try (Reader r = new Guarded(new StrictDecoder(new ByteArrayInputStream(bytes, d.bomLength,
+                bytes.length - d.bomLength), d.charset), file, d.charset)) {
             StringBuilder sb = new StringBuilder(bytes.length);
             char[] buf = new char[8192];
             for (int n; (n = r.read(buf)) > 0; ) {
@@ -183,6 +180,73 @@ public final class XmlSource {
                     + name + "'", null);
         }
         return new Detected(c, dflt.bomLength);
+    }
+
+    /**
+     * Characters decoded strictly: bytes that are not valid in the charset raise a
+     * {@link CharacterCodingException}, but only once every character before them has been
+     * delivered (the JDK's stream decoder throws at once, losing where the bad byte lies).
+     */
+    private static final class StrictDecoder extends Reader {
+        private final InputStream in;
+        private final CharsetDecoder decoder;
+        private final ByteBuffer bytes = ByteBuffer.allocate(1 << 16);
+        private CoderResult pending;
+        private boolean eof;
+
+        StrictDecoder(InputStream in, Charset charset) {
+            this.in = in;
+            this.decoder = charset.newDecoder()
+                    .onMalformedInput(CodingErrorAction.REPORT)
+                    .onUnmappableCharacter(CodingErrorAction.REPORT);
+            bytes.flip();
+        }
+
+        @Override
+        public int read(char[] buf, int off, int len) throws IOException {
+            if (len == 0) {
+                return 0;
+            }
+            if (pending != null) {
+                CoderResult p = pending;
+                pending = null;
+                p.throwException();
+            }
+            CharBuffer out = CharBuffer.wrap(buf, off, len);
+            while (true) {
+                CoderResult r = decoder.decode(bytes, out, eof);
+                if (r.isError()) {
+                    if (out.position() > off) {
+                        pending = r;
+                        return out.position() - off;
+                    }
+                    r.throwException();
+                }
+                if (r.isOverflow() || (out.position() > off && !eof)) {
+                    return out.position() - off;
+                }
+                if (eof) {
+                    r = decoder.flush(out);
+                    if (r.isError()) {
+                        r.throwException();
+                    }
+                    return out.position() > off ? out.position() - off : -1;
+                }
+                bytes.compact();
+                int n = in.read(bytes.array(), bytes.position(), bytes.remaining());
+                if (n < 0) {
+                    eof = true;
+                } else {
+                    bytes.position(bytes.position() + n);
+                }
+                bytes.flip();
+            }
+        }
+
+        @Override
+        public void close() throws IOException {
+            in.close();
+        }
     }
 
     /**
@@ -427,7 +491,8 @@ public final class XmlSource {
         private void grow(int by, String what) throws SourceException {
             tokenLength += by;
             if (tokenLength > MAX_TOKEN_CHARS) {
-                throw new SourceException(file, tokenLine, "a " + what + " (or the tag holding it) longer than "
+                throw new SourceException(file, tokenLine, (what.startsWith("a") ? "an " : "a ") + what
+                        + " (or the tag holding it) longer than "
                         + MAX_TOKEN_CHARS + " characters begins here; nothing this long is read", null);
             }
         }
