@@ -28,6 +28,7 @@
     <jmh.version>1.37</jmh.version>
     <jacorb.version>3.9</jacorb.version>
     <jserialcomm.version>2.11.4</jserialcomm.version>
+    <jazzer.version>0.30.0</jazzer.version>
     <!-- The repository root, for tests that use dtd/, config/, demo/. -->
     <macs.root>${maven.multiModuleProjectDirectory}</macs.root>
   </properties>
@@ -91,6 +92,13 @@
         <groupId>com.fazecast</groupId>
         <artifactId>jSerialComm</artifactId>
         <version>${jserialcomm.version}</version>
+      </dependency>
+      <!-- fuzz tests (test scope): @FuzzTest replays the seed corpus in every test run; with
+           JAZZER_FUZZ=1 it fuzzes (see README, "Fuzzing") -->
+      <dependency>
+        <groupId>com.code-intelligence</groupId>
+        <artifactId>jazzer-junit</artifactId>
+        <version>${jazzer.version}</version>
       </dependency>
     </dependencies>
   </dependencyManagement>

@@ -18,6 +18,11 @@
 
   <dependencies>
     <dependency>
+      <groupId>com.code-intelligence</groupId>
+      <artifactId>jazzer-junit</artifactId>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
       <groupId>macs.ofai</groupId>
       <artifactId>learning-core</artifactId>
     </dependency>

@@ -13,6 +13,14 @@
   <description>Data, storage, comparison, clustering, partitioning, channel extraction and
     event characterisation of the MACS learning architecture. Plain Java, no dependencies.</description>
 
+  <dependencies>
+    <dependency>
+      <groupId>com.code-intelligence</groupId>
+      <artifactId>jazzer-junit</artifactId>
+      <scope>test</scope>
+    </dependency>
+  </dependencies>
+
   <build>
     <resources>
       <resource>

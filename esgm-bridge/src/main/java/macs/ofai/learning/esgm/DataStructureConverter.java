@@ -212,9 +212,10 @@ public final class DataStructureConverter {
     }
 
     private static Double checkDouble(Entity e, Field field, double d) throws FrameConversionException {
-        if (Double.isNaN(d)) {
+        if (!Double.isFinite(d)) {
+            // a trajectory holds finite numbers only (they are stored as plain decimals)
             throw new FrameConversionException("frame '" + e.name() + "': attribute '" + field.attribute()
-                    + "' is NaN");
+                    + "' is " + d + ", not a finite number");
         }
         return d;
     }

@@ -193,6 +193,7 @@ public final class XmlSource {
         private final ByteBuffer bytes = ByteBuffer.allocate(1 << 16);
         private CoderResult pending;
         private boolean eof;
+        private boolean flushed;
 
         StrictDecoder(InputStream in, Charset charset) {
             this.in = in;
@@ -212,6 +213,9 @@ public final class XmlSource {
                 pending = null;
                 p.throwException();
             }
+            if (flushed) {
+                return -1;
+            }
             CharBuffer out = CharBuffer.wrap(buf, off, len);
             while (true) {
                 CoderResult r = decoder.decode(bytes, out, eof);
@@ -227,6 +231,10 @@ public final class XmlSource {
                 }
                 if (eof) {
                     r = decoder.flush(out);
+                    if (r.isOverflow()) {
+                        return out.position() - off;
+                    }
+                    flushed = true;
                     if (r.isError()) {
                         r.throwException();
                     }

@@ -1,0 +1,15 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<ChannelExtractor class="macs.ofai.learning.channelExtraction.GraphChannelExtractor">
+  <Type>OUTCOME</Type>
+  <CueMethod>PREDICTIVE</CueMethod>
+  <MinimumSupport>2</MinimumSupport>
+  <Thresholds/>
+  <Partition number="0">
+    <Channel>Channel A</Channel>
+    <Channel>Index Channel</Channel>
+  </Partition>
+  <Partition number="1">
+    <Channel>Channel A</Channel>
+    <Channel>Index Channel</Channel>
+  </Partition>
+</ChannelExtractor>
