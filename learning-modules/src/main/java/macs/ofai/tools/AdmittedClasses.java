@@ -22,18 +22,18 @@ public final class AdmittedClasses {
     public static List<String> admittedPrefixes(ParameterProvider p) {
         List<String> out = new ArrayList<>();
         out.add("macs.ofai.");
-        p.getOptionalString(ModuleParameters.ADMITTED_PACKAGES).ifPresent(s -> {
-            for (String pkg : s.split("[,\\s]+")) {
+        for (String item : ModuleParameters.ADMITTED_PACKAGES.find(p).orElse(List.of())) {
+            for (String pkg : item.split("\\s+")) {
                 if (pkg.isBlank()) {
                     continue;
                 }
                 try {
                     out.add(SerialFilter.checkAdmissible(pkg) + ".");
                 } catch (IllegalArgumentException e) {
-                    throw p.error(ModuleParameters.ADMITTED_PACKAGES, e.getMessage());
+                    throw p.error(ModuleParameters.ADMITTED_PACKAGES.name(), e.getMessage());
                 }
             }
-        });
+        }
         return out;
     }
 
@@ -59,7 +59,7 @@ public final class AdmittedClasses {
         String name = className.strip();
         if (!isAdmitted(name, p)) {
             throw p.error(parameter, "class " + name + " is outside the project's packages (macs.ofai) and"
-                    + " those admitted by parameter " + ModuleParameters.ADMITTED_PACKAGES);
+                    + " those admitted by parameter " + ModuleParameters.ADMITTED_PACKAGES.name());
         }
         Class<?> c;
         try {

@@ -17,10 +17,15 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.concurrent.locks.ReentrantLock;
 
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
 import macs.ofai.learning.io.OutOfMemoryReport;
 import macs.ofai.learning.modules.management.RmiEndpoints;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.ControlModule;
+import macs.ofai.learning.parameters.Parameter;
+import macs.ofai.tools.OutageReport;
 import macs.ofai.tools.ParameterProvider;
 import macs.ofai.tools.ParameterSchema;
 
@@ -42,25 +47,24 @@ import macs.ofai.tools.ParameterSchema;
  */
 public abstract class PollingControlModule implements ControlModule, AutoCloseable {
 
-    /** Parameter: seconds between two checks. */
-    public static final String UPDATE_INTERVAL = "UpdateInterval";
-    /** Parameter: {@code //host[:port]/ID} of the observed ApplicationSpacesModule. */
-    public static final String APPLICATION_SPACES_MODULE = "ApplicationSpacesModuleInterface";
+    /** {@code UpdateInterval}: seconds between two checks (a decimal fraction is allowed). */
+    public static final Parameter<Double> UPDATE_INTERVAL = Parameter.decimal("UpdateInterval")
+            .within(v -> v > 0 && v <= 86_400, "(0, 86400]").required().description("seconds between two checks");
+    /** {@code ApplicationSpacesModuleInterface}: {@code //host[:port]/ID} of the observed ApplicationSpacesModule. */
+    public static final Parameter<RmiEndpoints.ModuleURL> APPLICATION_SPACES_MODULE = RmiEndpoints.ModuleURL
+            .parameter("ApplicationSpacesModuleInterface").required().description("the observed ApplicationSpacesModule");
+    /** {@code Partitioner}: the name of the Partitioner a following module follows. */
+    public static final Parameter<String> PARTITIONER = Parameter.string("Partitioner")
+            .absentMeans("each space's only one").description("the name of the Partitioner to follow");
 
-    /** The schema every control module starts from. */
-    protected static ParameterSchema baseSchema() {
-        return new ParameterSchema()
-                .required(UPDATE_INTERVAL, ParameterSchema.Kind.POSITIVE_DOUBLE, "seconds between two checks")
-                .required(APPLICATION_SPACES_MODULE, ParameterSchema.Kind.MODULE_URL,
-                        "the observed ApplicationSpacesModule");
+    /** The schema every control module starts from ({@code module}: its class's simple name). */
+    protected static ParameterSchema baseSchema(String module) {
+        return ParameterSchema.of(module, UPDATE_INTERVAL, APPLICATION_SPACES_MODULE);
     }
 
-    /** Parameter of the modules that follow a Partitioner: its name in the space. */
-    public static final String PARTITIONER = "Partitioner";
-
     /** The schema of the control modules that follow a space's Partitioner. */
-    protected static ParameterSchema followingSchema() {
-        return baseSchema().optional(PARTITIONER, ParameterSchema.Kind.STRING, "the name of the Partitioner to follow");
+    protected static ParameterSchema followingSchema(String module) {
+        return baseSchema(module).and(PARTITIONER);
     }
 
     private final String id;
@@ -80,15 +84,18 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
     private final AtomicLong invocations = new AtomicLong();
     private volatile String lastError;
     private volatile boolean running = true;
+    /** The modules this one cannot reach, or whose invocation fails, by URL or task. */
+    private final Map<String, OutageReport> outages = new ConcurrentHashMap<>();
+    /** The log of the concrete control module. */
+    protected final Logger log = LoggerFactory.getLogger(getClass());
 
     protected PollingControlModule(ParameterProvider p, ParameterSchema schema, String defaultID) {
         schema.check(p);
         String mid = p.getModuleID();
         this.id = mid == null || mid.isBlank() ? defaultID : mid;
-        double seconds = p.getDouble(UPDATE_INTERVAL);
-        this.intervalMillis = Math.max(1L, Math.round(seconds * 1000.0));
-        this.appModuleURL = url(p, APPLICATION_SPACES_MODULE);
-        this.followedPartitioner = p.getOptionalString(PARTITIONER).orElse(null);
+        this.intervalMillis = Math.max(1L, Math.round(UPDATE_INTERVAL.get(p) * 1000.0));
+        this.appModuleURL = APPLICATION_SPACES_MODULE.get(p);
+        this.followedPartitioner = PARTITIONER.get(p);
         this.timer = Executors.newSingleThreadScheduledExecutor(r -> {
             Thread t = new Thread(r, id + "-check");
             t.setDaemon(true);
@@ -157,23 +164,6 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
         timer.scheduleWithFixedDelay(this::periodicCheck, intervalMillis, intervalMillis, TimeUnit.MILLISECONDS);
     }
 
-    /** The URL of parameter {@code name} (the first where it lists several). */
-    protected static RmiEndpoints.ModuleURL url(ParameterProvider p, String name) {
-        return urls(p, name).iterator().next();
-    }
-
-    /** The URLs of parameter {@code name}. */
-    protected static java.util.List<RmiEndpoints.ModuleURL> urls(ParameterProvider p, String name) {
-        try {
-            return ParameterSchema.moduleURLs(p, name).stream().map(RmiEndpoints.ModuleURL::parse).toList();
-        } catch (IllegalArgumentException e) {
-            if (e instanceof macs.ofai.tools.ParameterException pe) {
-                throw pe;
-            }
-            throw p.error(name, e.getMessage());
-        }
-    }
-
     private void periodicCheck() {
         if (!running) {
             return;
@@ -198,6 +188,7 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
         } catch (RemoteException | NotBoundException e) {
             stubs.clear(); // look everything up again next time: a module may have been restarted
             lastError = e.toString();
+            outage(appModuleURL.toString()).failed(e.toString());
             return Set.of();
         } catch (RuntimeException e) {
             lastError = e.toString();
@@ -218,9 +209,12 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
      */
     protected abstract Set<String> check() throws RemoteException, NotBoundException;
 
-    /** The observed ApplicationSpacesModule. */
+    /** The observed ApplicationSpacesModule (it answers: its outage, if any, has ended). */
     protected final ApplicationSpacesModuleInterface appModule() throws RemoteException, NotBoundException {
-        return lookup(appModuleURL, ApplicationSpacesModuleInterface.class);
+        ApplicationSpacesModuleInterface a = lookup(appModuleURL, ApplicationSpacesModuleInterface.class);
+        a.getID();
+        recovered(appModuleURL.toString());
+        return a;
     }
 
     /** The module at {@code url}, looked up once and kept until a check fails. */
@@ -234,17 +228,43 @@ public abstract class PollingControlModule implements ControlModule, AutoCloseab
         return type.cast(r);
     }
 
+    private OutageReport outage(String what) {
+        return outages.computeIfAbsent(what, w -> new OutageReport(log, id + ": " + w));
+    }
+
+    /** Says (once) that {@code what} (a module's URL, a task) works again, where it did not. */
+    protected final void recovered(String what) {
+        OutageReport o = outages.get(what);
+        if (o != null) {
+            o.recovered();
+        }
+    }
+
     /** Counts one invocation of the controlled module. */
     protected final void invoked() {
         invocations.incrementAndGet();
     }
 
-    /** Records a failure of one space's invocation without stopping the others. */
+    /**
+     * Records a failure of one space's invocation without stopping the others; it is logged once,
+     * then at growing intervals while it lasts ({@link OutageReport}).
+     */
     protected final void failed(String what, Exception e) {
         lastError = what + ": " + e;
         if (e instanceof RemoteException) {
             stubs.clear();
         }
+        outage(what).failed(e.toString());
+    }
+
+    /** "1 DSG", "2 DSGs": for the log lines. */
+    protected static String plural(long n, String word) {
+        return n + " " + word + (n == 1 ? "" : "s");
+    }
+
+    /** Records that {@code what} succeeded (ending the report of its failures, if any). */
+    protected final void succeeded(String what) {
+        recovered(what);
     }
 
     @Override
