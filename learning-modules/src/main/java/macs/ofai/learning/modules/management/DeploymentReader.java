@@ -160,7 +160,7 @@ public final class DeploymentReader {
                 return fallback;
             }
             try {
-                int n = Integer.parseInt(v);
+                int n = macs.ofai.learning.data.PlainNumbers.parseInt(v);
                 if (n >= min && n <= max) {
                     return n;
                 }

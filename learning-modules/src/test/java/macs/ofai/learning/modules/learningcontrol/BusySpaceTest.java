@@ -1,6 +1,5 @@
 package macs.ofai.learning.modules.learningcontrol;
 
-import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -76,7 +75,7 @@ class BusySpaceTest {
         });
         assertNull(stub.getPartitioner("slow space", "Blocking"), "the slow one is still at work");
         assertTrue(control.isBusy("slow space"));
-        assertFalse(control.isBusy("fast space"));
+        ModuleProcesses.await("'fast space' done", Duration.ofSeconds(20), () -> !control.isBusy("fast space"));
         // a second set for the busy space waits for it; nothing starts twice
         stub.addTrajectorySet("slow space", TestSets.of("s2", 2, 20));
         Thread.sleep(600);

@@ -101,23 +101,28 @@ class HostileConfigTest {
         assertTrue(e.getMessage().startsWith(big + ": is larger than"), e.getMessage());
     }
 
+    private static final macs.ofai.learning.parameters.Parameter<Double> DOUBLE = macs.ofai.learning.parameters.Parameter.decimal("X");
+    private static final macs.ofai.learning.parameters.Parameter<Integer> INT = macs.ofai.learning.parameters.Parameter.integer("X");
+    private static final macs.ofai.learning.parameters.Parameter<Long> LONG = macs.ofai.learning.parameters.Parameter.longInteger("X");
+
     @ParameterizedTest
     @ValueSource(strings = {"Infinity", "-Infinity", "NaN", "1e400", "0x1p3", "1d", "2f", "٣", "３", "1_0", "+-1"})
     void numbersThatAreNotPlainDecimalsAreRefusedNamingTheParameter(String value) {
         ParameterProvider p = ParameterProvider.of(Map.of("X", value), "M");
-        ParameterException e = assertThrows(ParameterException.class, () -> p.getDouble("X"));
+        ParameterException e = assertThrows(ParameterException.class, () -> DOUBLE.get(p));
         assertTrue(e.getMessage().startsWith("module M: parameter X: '" + value + "' is not"), e.getMessage());
         assertEquals("X", e.getParameter());
-        assertThrows(ParameterException.class, () -> p.getInt("X"));
-        assertThrows(ParameterException.class, () -> p.getLong("X"));
+        assertThrows(ParameterException.class, () -> INT.get(p));
+        assertThrows(ParameterException.class, () -> LONG.get(p));
     }
 
     @Test
     void plainNumbersStillRead() {
-        ParameterProvider p = ParameterProvider.of(Map.of("D", " 2.5e-3 ", "I", "-42", "L", "+9000000000"), "M");
-        assertEquals(2.5e-3, p.getDouble("D"));
-        assertEquals(-42, p.getInt("I"));
-        assertEquals(9_000_000_000L, p.getLong("L"));
-        assertThrows(ParameterException.class, () -> ParameterProvider.of(Map.of("I", "9000000000"), "M").getInt("I"));
+        assertEquals(2.5e-3, macs.ofai.learning.parameters.Parameter.decimal("D")
+                .get(ParameterProvider.of(Map.of("D", " 2.5e-3 "), "M")));
+        assertEquals(-42, macs.ofai.learning.parameters.Parameter.integer("I").get(ParameterProvider.of(Map.of("I", "-42"), "M")));
+        assertEquals(9_000_000_000L, macs.ofai.learning.parameters.Parameter.longInteger("L")
+                .get(ParameterProvider.of(Map.of("L", "+9000000000"), "M")));
+        assertThrows(ParameterException.class, () -> INT.get(ParameterProvider.of(Map.of("X", "9000000000"), "M")));
     }
 }
