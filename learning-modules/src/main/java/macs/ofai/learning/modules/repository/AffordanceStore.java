@@ -201,7 +201,8 @@ public final class AffordanceStore implements Closeable {
             }
             try {
                 out.add(deserialise(payload));
-            } catch (IOException | ClassNotFoundException | ClassCastException e) {
+            } catch (IOException | ClassNotFoundException | RuntimeException e) {
+                // a record whose stream is inconsistent ("unread block data") is as corrupt as a bad class
                 throw new IOException(file + ": record at byte " + good + " cannot be read: " + e, e);
             }
             good = b.position();
