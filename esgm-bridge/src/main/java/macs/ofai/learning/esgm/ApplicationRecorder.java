@@ -9,6 +9,7 @@ import java.util.Map;
 import java.util.function.Consumer;
 
 import macs.ofai.learning.data.GenericTrajectory;
+import macs.ofai.learning.data.TrajectoryDataException;
 import macs.ofai.learning.data.TrajectorySet;
 
 /**
@@ -255,7 +256,12 @@ public final class ApplicationRecorder {
                         + " delivered nothing after " + deadline + " within " + graceMillis
                         + " ms; recorded with what they had");
             }
-            out.add(new Recorded(a.behaviour, cut(a)));
+            try {
+                out.add(new Recorded(a.behaviour, cut(a)));
+            } catch (TrajectoryDataException e) {
+                // beyond a TrajectorySet's documented maximum (TrajectorySet.MAX_SAMPLES and the like)
+                warn.accept("application of '" + a.behaviour + "' at " + a.begin + " is not stored: " + e.getMessage());
+            }
             it.remove();
         }
         trim();
