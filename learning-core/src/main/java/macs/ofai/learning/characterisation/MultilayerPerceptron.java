@@ -9,6 +9,8 @@ import java.util.Arrays;
 import java.util.Objects;
 import java.util.Random;
 
+import macs.ofai.learning.data.internal.ChunkedArray;
+
 /**
  * A multilayer perceptron with one hidden layer of tanh units and a softmax output, trained by
  * mini-batch gradient descent with momentum on the mean cross-entropy (the network of spec 4.2,
@@ -77,8 +79,10 @@ public final class MultilayerPerceptron implements Serializable {
             throw new IllegalArgumentException("a perceptron needs at least 1 input, 1 hidden unit and 2 outputs, not "
                     + inputs + ", " + hidden + ", " + outputs);
         }
-        if ((long) size(inputs, hidden, outputs) != (long) hidden * inputs + hidden + (long) outputs * hidden + outputs) {
-            throw new IllegalArgumentException("perceptron too large: " + inputs + " inputs, " + hidden + " hidden");
+        if (parameters(inputs, hidden, outputs) > MAX_PARAMETERS) {
+            throw new IllegalArgumentException("perceptron too large: " + inputs + " inputs, " + hidden + " hidden, "
+                    + outputs + " outputs need " + parameters(inputs, hidden, outputs) + " parameters, at most "
+                    + MAX_PARAMETERS);
         }
     }
 
@@ -92,6 +96,14 @@ public final class MultilayerPerceptron implements Serializable {
                 throw new IllegalArgumentException("perceptron: parameter " + i + " is " + theta[i]);
             }
         }
+    }
+
+    /** The most parameters (weights and biases) a perceptron may have: 2<sup>22</sup> (32 MiB of doubles). */
+    public static final int MAX_PARAMETERS = 1 << 22;
+
+    /** The number of parameters of a perceptron of that shape (a long: it may exceed an int). */
+    public static long parameters(int inputs, int hidden, int outputs) {
+        return (long) hidden * inputs + hidden + (long) outputs * hidden + outputs;
     }
 
     private static int size(int inputs, int hidden, int outputs) {
@@ -364,14 +376,29 @@ public final class MultilayerPerceptron implements Serializable {
         return "MultilayerPerceptron[" + inputs + "-" + hidden + "-" + outputs + "]";
     }
 
+    /** The serial form: a proxy whose parameters travel in chunks ({@link ChunkedArray}), checked as {@link #of} checks. */
+    @Serial
+    private Object writeReplace() {
+        return new SerialForm(inputs, hidden, outputs, ChunkedArray.of(theta));
+    }
+
+    private record SerialForm(int inputs, int hidden, int outputs, ChunkedArray theta) implements Serializable {
+        @Serial
+        private static final long serialVersionUID = 1L;
+
+        @Serial
+        private Object readResolve() throws InvalidObjectException {
+            try {
+                return new MultilayerPerceptron(inputs, hidden, outputs,
+                        theta.get(double[].class, MAX_PARAMETERS), true);
+            } catch (RuntimeException e) {
+                throw new InvalidObjectException("corrupt MultilayerPerceptron: " + e.getMessage());
+            }
+        }
+    }
+
     @Serial
     private void readObject(ObjectInputStream in) throws IOException, ClassNotFoundException {
-        in.defaultReadObject();
-        try {
-            checkShape(inputs, hidden, outputs);
-            checkParameters(theta, size(inputs, hidden, outputs));
-        } catch (RuntimeException e) {
-            throw new InvalidObjectException("corrupt MultilayerPerceptron: " + e.getMessage());
-        }
+        throw new InvalidObjectException("a MultilayerPerceptron is read through its serial form only");
     }
 }

@@ -10,6 +10,8 @@ import java.util.function.Function;
 import java.util.regex.Pattern;
 import java.util.stream.Collectors;
 
+import macs.ofai.learning.data.PlainNumbers;
+
 /**
  * What a parameter's text must look like, and the value it stands for: integers and decimals as
  * plain ASCII decimal numbers (no hexadecimal, no {@code Infinity}, no Java suffixes such as
@@ -38,7 +40,6 @@ public record ParameterType<T>(String description, Parser<T> parser, Function<T,
     }
 
     private static final Pattern INTEGER = Pattern.compile("[+-]?[0-9]+");
-    private static final Pattern DECIMAL = Pattern.compile("[+-]?([0-9]+(\\.[0-9]*)?|\\.[0-9]+)([eE][+-]?[0-9]+)?");
 
     public ParameterType {
         Objects.requireNonNull(description, "description");
@@ -71,12 +72,12 @@ public record ParameterType<T>(String description, Parser<T> parser, Function<T,
         });
     }
 
-    /** A 32-bit integer, plain decimal digits. */
+    /** A 32-bit integer, plain decimal digits ({@link PlainNumbers}, as in the stored files). */
     public static ParameterType<Integer> integer() {
         return of("integer", (t, n, s) -> {
             if (INTEGER.matcher(t).matches()) {
                 try {
-                    return Integer.parseInt(t);
+                    return PlainNumbers.parseInt(t);
                 } catch (NumberFormatException e) {
                     throw s.error(n, "'" + t + "' is not an integer of at most 10 digits", e);
                 }
@@ -85,12 +86,12 @@ public record ParameterType<T>(String description, Parser<T> parser, Function<T,
         });
     }
 
-    /** A 64-bit integer, plain decimal digits. */
+    /** A 64-bit integer, plain decimal digits ({@link PlainNumbers}). */
     public static ParameterType<Long> longInteger() {
         return of("integer", (t, n, s) -> {
             if (INTEGER.matcher(t).matches()) {
                 try {
-                    return Long.parseLong(t);
+                    return PlainNumbers.parseLong(t);
                 } catch (NumberFormatException e) {
                     throw s.error(n, "'" + t + "' is not an integer of at most 19 digits", e);
                 }
@@ -99,14 +100,17 @@ public record ParameterType<T>(String description, Parser<T> parser, Function<T,
         });
     }
 
-    /** A finite decimal number ({@code 0.5}, {@code -3}, {@code 1e-4}). */
+    /**
+     * A finite decimal number ({@code 0.5}, {@code -3}, {@code 1e-4}): the plain decimals of
+     * {@link PlainNumbers}, as in the stored files (no Infinity, NaN, hex, suffixes, {@code 1e400}).
+     */
     public static ParameterType<Double> decimal() {
         return of("number", (t, n, s) -> {
-            if (!DECIMAL.matcher(t).matches()) {
+            if (!PlainNumbers.isPlainDecimal(t)) {
                 throw s.error(n, "'" + t + "' is not a number");
             }
-            double d = Double.parseDouble(t);
-            if (!Double.isFinite(d)) {
+            double d = PlainNumbers.parseDouble(t);
+            if (Double.isNaN(d)) {
                 throw s.error(n, "'" + t + "' is not a finite number");
             }
             return d;

@@ -58,7 +58,12 @@ public final class ApplicationSpacesModuleFileReader implements ApplicationSpace
      */
     public ApplicationSpacesModule read(Path folder) throws StorageException {
         Path n = folder.toAbsolutePath().normalize().getFileName();
-        ApplicationSpacesModule module = new ApplicationSpacesModule(n == null ? folder.toString() : n.toString());
+        ApplicationSpacesModule module;
+        try {
+            module = new ApplicationSpacesModule(n == null ? folder.toString() : n.toString());
+        } catch (IllegalArgumentException e) {
+            throw new StorageException(folder, "the module's ID is its folder name: " + e.getMessage(), e);
+        }
         // a writer killed while swapping a whole module in left the old one aside
         folder = ModuleSwap.readable(folder);
         requireFolder(folder);
@@ -77,14 +82,26 @@ public final class ApplicationSpacesModuleFileReader implements ApplicationSpace
             if (FolderNames.isInternal(name) || !Files.isDirectory(p)) {
                 continue;
             }
-            module.addApplicationSpace(spaces.read(p, decode(name, p), journaled.getOrDefault(name, Map.of())));
+            add(module, spaces.read(p, decode(name, p), journaled.getOrDefault(name, Map.of())), p);
             journaled.remove(name);
         }
         for (Map.Entry<String, Map<String, SetJournal.Entry>> e : journaled.entrySet()) {
             Path p = folder.resolve(e.getKey());
-            module.addApplicationSpace(spaces.read(p, decode(e.getKey(), p), e.getValue()));
+            add(module, spaces.read(p, decode(e.getKey(), p), e.getValue()), p);
         }
         return module;
+    }
+
+    private static void add(ApplicationSpacesModule module, ApplicationSpace space, Path p) throws StorageException {
+        if (module.getApplicationSpace(space.getID()) != null) {
+            throw new StorageException(p, "ApplicationSpace '" + space.getID() + "' is stored twice (in folders"
+                    + " whose names differ only in Unicode normalisation)");
+        }
+        try {
+            module.addApplicationSpace(space);
+        } catch (IllegalArgumentException e) {
+            throw new StorageException(p, e.getMessage(), e);
+        }
     }
 
     @Override

@@ -4,6 +4,7 @@ import java.rmi.NotBoundException;
 import java.rmi.RemoteException;
 import java.util.Map;
 import java.util.Set;
+import java.util.TreeMap;
 import java.util.TreeSet;
 import java.util.concurrent.ConcurrentHashMap;
 
@@ -56,31 +57,42 @@ public final class EventCharacteriserControlModulePrototype extends PollingContr
             String spaceID = f.spaceID();
             ApplicationSpaceStatus status = f.status();
             String name = f.partitioner();
+            Map<String, Long> due = new TreeMap<>();
             for (Map.Entry<String, Long> e : status.channelExtractors().entrySet()) {
-                String key = spaceID + "\u0000" + e.getKey();
-                if (done.getOrDefault(key, 0L).equals(e.getValue())) {
-                    continue;
+                if (!done.getOrDefault(spaceID + "\u0000" + e.getKey(), 0L).equals(e.getValue())) {
+                    due.put(e.getKey(), e.getValue());
                 }
-                String task = "characterising '" + spaceID + "' on " + e.getKey();
-                try {
-                    long t0 = System.nanoTime();
-                    EventCharacteriser c = lookup(characterisation, EventCharacterisationModuleInterface.class)
-                            .characteriseEvents(asm, spaceID, name, e.getKey());
-                    long ms = (System.nanoTime() - t0) / 1_000_000;
-                    done.put(key, e.getValue());
-                    invoked();
-                    acted.add(spaceID);
-                    succeeded(task);
-                    String accuracy = c instanceof NeuralNetworkEventCharacteriser n && n.getTestAccuracy().isPresent()
-                            ? String.format(java.util.Locale.ROOT, ", accuracy %.2f on %d held-out sets",
-                                    n.getTestAccuracy().getAsDouble(), n.getTestSize()) : "";
-                    log.info("{}: characterised '{}' on ChannelExtractor {} with {} in {} ms: {} on channels {}{}",
-                            getID(), spaceID, e.getKey(), c.getClass().getSimpleName(), ms,
-                            plural(c.getProvenance().numberOfPartitions(), "partition"), c.getCharacterisedChannels(),
-                            accuracy);
-                } catch (RemoteException | NotBoundException | RuntimeException x) {
-                    failed(task, x);
+            }
+            if (due.isEmpty()) {
+                continue;
+            }
+            if (runFor(spaceID, "characterising '" + spaceID + "'", () -> {
+                boolean any = false;
+                for (Map.Entry<String, Long> e : due.entrySet()) {
+                    String task = "characterising '" + spaceID + "' on " + e.getKey();
+                    try {
+                        long t0 = System.nanoTime();
+                        EventCharacteriser c = lookup(characterisation, EventCharacterisationModuleInterface.class)
+                                .characteriseEvents(asm, spaceID, name, e.getKey());
+                        long ms = (System.nanoTime() - t0) / 1_000_000;
+                        done.put(spaceID + "\u0000" + e.getKey(), e.getValue());
+                        invoked();
+                        any = true;
+                        succeeded(task);
+                        String accuracy = c instanceof NeuralNetworkEventCharacteriser n && n.getTestAccuracy().isPresent()
+                                ? String.format(java.util.Locale.ROOT, ", accuracy %.2f on %d held-out sets",
+                                        n.getTestAccuracy().getAsDouble(), n.getTestSize()) : "";
+                        log.info("{}: characterised '{}' on ChannelExtractor {} with {} in {} ms: {} on channels {}{}",
+                                getID(), spaceID, e.getKey(), c.getClass().getSimpleName(), ms,
+                                plural(c.getProvenance().numberOfPartitions(), "partition"), c.getCharacterisedChannels(),
+                                accuracy);
+                    } catch (RemoteException | NotBoundException | RuntimeException x) {
+                        failed(task, x);
+                    }
                 }
+                return any;
+            })) {
+                acted.add(spaceID);
             }
         }
         return acted;

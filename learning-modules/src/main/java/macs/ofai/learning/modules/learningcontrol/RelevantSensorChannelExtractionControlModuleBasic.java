@@ -59,30 +59,41 @@ public final class RelevantSensorChannelExtractionControlModuleBasic extends Pol
             ApplicationSpaceStatus status = f.status();
             String name = f.partitioner();
             long revision = status.partitioners().get(name);
+            List<RmiEndpoints.ModuleURL> due = new ArrayList<>();
             for (RmiEndpoints.ModuleURL url : extractors) {
-                String key = spaceID + "\u0000" + url;
-                if (done.getOrDefault(key, 0L) == revision) {
-                    continue;
+                if (done.getOrDefault(spaceID + "\u0000" + url, 0L) != revision) {
+                    due.add(url);
                 }
-                String task = "extracting channels of '" + spaceID + "' with " + url;
-                try {
-                    long t0 = System.nanoTime();
-                    ChannelExtractor e = lookup(url, RelevantSensorChannelExtractionModuleInterface.class)
-                            .extractRelevantSensorChannels(asm, spaceID, name);
-                    long ms = (System.nanoTime() - t0) / 1_000_000;
-                    done.put(key, revision);
-                    invoked();
-                    acted.add(spaceID);
-                    succeeded(task);
-                    List<String> per = new ArrayList<>();
-                    for (int k = 0; k < e.getNumberOfPartitions(); k++) {
-                        per.add(k + ": " + e.getRelevantChannels(k));
+            }
+            if (due.isEmpty()) {
+                continue;
+            }
+            if (runFor(spaceID, "extracting channels of '" + spaceID + "'", () -> {
+                boolean any = false;
+                for (RmiEndpoints.ModuleURL url : due) {
+                    String task = "extracting channels of '" + spaceID + "' with " + url;
+                    try {
+                        long t0 = System.nanoTime();
+                        ChannelExtractor e = lookup(url, RelevantSensorChannelExtractionModuleInterface.class)
+                                .extractRelevantSensorChannels(asm, spaceID, name);
+                        long ms = (System.nanoTime() - t0) / 1_000_000;
+                        done.put(spaceID + "\u0000" + url, revision);
+                        invoked();
+                        any = true;
+                        succeeded(task);
+                        List<String> per = new ArrayList<>();
+                        for (int k = 0; k < e.getNumberOfPartitions(); k++) {
+                            per.add(k + ": " + e.getRelevantChannels(k));
+                        }
+                        log.info("{}: extracted the {} channels of '{}' (Partitioner {}, revision {}) with {} in {} ms: {}",
+                                getID(), e.getType(), spaceID, name, revision, url, ms, per.isEmpty() ? "no partition" : per);
+                    } catch (RemoteException | NotBoundException | RuntimeException e) {
+                        failed(task, e);
                     }
-                    log.info("{}: extracted the {} channels of '{}' (Partitioner {}, revision {}) with {} in {} ms: {}",
-                            getID(), e.getType(), spaceID, name, revision, url, ms, per.isEmpty() ? "no partition" : per);
-                } catch (RemoteException | NotBoundException | RuntimeException e) {
-                    failed(task, e);
                 }
+                return any;
+            })) {
+                acted.add(spaceID);
             }
         }
         return acted;

@@ -23,6 +23,9 @@ public final class ModuleConfigReader {
 
     static final String DTD_RESOURCE = "moduleConfig.dtd";
 
+    /** The largest config file: 1 MiB ({@link ValidatingHandler#MAX_BYTES}). */
+    public static final int MAX_BYTES = ValidatingHandler.MAX_BYTES;
+
     private ModuleConfigReader() {
     }
 

@@ -1,6 +1,7 @@
 package macs.ofai.learning.modules.management;
 
 import java.io.IOException;
+import java.io.ObjectInputFilter;
 import java.net.InetAddress;
 import java.net.InetSocketAddress;
 import java.net.NetworkInterface;
@@ -22,6 +23,8 @@ import java.util.Optional;
 
 import macs.ofai.learning.parameters.Parameter;
 import macs.ofai.learning.parameters.ParameterType;
+
+import macs.ofai.tools.SerialFilter;
 
 /**
  * Where the modules meet (spec 3.2, DESIGN.md section 9): registry addresses ({@code host} or
@@ -335,7 +338,9 @@ public final class RmiEndpoints {
     /**
      * Exports {@code module} on an anonymous port bound to the address of {@code registryHost}
      * where that is this machine (to every address otherwise, as a module bound at another
-     * host's registry must be reachable from there); over TLS where this JVM speaks it.
+     * host's registry must be reachable from there); over TLS where this JVM speaks it. Its
+     * incoming calls are read through {@link SerialFilter#forExportOf}: a remote stub is accepted
+     * only where one of its remote interfaces takes one.
      */
     public static Remote export(Remote module, String registryHost) throws RemoteException {
         String bind;
@@ -344,11 +349,12 @@ public final class RmiEndpoints {
         } catch (UnknownHostException e) {
             throw new RemoteException("RegistryHost " + registryHost + " is unknown", e);
         }
+        ObjectInputFilter filter = SerialFilter.forExportOf(module);
         Optional<DeploymentTls> tls = DeploymentTls.installed();
         if (tls.isPresent()) {
             return UnicastRemoteObject.exportObject(module, 0, new TlsRmiClientSocketFactory(),
-                    new TlsRmiServerSocketFactory(tls.get(), bind));
+                    new TlsRmiServerSocketFactory(tls.get(), bind), filter);
         }
-        return UnicastRemoteObject.exportObject(module, 0, null, new BoundServerSocketFactory(bind));
+        return UnicastRemoteObject.exportObject(module, 0, null, new BoundServerSocketFactory(bind), filter);
     }
 }

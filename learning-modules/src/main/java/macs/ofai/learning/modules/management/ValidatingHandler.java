@@ -3,7 +3,7 @@ package macs.ofai.learning.modules.management;
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.io.InputStream;
-import java.nio.charset.StandardCharsets;
+import java.io.StringReader;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
@@ -21,15 +21,23 @@ import org.xml.sax.SAXException;
 import org.xml.sax.SAXParseException;
 import org.xml.sax.ext.DefaultHandler2;
 
+import macs.ofai.learning.io.xml.XmlSource;
+
 /**
  * Reading of the project's XML files that are checked against one of its DTDs (the LAModule files
  * of annex A.2, the deployment files): the DTD is the project's own copy from the class path, found
  * whether or not the file declares a DOCTYPE (where one is missing it is supplied on the file's
  * first line, so line numbers stay those of the file); nothing else is fetched, and a file that
- * declares entities or an internal DTD subset is refused. Subclasses take the elements; every
- * validation error is collected with file and line.
+ * declares entities or an internal DTD subset is refused. The file is decoded as its XML
+ * declaration says (UTF-8 without one), strictly: bytes that are not valid in that encoding are an
+ * error naming their line, never replacement characters ({@link XmlSource}); it may hold at most
+ * {@link #MAX_BYTES} bytes. Subclasses take the elements; every validation error is collected
+ * with file and line.
  */
 abstract class ValidatingHandler extends DefaultHandler2 {
+
+    /** The largest file read: 1 MiB (the spec's configs are a few hundred bytes; this keeps /dev/zero out). */
+    static final int MAX_BYTES = 1 << 20;
 
     protected final Path file;
     protected Locator locator;
@@ -58,12 +66,22 @@ abstract class ValidatingHandler extends DefaultHandler2 {
     static void parse(ValidatingHandler h) throws ModuleConfigException {
         Path file = h.file;
         byte[] bytes;
-        try {
-            bytes = Files.readAllBytes(file);
+        try (InputStream in = Files.newInputStream(file)) {
+            bytes = in.readNBytes(MAX_BYTES + 1);
         } catch (NoSuchFileException e) {
             throw new ModuleConfigException(file + ": no such " + h.kind);
         } catch (IOException e) {
             throw new ModuleConfigException(file + ": cannot be read: " + e.getMessage(), e);
+        }
+        if (bytes.length > MAX_BYTES) {
+            throw new ModuleConfigException(file + ": is larger than " + MAX_BYTES + " bytes, the most a " + h.kind
+                    + " may hold (is it one?)");
+        }
+        String text;
+        try {
+            text = XmlSource.decode(bytes, file.toString());
+        } catch (XmlSource.SourceException e) {
+            throw new ModuleConfigException(file + " line " + e.line() + ": " + e.problem(), e);
         }
         try {
             SAXParserFactory f = SAXParserFactory.newInstance();
@@ -73,7 +91,7 @@ abstract class ValidatingHandler extends DefaultHandler2 {
             f.setFeature(XMLConstants.FEATURE_SECURE_PROCESSING, true);
             f.setFeature("http://xml.org/sax/features/external-general-entities", false);
             SAXParser parser = f.newSAXParser();
-            InputSource src = new InputSource(new ByteArrayInputStream(h.withDoctype(bytes)));
+            InputSource src = new InputSource(new StringReader(h.withDoctype(text)));
             src.setSystemId(file.toAbsolutePath().toUri().toString());
             parser.setProperty("http://xml.org/sax/properties/lexical-handler", h);
             parser.setProperty("http://xml.org/sax/properties/declaration-handler", h);
@@ -106,14 +124,14 @@ abstract class ValidatingHandler extends DefaultHandler2 {
         }
     }
 
-    /** The file with {@code <!DOCTYPE root SYSTEM "dtd">} added on its first line where it has no DOCTYPE. */
-    private byte[] withDoctype(byte[] bytes) throws ModuleConfigException {
-        String s = new String(bytes, StandardCharsets.UTF_8);
+    /** The text with {@code <!DOCTYPE root SYSTEM "dtd">} added on its first line where it has no DOCTYPE. */
+    private String withDoctype(String text) throws ModuleConfigException {
+        String s = text;
         if (s.startsWith("\uFEFF")) {
             s = s.substring(1);
         }
         if (s.contains("<!DOCTYPE")) {
-            return s.getBytes(StandardCharsets.UTF_8);
+            return s;
         }
         String doctype = "<!DOCTYPE " + root + " SYSTEM \"" + dtd + "\">";
         if (s.startsWith("<?xml")) {
@@ -125,7 +143,7 @@ abstract class ValidatingHandler extends DefaultHandler2 {
         } else {
             s = doctype + s;
         }
-        return s.getBytes(StandardCharsets.UTF_8);
+        return s;
     }
 
     /** "file line n: " for messages about the element on line {@code line}. */

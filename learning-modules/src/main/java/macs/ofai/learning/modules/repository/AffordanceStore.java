@@ -3,7 +3,6 @@ package macs.ofai.learning.modules.repository;
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.io.InvalidClassException;
-import java.io.ObjectInputFilter;
 import java.io.ObjectInputStream;
 import java.io.ObjectStreamClass;
 import java.io.ObjectStreamField;
@@ -201,8 +200,8 @@ public final class AffordanceStore {
             }
             try {
                 out.add(deserialise(all, b.position(), len));
-            } catch (IOException | ClassNotFoundException | ClassCastException | IllegalArgumentException
-                     | NullPointerException e) {
+            } catch (IOException | ClassNotFoundException | RuntimeException e) {
+                // a record whose stream is inconsistent ("unread block data") is as corrupt as a bad class
                 throw new IOException(file + ": record at byte " + good + " cannot be read: " + e, e);
             }
             b.position(b.position() + len);
@@ -257,9 +256,8 @@ public final class AffordanceStore {
     }
 
     private static Change deserialise(byte[] all, int offset, int length) throws IOException, ClassNotFoundException {
-        ObjectInputFilter limits = ObjectInputFilter.Config.createFilter("maxbytes=" + length + ";maxdepth=64;maxrefs=10000000");
         try (ObjectInputStream in = new RenamingInput(new ByteArrayInputStream(all, offset, length))) {
-            in.setObjectInputFilter(ObjectInputFilter.merge(limits, SerialFilter.INSTANCE));
+            in.setObjectInputFilter(SerialFilter.forStoredRecord(length));
             Object o = in.readObject();
             if (!(o instanceof Change c)) {
                 throw new InvalidClassException(o == null ? "null" : o.getClass().getName(), "not a store change");
