@@ -6,7 +6,7 @@
      learning finds the partitions and stores the affordances. -->
 <Deployment name="lifting" logs="../../var/log" registry="127.0.0.1">
   <Description>learning architecture with the ESGM monitor and the ESGM simulator's lifting session</Description>
-  <Module config="../ApplicationSpacesModuleEmpty.xml"/>
+  <Module config="../ApplicationSpacesModuleResume.xml"/>
   <Module config="../PartitioningModule.xml"/>
   <Module config="../RelevantSensorChannelExtractionModule.xml"/>
   <Module config="../RelevantSensorChannelExtractionModuleCue.xml"/>

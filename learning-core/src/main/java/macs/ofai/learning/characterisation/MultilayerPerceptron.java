@@ -397,8 +397,18 @@ public final class MultilayerPerceptron implements Serializable {
         }
     }
 
+    /**
+     * The direct serial form that releases before the chunked one wrote (an old affordance store
+     * being imported): read under the stream's filter, then checked as {@link #of} checks.
+     */
     @Serial
     private void readObject(ObjectInputStream in) throws IOException, ClassNotFoundException {
-        throw new InvalidObjectException("a MultilayerPerceptron is read through its serial form only");
+        in.defaultReadObject();
+        try {
+            checkShape(inputs, hidden, outputs);
+            checkParameters(theta, size(inputs, hidden, outputs));
+        } catch (RuntimeException e) {
+            throw new InvalidObjectException("corrupt MultilayerPerceptron: " + e.getMessage());
+        }
     }
 }

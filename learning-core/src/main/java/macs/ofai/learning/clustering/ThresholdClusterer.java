@@ -480,9 +480,20 @@ public final class ThresholdClusterer implements Clusterer {
                 ChunkedArray.of(members), ChunkedArray.of(labels));
     }
 
+    /**
+     * The direct serial form that releases before the chunked one wrote (an old affordance store
+     * being imported): its fields, read under the stream's filter, are checked as {@link #restore}
+     * checks, and a checked copy takes the place of the object read.
+     */
     @Serial
-    private void readObject(java.io.ObjectInputStream in) throws java.io.InvalidObjectException {
-        throw new java.io.InvalidObjectException("a ThresholdClusterer is read through its serial form only");
+    private Object readResolve() throws java.io.InvalidObjectException {
+        try {
+            return restore(java.util.Objects.requireNonNull(trajectoryID, "trajectory ID"),
+                    java.util.Objects.requireNonNull(comparator, "comparator"), java.util.Objects.requireNonNull(part, "part"),
+                    threshold, java.util.Arrays.asList(setIDs), java.util.Arrays.asList(members), labels);
+        } catch (RuntimeException e) {
+            throw new java.io.InvalidObjectException("corrupt ThresholdClusterer: " + e.getMessage());
+        }
     }
 
     private record SerialForm(String trajectoryID, Comparator<?> comparator, Part part, double threshold,

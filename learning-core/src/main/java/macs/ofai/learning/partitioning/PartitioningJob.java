@@ -170,6 +170,7 @@ public final class PartitioningJob {
         Path newLocation = loc.resolveSibling(loc.getFileName() + "_new");
         ApplicationSpacesModuleFileWriter writer = new ApplicationSpacesModuleFileWriter();
         writer.checkWhole(newLocation, ifExists);
+        PartitioningOutputs.checkWritable(output);
         progress.accept("reading " + loc);
         long t0 = System.nanoTime();
         ApplicationSpacesModule module = ApplicationSpacesModuleReaderFactory.getReader(MediaType.FILESYSTEM)

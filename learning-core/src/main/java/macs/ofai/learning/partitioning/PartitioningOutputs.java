@@ -19,6 +19,7 @@ import java.util.stream.Collectors;
 import macs.ofai.learning.clustering.ThresholdClusterer;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.TrajectorySet;
+import macs.ofai.learning.io.StorageException;
 import macs.ofai.learning.io.internal.AtomicFiles;
 
 /**
@@ -46,6 +47,35 @@ public final class PartitioningOutputs {
     /** Outputs that report notes (rendering skipped, Graphviz missing) to {@code notes}. */
     public PartitioningOutputs(Consumer<String> notes) {
         this.notes = notes;
+    }
+
+    /**
+     * Checks, before any work, that the outputs can be written into {@code folder}: it is (or can
+     * be made) a folder, and a file can be created in it (and is removed again).
+     *
+     * @throws StorageException naming the folder and why not
+     */
+    public static void checkWritable(Path folder) throws StorageException {
+        Path f = folder.toAbsolutePath().normalize();
+        if (Files.exists(f) && !Files.isDirectory(f)) {
+            throw new StorageException(f, "the output folder (--output) is a file, not a folder");
+        }
+        try {
+            Files.createDirectories(f);
+            Path probe = Files.createTempFile(f, ".write-check-", ".tmp");
+            Files.delete(probe);
+        } catch (java.nio.file.AccessDeniedException e) {
+            throw new StorageException(f, "the output folder (--output) cannot be written: permission denied", e);
+        } catch (java.nio.file.FileAlreadyExistsException | java.nio.file.NotDirectoryException e) {
+            throw new StorageException(f, "the output folder (--output) cannot be written: " + e.getFile()
+                    + " on its path is a file, not a folder", e);
+        } catch (java.nio.file.FileSystemException e) {
+            String why = e.getReason() != null ? e.getReason() : "the file system refused";
+            throw new StorageException(f, "the output folder (--output) cannot be written: " + why
+                    + (e.getFile() != null && !e.getFile().equals(f.toString()) ? " (" + e.getFile() + ")" : ""), e);
+        } catch (IOException e) {
+            throw new StorageException(f, "the output folder (--output) cannot be written: " + e.getMessage(), e);
+        }
     }
 
     /**

@@ -173,6 +173,19 @@ class PartitioningJobTest {
         }
         assertFalse(Files.exists(tmp.resolve("m/demo_new")));
 
+        // an --output that cannot be written: refused before any work, the folder named, no exception's name
+        Path file = Files.writeString(tmp.resolve("a-file"), "mine");
+        for (Path bad : List.of(file, file.resolve("below"))) {
+            err.reset();
+            assertEquals(2, PartitioningJob.run(new String[] {demo.toString(), "Action A", "-o", bad.toString()}, o, e));
+            String said = err.toString(StandardCharsets.UTF_8);
+            assertTrue(said.contains(bad.toString()) && said.contains("cannot be written") || said.contains("is a file"), said);
+            assertFalse(said.contains("Exception"), said);
+            assertFalse(said.contains("reading "), "refused before reading: " + said);
+            assertFalse(Files.exists(tmp.resolve("m/demo_new")));
+        }
+        assertEquals("mine", Files.readString(file));
+
         // a broken trajectory file: named with its line, nothing written
         Path f = demo.resolve("Action A/ts01/Channel A/trajectory.xml");
         String xml = Files.readString(f);

@@ -63,7 +63,8 @@ import macs.ofai.tools.ParameterSchema;
  * already holds — a new, empty module (parameter {@code ID}), or one read from another location —
  * it refuses to start, naming the folder and parameter {@code ExistingWriterLocation}, unless that
  * says {@code backup} (the old content is renamed to {@code <ModuleLocationWriter>.backup-<date>}
- * before the first write) or {@code replace}. Reading and writing the same folder, and recovering
+ * before the first write) or {@code replace}; a new module with {@code resume} continues the module
+ * stored there instead (new the first time, the same store every time after: what the deployments use). Reading and writing the same folder, and recovering
  * after a kill, replace nothing; nor does writing into an empty module folder.
  *
  * <p>Thread-safe: any number of clients may add and read at once. Durable adds of different
@@ -101,10 +102,10 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
             .description("write every added TrajectorySet to ModuleLocationWriter before acknowledging it");
     /** {@code ExistingWriterLocation}: what to do where the first write would replace stored data. */
     public static final Parameter<String> EXISTING_WRITER_LOCATION = Parameter.choice("ExistingWriterLocation",
-            "refuse", "backup", "replace").withDefault("refuse")
+            "refuse", "backup", "replace", "resume").withDefault("refuse")
             .description("where ModuleLocationWriter already holds data this module would replace (a new module, or"
                     + " one read from elsewhere): refuse to start, backup (rename it to <ModuleLocationWriter>.backup-<date>"
-                    + " first) or replace it");
+                    + " first), replace it, or (a new module only) resume: continue the module stored there");
 
     private static final List<Parameter<?>> READER = List.of(LOCATION_READER, MEDIUM_READER, PACKAGE_READER);
     private static final List<Parameter<?>> WRITER = List.of(LOCATION_WRITER, MEDIUM_WRITER, PACKAGE_WRITER);
@@ -122,6 +123,10 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         }
         if (!ID.isGiven(p) && readers == 0) {
             throw p.error(ID.name(), "is missing: give ID (a new module) or " + readerNames);
+        }
+        if (!ID.isGiven(p) && EXISTING_WRITER_LOCATION.get(p).equals("resume")) {
+            throw p.error(EXISTING_WRITER_LOCATION.name(), "resume continues the module stored at ModuleLocationWriter"
+                    + " in place of a new one: it goes with ID, not with the reader parameters " + readerNames);
         }
         for (List<Parameter<?>> trio : List.of(READER, WRITER)) {
             long n = trio.stream().filter(x -> x.isGiven(p)).count();
@@ -192,10 +197,16 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
             this.marker = null;
         }
         boolean recovering = marker != null && Files.exists(marker);
+        boolean resuming = false;
         if (recovering) {
             this.data = read(p, LOCATION_WRITER, MEDIUM_WRITER, PACKAGE_WRITER);
             LOG.info("{}: ApplicationSpacesModule {} recovered from {} (the last run did not stop cleanly): {}",
                     p.getSource(), data.getID(), writerLocation, summary(data));
+        } else if (ID.isGiven(p) && existingWriterLocation.equals("resume") && holdsData(p)) {
+            this.data = read(p, LOCATION_WRITER, MEDIUM_WRITER, PACKAGE_WRITER);
+            resuming = true;
+            LOG.info("{}: ApplicationSpacesModule {} resumed from {} ({} resume): {}", p.getSource(), data.getID(),
+                    writerLocation, EXISTING_WRITER_LOCATION.name(), summary(data));
         } else if (ID.isGiven(p)) {
             this.data = new macs.ofai.learning.data.ApplicationSpacesModule(ID.get(p));
         } else {
@@ -205,6 +216,7 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         // the first set is written there incrementally; done at the first add, so that a create
         // test (ModuleManager -c) writes nothing
         boolean sameFolder = writer != null && LOCATION_READER.isGiven(p) && samePlace(LOCATION_READER.get(p), w);
+        sameFolder |= resuming;
         this.writerInitialised = writer == null || !persistEach || recovering || sameFolder;
         // what the first write would replace: the writer location's content, unless it is this
         // module's own store (read from there, or recovered from there)
@@ -227,24 +239,32 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
      * where it does and ExistingWriterLocation is {@code refuse}.
      */
     private boolean existingData(ParameterProvider p) {
-        boolean holds;
-        try {
-            holds = writer.holdsData(writerLocation);
-        } catch (IOException e) {
-            throw p.error(LOCATION_WRITER.name(), "cannot examine " + writerLocation + ": " + e.getMessage(), e);
-        }
+        boolean holds = holdsData(p);
         if (holds && existingWriterLocation.equals("refuse")) {
             String what = ID.isGiven(p) ? "this new, empty module '" + ID.get(p) + "'"
                     : "the module read from " + LOCATION_READER.get(p);
             throw p.error(LOCATION_WRITER.name(), writerLocation + " already holds stored data (an"
                     + " ApplicationSpacesModule), which " + what + " would replace: refusing to start. To continue"
                     + " that module, read it (ModuleLocationReader = the same folder, as"
-                    + " config/ApplicationSpacesModuleLearned.xml does); to keep it and start anew, set parameter "
+                    + " config/ApplicationSpacesModuleLearned.xml does, or set " + EXISTING_WRITER_LOCATION.name()
+                    + " to resume); to keep it and start anew, set parameter "
                     + EXISTING_WRITER_LOCATION.name() + " to backup (it is renamed to " + writerLocation
                     + ".backup-<date>) or move it away; to delete it, set " + EXISTING_WRITER_LOCATION.name()
                     + " to replace");
         }
         return holds;
+    }
+
+    /** Whether the writer location holds stored data. */
+    private boolean holdsData(ParameterProvider p) {
+        if (writer == null) {
+            return false;
+        }
+        try {
+            return writer.holdsData(writerLocation);
+        } catch (IOException e) {
+            throw p.error(LOCATION_WRITER.name(), "cannot examine " + writerLocation + ": " + e.getMessage(), e);
+        }
     }
 
     /**

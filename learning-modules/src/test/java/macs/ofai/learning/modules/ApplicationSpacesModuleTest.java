@@ -205,6 +205,37 @@ class ApplicationSpacesModuleTest {
     }
 
     @Test
+    void resumeStartsEmptyTheFirstTimeAndContinuesTheStoreAfter() throws Exception {
+        Map<String, String> p = writer("learned");
+        p.put("ExistingWriterLocation", "resume");
+        ApplicationSpacesModule first = new ApplicationSpacesModule(ParameterProvider.of(p));
+        assertEquals(0, first.getApplicationSpaceIDs().size(), "nothing stored yet: a new, empty module");
+        first.addTrajectorySet("lift", TestSets.of("a", 2, 10));
+        first.stopModule();
+        TreeMap<String, String> before = snapshot(dir.resolve("m"));
+
+        ApplicationSpacesModule again = new ApplicationSpacesModule(ParameterProvider.of(p));
+        assertEquals(Set.of("a"), again.getTrajectorySetIDs("lift"), "the stored module, continued");
+        assertEquals(before, snapshot(dir.resolve("m")), "starting replaced nothing");
+        again.addTrajectorySet("lift", TestSets.of("b", 2, 10));
+        again.stopModule();
+        assertEquals(Set.of("a", "b"), new ApplicationSpacesModuleFileReader().read(dir.resolve("m"))
+                .getApplicationSpace("lift").getTrajectorySetIDs());
+        try (Stream<Path> s = Files.list(dir)) {
+            assertEquals(List.of(), s.filter(f -> f.getFileName().toString().startsWith("m.backup-")).toList());
+        }
+
+        // resume continues the writer's store in place of a new module: not with a reader
+        Map<String, String> withReader = writer(null);
+        withReader.putAll(Map.of("ModuleLocationReader", dir.resolve("m").toString(), "MediatypeReader", "filesystem",
+                "ApplicationSpacesModuleReaderPackage", "DEFAULT", "ExistingWriterLocation", "resume"));
+        ParameterException e = assertThrows(ParameterException.class,
+                () -> new ApplicationSpacesModule(ParameterProvider.of(withReader)));
+        assertEquals("ExistingWriterLocation", e.getParameter());
+        assertTrue(e.getMessage().contains("goes with ID"), e.getMessage());
+    }
+
+    @Test
     void concurrentDurableAddsAreAllStoredAndAddsOfOneSetKeepTheirOrder() throws Exception {
         ApplicationSpacesModule m = new ApplicationSpacesModule(ParameterProvider.of(writer("learned")));
         int clients = 8;

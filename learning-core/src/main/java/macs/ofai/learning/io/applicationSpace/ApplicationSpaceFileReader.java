@@ -153,7 +153,8 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
         }
         for (int i = 0; i < sets.size(); i++) {
             TrajectorySet s = sets.get(i);
-            Path where = entries.get(i).getValue();
+            // the journaled sets come after those of the folders; a journaled one is named by its folder
+            Path where = i < entries.size() ? entries.get(i).getValue() : folder.resolve(SpaceLayout.setFolder(s.getID()));
             if (space.getTrajectorySet(s.getID()) != null) {
                 throw new StorageException(where, "TrajectorySet '" + Identifiers.printable(s.getID())
                         + "' is stored twice (in folders whose names differ only in Unicode normalisation)");

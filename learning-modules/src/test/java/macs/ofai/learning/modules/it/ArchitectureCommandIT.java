@@ -208,6 +208,21 @@ class ArchitectureCommandIT {
             assertEquals(demo.getTrajectorySet(id), back.getTrajectorySet(id), "TrajectorySet " + id + " reads back equal");
         }
         assertTrue(back.getPartitioner("GraphPartitioner") != null, "the learned partitioner is stored");
+
+        // up again: the deployment's module resumes the store (ExistingWriterLocation resume)
+        Path again = dir.resolve("up-again.log");
+        Process second = start(dir, port, again, "up");
+        try {
+            awaitUp(again, second);
+            Map<String, Object> s = status(dir, port);
+            assertEquals(4L, space(s, "Action A").get("trajectorySets"), Json.write(s));
+            assertEquals(2L, dsgs(s, "Action A"), "the learned partitioner is there again: " + Json.write(s));
+        } finally {
+            second.destroy();
+            assertTrue(second.waitFor(180, TimeUnit.SECONDS), "the second up ended after SIGTERM:\n" + Files.readString(again));
+        }
+        assertTrue(Files.readString(dir.resolve("var/log/ApplicationSpacesModule.log")).contains("resumed from"),
+                "the module says it resumed");
     }
 
     @Test
@@ -224,7 +239,7 @@ class ArchitectureCommandIT {
         // the learning would start partitioning every 4 sets: keep only the ApplicationSpacesModule
         Path deployment = dir.resolve("config/deployments/learning.xml");
         String text = Files.readString(deployment);
-        Files.writeString(deployment, text.replaceAll("  <Module config=\"\\.\\./(?!ApplicationSpacesModuleEmpty)[^\"]+\"/>\n", ""));
+        Files.writeString(deployment, text.replaceAll("  <Module config=\"\\.\\./(?!ApplicationSpacesModuleResume)[^\"]+\"/>\n", ""));
         int port = ModuleProcesses.freePort();
         Path upLog = dir.resolve("up.log");
         Process up = start(dir, port, upLog, "up");
