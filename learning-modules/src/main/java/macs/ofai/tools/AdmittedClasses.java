@@ -7,7 +7,11 @@ import java.util.List;
  * Loads the classes a config names (a module's Type, a Partitioner, a ChannelExtractor, …) only
  * from the project's packages ({@code macs.ofai}) or from the packages the config admits with
  * parameter {@code AdmittedPackages} (DESIGN.md section 9): a config never makes a JVM load an
- * arbitrary class.
+ * arbitrary class. A package may be admitted only outside the JDK's and the platform's
+ * namespaces ({@link SerialFilter#checkAdmissible}: not {@code java}, {@code javax}, {@code jdk},
+ * {@code sun}, {@code com.sun}, {@code org.w3c}, {@code org.xml}, {@code org.omg}, …, nor a
+ * prefix of one such as {@code com} or {@code org}); anything else is a config error naming the
+ * parameter, found by {@code ModuleManager -r}.
  */
 public final class AdmittedClasses {
 
@@ -20,14 +24,14 @@ public final class AdmittedClasses {
         out.add("macs.ofai.");
         for (String item : ModuleParameters.ADMITTED_PACKAGES.find(p).orElse(List.of())) {
             for (String pkg : item.split("\\s+")) {
-                String q = pkg.endsWith(".*") ? pkg.substring(0, pkg.length() - 2) : pkg;
-                if (!q.matches("[A-Za-z_$][\\w$]*(\\.[A-Za-z_$][\\w$]*)*") || q.startsWith("java.")
-                        || q.startsWith("javax.") || q.startsWith("jdk.") || q.startsWith("sun.")
-                        || q.startsWith("com.sun.")) {
-                    throw p.error(ModuleParameters.ADMITTED_PACKAGES.name(), "'" + pkg
-                            + "' is not a package that can be admitted (the JDK's cannot)");
+                if (pkg.isBlank()) {
+                    continue;
                 }
-                out.add(q + ".");
+                try {
+                    out.add(SerialFilter.checkAdmissible(pkg) + ".");
+                } catch (IllegalArgumentException e) {
+                    throw p.error(ModuleParameters.ADMITTED_PACKAGES.name(), e.getMessage());
+                }
             }
         }
         return out;

@@ -1,10 +1,14 @@
 package macs.ofai.learning.characterisation;
 
+import java.io.InvalidObjectException;
 import java.io.Serial;
 import java.io.Serializable;
+import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
+
+import macs.ofai.learning.data.internal.ChunkedArray;
 
 /**
  * What a {@link NeuralNetworkEventCharacteriser}'s training learned, and how well it does.
@@ -64,6 +68,42 @@ public record NeuralNetworkModel(List<String> inputChannels, List<String> inputT
 
     private static MultilayerPerceptron copy(MultilayerPerceptron n) {
         return MultilayerPerceptron.of(n.getInputs(), n.getHidden(), n.getOutputs(), n.getParameters());
+    }
+
+    /**
+     * The serial form: the feature arrays and the test set IDs travel in chunks
+     * ({@link ChunkedArray}), so that a stream allocates with the data it carries; read back
+     * through the canonical constructor, which checks it as a stored model is checked.
+     */
+    @Serial
+    private Object writeReplace() {
+        return new SerialForm(inputChannels, inputTypes, ChunkedArray.of(featureMean), ChunkedArray.of(featureScale),
+                network, trainingSize, trainingCorrect, ChunkedArray.of(testSetIDs.toArray(String[]::new)), testCorrect,
+                testMajority, epochs, trainingLoss);
+    }
+
+    private record SerialForm(List<String> inputChannels, List<String> inputTypes, ChunkedArray featureMean,
+            ChunkedArray featureScale, MultilayerPerceptron network, int trainingSize, int trainingCorrect,
+            ChunkedArray testSetIDs, int testCorrect, int testMajority, int epochs, double trainingLoss)
+            implements Serializable {
+        @Serial
+        private static final long serialVersionUID = 1L;
+
+        @Serial
+        private Object readResolve() throws InvalidObjectException {
+            try {
+                List<String> tests = new ArrayList<>();
+                for (Object o : testSetIDs.get(Object[].class, Integer.MAX_VALUE)) {
+                    tests.add((String) Objects.requireNonNull(o, "test set ID"));
+                }
+                return new NeuralNetworkModel(inputChannels, inputTypes,
+                        featureMean.get(double[].class, MultilayerPerceptron.MAX_PARAMETERS),
+                        featureScale.get(double[].class, MultilayerPerceptron.MAX_PARAMETERS), network, trainingSize,
+                        trainingCorrect, tests, testCorrect, testMajority, epochs, trainingLoss);
+            } catch (RuntimeException e) {
+                throw new InvalidObjectException("corrupt NeuralNetworkModel: " + e.getMessage());
+            }
+        }
     }
 
     /** The trained network itself, not copied: for the characteriser's predictions only. */

@@ -14,6 +14,7 @@ import java.util.concurrent.ForkJoinTask;
 import macs.ofai.learning.comparison.Comparator;
 import macs.ofai.learning.comparison.DistanceBatch;
 import macs.ofai.learning.data.GenericTrajectory;
+import macs.ofai.learning.data.internal.ChunkedArray;
 import macs.ofai.learning.data.Part;
 
 /**
@@ -119,6 +120,16 @@ public final class ThresholdClusterer implements Clusterer {
                                              int[] labels) {
         if (setIDs.size() != members.size() || labels.length != members.size()) {
             throw new IllegalArgumentException("clusterer '" + trajectoryID + "': sizes differ");
+        }
+        if (!(threshold >= 0.0 && threshold <= 1.0)) {
+            throw new IllegalArgumentException("clusterer '" + trajectoryID + "': threshold " + threshold
+                    + " is outside [0, 1]");
+        }
+        for (int i = 1; i < setIDs.size(); i++) {
+            if (setIDs.get(i - 1).compareTo(setIDs.get(i)) >= 0) {
+                throw new IllegalArgumentException("clusterer '" + trajectoryID + "': TrajectorySet IDs are not"
+                        + " strictly ascending at '" + setIDs.get(i) + "'");
+            }
         }
         int next = 0;
         for (int l : labels) {
@@ -457,5 +468,59 @@ public final class ThresholdClusterer implements Clusterer {
     public String toString() {
         return "Clusterer[" + trajectoryID + " (" + comparator.getName() + "), " + clusters
                 + (clusters == 1 ? " cluster]" : " clusters]");
+    }
+
+    /**
+     * The serial form: a proxy whose arrays travel in chunks ({@link ChunkedArray}) and which is
+     * restored through {@link #restore}, so a stream is checked as a stored file is.
+     */
+    @Serial
+    private Object writeReplace() {
+        return new SerialForm(trajectoryID, comparator, part, threshold, ChunkedArray.of(setIDs),
+                ChunkedArray.of(members), ChunkedArray.of(labels));
+    }
+
+    /**
+     * The direct serial form that releases before the chunked one wrote (an old affordance store
+     * being imported): its fields, read under the stream's filter, are checked as {@link #restore}
+     * checks, and a checked copy takes the place of the object read.
+     */
+    @Serial
+    private Object readResolve() throws java.io.InvalidObjectException {
+        try {
+            return restore(java.util.Objects.requireNonNull(trajectoryID, "trajectory ID"),
+                    java.util.Objects.requireNonNull(comparator, "comparator"), java.util.Objects.requireNonNull(part, "part"),
+                    threshold, java.util.Arrays.asList(setIDs), java.util.Arrays.asList(members), labels);
+        } catch (RuntimeException e) {
+            throw new java.io.InvalidObjectException("corrupt ThresholdClusterer: " + e.getMessage());
+        }
+    }
+
+    private record SerialForm(String trajectoryID, Comparator<?> comparator, Part part, double threshold,
+                              ChunkedArray setIDs, ChunkedArray members, ChunkedArray labels) implements java.io.Serializable {
+        @Serial
+        private static final long serialVersionUID = 1L;
+
+        @Serial
+        private Object readResolve() throws java.io.ObjectStreamException {
+            try {
+                Object[] ids = setIDs.get(Object[].class, Integer.MAX_VALUE);
+                Object[] ms = members.get(Object[].class, ids.length);
+                int[] ls = labels.get(int[].class, ids.length);
+                List<String> idList = new java.util.ArrayList<>(ids.length);
+                List<GenericTrajectory<?>> memberList = new java.util.ArrayList<>(ms.length);
+                for (Object o : ids) {
+                    idList.add((String) java.util.Objects.requireNonNull(o, "set ID"));
+                }
+                for (Object o : ms) {
+                    memberList.add((GenericTrajectory<?>) java.util.Objects.requireNonNull(o, "member"));
+                }
+                return restore(java.util.Objects.requireNonNull(trajectoryID, "trajectory ID"),
+                        java.util.Objects.requireNonNull(comparator, "comparator"), java.util.Objects.requireNonNull(part, "part"),
+                        threshold, idList, memberList, ls);
+            } catch (RuntimeException e) {
+                throw new java.io.InvalidObjectException("corrupt ThresholdClusterer: " + e.getMessage());
+            }
+        }
     }
 }

@@ -5,6 +5,7 @@ import java.util.ArrayList;
 import java.util.List;
 
 import macs.ofai.learning.characterisation.Provenance;
+import macs.ofai.learning.data.Identifiers;
 import macs.ofai.learning.data.types.DataType;
 import macs.ofai.learning.data.types.DataTypeRegistry;
 import macs.ofai.learning.io.StorageException;
@@ -17,6 +18,9 @@ import macs.ofai.learning.io.xml.XmlOutput;
  * back to the same double), and data type names checked against the {@link DataTypeRegistry}.
  */
 final class CharacteriserXml {
+    /** Room for one stored double: the longest shortest form ("-2.2250738585072014E-308") and a space. */
+    static final int CHARS_PER_NUMBER = 32;
+
     private CharacteriserXml() {
     }
 
@@ -103,8 +107,16 @@ final class CharacteriserXml {
      * @param expected the number of values there must be, or -1 for any
      */
     static double[] readDoubles(XmlInput in, int expected) throws StorageException {
+        return readDoubles(in, expected, expected);
+    }
+
+    /**
+     * As {@link #readDoubles(XmlInput, int)}, where the element may hold at most {@code most}
+     * numbers (its text at most {@value #CHARS_PER_NUMBER} characters a number).
+     */
+    static double[] readDoubles(XmlInput in, int expected, long most) throws StorageException {
         String name = in.name();
-        String text = in.text().strip();
+        String text = in.text(Math.max(most, 0) * CHARS_PER_NUMBER + 64).strip();
         String[] tokens = text.isEmpty() ? new String[0] : text.split("\\s+");
         if (expected >= 0 && tokens.length != expected) {
             throw in.error("<" + name + "> holds " + tokens.length + " numbers, expected " + expected);
@@ -125,11 +137,20 @@ final class CharacteriserXml {
                 + "' is not registered (known: " + DataTypeRegistry.getDefault().names() + ")"));
     }
 
+    /** {@code id}, a channel's or set's ID, where it obeys {@link Identifiers}; else a StorageException. */
+    static String id(XmlInput in, String what, String id) throws StorageException {
+        try {
+            return Identifiers.check(what, id);
+        } catch (IllegalArgumentException e) {
+            throw in.error(e.getMessage());
+        }
+    }
+
     /** The int value of attribute {@code name}, or a StorageException naming it. */
     static int intAttribute(XmlInput in, String name) throws StorageException {
         String v = in.attribute(name);
         try {
-            return Integer.parseInt(v.strip());
+            return macs.ofai.learning.data.PlainNumbers.parseInt(v);
         } catch (NumberFormatException e) {
             throw in.error("<" + in.name() + "> attribute " + name + " is not an integer: '" + v + "'");
         }

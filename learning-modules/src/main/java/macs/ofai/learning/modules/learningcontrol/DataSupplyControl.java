@@ -81,23 +81,23 @@ public final class DataSupplyControl extends PollingControlModule implements Dat
                 continue;
             }
             String task = "transferring '" + spaceID + "'";
-            try {
+            if (runFor(spaceID, task, () -> {
                 ApplicationSpace space = asm.getApplicationSpace(spaceID);
                 if (space == null || space.getPartitioner(name) == null) {
-                    continue;
+                    return false;
                 }
                 BehaviourAffordances a = affordancesOf(space, name, asm.getID());
                 lookup(repositoryURL, AffordanceRepresentationRepositoryInterface.class).putBehaviourAffordances(a);
                 transferred.put(spaceID, fingerprint);
                 invoked();
-                acted.add(spaceID);
                 succeeded(task);
                 log.info("{}: pushed the affordances of '{}' (Partitioner {}, revision {}) to {}: {}, {} events, {} "
                         + "characterisers, from {} TrajectorySets", getID(), spaceID, name, status.partitioners().get(name),
                         repositoryURL, plural(a.relations().size(), "relation"), a.events().size(),
                         a.characterisers().size(), a.trajectorySets());
-            } catch (RemoteException | NotBoundException | RuntimeException e) {
-                failed(task, e);
+                return true;
+            })) {
+                acted.add(spaceID);
             }
         }
         return acted;

@@ -32,7 +32,8 @@ import macs.ofai.tools.ParameterSchema;
  * already holds a Partitioner of the partitioning module's ID when first seen counts its
  * present sets as included; one without starts from none, so its first {@code Threshold} sets
  * trigger the first partitioning. (The spec says "exceeds"; we partition when the count reaches
- * the Threshold, so that Threshold 4 partitions at the 4th new set.)
+ * the Threshold, so that Threshold 4 partitions at the 4th new set.) Spaces are partitioned side by
+ * side ({@link PollingControlModule#runFor}): one long partitioning keeps no other space waiting.
  *
  * <p>Feedback (spec 5.1.5): where {@code AffordanceRepresentationRepositoryInterface} names the
  * repository, each check also asks it for the doubtful DSGs (predictions that failed beyond its
@@ -103,24 +104,25 @@ public final class PartitioningControlModuleCounterBased extends PollingControlM
                 continue;
             }
             String task = "partitioning '" + spaceID + "'";
-            try {
+            Set<String> present = new HashSet<>(status.trajectorySetIDs());
+            if (runFor(spaceID, task, () -> {
                 log.info("{}: partitioning '{}' ({} TrajectorySets, {} new) with {}", getID(), spaceID,
                         status.trajectorySets(), fresh, partitioningURL);
                 long t0 = System.nanoTime();
                 Partitioner result = pm.partition(asm, spaceID);
                 long ms = (System.nanoTime() - t0) / 1_000_000;
-                included.put(spaceID, new HashSet<>(status.trajectorySetIDs()));
+                included.put(spaceID, present);
                 partitionings.merge(spaceID, 1L, Long::sum);
                 if (relearn && fresh < threshold) {
                     relearnings.merge(spaceID, 1L, Long::sum);
                 }
                 invoked();
-                acted.add(spaceID);
                 succeeded(task);
                 log.info("{}: partitioned '{}': {} from {} TrajectorySets in {} ms", getID(), spaceID,
                         plural(result.getNumberOfPartitions(), "DSG"), status.trajectorySets(), ms);
-            } catch (RemoteException | RuntimeException e) {
-                failed(task, e);
+                return true;
+            })) {
+                acted.add(spaceID);
             }
         }
         return acted;
