@@ -36,7 +36,8 @@ import org.junit.jupiter.api.io.TempDir;
  * copy of config/, dtd/ and the world: the robot program, its monitor and the whole learning
  * architecture, each in its own JVM; the robot explores until it has applied drive-forward
  * {@value #DRIVES} times (the copy runs it at 50 times real time instead of 20, for 150 drives
- * instead of 300, on free ports), and the test waits on {@code status --json} until the
+ * instead of 300, partitions each space at its 150th new set instead of every 50th, on free
+ * ports), and the test waits on {@code status --json} until the
  * drive-forward space is partitioned on all of them and the repository holds its affordances, one
  * with a cue on a front range sensor. The planner's command then predicts every recorded
  * drive-forward application from its TrajectorySet folder in the module's store
@@ -122,6 +123,9 @@ class Kurt2DeploymentIT {
         Path deployment = dir.resolve("config/deployments/kurt2-sim.xml");
         replace(deployment, "<Arg>20</Arg>", "<Arg>50</Arg>");
         replace(deployment, "<Arg>300</Arg>", "<Arg>" + DRIVES + "</Arg>");
+        // Partitioned once all drives are in: "every 50 new sets" drifts (51, 105, then 155 > 150 never came).
+        replace(dir.resolve("config/PartitioningControlModuleKurt2.xml"), "<Parameter name=\"Threshold\">50</Parameter>",
+                "<Parameter name=\"Threshold\">" + DRIVES + "</Parameter>");
         replace(deployment, "ready=\"port:20571\"", "ready=\"port:" + esgm + "\"");
         replace(deployment, "<Arg>--world</Arg>", "<Arg>--port</Arg>\n    <Arg>" + esgm + "</Arg>\n    <Arg>--world</Arg>");
         replace(dir.resolve("config/BehaviourMonitoringModuleESGMKurt2.xml"), "127.0.0.1:20571", "127.0.0.1:" + esgm);
@@ -163,7 +167,7 @@ class Kurt2DeploymentIT {
                         }
                     }
                 }
-                // The control module partitions every 50 new sets: the last time at DRIVES.
+                // The control module partitions when DRIVES new sets are there.
                 List<Object> partitioners = space == null ? List.of() : (List<Object>) space.get("partitioners");
                 boolean learned = !partitioners.isEmpty()
                         && (Long) ((Map<String, Object>) partitioners.get(0)).getOrDefault("sets", 0L) >= DRIVES;
