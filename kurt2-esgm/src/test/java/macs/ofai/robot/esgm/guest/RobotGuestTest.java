@@ -12,11 +12,8 @@ import java.nio.file.Path;
 import java.rmi.registry.Registry;
 import java.rmi.server.UnicastRemoteObject;
 import java.util.ArrayList;
-import java.util.EnumMap;
-import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.TreeMap;
 
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.Part;
@@ -26,12 +23,10 @@ import macs.ofai.learning.esgm.simulator.EsgmSimulator;
 import macs.ofai.learning.modules.ApplicationSpacesModule;
 import macs.ofai.learning.modules.management.RmiEndpoints;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
-import macs.ofai.learning.partitioning.GraphPartitioner;
 import macs.ofai.robot.esgm.RobotEsgmServer;
 import macs.ofai.robot.esgm.RobotStreams;
 import macs.ofai.robot.esgm.SimulatedRobot;
 import macs.ofai.robot.kurt2.behaviour.Behaviour;
-import macs.ofai.robot.kurt2.world.Kurt2Physics;
 import macs.ofai.robot.kurt2.world.World;
 import macs.ofai.tools.ParameterProvider;
 import org.junit.jupiter.api.Test;
@@ -40,13 +35,19 @@ import org.junit.jupiter.api.Test;
  * In the qemu guest: the robot's learning loop with the board simulator and the driver on two
  * sockets of vcan0 (every frame through the kernel), candump watching the bus, the robot's ESGM,
  * the BehaviourMonitoringModuleESGM and an ApplicationSpacesModule over RMI; a shorter run (15
- * drive-forward applications) than the host's, partitioned afterwards. The guest runs simulated
+ * drive-forward applications) than the host's, recorded to the shared build folder with the
+ * simulator's ground truth; GuestLearningIT partitions it on the host afterwards. The guest runs simulated
  * time at about real time (every frame through the emulated kernel), so the run is short, and the
  * exploration's seed is one whose first 15 drives end free, blocked and pushed a carton (12, 2, 1
  * by the simulator's ground truth, in-process as over vcan0): all three outcomes to partition.
  */
-class RobotGuestTest {
-    static final int DRIVES = 15;
+public class RobotGuestTest {
+    public static final int DRIVES = 15;
+    /** Where the recording goes: the ApplicationSpacesModule's store (asm/) and the drives' ground truth, on the shared build folder. */
+    public static final Path RECORDING = Path.of(System.getProperty("macs.root", "..")).toAbsolutePath().normalize()
+            .resolve("kurt2-esgm/target/guest-run/recording");
+    /** The ground truth file in {@link #RECORDING}: a line per drive-forward, begin ms TAB outcome. */
+    public static final String TRUTH = "drive-forward-truth.tsv";
     static final long SEED = 11;
 
     @Test
@@ -54,7 +55,7 @@ class RobotGuestTest {
         assumeTrue("1".equals(System.getenv("KURT2_GUEST")), "runs only in the qemu guest (GuestLearningIT)");
         System.setProperty("java.rmi.server.hostname", "127.0.0.1");
         Path world = Path.of(System.getProperty("macs.root", "..")).resolve("kurt2-jni/worlds/traversability.world");
-        Path dir = Files.createTempDirectory("robot-guest");
+        Files.createDirectories(RECORDING);
         List<String> dump = new ArrayList<>();
         Process candump = new ProcessBuilder("candump", "-L", "vcan0,001:7FF").redirectErrorStream(true).start();
         Thread reader = new Thread(() -> {
@@ -75,7 +76,7 @@ class RobotGuestTest {
         int port = EsgmSimulator.freePort("127.0.0.1");
         Registry registry = RmiEndpoints.createRegistry(new RmiEndpoints.RegistryAddress("127.0.0.1", port));
         ApplicationSpacesModule asm = new ApplicationSpacesModule(ParameterProvider.of(Map.of("ID", "guest",
-                "ModuleLocationWriter", dir.resolve("asm").toString(), "MediatypeWriter", "filesystem",
+                "ModuleLocationWriter", RECORDING.resolve("asm").toString(), "MediatypeWriter", "filesystem",
                 "ApplicationSpacesModuleWriterPackage", "DEFAULT"), "ApplicationSpacesModule"));
         registry.rebind("ApplicationSpacesModule", RmiEndpoints.export(asm, "127.0.0.1"));
         String asmUrl = "//127.0.0.1:" + port + "/ApplicationSpacesModule";
@@ -110,29 +111,13 @@ class RobotGuestTest {
             for (TrajectorySet s : space.getTrajectorySets()) {
                 assertEquals(RobotStreams.all().size(), s.size(), s.getID() + " " + s.getTrajectoryIDs());
             }
-            // Partitioned: each set's partition stands for its ground truth, and free is a DSG.
-            GraphPartitioner p = new GraphPartitioner(Part.POST, macs.ofai.learning.clustering.ClusteringThresholds.defaults(),
-                    java.util.Set.of(RobotStreams.BUMPERS, RobotStreams.CURRENT_LEFT, RobotStreams.CURRENT_RIGHT,
-                            RobotStreams.WHEEL_SPEED_LEFT, RobotStreams.WHEEL_SPEED_RIGHT), 2, java.util.Set.of());
-            p.partition(space);
-            Map<Integer, Map<Kurt2Physics.Outcome, Integer>> byPartition = new TreeMap<>();
-            Map<String, Kurt2Physics.Outcome> truth = new HashMap<>();
-            for (TrajectorySet s : space.getTrajectorySets()) {
-                Kurt2Physics.Outcome o = drives.stream().filter(d -> Math.abs(d.application().beginMillis()
-                        - s.getBeginOfApplication()) <= RobotStreams.PERIOD_MS).findFirst().orElseThrow().truth();
-                truth.put(s.getID(), o);
-                byPartition.computeIfAbsent(p.partitionOf(s), k -> new EnumMap<>(Kurt2Physics.Outcome.class)).merge(o, 1,
-                        Integer::sum);
+            // The ground truth of every drive beside the recording, for GuestLearningIT to partition on
+            // the host (in the emulated guest the partitioning alone took minutes).
+            List<String> truth = new ArrayList<>();
+            for (SimulatedRobot.Applied d : drives) {
+                truth.add(d.application().beginMillis() + "\t" + d.truth());
             }
-            int agree = 0;
-            for (var e : byPartition.entrySet()) {
-                if (e.getKey() >= 0) {
-                    agree += e.getValue().values().stream().max(Integer::compare).orElse(0);
-                }
-            }
-            System.out.printf(java.util.Locale.ROOT, "guest partitions: %s (%.0f s since the start)%n", byPartition,
-                    (System.nanoTime() - wall0) / 1e9);
-            assertTrue(agree >= 0.9 * space.size(), "partitions against the ground truth: " + byPartition);
+            Files.write(RECORDING.resolve(TRUTH), truth);
         } finally {
             UnicastRemoteObject.unexportObject(asm, true);
             asm.close();
