@@ -61,18 +61,31 @@ public final class AffordanceStore {
     record Put(BehaviourAffordances entry) implements Change {
         @Serial
         private static final long serialVersionUID = 1L;
+
+        /** Checked as it is read: a record without its entry or behaviour is corrupt. */
+        Put {
+            requireBehaviour(entry);
+        }
     }
 
     /** Removes a behaviour's entry. */
     record Remove(String behaviour) implements Change {
         @Serial
         private static final long serialVersionUID = 1L;
+
+        Remove {
+            java.util.Objects.requireNonNull(behaviour, "the behaviour of a removal");
+        }
     }
 
     /** The whole state. */
     record Snapshot(List<BehaviourAffordances> entries) implements Change {
         @Serial
         private static final long serialVersionUID = 1L;
+
+        Snapshot {
+            java.util.Objects.requireNonNull(entries, "the entries of a snapshot").forEach(AffordanceStore::requireBehaviour);
+        }
     }
 
     /**
@@ -203,6 +216,10 @@ public final class AffordanceStore {
             } catch (IOException | ClassNotFoundException | RuntimeException e) {
                 // a record whose stream is inconsistent ("unread block data") is as corrupt as a bad class
                 throw new IOException(file + ": record at byte " + good + " cannot be read: " + e, e);
+            } catch (StackOverflowError e) {
+                // objects that refer to themselves without end (a collection wrapping itself): checking them recursed
+                throw new IOException(file + ": record at byte " + good + " cannot be read: its objects refer to"
+                        + " themselves without end", e);
             }
             b.position(b.position() + len);
             good = b.position();
@@ -264,6 +281,11 @@ public final class AffordanceStore {
             }
             return c;
         }
+    }
+
+    private static void requireBehaviour(BehaviourAffordances entry) {
+        java.util.Objects.requireNonNull(entry, "an entry");
+        java.util.Objects.requireNonNull(entry.behaviour(), "the behaviour of an entry");
     }
 
     private static void apply(Map<String, BehaviourAffordances> entries, Change c) {
