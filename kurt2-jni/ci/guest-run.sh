@@ -19,7 +19,11 @@ fi
 initrd="$out/initramfs.cpio.gz"
 root="$(mktemp -d "$out/initramfs.XXXXXX")"
 trap 'rm -rf "$root"' EXIT
-mkdir -p "$root"/{bin,dev,proc,sys,mnt/host,modules}
+mkdir -p "$root"/{bin,dev,proc,sys,mnt/host,mnt/hosttmp,modules}
+# The guest gets a tmpfs on /tmp; a shared folder under the host's /tmp (a checkout in /tmp) keeps
+# its top folder there, bound back from the host's /tmp before the tmpfs hides it.
+tmptop=""
+case "$shared" in /tmp/?*) tmptop="${shared#/tmp/}"; tmptop="${tmptop%%/*}" ;; esac
 cp "$busybox" "$root/bin/busybox"
 cp "$cache"/modules/*.ko "$cache/modules/order" "$root/modules/"
 rm -f "$out/status"
@@ -30,11 +34,13 @@ export PATH=/bin
 mount -t proc proc /proc; mount -t sysfs sys /sys; mount -t devtmpfs dev /dev
 for m in \$(cat /modules/order); do insmod /modules/\$m.ko 2>/dev/null || echo "init: insmod \$m failed"; done
 mount -t 9p -o trans=virtio,version=9p2000.L,msize=262144,cache=loose,ro hostroot /mnt/host
-mount -t 9p -o trans=virtio,version=9p2000.L,msize=262144,cache=mmap shared /mnt/host$shared
+mount -o bind /mnt/host/tmp /mnt/hosttmp
 mount -t proc proc /mnt/host/proc; mount -t sysfs sys /mnt/host/sys; mount -t devtmpfs dev /mnt/host/dev
 mkdir -p /mnt/host/dev/pts /mnt/host/dev/shm
 mount -t devpts devpts /mnt/host/dev/pts; mount -t tmpfs tmpfs /mnt/host/dev/shm
 mount -t tmpfs tmpfs /mnt/host/tmp; mount -t tmpfs tmpfs /mnt/host/run
+if [ -n "$tmptop" ]; then mkdir -p "/mnt/host/tmp/$tmptop"; mount -o bind "/mnt/hosttmp/$tmptop" "/mnt/host/tmp/$tmptop"; fi
+mount -t 9p -o trans=virtio,version=9p2000.L,msize=262144,cache=mmap shared /mnt/host$shared
 ip link set up dev lo
 ip link add dev vcan0 type vcan && ip link set up vcan0
 ip link add dev vcan1 type vcan

@@ -23,13 +23,15 @@ import macs.ofai.learning.partitioning.GraphPartitioner;
 
 /**
  * Issue 10's long trajectory: a space of three TrajectorySets whose Double channel has
- * {@code samples} samples (10 million by default) in two of them and 1,000 in the third (resampled
- * to the long length when compared), partitioned whole (area and correlation, lags up to 10 %:
- * the correlation takes the FFT path). Single shot per iteration.
+ * {@code samples} samples in two of them and 1,000 in the third (resampled to the long length when
+ * compared), partitioned whole (area and correlation, lags up to 10 %: the correlation takes the
+ * FFT path). Single shot per iteration. The default is the most a trajectory may hold,
+ * {@link GenericTrajectory#MAX_SAMPLES} (2^20 = 1,048,576: DESIGN 3, Limits); 10 million samples,
+ * the issue's case, are refused with that limit when the trajectory is built or read.
  *
  * <pre>
  * java -jar bench/target/benchmarks.jar LongTrajectoryBenchmark
- * java -jar bench/target/benchmarks.jar LongTrajectoryBenchmark -p samples=1000000,10000000
+ * java -jar bench/target/benchmarks.jar LongTrajectoryBenchmark -p samples=100000,1048576
  * java -Xmx12g --add-modules jdk.incubator.vector -cp bench/target/benchmarks.jar \
  *     macs.ofai.bench.partitioning.LongTrajectoryBenchmark [samples] [runs]   # wall and CPU seconds
  * </pre>
@@ -42,7 +44,7 @@ import macs.ofai.learning.partitioning.GraphPartitioner;
 @Measurement(iterations = 3)
 public class LongTrajectoryBenchmark {
 
-    @Param({"10000000"})
+    @Param({"1048576"})
     public int samples;
 
     private ApplicationSpace space;
@@ -72,7 +74,7 @@ public class LongTrajectoryBenchmark {
     /** Partitions the space {@code runs} times (default 3) and prints wall and process CPU seconds of each. */
     public static void main(String[] args) {
         LongTrajectoryBenchmark b = new LongTrajectoryBenchmark();
-        b.samples = args.length > 0 ? Integer.parseInt(args[0]) : 10_000_000;
+        b.samples = args.length > 0 ? Integer.parseInt(args[0]) : GenericTrajectory.MAX_SAMPLES;
         int runs = args.length > 1 ? Integer.parseInt(args[1]) : 3;
         b.setUp();
         var os = (com.sun.management.OperatingSystemMXBean) java.lang.management.ManagementFactory.getOperatingSystemMXBean();
