@@ -2,6 +2,7 @@ package macs.ofai.learning.clustering;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
 import java.util.Collections;
@@ -49,6 +50,17 @@ class ThresholdClustererTest {
             m.computeIfAbsent(labels[i], k -> Collections.newSetFromMap(new IdentityHashMap<>())).add(ts.get(i));
         }
         return new HashSet<>(m.values());
+    }
+
+    @Test
+    void oneClusterIsSaidInTheSingular() {
+        ThresholdClusterer one = ThresholdClusterer.cluster("c", new ComparatorDoubleArea(), Part.COMPLETE, 0.1,
+                List.of("a", "b"), List.of(constant(1.0), constant(1.05)));
+        assertEquals(1, one.getNumberOfClusters());
+        assertEquals("Clusterer[c (java.lang.Double-Area), 1 cluster]", one.toString());
+        ThresholdClusterer two = ThresholdClusterer.cluster("c", new ComparatorDoubleArea(), Part.COMPLETE, 0.1,
+                List.of("a", "b"), List.of(constant(1.0), constant(5)));
+        assertTrue(two.toString().endsWith(", 2 clusters]"), two.toString());
     }
 
     @Test
