@@ -60,6 +60,9 @@ class ReadmeWalkthroughIT {
         }
         assertTrue(ended, "the walkthrough did not end:\n" + out);
         assertEquals(0, p.exitValue(), "the walkthrough failed:\n" + out);
+        // the first command builds the project (Maven through the wrapper): no JDK warning before it
+        assertTrue(!out.contains("sun.misc.Unsafe") && !out.contains("terminally deprecated"),
+                "a JDK warning in the walkthrough's output:\n" + out);
         int list = out.lastIndexOf("+ bin/affordances list");
         assertTrue(list >= 0, out);
         List<String> rows = out.substring(list).lines().skip(1)
