@@ -272,15 +272,30 @@ public final class PlainNumbers {
         if (i != to) {
             return Double.NaN;
         }
+        return ofDecimal(negative, mantissa, digits, exponent);
+    }
+
+    /**
+     * The double nearest to ±{@code significand} × 10^{@code exponent} — a decimal of
+     * {@code digits} (at most 19) significant digits whose digits a parser has already taken —
+     * or NaN where this fast computation cannot decide it (the caller then parses the text with
+     * {@link #parseDouble(CharSequence)}, which leaves those to {@link Double#parseDouble}). Zero
+     * keeps its sign.
+     *
+     * @param significand the digits as an unsigned number, without leading zeros
+     */
+    public static double ofDecimal(boolean negative, long significand, int digits, int exponent) {
         double v;
-        if (mantissa == 0) {
+        if (significand == 0) {
             v = 0.0;
+        } else if (digits > 19) {
+            return Double.NaN;
         } else if (digits <= 15 && exponent >= 0 && exponent <= 22) {
-            v = (double) mantissa * POW10[exponent];
+            v = (double) significand * POW10[exponent];
         } else if (digits <= 15 && exponent < 0 && exponent >= -22) {
-            v = (double) mantissa / POW10[-exponent];
+            v = (double) significand / POW10[-exponent];
         } else {
-            v = productOfPowerOfFive(mantissa, exponent);
+            v = productOfPowerOfFive(significand, exponent);
             if (Double.isNaN(v)) {
                 return Double.NaN;
             }

@@ -1,6 +1,11 @@
 package macs.ofai.learning.io.trajectory;
 
+import java.io.ByteArrayInputStream;
+import java.io.IOException;
 import java.io.InputStream;
+import java.nio.ByteBuffer;
+import java.nio.channels.FileChannel;
+import java.nio.file.StandardOpenOption;
 import java.nio.file.Path;
 import java.util.Objects;
 
@@ -18,7 +23,9 @@ import macs.ofai.learning.io.xml.XmlInput;
  * Reads a {@code trajectory.xml} written by {@link GenericTrajectoryXMLFileWriter} (or by the
  * original software: the structure is that of annex A.1).
  *
- * <p>Streaming over the JDK's StAX parser, no DOM. The structure the DTD prescribes (element
+ * <p>A file of Double data in the form the writer gives it is read in one pass over its bytes
+ * ({@link CanonicalTrajectoryFile}); every other file, and every faulty one, streaming over the
+ * JDK's StAX parser, no DOM, which decides errors. The structure the DTD prescribes (element
  * order, no missing or extra element, text-only leaves) is checked here, against the program's
  * own reading of the DTD; the DOCTYPE of the file is only admitted if it is
  * {@code <!DOCTYPE GenericTrajectory SYSTEM "…GenericTrajectory.dtd">} without internal subset,
@@ -67,9 +74,44 @@ public final class GenericTrajectoryXMLFileReader implements TrajectoryReader {
      * @throws StorageException naming file and line for any fault, or the file where it is missing
      */
     public GenericTrajectory<?> readFile(Path file) throws StorageException {
+        byte[] bytes = wholeFile(file);
+        if (bytes != null) {
+            GenericTrajectory<?> t = CanonicalTrajectoryFile.parse(bytes, bytes.length, registry);
+            if (t != null) {
+                return t;
+            }
+            try (XmlInput in = XmlInput.of(new ByteArrayInputStream(bytes), file.toString(),
+                    GenericTrajectoryXMLFileWriter.ROOT, GenericTrajectoryXMLFileWriter.DTD_SYSTEM_ID)) {
+                return read(in);
+            }
+        }
         try (XmlInput in = XmlInput.open(file, GenericTrajectoryXMLFileWriter.ROOT,
                 GenericTrajectoryXMLFileWriter.DTD_SYSTEM_ID)) {
             return read(in);
+        }
+    }
+
+    /**
+     * The bytes of {@code file} where it holds at most {@link CanonicalTrajectoryFile#MAX_BYTES};
+     * null where it is larger, changes while read, or cannot be read (the streaming reader then
+     * takes it, and reports what is wrong).
+     */
+    private static byte[] wholeFile(Path file) {
+        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
+            long size = ch.size();
+            if (size > CanonicalTrajectoryFile.MAX_BYTES) {
+                return null;
+            }
+            byte[] bytes = new byte[(int) size];
+            ByteBuffer buf = ByteBuffer.wrap(bytes);
+            while (buf.hasRemaining()) {
+                if (ch.read(buf) < 0) {
+                    return null;
+                }
+            }
+            return ch.read(ByteBuffer.allocate(1)) < 0 ? bytes : null;
+        } catch (IOException e) {
+            return null;
         }
     }
 

@@ -40,4 +40,25 @@ class TrajectoryXmlFuzzTest {
         WRITER.write(t, out, "back.xml");
         assertEquals(t, READER.read(new ByteArrayInputStream(out.toByteArray()), "back.xml"));
     }
+
+    /**
+     * The one-pass reading of canonical files ({@link CanonicalTrajectoryFile}) never reads what the
+     * full reader refuses, and where it answers, it answers the same trajectory.
+     * {@code bin/fuzz TrajectoryXmlFuzzTest#fastPassAgreesWithFullReader 10m} fuzzes.
+     */
+    @FuzzTest(maxDuration = "10m")
+    void fastPassAgreesWithFullReader(byte[] input) {
+        GenericTrajectory<?> fast = CanonicalTrajectoryFile.parse(input, input.length,
+                macs.ofai.learning.data.types.DataTypeRegistry.getDefault());
+        if (fast == null) {
+            return;
+        }
+        GenericTrajectory<?> full;
+        try {
+            full = READER.read(new ByteArrayInputStream(input), "fuzz.xml");
+        } catch (StorageException e) {
+            throw new AssertionError("read in one pass, refused by the full reader: " + e.getMessage(), e);
+        }
+        assertEquals(full, fast);
+    }
 }

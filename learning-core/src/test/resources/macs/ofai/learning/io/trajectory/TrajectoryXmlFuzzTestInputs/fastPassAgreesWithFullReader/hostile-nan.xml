@@ -1,0 +1,11 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!DOCTYPE GenericTrajectory SYSTEM "GenericTrajectory.dtd">
+<GenericTrajectory>
+  <Id>c</Id>
+  <Type>java.lang.Double</Type>
+  <BeginOfActionApplication>0</BeginOfActionApplication>
+  <EndOfActionApplication>0</EndOfActionApplication>
+  <DataSets>
+    <Datum><Time>1</Time><Data>NaN</Data></Datum>
+  </DataSets>
+</GenericTrajectory>
