@@ -55,6 +55,10 @@ final class CanonicalTrajectoryFile {
     private static final byte[] TIME_CLOSE = ascii("</Time>");
     private static final byte[] DATA_OPEN = ascii("<Data>");
     private static final byte[] DATA_CLOSE = ascii("</Data>");
+    // the writer's runs of tags, each matched at once where they are written so
+    private static final byte[] DATUM_TIME = ascii("<Datum><Time>");
+    private static final byte[] TIME_DATA = ascii("</Time><Data>");
+    private static final byte[] DATA_DATUM = ascii("</Data></Datum>");
 
     /** Leaves this pass for the full reader; thrown without a stack trace. */
     private static final class NotCanonical extends RuntimeException {
@@ -139,22 +143,39 @@ final class CanonicalTrajectoryFile {
                 Math.min(GenericTrajectory.MAX_SAMPLES, Math.max(16, n / 64)));
         while (nextDatum()) {
             long time = longText();
-            expect(TIME_CLOSE);
-            tag(DATA_OPEN);
+            timeToData();
             double v = doubleText();
-            expect(DATA_CLOSE);
-            tag(DATUM_CLOSE);
+            dataToDatumEnd();
             t.addDouble(time, v);
         }
         return t;
+    }
+
+    /** {@code </Time>}, white space, {@code <Data>}. */
+    private void timeToData() {
+        if (starts(TIME_DATA)) {
+            p += TIME_DATA.length;
+        } else {
+            expect(TIME_CLOSE);
+            tag(DATA_OPEN);
+        }
+    }
+
+    /** {@code </Data>}, white space, {@code </Datum>}. */
+    private void dataToDatumEnd() {
+        if (starts(DATA_DATUM)) {
+            p += DATA_DATUM.length;
+        } else {
+            expect(DATA_CLOSE);
+            tag(DATUM_CLOSE);
+        }
     }
 
     private <T> GenericTrajectory<T> objects(String id, DataType<T> type) {
         GenericTrajectory<T> t = new GenericTrajectory<>(id, type.type(), 64);
         while (nextDatum()) {
             long time = longText();
-            expect(TIME_CLOSE);
-            tag(DATA_OPEN);
+            timeToData();
             T v;
             try {
                 v = type.parse(text(false));
@@ -164,8 +185,7 @@ final class CanonicalTrajectoryFile {
             if (v == null) {
                 throw NOT_CANONICAL;
             }
-            expect(DATA_CLOSE);
-            tag(DATUM_CLOSE);
+            dataToDatumEnd();
             t.add(time, v);
         }
         return t;
@@ -174,6 +194,10 @@ final class CanonicalTrajectoryFile {
     /** Past the next {@code <Datum><Time>}, true; past {@code </DataSets>}, false. */
     private boolean nextDatum() {
         space();
+        if (starts(DATUM_TIME)) {
+            p += DATUM_TIME.length;
+            return true;
+        }
         if (starts(DATUM_OPEN)) {
             p += DATUM_OPEN.length;
             tag(TIME_OPEN);
@@ -309,29 +333,29 @@ final class CanonicalTrajectoryFile {
         return to;
     }
 
-    /** A long as {@link XmlInput#longText()} reads it. */
+    /**
+     * A long as {@link XmlInput#longText()} reads it: {@code -?digits} of at most 18 digits taken
+     * here, every other text by {@link PlainNumbers#parseLong(CharSequence)}.
+     */
     private long longText() {
         int from = p;
-        int to = numberEnd();
-        int i = from;
-        boolean negative = i < to && b[i] == '-';
+        int i = p;
+        boolean negative = i < n && b[i] == '-';
         if (negative) {
             i++;
         }
-        int digits = to - i;
-        if (digits >= 1 && digits <= 18) {
-            long v = 0;
-            for (; i < to; i++) {
-                int d = b[i] - '0';
-                if (d < 0 || d > 9) {
-                    break;
-                }
-                v = v * 10 + d;
-            }
-            if (i == to) {
-                return negative ? -v : v;
-            }
+        int first = i;
+        long v = 0;
+        int d;
+        while (i < n && i - first < 18 && (d = b[i] - '0') >= 0 && d <= 9) {
+            v = v * 10 + d;
+            i++;
         }
+        if (i > first && i < n && b[i] == '<') {
+            p = i;
+            return negative ? -v : v;
+        }
+        int to = numberEnd();
         try {
             return PlainNumbers.parseLong(slice.of(from, to));
         } catch (NumberFormatException e) {

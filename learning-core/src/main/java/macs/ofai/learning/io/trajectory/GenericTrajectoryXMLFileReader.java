@@ -74,13 +74,14 @@ public final class GenericTrajectoryXMLFileReader implements TrajectoryReader {
      * @throws StorageException naming file and line for any fault, or the file where it is missing
      */
     public GenericTrajectory<?> readFile(Path file) throws StorageException {
-        byte[] bytes = wholeFile(file);
+        int[] length = new int[1];
+        byte[] bytes = wholeFile(file, length);
         if (bytes != null) {
-            GenericTrajectory<?> t = CanonicalTrajectoryFile.parse(bytes, bytes.length, registry);
+            GenericTrajectory<?> t = CanonicalTrajectoryFile.parse(bytes, length[0], registry);
             if (t != null) {
                 return t;
             }
-            try (XmlInput in = XmlInput.of(new ByteArrayInputStream(bytes), file.toString(),
+            try (XmlInput in = XmlInput.of(new ByteArrayInputStream(bytes, 0, length[0]), file.toString(),
                     GenericTrajectoryXMLFileWriter.ROOT, GenericTrajectoryXMLFileWriter.DTD_SYSTEM_ID)) {
                 return read(in);
             }
@@ -91,25 +92,35 @@ public final class GenericTrajectoryXMLFileReader implements TrajectoryReader {
         }
     }
 
+    /** Each reading thread's buffer for whole files, grown to the largest read (at most {@link CanonicalTrajectoryFile#MAX_BYTES}). */
+    private static final ThreadLocal<byte[]> BUFFER = ThreadLocal.withInitial(() -> new byte[64 * 1024]);
+
     /**
-     * The bytes of {@code file} where it holds at most {@link CanonicalTrajectoryFile#MAX_BYTES};
-     * null where it is larger, changes while read, or cannot be read (the streaming reader then
-     * takes it, and reports what is wrong).
+     * The bytes of {@code file} where it holds at most {@link CanonicalTrajectoryFile#MAX_BYTES},
+     * in this thread's buffer ({@code length[0]} of them); null where it is larger or cannot be read
+     * (the streaming reader then takes it, and reports what is wrong). A file that grows while it
+     * is read is read as long as it was when opened (stored files are never written in place).
      */
-    private static byte[] wholeFile(Path file) {
+    private static byte[] wholeFile(Path file, int[] length) {
         try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
             long size = ch.size();
             if (size > CanonicalTrajectoryFile.MAX_BYTES) {
                 return null;
             }
-            byte[] bytes = new byte[(int) size];
-            ByteBuffer buf = ByteBuffer.wrap(bytes);
+            // a virtual thread (there may be thousands) reads into a fresh array, a platform thread into its buffer
+            byte[] bytes = Thread.currentThread().isVirtual() ? new byte[(int) size] : BUFFER.get();
+            if (bytes.length < size) {
+                bytes = new byte[(int) Math.min(CanonicalTrajectoryFile.MAX_BYTES, Math.max(size, 2L * bytes.length))];
+                BUFFER.set(bytes);
+            }
+            ByteBuffer buf = ByteBuffer.wrap(bytes, 0, (int) size);
             while (buf.hasRemaining()) {
                 if (ch.read(buf) < 0) {
-                    return null;
+                    break; // shrunk meanwhile: what there is
                 }
             }
-            return ch.read(ByteBuffer.allocate(1)) < 0 ? bytes : null;
+            length[0] = buf.position();
+            return bytes;
         } catch (IOException e) {
             return null;
         }
