@@ -11,7 +11,8 @@ import java.util.concurrent.ConcurrentLinkedQueue;
  * records what it creates, and {@link #forceAll()} forces it all at once before the writer makes
  * it visible by a rename. Forcing many at once lets the device and the file system's journal
  * serve them with few cache flushes, where forcing each as it is written would wait for one flush
- * per file; and only what is new is recorded — a linked file holds bytes already stored.
+ * per file; and only what is new is recorded — a linked file holds bytes already stored. Where
+ * there are thousands, one sync of their file system serves them all ({@link FileSystemSync}).
  *
  * <p>Thread-safe: several threads may record at once.
  */
@@ -43,7 +44,11 @@ public final class Forces {
      */
     public void forceAll() throws IOException {
         // files and folders in one pass: nothing orders them, only the rename that follows
-        ParallelIO.forEachBlocking(drain(), Target::force, ParallelIO.forceThreads());
+        List<Target> all = drain();
+        if (FileSystemSync.syncAll(all)) {
+            return;
+        }
+        ParallelIO.forEachBlocking(all, Target::force, ParallelIO.forceThreads());
     }
 
     /**
@@ -55,7 +60,11 @@ public final class Forces {
      *                                                and could not be forced
      */
     public void forceAllExisting() throws IOException {
-        ParallelIO.forEachBlocking(drain(), t -> {
+        List<Target> all = drain();
+        if (FileSystemSync.syncAll(all)) {
+            return;
+        }
+        ParallelIO.forEachBlocking(all, t -> {
             try {
                 t.force();
             } catch (IOException e) {

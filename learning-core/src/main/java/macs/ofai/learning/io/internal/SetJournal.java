@@ -45,7 +45,9 @@ import macs.ofai.learning.io.StorageException;
  * <p>A record is {@code magic, length, CRC-32C, payload}; the payload names the space folder, the
  * set folder and each trajectory folder (encoded names, as in the layout) with its file's bytes.
  * A record cut short or failing its checksum ends the journal: it was being appended when the
- * writer died, and was never acknowledged.
+ * writer died, and was never acknowledged. The file is extended with zeros ahead of the records,
+ * 8 MiB at a time and forced, so that a batch's force writes its bytes only — as databases
+ * preallocate their write-ahead logs; the zeros after the last record end the journal as well.
  *
  * <p>One instance per module folder and process ({@link #of}); thread-safe. One process at a time
  * may write a module folder; {@link #checkpointAll} is called with the folder held exclusively
@@ -69,6 +71,11 @@ public final class SetJournal {
     private FileChannel channel;
     private long generation = -1;
     private long size;
+    /** Bytes of the current journal file that exist (zeros beyond {@link #size}). */
+    private long allocated;
+    /** How far a journal file is extended with zeros at once. */
+    private static final long PREALLOCATE = 8L << 20;
+    private static final ByteBuffer ZEROS = ByteBuffer.allocateDirect(1 << 20).asReadOnlyBuffer();
     /** Open generations: layout writes in progress and what they wrote, to force at checkpoint. */
     private final Map<Long, Generation> generations = new HashMap<>();
     private Thread checkpointing;
@@ -132,12 +139,16 @@ public final class SetJournal {
         try {
             long g;
             FileChannel ch;
+            long start;
+            long room;
             synchronized (this) {
                 if (channel == null || size >= limit()) {
                     rotate();
                 }
                 g = generation;
                 ch = channel;
+                start = size;
+                room = allocated;
                 generations.get(g).inFlight += batch.size();
             }
             int total = 0;
@@ -150,10 +161,19 @@ public final class SetJournal {
             }
             buf.flip();
             try {
-                while (buf.hasRemaining()) {
-                    ch.write(buf);
+                if (start + total > room) {
+                    room = extend(ch, room, start + total);
                 }
+                for (long at = start; buf.hasRemaining(); ) {
+                    at += ch.write(buf, at);
+                }
+                // the records overwrite zeros already durable: no change of the file's size or
+                // blocks to commit, so the force waits for these bytes and the device only, not
+                // for the file system's journal with the layout written meanwhile
                 ch.force(false);
+                synchronized (this) {
+                    allocated = room;
+                }
             } catch (IOException e) {
                 synchronized (this) {
                     generations.get(g).inFlight -= batch.size();
@@ -172,6 +192,22 @@ public final class SetJournal {
                 p.failure = e;
             }
         }
+    }
+
+    /**
+     * Extends the journal file from {@code from} bytes with durable zeros to at least
+     * {@code need} bytes ({@link #PREALLOCATE} at a time); returns its new length. A reader stops
+     * at the zeros (no record's magic), as at a record cut short.
+     */
+    private static long extend(FileChannel ch, long from, long need) throws IOException {
+        long to = Math.max(from + PREALLOCATE, (need + 4095) & ~4095L);
+        for (long at = from; at < to; ) {
+            ByteBuffer z = ZEROS.duplicate();
+            z.limit((int) Math.min(z.capacity(), to - at));
+            at += ch.write(z, at);
+        }
+        ch.force(true);
+        return to;
     }
 
     /** Closes the current journal file (its checkpoint begins) and opens the next; holds this. */
@@ -213,6 +249,7 @@ public final class SetJournal {
         AtomicFiles.forceFolder(folder);
         generation = next;
         size = 0;
+        allocated = 0;
         generations.put(next, new Generation());
     }
 
