@@ -373,8 +373,14 @@ public final class SpaceTransaction {
      */
     public static void createDurably(Path dir) throws IOException {
         Path abs = dir.toAbsolutePath();
-        if (Files.isDirectory(abs)) {
-            return;
+        try {
+            if (Files.readAttributes(abs, java.nio.file.attribute.BasicFileAttributes.class).isDirectory()) {
+                return;
+            }
+        } catch (java.nio.file.NoSuchFileException e) {
+            // created below
+        } catch (IOException e) {
+            throw new StorageException(abs, "cannot examine: " + AtomicFiles.describe(e), e);
         }
         if (Files.exists(abs, LinkOption.NOFOLLOW_LINKS)) {
             throw new StorageException(abs, "is not a folder");

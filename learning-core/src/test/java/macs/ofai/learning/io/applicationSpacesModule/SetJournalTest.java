@@ -47,6 +47,15 @@ class SetJournalTest {
         return sets;
     }
 
+    private static int countRecords(byte[] all) {
+        java.nio.ByteBuffer b = java.nio.ByteBuffer.wrap(all);
+        int n = 0;
+        for (int at = 0; at + 12 <= all.length && b.getInt(at) == 0x4D4A5231; at += 12 + b.getInt(at + 4)) {
+            n++;
+        }
+        return n;
+    }
+
     /** What a crash of the machine may leave of unforced folders: every file empty, one folder gone. */
     private static void damageLayout(Path space) throws IOException {
         try (Stream<Path> s = Files.walk(space)) {
@@ -85,9 +94,15 @@ class SetJournalTest {
         copyTree(written, folder);
         Path journal = journals(folder).get(0);
         byte[] all = Files.readAllBytes(journal);
-        byte[] cut = new byte[all.length + 20];
-        System.arraycopy(all, 0, cut, 0, all.length);
-        System.arraycopy(all, 0, cut, all.length, 20); // the start of a record that was never finished
+        // the records end where the zeros the journal is extended with begin
+        java.nio.ByteBuffer b = java.nio.ByteBuffer.wrap(all);
+        int end = 0;
+        while (end + 12 <= all.length && b.getInt(end) == 0x4D4A5231) { // a record's magic, "MJR1"
+            end += 12 + b.getInt(end + 4);
+        }
+        assertEquals(6, countRecords(all), "six records, then zeros");
+        byte[] cut = java.util.Arrays.copyOf(all, Math.max(all.length, end + 20));
+        System.arraycopy(all, 0, cut, end, 20); // the start of a record that was never finished
         Files.write(journal, cut);
         damageLayout(folder.resolve(CrashWriterMain.SPACE));
         ApplicationSpace space = reader.read(folder).getApplicationSpace(CrashWriterMain.SPACE);
@@ -96,7 +111,8 @@ class SetJournalTest {
         TrajectorySet next = CrashWriterMain.set(6);
         new ApplicationSpacesModuleFileWriter().writeTrajectorySet(CrashWriterMain.SPACE, next, folder);
         assertEquals(1, journals(folder).size(), "the old journal replayed and removed, a new one begun");
-        assertFalse(journals(folder).contains(journal) && Files.size(journal) == cut.length);
+        assertFalse(journals(folder).contains(journal) && java.util.Arrays.equals(Files.readAllBytes(journal), cut),
+                "the old journal is gone (a new one may have its name)");
         // the layout itself is whole again: read without the journal
         ApplicationSpace layout = new ApplicationSpaceFileReader().read(folder.resolve(CrashWriterMain.SPACE),
                 CrashWriterMain.SPACE);
