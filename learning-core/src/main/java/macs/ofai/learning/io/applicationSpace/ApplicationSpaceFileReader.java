@@ -263,7 +263,7 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
         TrajectorySet set = new TrajectorySet(setID(e.setFolder(), setFolder));
         for (SetJournal.TrajectoryFile f : e.files()) {
             String shown = setFolder.resolve(f.folder()).resolve(SpaceLayout.TRAJECTORY_FILE) + " (in the journal)";
-            GenericTrajectory<?> t = trajectories.read(SetJournal.stream(f), shown);
+            GenericTrajectory<?> t = trajectories.read(f.xml(), shown);
             try {
                 set.add(t);
             } catch (TrajectoryDataException x) {

@@ -5,7 +5,6 @@ import java.io.DataInputStream;
 import java.io.DataOutputStream;
 import java.io.EOFException;
 import java.io.IOException;
-import java.io.InputStream;
 import java.nio.ByteBuffer;
 import java.nio.channels.FileChannel;
 import java.nio.file.Files;
@@ -530,10 +529,5 @@ public final class SetJournal {
             }
             return new Entry(space, set, List.copyOf(files));
         }
-    }
-
-    /** The bytes of a journaled trajectory file, as a stream (for the readers). */
-    public static InputStream stream(TrajectoryFile f) {
-        return new java.io.ByteArrayInputStream(f.xml());
     }
 }

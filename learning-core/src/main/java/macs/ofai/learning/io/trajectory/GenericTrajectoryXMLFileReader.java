@@ -126,6 +126,15 @@ public final class GenericTrajectoryXMLFileReader implements TrajectoryReader {
         }
     }
 
+    /**
+     * Reads the trajectory whose file holds {@code bytes} (as a set journal keeps it), naming it
+     * {@code fileName} in errors; in one pass where it has the writer's form.
+     */
+    public GenericTrajectory<?> read(byte[] bytes, String fileName) throws StorageException {
+        GenericTrajectory<?> t = CanonicalTrajectoryFile.parse(bytes, bytes.length, registry);
+        return t != null ? t : read(new ByteArrayInputStream(bytes), fileName);
+    }
+
     /** Reads a trajectory from {@code in} (closed), naming it {@code fileName} in errors. */
     public GenericTrajectory<?> read(InputStream in, String fileName) throws StorageException {
         try (XmlInput x = XmlInput.of(in, fileName, GenericTrajectoryXMLFileWriter.ROOT,
