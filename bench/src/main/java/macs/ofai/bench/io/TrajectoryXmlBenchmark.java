@@ -143,6 +143,16 @@ public class TrajectoryXmlBenchmark {
         return t;
     }
 
+    /** The streaming StAX reader alone, which every document not in the writer's form goes through. */
+    @Benchmark
+    public GenericTrajectory<?> readMemoryStreaming(Bytes b, CpuTime c) throws IOException {
+        long t0 = cpu();
+        GenericTrajectory<?> t = reader.readStreaming(new ByteArrayInputStream(xml), "memory");
+        account(c, t0, xml.length / 1e6);
+        b.megabytes += xml.length / 1e6;
+        return t;
+    }
+
     @Benchmark
     public GenericTrajectory<?> readFile(Bytes b, CpuTime c) throws IOException {
         long t0 = cpu();

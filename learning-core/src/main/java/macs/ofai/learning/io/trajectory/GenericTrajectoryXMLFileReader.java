@@ -132,11 +132,43 @@ public final class GenericTrajectoryXMLFileReader implements TrajectoryReader {
      */
     public GenericTrajectory<?> read(byte[] bytes, String fileName) throws StorageException {
         GenericTrajectory<?> t = CanonicalTrajectoryFile.parse(bytes, bytes.length, registry);
-        return t != null ? t : read(new ByteArrayInputStream(bytes), fileName);
+        return t != null ? t : readStreaming(new ByteArrayInputStream(bytes), fileName);
     }
 
-    /** Reads a trajectory from {@code in} (closed), naming it {@code fileName} in errors. */
+    /**
+     * Reads a trajectory from {@code in} (closed), naming it {@code fileName} in errors: a
+     * document of at most {@link CanonicalTrajectoryFile#MAX_BYTES} is taken into memory and read
+     * in one pass where it has the writer's form; a longer one is streamed.
+     */
     public GenericTrajectory<?> read(InputStream in, String fileName) throws StorageException {
+        byte[] head;
+        try {
+            head = in.readNBytes(CanonicalTrajectoryFile.MAX_BYTES + 1);
+        } catch (IOException e) {
+            try {
+                in.close();
+            } catch (IOException ignored) {
+                // the read failure is the one reported
+            }
+            throw new StorageException(fileName, 1, "cannot be read: " + e.getMessage(), e);
+        }
+        if (head.length <= CanonicalTrajectoryFile.MAX_BYTES) {
+            try {
+                in.close();
+            } catch (IOException e) {
+                throw new StorageException(fileName, -1, "cannot close: " + e.getMessage(), e);
+            }
+            return read(head, fileName);
+        }
+        return readStreaming(new java.io.SequenceInputStream(new ByteArrayInputStream(head), in), fileName);
+    }
+
+    /**
+     * Reads a trajectory from {@code in} (closed) with the streaming StAX reader only, whatever
+     * its form, naming it {@code fileName} in errors: what every document the one-pass reading
+     * does not take goes through (and what its tests compare it with).
+     */
+    public GenericTrajectory<?> readStreaming(InputStream in, String fileName) throws StorageException {
         try (XmlInput x = XmlInput.of(in, fileName, GenericTrajectoryXMLFileWriter.ROOT,
                 GenericTrajectoryXMLFileWriter.DTD_SYSTEM_ID)) {
             return read(x);

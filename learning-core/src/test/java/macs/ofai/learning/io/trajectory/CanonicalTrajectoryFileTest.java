@@ -40,7 +40,7 @@ class CanonicalTrajectoryFileTest {
     /** The full reader's answer, or null where it refuses the document. */
     private static GenericTrajectory<?> full(byte[] b) {
         try {
-            return FULL.read(new ByteArrayInputStream(b), "t.xml");
+            return FULL.readStreaming(new ByteArrayInputStream(b), "t.xml");
         } catch (StorageException e) {
             return null;
         }
@@ -226,7 +226,7 @@ class CanonicalTrajectoryFileTest {
         Files.writeString(f, doc);
         StorageException fromFile = assertThrows(StorageException.class, () -> FULL.readFile(f));
         StorageException streamed = assertThrows(StorageException.class,
-                () -> FULL.read(new ByteArrayInputStream(doc.getBytes(StandardCharsets.UTF_8)), f.toString()));
+                () -> FULL.readStreaming(new ByteArrayInputStream(doc.getBytes(StandardCharsets.UTF_8)), f.toString()));
         assertEquals(streamed.getMessage(), fromFile.getMessage());
         assertTrue(fromFile.getMessage().startsWith(f + ":10:"), fromFile.getMessage());
     }

@@ -55,7 +55,7 @@ class TrajectoryXmlFuzzTest {
         }
         GenericTrajectory<?> full;
         try {
-            full = READER.read(new ByteArrayInputStream(input), "fuzz.xml");
+            full = READER.readStreaming(new ByteArrayInputStream(input), "fuzz.xml");
         } catch (StorageException e) {
             throw new AssertionError("read in one pass, refused by the full reader: " + e.getMessage(), e);
         }
