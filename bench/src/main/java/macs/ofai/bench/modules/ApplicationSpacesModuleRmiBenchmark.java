@@ -137,8 +137,18 @@ public class ApplicationSpacesModuleRmiBenchmark {
         UnicastRemoteObject.unexportObject(module, true);
         UnicastRemoteObject.unexportObject(registry, true);
         module.close();
-        try (var w = Files.walk(dir)) {
-            w.sorted(java.util.Comparator.reverseOrder()).forEach(f -> f.toFile().delete());
-        }
+        removeLater(dir);
+    }
+
+    /**
+     * Removes the benchmark's own temporary folder {@code dir} in a process of its own, not
+     * waited for: tens of thousands of stored sets take many seconds to delete, and JMH's other
+     * worker threads back off exponentially while one of them tears down.
+     */
+    static void removeLater(Path dir) throws IOException {
+        new ProcessBuilder("rm", "-rf", "--", dir.toString())
+                .redirectOutput(ProcessBuilder.Redirect.DISCARD)
+                .redirectError(ProcessBuilder.Redirect.DISCARD)
+                .start();
     }
 }
