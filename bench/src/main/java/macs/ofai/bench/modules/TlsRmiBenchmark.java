@@ -174,8 +174,6 @@ public class TlsRmiBenchmark {
         UnicastRemoteObject.unexportObject(module, true);
         UnicastRemoteObject.unexportObject(registry, true);
         module.close();
-        try (var w = Files.walk(dir)) {
-            w.sorted(java.util.Comparator.reverseOrder()).forEach(f -> f.toFile().delete());
-        }
+        ApplicationSpacesModuleRmiBenchmark.removeLater(dir);
     }
 }
