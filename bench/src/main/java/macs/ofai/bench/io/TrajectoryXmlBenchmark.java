@@ -102,9 +102,11 @@ public class TrajectoryXmlBenchmark {
         return THREADS.getCurrentThreadCpuTime();
     }
 
-    private static void account(CpuTime c, long cpuStart, double megabytes) {
+    /** Counts {@code megabytes} done since {@code cpuStart}: per second of wall time and per CPU second. */
+    private static void account(Bytes b, CpuTime c, long cpuStart, double megabytes) {
         c.cpuSeconds += (cpu() - cpuStart) / 1e9;
         c.totalMegabytes += megabytes;
+        b.megabytes += megabytes;
     }
 
     @Setup(Level.Trial)
@@ -138,8 +140,7 @@ public class TrajectoryXmlBenchmark {
     public GenericTrajectory<?> readMemory(Bytes b, CpuTime c) throws IOException {
         long t0 = cpu();
         GenericTrajectory<?> t = reader.read(new ByteArrayInputStream(xml), "memory");
-        account(c, t0, xml.length / 1e6);
-        b.megabytes += xml.length / 1e6;
+        account(b, c, t0, xml.length / 1e6);
         return t;
     }
 
@@ -148,8 +149,7 @@ public class TrajectoryXmlBenchmark {
     public GenericTrajectory<?> readMemoryStreaming(Bytes b, CpuTime c) throws IOException {
         long t0 = cpu();
         GenericTrajectory<?> t = reader.readStreaming(new ByteArrayInputStream(xml), "memory");
-        account(c, t0, xml.length / 1e6);
-        b.megabytes += xml.length / 1e6;
+        account(b, c, t0, xml.length / 1e6);
         return t;
     }
 
@@ -157,8 +157,7 @@ public class TrajectoryXmlBenchmark {
     public GenericTrajectory<?> readFile(Bytes b, CpuTime c) throws IOException {
         long t0 = cpu();
         GenericTrajectory<?> t = reader.readFile(file);
-        account(c, t0, xml.length / 1e6);
-        b.megabytes += xml.length / 1e6;
+        account(b, c, t0, xml.length / 1e6);
         return t;
     }
 
@@ -167,8 +166,7 @@ public class TrajectoryXmlBenchmark {
         long t0 = cpu();
         CountingSink sink = new CountingSink();
         writer.write(trajectory, sink, "memory");
-        account(c, t0, sink.count / 1e6);
-        b.megabytes += sink.count / 1e6;
+        account(b, c, t0, sink.count / 1e6);
         return sink.count;
     }
 

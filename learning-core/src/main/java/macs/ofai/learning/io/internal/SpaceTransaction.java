@@ -8,6 +8,7 @@ import java.nio.file.Files;
 import java.nio.file.LinkOption;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.nio.file.attribute.BasicFileAttributes;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.HashMap;
@@ -374,10 +375,10 @@ public final class SpaceTransaction {
     public static void createDurably(Path dir) throws IOException {
         Path abs = dir.toAbsolutePath();
         try {
-            if (Files.readAttributes(abs, java.nio.file.attribute.BasicFileAttributes.class).isDirectory()) {
+            if (Files.readAttributes(abs, BasicFileAttributes.class).isDirectory()) {
                 return;
             }
-        } catch (java.nio.file.NoSuchFileException e) {
+        } catch (NoSuchFileException e) {
             // created below
         } catch (IOException e) {
             throw new StorageException(abs, "cannot examine: " + AtomicFiles.describe(e), e);

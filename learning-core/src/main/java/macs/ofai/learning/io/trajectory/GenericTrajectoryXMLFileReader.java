@@ -3,10 +3,11 @@ package macs.ofai.learning.io.trajectory;
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.io.InputStream;
+import java.io.SequenceInputStream;
 import java.nio.ByteBuffer;
 import java.nio.channels.FileChannel;
-import java.nio.file.StandardOpenOption;
 import java.nio.file.Path;
+import java.nio.file.StandardOpenOption;
 import java.util.Objects;
 
 import macs.ofai.learning.data.GenericTrajectory;
@@ -77,14 +78,7 @@ public final class GenericTrajectoryXMLFileReader implements TrajectoryReader {
         int[] length = new int[1];
         byte[] bytes = wholeFile(file, length);
         if (bytes != null) {
-            GenericTrajectory<?> t = CanonicalTrajectoryFile.parse(bytes, length[0], registry);
-            if (t != null) {
-                return t;
-            }
-            try (XmlInput in = XmlInput.of(new ByteArrayInputStream(bytes, 0, length[0]), file.toString(),
-                    GenericTrajectoryXMLFileWriter.ROOT, GenericTrajectoryXMLFileWriter.DTD_SYSTEM_ID)) {
-                return read(in);
-            }
+            return read(bytes, length[0], file.toString());
         }
         try (XmlInput in = XmlInput.open(file, GenericTrajectoryXMLFileWriter.ROOT,
                 GenericTrajectoryXMLFileWriter.DTD_SYSTEM_ID)) {
@@ -131,8 +125,13 @@ public final class GenericTrajectoryXMLFileReader implements TrajectoryReader {
      * {@code fileName} in errors; in one pass where it has the writer's form.
      */
     public GenericTrajectory<?> read(byte[] bytes, String fileName) throws StorageException {
-        GenericTrajectory<?> t = CanonicalTrajectoryFile.parse(bytes, bytes.length, registry);
-        return t != null ? t : readStreaming(new ByteArrayInputStream(bytes), fileName);
+        return read(bytes, bytes.length, fileName);
+    }
+
+    /** As {@link #read(byte[], String)}, for the first {@code length} of {@code bytes}. */
+    private GenericTrajectory<?> read(byte[] bytes, int length, String fileName) throws StorageException {
+        GenericTrajectory<?> t = CanonicalTrajectoryFile.parse(bytes, length, registry);
+        return t != null ? t : readStreaming(new ByteArrayInputStream(bytes, 0, length), fileName);
     }
 
     /**
@@ -160,7 +159,7 @@ public final class GenericTrajectoryXMLFileReader implements TrajectoryReader {
             }
             return read(head, fileName);
         }
-        return readStreaming(new java.io.SequenceInputStream(new ByteArrayInputStream(head), in), fileName);
+        return readStreaming(new SequenceInputStream(new ByteArrayInputStream(head), in), fileName);
     }
 
     /**
