@@ -368,7 +368,10 @@ public final class SpaceTransaction {
     }
 
     /**
-     * Creates {@code dir} and missing parents, forcing each parent that got a new entry.
+     * Creates {@code dir} and missing parents, forcing each parent that got a new entry. Safe
+     * against other threads and processes creating the same folders at the same time: whoever
+     * finds a folder made by another in the meantime forces its parent too, so that the folder
+     * is durable when this returns whichever caller made it.
      *
      * @throws StorageException where a part of the path is not a folder or cannot be created
      */
@@ -378,22 +381,22 @@ public final class SpaceTransaction {
             if (Files.readAttributes(abs, BasicFileAttributes.class).isDirectory()) {
                 return;
             }
+            throw new StorageException(abs, "is not a folder");
         } catch (NoSuchFileException e) {
-            // created below
+            // missing (or a link that leads nowhere): created below
+        } catch (StorageException e) {
+            throw e;
         } catch (IOException e) {
             throw new StorageException(abs, "cannot examine: " + AtomicFiles.describe(e), e);
-        }
-        if (Files.exists(abs, LinkOption.NOFOLLOW_LINKS)) {
-            throw new StorageException(abs, "is not a folder");
         }
         createDurably(abs.getParent());
         try {
             Files.createDirectory(abs);
         } catch (FileAlreadyExistsException e) {
+            // made by another caller since the look above, or a link that leads nowhere
             if (!Files.isDirectory(abs)) {
                 throw new StorageException(abs, "is not a folder", e);
             }
-            return;
         } catch (IOException e) {
             throw new StorageException(abs, "cannot create folder: " + AtomicFiles.describe(e), e);
         }
