@@ -28,9 +28,17 @@ import macs.ofai.learning.partitioning.PartitioningJob;
  * on how many other processes share the cores; compare it with the single-file parse rate per
  * core of {@code TrajectoryXmlBenchmark}).
  *
+ * <p>What is in the page cache decides the reading. Before each round (outside the times) the
+ * module's files are read once ({@code --cache warm}, the default: every file in the cache, the
+ * case the figures in README.md are for), the caches are dropped ({@code --cache cold}, root only:
+ * every file from the device), or nothing is done ({@code --cache as-is}). Each round also prints
+ * how many bytes the process had to fetch from the device while reading ({@code read_bytes} of
+ * {@code /proc/self/io}): a machine that reclaims memory not used for a minute (some virtual
+ * machines run such a reclaimer) drops part of a module between rounds, and this shows it.
+ *
  * <pre>
  * java -Xmx16g -cp bench/target/benchmarks.jar macs.ofai.bench.partitioning.PartitioningCommandTimes \
- *     [--existing] [--rounds N] [--dir FOLDER] SETS
+ *     [--existing] [--rounds N] [--dir FOLDER] [--cache warm|cold|as-is] SETS
  * </pre>
  * The module is generated once into {@code FOLDER/lift-SETS} (default: a folder under
  * {@code java.io.tmpdir}, kept between runs) and reused.
@@ -43,12 +51,19 @@ public final class PartitioningCommandTimes {
         int sets = 10_000;
         int rounds = 3;
         boolean existing = false;
+        String cache = "warm";
         Path dir = Path.of(System.getProperty("java.io.tmpdir"), "macs-partitioning-times");
         for (int i = 0; i < args.length; i++) {
             switch (args[i]) {
                 case "--existing" -> existing = true;
                 case "--rounds" -> rounds = Integer.parseInt(args[++i]);
                 case "--dir" -> dir = Path.of(args[++i]);
+                case "--cache" -> {
+                    cache = args[++i];
+                    if (!List.of("warm", "cold", "as-is").contains(cache)) {
+                        throw new IllegalArgumentException("--cache: warm, cold or as-is, not " + cache);
+                    }
+                }
                 default -> sets = Integer.parseInt(args[i]);
             }
         }
@@ -77,9 +92,16 @@ public final class PartitioningCommandTimes {
                 delete(newLocation);
             }
             deleteBackups(module);
+            switch (cache) {
+                case "warm" -> warm(module);
+                case "cold" -> dropCaches();
+                default -> { }
+            }
             System.gc();
+            long disk0 = diskReadBytes();
             long[] marks = new long[5];
             long[] cpu = new long[2];
+            long[] disk = new long[1];
             marks[0] = System.nanoTime();
             cpu[0] = os.getProcessCpuTime();
             PartitioningJob.partition(module, "lift", out, false, line -> {
@@ -87,6 +109,7 @@ public final class PartitioningCommandTimes {
                 if (line.startsWith("read ")) {
                     marks[1] = now;
                     cpu[1] = os.getProcessCpuTime();
+                    disk[0] = diskReadBytes();
                 } else if (line.startsWith("partitioned ")) {
                     marks[2] = now;
                 } else if (line.startsWith("writing ")) {
@@ -102,9 +125,10 @@ public final class PartitioningCommandTimes {
             t[5] = xmlBytes / 1e6 / t[0];
             t[6] = xmlBytes / 1e6 / ((cpu[1] - cpu[0]) / 1e9);
             times.add(t);
-            System.out.printf(Locale.ROOT, "round %d: read %.2f s (%.0f MB/s, %.0f MB per CPU second), partition %.2f s,"
-                    + " outputs %.2f s, write %.2f s, total %.2f s (load %s)%n", r, t[0], t[5], t[6], t[1], t[2], t[3],
-                    t[4], load());
+            System.out.printf(Locale.ROOT, "round %d: read %.2f s (%.0f MB/s, %.0f MB per CPU second, %.0f MB from the"
+                    + " device), partition %.2f s, outputs %.2f s, write %.2f s, total %.2f s (cache %s; load %s)%n", r,
+                    t[0], t[5], t[6], disk0 < 0 ? Double.NaN : (disk[0] - disk0) / 1e6, t[1], t[2], t[3], t[4], cache,
+                    load());
         }
         double[] med = new double[7];
         for (int k = 0; k < 7; k++) {
@@ -121,6 +145,51 @@ public final class PartitioningCommandTimes {
                 load(), Runtime.getRuntime().availableProcessors());
         ApplicationSpace check = new ApplicationSpacesModuleFileReader().read(newLocation).getApplicationSpace("lift");
         System.out.printf("%s holds %d sets%n", newLocation, check.size());
+    }
+
+    /** Reads every file of {@code module} once, so that the round finds them in the page cache. */
+    private static void warm(Path module) throws IOException {
+        long t0 = System.nanoTime();
+        long[] bytes = new long[1];
+        byte[] buf = new byte[1 << 16];
+        try (Stream<Path> files = Files.walk(module)) {
+            for (Path f : files.filter(Files::isRegularFile).toList()) {
+                try (var in = Files.newInputStream(f)) {
+                    for (int n; (n = in.read(buf)) > 0; ) {
+                        bytes[0] += n;
+                    }
+                }
+            }
+        }
+        System.out.printf(Locale.ROOT, "  (cache warmed: %.0f MB read in %.1f s)%n", bytes[0] / 1e6,
+                (System.nanoTime() - t0) / 1e9);
+    }
+
+    /** Writes back and drops the page cache (Linux, root), so that the round reads from the device. */
+    private static void dropCaches() throws IOException {
+        try {
+            new ProcessBuilder("sync").inheritIO().start().waitFor();
+            Files.writeString(Path.of("/proc/sys/vm/drop_caches"), "3");
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new java.io.InterruptedIOException("interrupted while dropping the caches");
+        } catch (IOException e) {
+            throw new IOException("--cache cold needs root (it writes /proc/sys/vm/drop_caches): " + e, e);
+        }
+    }
+
+    /** Bytes this process has had fetched from storage so far ({@code /proc/self/io}), or −1. */
+    private static long diskReadBytes() {
+        try {
+            for (String line : Files.readAllLines(Path.of("/proc/self/io"))) {
+                if (line.startsWith("read_bytes:")) {
+                    return Long.parseLong(line.substring("read_bytes:".length()).strip());
+                }
+            }
+        } catch (IOException | NumberFormatException e) {
+            // not Linux, or not readable
+        }
+        return -1;
     }
 
     private static String load() {
