@@ -34,7 +34,10 @@ import macs.ofai.learning.partitioning.PartitioningJob;
  * every file from the device), or nothing is done ({@code --cache as-is}). Each round also prints
  * how many bytes the process had to fetch from the device while reading ({@code read_bytes} of
  * {@code /proc/self/io}): a machine that reclaims memory not used for a minute (some virtual
- * machines run such a reclaimer) drops part of a module between rounds, and this shows it.
+ * machines run such a reclaimer) drops part of a module between rounds, and this shows it. The
+ * deletion of the last round's {@code _new} is written back ({@code sync}) before the round, so
+ * that the round's own {@code syncfs} does not pay for it; the collectors' time of each round is
+ * printed too.
  *
  * <pre>
  * java -Xmx16g -cp bench/target/benchmarks.jar macs.ofai.bench.partitioning.PartitioningCommandTimes \
@@ -92,6 +95,9 @@ public final class PartitioningCommandTimes {
                 delete(newLocation);
             }
             deleteBackups(module);
+            // the deletions' metadata (and, with the discard mount option, their discards) go to the
+            // device now, not in the round's own syncfs
+            sync();
             switch (cache) {
                 case "warm" -> warm(module);
                 case "cold" -> dropCaches();
@@ -99,6 +105,7 @@ public final class PartitioningCommandTimes {
             }
             System.gc();
             long disk0 = diskReadBytes();
+            long gc0 = gcMillis();
             long[] marks = new long[5];
             long[] cpu = new long[2];
             long[] disk = new long[1];
@@ -117,6 +124,7 @@ public final class PartitioningCommandTimes {
                 }
             });
             marks[4] = System.nanoTime();
+            long gcRound = gcMillis() - gc0;
             double[] t = new double[7];
             for (int k = 0; k < 4; k++) {
                 t[k] = (marks[k + 1] - marks[k]) / 1e9;
@@ -126,9 +134,9 @@ public final class PartitioningCommandTimes {
             t[6] = xmlBytes / 1e6 / ((cpu[1] - cpu[0]) / 1e9);
             times.add(t);
             System.out.printf(Locale.ROOT, "round %d: read %.2f s (%.0f MB/s, %.0f MB per CPU second, %.0f MB from the"
-                    + " device), partition %.2f s, outputs %.2f s, write %.2f s, total %.2f s (cache %s; load %s)%n", r,
-                    t[0], t[5], t[6], disk0 < 0 ? Double.NaN : (disk[0] - disk0) / 1e6, t[1], t[2], t[3], t[4], cache,
-                    load());
+                    + " device), partition %.2f s, outputs %.2f s, write %.2f s, total %.2f s (of which collecting garbage %.2f s;"
+                    + " cache %s; load %s)%n", r, t[0], t[5], t[6], disk0 < 0 ? Double.NaN : (disk[0] - disk0) / 1e6,
+                    t[1], t[2], t[3], t[4], gcRound / 1e3, cache, load());
         }
         double[] med = new double[7];
         for (int k = 0; k < 7; k++) {
@@ -167,15 +175,31 @@ public final class PartitioningCommandTimes {
 
     /** Writes back and drops the page cache (Linux, root), so that the round reads from the device. */
     private static void dropCaches() throws IOException {
+        sync();
         try {
-            new ProcessBuilder("sync").inheritIO().start().waitFor();
             Files.writeString(Path.of("/proc/sys/vm/drop_caches"), "3");
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            throw new java.io.InterruptedIOException("interrupted while dropping the caches");
         } catch (IOException e) {
             throw new IOException("--cache cold needs root (it writes /proc/sys/vm/drop_caches): " + e, e);
         }
+    }
+
+    /** Writes everything dirty back to the devices ({@code sync}), outside the times. */
+    private static void sync() throws IOException {
+        try {
+            new ProcessBuilder("sync").inheritIO().start().waitFor();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new java.io.InterruptedIOException("interrupted while syncing");
+        }
+    }
+
+    /** Milliseconds the collectors have spent so far (pauses, and concurrent cycles where counted). */
+    private static long gcMillis() {
+        long ms = 0;
+        for (var gc : java.lang.management.ManagementFactory.getGarbageCollectorMXBeans()) {
+            ms += Math.max(0, gc.getCollectionTime());
+        }
+        return ms;
     }
 
     /** Bytes this process has had fetched from storage so far ({@code /proc/self/io}), or −1. */

@@ -435,17 +435,27 @@ public final class GenericTrajectory<T> implements Serializable {
         return lo;
     }
 
+    /**
+     * A trajectory of this one's source and type over the arrays given (taken, not copied): for
+     * {@link #slice}, whose ID needs no second check.
+     */
+    private GenericTrajectory(GenericTrajectory<T> of, long[] times, double[] doubles, Object[] objects, int size) {
+        this.id = of.id;
+        this.type = of.type;
+        this.numeric = of.numeric;
+        this.times = times;
+        this.doubles = doubles;
+        this.objects = objects;
+        this.size = size;
+    }
+
     /** A copy holding samples {@code from} (inclusive) to {@code to} (exclusive), same markers. */
     public GenericTrajectory<T> slice(int from, int to) {
         Objects.checkFromToIndex(from, to, size);
-        GenericTrajectory<T> t = new GenericTrajectory<>(id, type, Math.max(1, to - from));
-        t.times = Arrays.copyOfRange(times, from, Math.max(to, from + 1));
-        if (numeric) {
-            t.doubles = Arrays.copyOfRange(doubles, from, Math.max(to, from + 1));
-        } else {
-            t.objects = Arrays.copyOfRange(objects, from, Math.max(to, from + 1));
-        }
-        t.size = to - from;
+        int end = Math.max(to, from + 1); // room for one sample at least, as every trajectory has
+        GenericTrajectory<T> t = new GenericTrajectory<>(this, Arrays.copyOfRange(times, from, end),
+                numeric ? Arrays.copyOfRange(doubles, from, end) : null,
+                numeric ? null : Arrays.copyOfRange(objects, from, end), to - from);
         t.beginSet = true;
         t.endSet = true;
         t.beginOfApplication = getBeginOfApplication();

@@ -128,4 +128,30 @@ class GenericTrajectoryTest {
         s.getTrajectories().forEach(x -> assertEquals(900, x.getEndOfApplication()));
         assertEquals(0.4, s.getRelativeBeginOfApplication(), 1e-12);
     }
+
+    @Test
+    void slicesAreCopiesThatGrowOnTheirOwn() {
+        GenericTrajectory<Double> t = t();
+        GenericTrajectory<Double> post = t.getPostApplicationTrajectory();
+        post.addDouble(700, 7);
+        t.addDouble(650, 6.5);
+        assertArrayEquals(new long[] {300, 400, 500, 600, 700}, post.times());
+        assertArrayEquals(new double[] {3, 4, 5, 6, 7}, post.doubleValues());
+        assertArrayEquals(new long[] {100, 200, 300, 400, 500, 600, 650}, t.times());
+        assertEquals("IR sensor 6", post.getID());
+        assertEquals(t.copy(), t);
+
+        GenericTrajectory<Action> a = new GenericTrajectory<>("behaviour", Action.class);
+        a.add(10, new Action("lift"));
+        a.add(20, new Action("push"));
+        a.add(30, new Action("drive"));
+        a.setBeginOfApplication(20);
+        GenericTrajectory<Action> pre = a.getPreApplicationTrajectory();
+        pre.add(15, new Action("wait"));
+        assertEquals(2, pre.size());
+        assertEquals(3, a.size());
+        assertEquals(new Action("wait"), pre.getData(1));
+        assertEquals(15, pre.getTime(1));
+        assertEquals(0, a.slice(3, 3).size());
+    }
 }
