@@ -377,20 +377,30 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
                 }
             }
             return new GroupBounds() {
+                /**
+                 * A group of one: its box is its own block sums, read from {@link #bound} where
+                 * needed; a box of its own is made only when the group gains a second member
+                 * (most trajectories join a group at once, and their summaries are dropped).
+                 */
+                record One(int i) {
+                }
+
                 @Override
                 public Object summary(int i) {
-                    double[] b = bound[i];
-                    return new double[][] {b.clone(), b.clone()};
+                    return new One(i);
                 }
 
                 @Override
                 public Object merge(Object into, Object other) {
-                    double[][] a = (double[][]) into;
-                    double[][] o = (double[][]) other;
+                    double[][] a = into instanceof One one
+                            ? new double[][] {bound[one.i()].clone(), bound[one.i()].clone()}
+                            : (double[][]) into;
+                    double[] olo = other instanceof One one ? bound[one.i()] : ((double[][]) other)[0];
+                    double[] ohi = other instanceof One one ? bound[one.i()] : ((double[][]) other)[1];
                     for (int k = 0; k < a[0].length; k++) {
                         // NaN (a constant window) spreads: such a box rules nothing out
-                        a[0][k] = Math.min(a[0][k], o[0][k]);
-                        a[1][k] = Math.max(a[1][k], o[1][k]);
+                        a[0][k] = Math.min(a[0][k], olo[k]);
+                        a[1][k] = Math.max(a[1][k], ohi[k]);
                     }
                     return a;
                 }
@@ -400,9 +410,16 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
                     if (threshold >= 1.0) {
                         return true;
                     }
-                    double[][] box = (double[][]) summary;
-                    double[] lo = box[0];
-                    double[] hi = box[1];
+                    double[] lo;
+                    double[] hi;
+                    if (summary instanceof One one) {
+                        lo = bound[one.i()];
+                        hi = lo;
+                    } else {
+                        double[][] box = (double[][]) summary;
+                        lo = box[0];
+                        hi = box[1];
+                    }
                     double[] bx = bound[i];
                     int n = length();
                     for (int lag = -maxLag; lag <= maxLag; lag++) {

@@ -164,6 +164,47 @@ class ThresholdClustererTest {
     }
 
     @Test
+    void aCorrelationGroupOfOneBoundsAsItsOwnBox() {
+        Random r = new Random(14);
+        List<GenericTrajectory<Double>> ts = new ArrayList<>();
+        long[] t = new long[60];
+        for (int k = 0; k < 60; k++) {
+            t[k] = 10L * k;
+        }
+        for (int i = 0; i < 120; i++) {
+            double[] v = new double[60];
+            int kind = r.nextInt(3);
+            for (int k = 0; k < 60; k++) {
+                double x = k / 60.0;
+                v[k] = (kind == 0 ? Math.sin(2 * Math.PI * x) : kind == 1 ? x * x : -x) + 0.3 * r.nextGaussian();
+            }
+            ts.add(GenericTrajectory.ofDoubles("x", t, v));
+        }
+        var g = new ComparatorDoubleCorrelation().prepare(ts).groupBounds();
+        org.junit.jupiter.api.Assertions.assertNotNull(g);
+        int ruledOut = 0;
+        for (int i = 0; i < ts.size(); i++) {
+            for (int j = 0; j < ts.size(); j += 7) {
+                for (double th : new double[] {0.05, 0.2}) {
+                    boolean one = g.mayBeWithin(i, g.summary(j), th);
+                    // a box made of the same point twice: what a group of one stood for before
+                    boolean box = g.mayBeWithin(i, g.merge(g.merge(g.summary(j), g.summary(j)), g.summary(j)), th);
+                    assertEquals(box, one, i + " " + j + " " + th);
+                    ruledOut += one ? 0 : 1;
+                }
+            }
+        }
+        org.junit.jupiter.api.Assertions.assertTrue(ruledOut > 0, "the bounds rule some groups out");
+        // merging into a box leaves the members' own block sums as they were
+        Object a = g.merge(g.summary(0), g.summary(1));
+        Object b = g.merge(g.summary(2), g.summary(3));
+        g.merge(a, b);
+        for (int i = 0; i < ts.size(); i++) {
+            assertEquals(g.mayBeWithin(i, g.merge(g.summary(0), g.summary(0)), 0.2), g.mayBeWithin(i, g.summary(0), 0.2));
+        }
+    }
+
+    @Test
     void categoricalClusterBoundsGiveTheSameClustersAsAllPairs() {
         Random r = new Random(13);
         for (int trial = 0; trial < 4; trial++) {
