@@ -390,13 +390,22 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
                     return new One(i);
                 }
 
+                /** The least block sums of the group {@code s} (a box's lows, or the one member's sums). */
+                private double[] lows(Object s) {
+                    return s instanceof One one ? bound[one.i()] : ((double[][]) s)[0];
+                }
+
+                /** The largest block sums of the group {@code s}. */
+                private double[] highs(Object s) {
+                    return s instanceof One one ? bound[one.i()] : ((double[][]) s)[1];
+                }
+
                 @Override
                 public Object merge(Object into, Object other) {
-                    double[][] a = into instanceof One one
-                            ? new double[][] {bound[one.i()].clone(), bound[one.i()].clone()}
+                    double[][] a = into instanceof One ? new double[][] {lows(into).clone(), highs(into).clone()}
                             : (double[][]) into;
-                    double[] olo = other instanceof One one ? bound[one.i()] : ((double[][]) other)[0];
-                    double[] ohi = other instanceof One one ? bound[one.i()] : ((double[][]) other)[1];
+                    double[] olo = lows(other);
+                    double[] ohi = highs(other);
                     for (int k = 0; k < a[0].length; k++) {
                         // NaN (a constant window) spreads: such a box rules nothing out
                         a[0][k] = Math.min(a[0][k], olo[k]);
@@ -410,16 +419,8 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
                     if (threshold >= 1.0) {
                         return true;
                     }
-                    double[] lo;
-                    double[] hi;
-                    if (summary instanceof One one) {
-                        lo = bound[one.i()];
-                        hi = lo;
-                    } else {
-                        double[][] box = (double[][]) summary;
-                        lo = box[0];
-                        hi = box[1];
-                    }
+                    double[] lo = lows(summary);
+                    double[] hi = highs(summary);
                     double[] bx = bound[i];
                     int n = length();
                     for (int lag = -maxLag; lag <= maxLag; lag++) {

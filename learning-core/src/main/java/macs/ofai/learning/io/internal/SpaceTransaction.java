@@ -369,9 +369,9 @@ public final class SpaceTransaction {
 
     /**
      * Creates {@code dir} and missing parents, forcing each parent that got a new entry. Safe
-     * against other threads and processes creating the same folders at the same time: whoever
-     * finds a folder made by another in the meantime forces its parent too, so that the folder
-     * is durable when this returns whichever caller made it.
+     * against other threads and processes creating the same folders at the same time: a folder
+     * that another caller makes between this one's look and its create is accepted, and its
+     * parent forced here too.
      *
      * @throws StorageException where a part of the path is not a folder or cannot be created
      */
