@@ -158,24 +158,26 @@ public final class PartitioningCommandTimes {
     /** Reads every file of {@code module} once, so that the round finds them in the page cache. */
     private static void warm(Path module) throws IOException {
         long t0 = System.nanoTime();
-        long[] bytes = new long[1];
+        long bytes = 0;
         byte[] buf = new byte[1 << 16];
         try (Stream<Path> files = Files.walk(module)) {
             for (Path f : files.filter(Files::isRegularFile).toList()) {
                 try (var in = Files.newInputStream(f)) {
                     for (int n; (n = in.read(buf)) > 0; ) {
-                        bytes[0] += n;
+                        bytes += n;
                     }
                 }
             }
         }
-        System.out.printf(Locale.ROOT, "  (cache warmed: %.0f MB read in %.1f s)%n", bytes[0] / 1e6,
+        System.out.printf(Locale.ROOT, "  (cache warmed: %.0f MB read in %.1f s)%n", bytes / 1e6,
                 (System.nanoTime() - t0) / 1e9);
     }
 
-    /** Writes back and drops the page cache (Linux, root), so that the round reads from the device. */
+    /**
+     * Drops the page cache (Linux, root), so that the round reads from the device; called right
+     * after {@link #sync}, so nothing dirty is left to write back first.
+     */
     private static void dropCaches() throws IOException {
-        sync();
         try {
             Files.writeString(Path.of("/proc/sys/vm/drop_caches"), "3");
         } catch (IOException e) {
