@@ -4,7 +4,7 @@
  * Built with gcc -O3 -march=native, once without and once with -fopenmp (rows dealt out
  * dynamically to the threads).
  *
- *   kernels area|area8|corr <file> <rows> <samples> [repeats]
+ *   kernels area|area8|areal1|areal1x4|corr <file> <rows> <samples> [repeats]
  *
  * area   the plain loop: two running sums (gcc keeps it scalar: without -ffast-math it may not
  *        reorder the additions)
@@ -12,6 +12,8 @@
  *        comparison: gcc vectorises that (AVX2 here)
  * areal1 for data without negative values (checked): the project's formulation, only sum|a-b|
  *        per pair, the row sums once per row
+ * areal1x4 the same with the project's blocking (DistanceBatch.distances): rows taken four at a
+ *        time, each later row j read once for the four (32 partial sums in registers)
  * corr   cross sums of all lags |L| <= floor(0.1 n) with the inner loop over lags (vectorised),
  *        then the Pearson correlation of each lag's overlap from prefix sums
  *
@@ -68,6 +70,64 @@ static double area_l1(const double *x, double sx, const double *y, double sy, in
     for (; k < n; k++) {
         l1 += fabs(x[k] - y[k]);
     }
+    double den = 0.5 * ((sx + sy) + l1);
+    return den == 0 ? 0.0 : fmin(1.0, l1 / den);
+}
+
+/* sum|x-y_q| of x against four rows in one pass, each in the 8-partial-sum order of area_l1 */
+#ifdef __AVX2__
+#include <immintrin.h>
+static double join4(__m256d lo, __m256d hi) {
+    double q[4];
+    _mm256_storeu_pd(q, _mm256_add_pd(lo, hi));
+    return (q[0] + q[2]) + (q[1] + q[3]);
+}
+#endif
+
+/* written with AVX2 intrinsics (gcc does not vectorise the four streams by itself), else pair by pair */
+static void l1x4(const double *x, const double *const y[4], int n, double out[4]) {
+#ifdef __AVX2__
+    const __m256d sign = _mm256_set1_pd(-0.0);
+    __m256d a0 = _mm256_setzero_pd(), a1 = a0, b0 = a0, b1 = a0, c0 = a0, c1 = a0, d0 = a0, d1 = a0;
+    const double *y0 = y[0], *y1 = y[1], *y2 = y[2], *y3 = y[3];
+    int full = n & ~7, k = 0;
+    for (; k < full; k += 8) {
+        __m256d x0 = _mm256_loadu_pd(x + k), x1 = _mm256_loadu_pd(x + k + 4);
+        a0 = _mm256_add_pd(a0, _mm256_andnot_pd(sign, _mm256_sub_pd(x0, _mm256_loadu_pd(y0 + k))));
+        a1 = _mm256_add_pd(a1, _mm256_andnot_pd(sign, _mm256_sub_pd(x1, _mm256_loadu_pd(y0 + k + 4))));
+        b0 = _mm256_add_pd(b0, _mm256_andnot_pd(sign, _mm256_sub_pd(x0, _mm256_loadu_pd(y1 + k))));
+        b1 = _mm256_add_pd(b1, _mm256_andnot_pd(sign, _mm256_sub_pd(x1, _mm256_loadu_pd(y1 + k + 4))));
+        c0 = _mm256_add_pd(c0, _mm256_andnot_pd(sign, _mm256_sub_pd(x0, _mm256_loadu_pd(y2 + k))));
+        c1 = _mm256_add_pd(c1, _mm256_andnot_pd(sign, _mm256_sub_pd(x1, _mm256_loadu_pd(y2 + k + 4))));
+        d0 = _mm256_add_pd(d0, _mm256_andnot_pd(sign, _mm256_sub_pd(x0, _mm256_loadu_pd(y3 + k))));
+        d1 = _mm256_add_pd(d1, _mm256_andnot_pd(sign, _mm256_sub_pd(x1, _mm256_loadu_pd(y3 + k + 4))));
+    }
+    double l[4] = {join4(a0, a1), join4(b0, b1), join4(c0, c1), join4(d0, d1)};
+    for (int q = 0; q < 4; q++) {
+        for (int t = k; t < n; t++) {
+            l[q] += fabs(x[t] - y[q][t]);
+        }
+        out[q] = l[q];
+    }
+#else
+    for (int q = 0; q < 4; q++) {
+        double l[8] = {0};
+        int full = n & ~7, k = 0;
+        for (; k < full; k += 8) {
+            for (int j = 0; j < 8; j++) {
+                l[j] += fabs(x[k + j] - y[q][k + j]);
+            }
+        }
+        double l1 = ((l[0] + l[4]) + (l[2] + l[6])) + ((l[1] + l[5]) + (l[3] + l[7]));
+        for (; k < n; k++) {
+            l1 += fabs(x[k] - y[q][k]);
+        }
+        out[q] = l1;
+    }
+#endif
+}
+
+static double from_l1(double l1, double sx, double sy) {
     double den = 0.5 * ((sx + sy) + l1);
     return den == 0 ? 0.0 : fmin(1.0, l1 / den);
 }
@@ -167,7 +227,8 @@ int main(int argc, char **argv) {
     }
     fclose(f);
     int max_lag = (int) floor(0.1 * n), is_corr = strcmp(work, "corr") == 0;
-    int is8 = strcmp(work, "area8") == 0, isl1 = strcmp(work, "areal1") == 0;
+    int is8 = strcmp(work, "area8") == 0, isx4 = strcmp(work, "areal1x4") == 0;
+    int isl1 = strcmp(work, "areal1") == 0 || isx4;
     double *sums = malloc(sizeof(double) * rows);
     for (int i = 0; i < rows; i++) {
         double t = 0;
@@ -198,7 +259,31 @@ int main(int argc, char **argv) {
         {
             double *cross = malloc(sizeof(double) * (2 * max_lag + 1));
 #pragma omp for schedule(dynamic, 1)
-            for (int i = 0; i < rows; i++) {
+            for (int i0 = 0; i0 < (isx4 ? rows : 0); i0 += 4) {
+                if (i0 + 4 > rows) { /* the last rows, fewer than four: pair by pair */
+                    for (int i = i0; i < rows; i++) {
+                        for (int j = i + 1; j < rows; j++) {
+                            total += area_l1(data + (size_t) i * n, sums[i], data + (size_t) j * n, sums[j], n);
+                        }
+                    }
+                    continue;
+                }
+                const double *y[4];
+                for (int q = 0; q < 4; q++) {
+                    y[q] = data + (size_t) (i0 + q) * n;
+                }
+                double l[4];
+                for (int j = i0 + 1; j < rows; j++) {
+                    l1x4(data + (size_t) j * n, y, n, l);
+                    for (int q = 0; q < 4; q++) {
+                        if (j > i0 + q) {
+                            total += from_l1(l[q], sums[i0 + q], sums[j]);
+                        }
+                    }
+                }
+            }
+#pragma omp for schedule(dynamic, 1)
+            for (int i = 0; i < (isx4 ? 0 : rows); i++) {
                 for (int j = i + 1; j < rows; j++) {
                     if (is_corr) {
                         total += corr(&s[i], &s[j], n, max_lag, cross);

@@ -53,8 +53,10 @@ peers_area() {
   run "$out/kernels" area "$d/area_2000x256.f64" 2000 256 3
   run "$out/kernels" area8 "$d/area_2000x256.f64" 2000 256 3
   run "$out/kernels" areal1 "$d/area_2000x256.f64" 2000 256 3
+  run "$out/kernels" areal1x4 "$d/area_2000x256.f64" 2000 256 3
   run env OMP_NUM_THREADS="$cores" "$out/kernels-omp" area8 "$d/area_2000x256.f64" 2000 256 3
   run env OMP_NUM_THREADS="$cores" "$out/kernels-omp" areal1 "$d/area_2000x256.f64" 2000 256 3
+  run env OMP_NUM_THREADS="$cores" "$out/kernels-omp" areal1x4 "$d/area_2000x256.f64" 2000 256 3
   run "$py" "$here/peers.py" area "$d/area_2000x256.f64" 2000 256 3
 }
 project_corr() {

@@ -60,16 +60,30 @@ public final class ProjectSide {
     /** Wall and CPU seconds of a measurement, and its check value. */
     record Timing(double wall, double cpu, String check) { }
 
-    /** The distance of every pair i &lt; j, rows dealt out to {@code threads} threads one by one. */
+    /**
+     * The distance of every pair i &lt; j, blocks of four rows dealt out to {@code threads} threads, a
+     * block one {@code distances} call (over columns i0+1 … n−1: the few pairs j ≤ i inside a block
+     * are computed too and not summed).
+     */
     static Timing allPairs(DistanceBatch batch, int threads) throws InterruptedException {
         int n = batch.size();
         AtomicInteger next = new AtomicInteger();
         double[] sums = new double[threads];
         long[] cpu = new long[threads];
-        IntToDoubleFunction row = i -> {
+        // four rows at a time (DistanceBatch.distances: the Area batch reads each column once for the
+        // four), each row's distances summed in j order
+        int block = 4;
+        ThreadLocal<double[]> buffers = ThreadLocal.withInitial(() -> new double[block * n]);
+        IntToDoubleFunction rows = i0 -> {
+            int i1 = Math.min(n, i0 + block);
+            double[] d = buffers.get();
+            int w = n - (i0 + 1);
+            batch.distances(i0, i1, i0 + 1, n, d, 0);
             double s = 0;
-            for (int j = i + 1; j < n; j++) {
-                s += batch.distance(i, j);
+            for (int i = i0; i < i1; i++) {
+                for (int j = i + 1; j < n; j++) {
+                    s += d[(i - i0) * w + (j - i0 - 1)];
+                }
             }
             return s;
         };
@@ -80,8 +94,8 @@ public final class ProjectSide {
             ts[w] = new Thread(() -> {
                 long c0 = CPU.getCurrentThreadCpuTime();
                 double s = 0;
-                for (int i = next.getAndIncrement(); i < n; i = next.getAndIncrement()) {
-                    s += row.applyAsDouble(i);
+                for (int i = next.getAndAdd(block); i < n; i = next.getAndAdd(block)) {
+                    s += rows.applyAsDouble(i);
                 }
                 sums[me] = s;
                 cpu[me] = CPU.getCurrentThreadCpuTime() - c0;

@@ -1,6 +1,7 @@
 package macs.ofai.learning.comparison;
 
 import java.util.List;
+import java.util.Objects;
 
 import macs.ofai.learning.data.GenericTrajectory;
 
@@ -92,6 +93,59 @@ public final class ComparatorDoubleArea implements Comparator<Double> {
         @Override
         public double distance(int i, int j) {
             return compute(i, j, Double.POSITIVE_INFINITY);
+        }
+
+        /**
+         * Four rows at a time where the four and the column are non-empty rows of the matrix
+         * without negative values (the {@code Σ|x−y|} formulation): {@link Kernels#l1Rows4} with
+         * the column as {@code x} (the sum is symmetric to the bit: {@code |a−b| = |b−a|}), so a
+         * column is read once for four rows; the others pair by pair. The bits of {@link #distance}
+         * either way.
+         */
+        @Override
+        public void distances(int iFrom, int iTo, int jFrom, int jTo, double[] out, int off) {
+            int w = DistanceBatch.checkBlock(this, iFrom, iTo, jFrom, jTo, out, off);
+            int i = iFrom;
+            if (uniformLength()) {
+                int n = length();
+                double[] four = new double[4];
+                while (i + 4 <= iTo) {
+                    if (!(plain(i) && plain(i + 1) && plain(i + 2) && plain(i + 3))) {
+                        row(i, iFrom, jFrom, jTo, out, off);
+                        i++;
+                        continue;
+                    }
+                    for (int j = jFrom; j < jTo; j++) {
+                        int o = off + (i - iFrom) * w + (j - jFrom);
+                        if (plain(j)) {
+                            kernels.l1Rows4(matrix, j * n, matrix, i * n, (i + 1) * n, (i + 2) * n, (i + 3) * n, n, four, 0);
+                            for (int q = 0; q < 4; q++) {
+                                out[o + q * w] = Kernels.areaFromL1(four[q], nonNegativeSums[i + q], nonNegativeSums[j]);
+                            }
+                        } else {
+                            for (int q = 0; q < 4; q++) {
+                                out[o + q * w] = distance(i + q, j);
+                            }
+                        }
+                    }
+                    i += 4;
+                }
+            }
+            for (; i < iTo; i++) {
+                row(i, iFrom, jFrom, jTo, out, off);
+            }
+        }
+
+        private void row(int i, int iFrom, int jFrom, int jTo, double[] out, int off) {
+            int o = off + (i - iFrom) * (jTo - jFrom) - jFrom;
+            for (int j = jFrom; j < jTo; j++) {
+                out[o + j] = distance(i, j);
+            }
+        }
+
+        /** Row {@code j} is non-empty and has no negative value (a uniform-length batch). */
+        private boolean plain(int j) {
+            return sizeOf(j) > 0 && nonNegativeSums[j] >= 0;
         }
 
         /**

@@ -66,6 +66,15 @@ abstract class Kernels {
      */
     abstract double l1(double[] x, int xo, double[] y, int yo, int n, double exitAt);
 
+    /**
+     * {@code out[off + r] = l1(x, xo, y, yo_r, n, ∞)} for the four rows {@code yo_0 … yo_3} of
+     * {@code y}: the same bits as four calls, computed in one pass that loads {@code x} once for
+     * all four and pays a loop's set-up once, where a single pair of 256 samples spends as much
+     * on entering its loop as on summing.
+     */
+    abstract void l1Rows4(double[] x, int xo, double[] y, int yo0, int yo1, int yo2, int yo3, int n,
+            double[] out, int off);
+
     /** {@code Σ_{k<n} |x[xo+k]|} in the defined order. */
     abstract double sumAbs(double[] x, int xo, int n);
 
@@ -80,7 +89,15 @@ abstract class Kernels {
         if (sx < 0 || sy < 0) {
             return area(x, xo, y, yo, n, exitAt);
         }
-        double l = l1(x, xo, y, yo, n, exitAt);
+        return areaFromL1(l1(x, xo, y, yo, n, exitAt), sx, sy);
+    }
+
+    /**
+     * The area distance of two series without negative values from their {@code Σ|x−y| = l} and
+     * their sums {@code sx}, {@code sy}: {@code l / (0.5·((sx + sy) + l))}, at most 1, 0 where
+     * the denominator is 0; infinity where {@code l} is (the exit bound passed, or the sum overflowed).
+     */
+    static double areaFromL1(double l, double sx, double sy) {
         if (l == Double.POSITIVE_INFINITY) {
             return l;
         }

@@ -92,6 +92,15 @@ class ScalarKernels extends Kernels {
         return s > exitAt ? Double.POSITIVE_INFINITY : s;
     }
 
+    /** Four calls of {@link #l1}: the reference the vector version is tested against. */
+    @Override
+    void l1Rows4(double[] x, int xo, double[] y, int yo0, int yo1, int yo2, int yo3, int n, double[] out, int off) {
+        out[off] = l1(x, xo, y, yo0, n, Double.POSITIVE_INFINITY);
+        out[off + 1] = l1(x, xo, y, yo1, n, Double.POSITIVE_INFINITY);
+        out[off + 2] = l1(x, xo, y, yo2, n, Double.POSITIVE_INFINITY);
+        out[off + 3] = l1(x, xo, y, yo3, n, Double.POSITIVE_INFINITY);
+    }
+
     @Override
     double sumAbs(double[] x, int xo, int n) {
         double[] l = new double[LANES];

@@ -83,34 +83,53 @@ final class VectorKernels extends Kernels {
         int block = exitAt == Double.POSITIVE_INFINITY ? full : EXIT_BLOCK;
         while (k < full) {
             int end = Math.min(full, k + block);
-            // two groups of 8 a turn: the same additions in the same order, half the loop overhead
-            for (; k + 2 * LANES <= end; k += 2 * LANES) {
-                int i = xo + k;
-                int j = yo + k;
-                l0 = l0.add(DoubleVector.fromArray(S, x, i).sub(DoubleVector.fromArray(S, y, j))
-                        .lanewise(VectorOperators.ABS));
-                l1 = l1.add(DoubleVector.fromArray(S, x, i + 4).sub(DoubleVector.fromArray(S, y, j + 4))
-                        .lanewise(VectorOperators.ABS));
-                l0 = l0.add(DoubleVector.fromArray(S, x, i + 8).sub(DoubleVector.fromArray(S, y, j + 8))
-                        .lanewise(VectorOperators.ABS));
-                l1 = l1.add(DoubleVector.fromArray(S, x, i + 12).sub(DoubleVector.fromArray(S, y, j + 12))
-                        .lanewise(VectorOperators.ABS));
-            }
             for (; k < end; k += LANES) {
-                l0 = l0.add(DoubleVector.fromArray(S, x, xo + k).sub(DoubleVector.fromArray(S, y, yo + k))
-                        .lanewise(VectorOperators.ABS));
-                l1 = l1.add(DoubleVector.fromArray(S, x, xo + k + 4).sub(DoubleVector.fromArray(S, y, yo + k + 4))
-                        .lanewise(VectorOperators.ABS));
+                l0 = l0.add(DoubleVector.fromArray(S, x, xo + k).sub(DoubleVector.fromArray(S, y, yo + k)).lanewise(VectorOperators.ABS));
+                l1 = l1.add(DoubleVector.fromArray(S, x, xo + k + 4).sub(DoubleVector.fromArray(S, y, yo + k + 4)).lanewise(VectorOperators.ABS));
             }
             if (join(l0, l1) > exitAt) {
                 return Double.POSITIVE_INFINITY;
             }
         }
-        double s = join(l0, l1);
-        for (; k < n; k++) {
+        double s = l1Tail(x, xo, y, yo, k, n, join(l0, l1));
+        return s > exitAt ? Double.POSITIVE_INFINITY : s;
+    }
+
+    @Override
+    void l1Rows4(double[] x, int xo, double[] y, int yo0, int yo1, int yo2, int yo3, int n, double[] out, int off) {
+        DoubleVector a0 = DoubleVector.zero(S);
+        DoubleVector a1 = a0;
+        DoubleVector b0 = a0;
+        DoubleVector b1 = a0;
+        DoubleVector c0 = a0;
+        DoubleVector c1 = a0;
+        DoubleVector d0 = a0;
+        DoubleVector d1 = a0;
+        int full = n & -LANES;
+        for (int k = 0; k < full; k += LANES) {
+            DoubleVector x0 = DoubleVector.fromArray(S, x, xo + k);
+            DoubleVector x1 = DoubleVector.fromArray(S, x, xo + k + 4);
+            a0 = a0.add(x0.sub(DoubleVector.fromArray(S, y, yo0 + k)).lanewise(VectorOperators.ABS));
+            a1 = a1.add(x1.sub(DoubleVector.fromArray(S, y, yo0 + k + 4)).lanewise(VectorOperators.ABS));
+            b0 = b0.add(x0.sub(DoubleVector.fromArray(S, y, yo1 + k)).lanewise(VectorOperators.ABS));
+            b1 = b1.add(x1.sub(DoubleVector.fromArray(S, y, yo1 + k + 4)).lanewise(VectorOperators.ABS));
+            c0 = c0.add(x0.sub(DoubleVector.fromArray(S, y, yo2 + k)).lanewise(VectorOperators.ABS));
+            c1 = c1.add(x1.sub(DoubleVector.fromArray(S, y, yo2 + k + 4)).lanewise(VectorOperators.ABS));
+            d0 = d0.add(x0.sub(DoubleVector.fromArray(S, y, yo3 + k)).lanewise(VectorOperators.ABS));
+            d1 = d1.add(x1.sub(DoubleVector.fromArray(S, y, yo3 + k + 4)).lanewise(VectorOperators.ABS));
+        }
+        out[off] = l1Tail(x, xo, y, yo0, full, n, join(a0, a1));
+        out[off + 1] = l1Tail(x, xo, y, yo1, full, n, join(b0, b1));
+        out[off + 2] = l1Tail(x, xo, y, yo2, full, n, join(c0, c1));
+        out[off + 3] = l1Tail(x, xo, y, yo3, full, n, join(d0, d1));
+    }
+
+    /** Adds the terms {@code k ≥ from} of {@code Σ|x−y|} one by one to {@code s}, the defined order's tail. */
+    private static double l1Tail(double[] x, int xo, double[] y, int yo, int from, int n, double s) {
+        for (int k = from; k < n; k++) {
             s += Math.abs(x[xo + k] - y[yo + k]);
         }
-        return s > exitAt ? Double.POSITIVE_INFINITY : s;
+        return s;
     }
 
     @Override

@@ -357,4 +357,118 @@ class KernelsTest {
         // and the answers are exact for pairs that are within
         assertTrue(batch.within(3, 3, 0.0));
     }
+
+    @Test
+    void rowsOfFourAreFourSingleL1s() {
+        Kernels v = vector();
+        SplittableRandom r = new SplittableRandom(9);
+        double[] out = new double[7];
+        for (int trial = 0; trial < 3000; trial++) {
+            int n = trial < 300 ? trial % 150 : r.nextInt(1, 700);
+            int xo = r.nextInt(9);
+            double[] x = data(r, n + xo, r.nextInt(9));
+            // four rows of one array, at any offsets: apart, overlapping, or x itself
+            double[] y = data(r, 4 * n + 20, r.nextInt(9));
+            int[] yo = new int[4];
+            for (int q = 0; q < 4; q++) {
+                yo[q] = r.nextInt(3 * n + 21);
+                if (r.nextInt(5) == 0) {
+                    System.arraycopy(x, xo, y, yo[q], n); // a row equal to x
+                }
+            }
+            int off = r.nextInt(4);
+            Arrays.fill(out, -7.0);
+            v.l1Rows4(x, xo, y, yo[0], yo[1], yo[2], yo[3], n, out, off);
+            for (int q = 0; q < 4; q++) {
+                same(SCALAR.l1(x, xo, y, yo[q], n, Double.POSITIVE_INFINITY), out[off + q], "row " + q + " n=" + n);
+            }
+            for (int k = 0; k < out.length; k++) {
+                if (k < off || k >= off + 4) {
+                    assertEquals(-7.0, out[k], "l1Rows4 wrote outside its four outputs");
+                }
+            }
+            double[] scalar = new double[4];
+            SCALAR.l1Rows4(x, xo, y, yo[0], yo[1], yo[2], yo[3], n, scalar, 0);
+            assertTrue(Arrays.equals(scalar, Arrays.copyOfRange(out, off, off + 4)), "scalar rows of four");
+        }
+    }
+
+    /** Scalar kernels that count the rows summed four at a time. */
+    static final class CountingRows extends ScalarKernels {
+        long rows;
+
+        @Override
+        void l1Rows4(double[] x, int xo, double[] y, int yo0, int yo1, int yo2, int yo3, int n, double[] out, int off) {
+            rows += 4;
+            super.l1Rows4(x, xo, y, yo0, yo1, yo2, yo3, n, out, off);
+        }
+    }
+
+    @Test
+    void areaBatchRowsAreItsPairsToTheBit() {
+        SplittableRandom r = new SplittableRandom(10);
+        for (int trial = 0; trial < 60; trial++) {
+            List<GenericTrajectory<Double>> ts = new ArrayList<>();
+            int size = r.nextInt(1, 40);
+            int n = trial % 3 == 0 ? r.nextInt(1, 40) : 256;
+            for (int i = 0; i < size; i++) {
+                int len = trial % 4 == 1 && r.nextInt(3) == 0 ? r.nextInt(0, 300) : n; // some lengths differ
+                double[] d = data(r, len, r.nextInt(9));
+                if (trial % 2 == 0 || r.nextInt(6) > 0) {
+                    for (int k = 0; k < len; k++) {
+                        d[k] = Math.abs(d[k]); // mostly without negative values: the rows-of-four path
+                    }
+                }
+                ts.add(series(d));
+            }
+            CountingRows counting = new CountingRows();
+            List<DistanceBatch> batches = new ArrayList<>(List.of(new ComparatorDoubleArea.AreaBatch(ts, counting),
+                    new ComparatorDoubleArea.AreaBatch(ts, SCALAR)));
+            if (ModuleLayer.boot().findModule("jdk.incubator.vector").isPresent() && VectorKernels.INSTANCE != null) {
+                batches.add(new ComparatorDoubleArea.AreaBatch(ts, VectorKernels.INSTANCE));
+            }
+            for (DistanceBatch batch : batches) {
+                for (int round = 0; round < 8; round++) {
+                    int iFrom = r.nextInt(size + 1);
+                    int iTo = r.nextInt(iFrom, size + 1);
+                    int jFrom = r.nextInt(size + 1);
+                    int jTo = r.nextInt(jFrom, size + 1);
+                    int w = jTo - jFrom;
+                    int off = r.nextInt(3);
+                    double[] out = new double[off + (iTo - iFrom) * w + 2];
+                    Arrays.fill(out, -7.0);
+                    batch.distances(iFrom, iTo, jFrom, jTo, out, off);
+                    for (int i = iFrom; i < iTo; i++) {
+                        for (int j = jFrom; j < jTo; j++) {
+                            same(batch.distance(i, j), out[off + (i - iFrom) * w + (j - jFrom)],
+                                    "trial " + trial + " row " + i + " column " + j);
+                        }
+                    }
+                    for (int k = 0; k < out.length; k++) {
+                        if (k < off || k >= off + (iTo - iFrom) * w) {
+                            assertEquals(-7.0, out[k], "distances wrote outside its block");
+                        }
+                    }
+                }
+            }
+            if (trial % 2 == 0 && n == 256 && size >= 4) {
+                // every row is uniform and without negative values: the whole matrix goes four rows at a time
+                counting.rows = 0;
+                batches.get(0).distances(0, size, 0, size, new double[size * size], 0);
+                assertEquals((long) (size & -4) * size, counting.rows, "pairs summed four at a time");
+                assertTrue(counting.rows > 0, "trial " + trial + ": uniform rows without negative values never took the rows-of-four path");
+            }
+        }
+        var batch = new ComparatorDoubleArea().prepare(List.of(series(new double[] {1, 2}), series(new double[] {2, 1})));
+        double[] out = new double[4];
+        org.junit.jupiter.api.Assertions.assertThrows(IndexOutOfBoundsException.class, () -> batch.distances(0, 1, 0, 3, out, 0));
+        org.junit.jupiter.api.Assertions.assertThrows(IndexOutOfBoundsException.class, () -> batch.distances(0, 3, 0, 1, out, 0));
+        org.junit.jupiter.api.Assertions.assertThrows(IndexOutOfBoundsException.class, () -> batch.distances(0, 2, 0, 2, out, 1));
+        org.junit.jupiter.api.Assertions.assertThrows(IndexOutOfBoundsException.class, () -> batch.distances(1, 0, 0, 2, out, 0));
+        batch.distances(0, 2, 0, 2, out, 0);
+        assertEquals(0.0, out[0]);
+        assertEquals(batch.distance(0, 1), out[1]);
+        assertEquals(batch.distance(1, 0), out[2]);
+        assertEquals(0.0, out[3]);
+    }
 }
