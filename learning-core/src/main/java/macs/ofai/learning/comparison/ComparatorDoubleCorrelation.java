@@ -307,21 +307,58 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
             }
             bound = new double[ts.size()][];
             if (uniformLength()) {
+                BlockLayout layout = new BlockLayout(n, maxLag);
                 for (int i = 0; i < ts.size(); i++) {
                     if (sizeOf(i) > 0) {
                         series[i] = new Series(java.util.Arrays.copyOfRange(matrix, i * n, (i + 1) * n));
-                        bound[i] = boundOf(series[i], n, maxLag);
+                        bound[i] = boundOf(series[i], layout);
+                    }
+                }
+            }
+        }
+
+        /**
+         * Where the blocks of each window lie and the square roots of their widths: the same for
+         * every series of a length, so made once per batch instead of once per series (the square
+         * roots were most of the work of {@link #boundOf}).
+         */
+        static final class BlockLayout {
+            final int n;
+            final int maxLag;
+            /** Per window w and block b, at w·(BLOCKS+1) + b: where the block begins; + BLOCKS: where the last ends. */
+            final int[] edge;
+            /** Per window w and block b, at w·BLOCKS + b: √(the block's width). */
+            final double[] rootWidth;
+
+            BlockLayout(int n, int maxLag) {
+                this.n = n;
+                this.maxLag = maxLag;
+                int windows = 2 * maxLag + 1;
+                edge = new int[windows * (BOUND_BLOCKS + 1)];
+                rootWidth = new double[windows * BOUND_BLOCKS];
+                for (int w = 0; w < windows; w++) {
+                    int a = w <= maxLag ? w : w - maxLag;
+                    int start = w <= maxLag ? 0 : a;
+                    int m = n - a;
+                    for (int b = 0; b <= BOUND_BLOCKS; b++) {
+                        edge[w * (BOUND_BLOCKS + 1) + b] = start + (int) ((long) b * m / BOUND_BLOCKS);
+                    }
+                    for (int b = 0; b < BOUND_BLOCKS; b++) {
+                        int e = w * (BOUND_BLOCKS + 1) + b;
+                        rootWidth[w * BOUND_BLOCKS + b] = Math.sqrt(edge[e + 1] - edge[e]);
                     }
                 }
             }
         }
 
         /** The block sums of every head and tail window of one series (see {@link #bound}). */
-        private static double[] boundOf(Series x, int n, int maxLag) {
+        static double[] boundOf(Series x, BlockLayout layout) {
+            int n = layout.n;
+            int maxLag = layout.maxLag;
             double[] out = new double[(2 * maxLag + 1) * BOUND_BLOCKS];
+            double[] prefix = x.prefix;
             for (int w = 0; w <= 2 * maxLag; w++) {
                 int a = w <= maxLag ? w : w - maxLag;
-                int start = w <= maxLag ? 0 : a;
                 int m = n - a;
                 double s = x.windowSum[w];
                 double v = x.windowVar[w];
@@ -332,15 +369,20 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
                 }
                 double mean = s / m;
                 double sd = Math.sqrt(v) / m;
+                int e = w * (BOUND_BLOCKS + 1);
                 for (int b = 0; b < BOUND_BLOCKS; b++) {
-                    int from = start + (int) ((long) b * m / BOUND_BLOCKS);
-                    int to = start + (int) ((long) (b + 1) * m / BOUND_BLOCKS);
-                    int width = to - from;
-                    double blockSum = (x.sum(from, width) - width * mean) / sd;
-                    out[base + b] = blockSum / Math.sqrt(width);
+                    int from = layout.edge[e + b];
+                    int to = layout.edge[e + b + 1];
+                    double blockSum = ((prefix[to] - prefix[from]) - (to - from) * mean) / sd;
+                    out[base + b] = blockSum / layout.rootWidth[base + b];
                 }
             }
             return out;
+        }
+
+        /** The block sums of series {@code i} (see {@link #bound}), null where it has none; for tests. */
+        double[] boundOf(int i) {
+            return bound[i];
         }
 
         private Series series(int i, int n) {

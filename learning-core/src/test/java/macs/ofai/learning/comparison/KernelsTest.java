@@ -471,4 +471,59 @@ class KernelsTest {
         assertEquals(batch.distance(1, 0), out[2]);
         assertEquals(0.0, out[3]);
     }
+
+    /** The block sums of the correlation bound as first written, square roots and sums per block. */
+    private static double[] referenceBound(ComparatorDoubleCorrelation.Series x, int n, int maxLag) {
+        int blocks = ComparatorDoubleCorrelation.BOUND_BLOCKS;
+        double[] out = new double[(2 * maxLag + 1) * blocks];
+        for (int w = 0; w <= 2 * maxLag; w++) {
+            int a = w <= maxLag ? w : w - maxLag;
+            int start = w <= maxLag ? 0 : a;
+            int m = n - a;
+            int base = w * blocks;
+            if (m < blocks || x.windowConstant[w]) {
+                Arrays.fill(out, base, base + blocks, Double.NaN);
+                continue;
+            }
+            double mean = x.windowSum[w] / m;
+            double sd = Math.sqrt(x.windowVar[w]) / m;
+            for (int b = 0; b < blocks; b++) {
+                int from = start + (int) ((long) b * m / blocks);
+                int to = start + (int) ((long) (b + 1) * m / blocks);
+                int width = to - from;
+                out[base + b] = ((x.sum(from, width) - width * mean) / sd) / Math.sqrt(width);
+            }
+        }
+        return out;
+    }
+
+    @Test
+    void correlationBoundsFromTheSharedBlockLayoutAreThoseComputedPerSeries() {
+        SplittableRandom r = new SplittableRandom(11);
+        for (int trial = 0; trial < 200; trial++) {
+            int n = trial < 40 ? 1 + trial : r.nextInt(2, 700);
+            List<GenericTrajectory<Double>> ts = new ArrayList<>();
+            for (int i = 0; i < 5; i++) {
+                double[] v = data(r, n, r.nextInt(9));
+                if (i == 4 && n > 4) {
+                    Arrays.fill(v, n / 2, n, 1.5); // a constant tail: constant windows
+                }
+                ts.add(series(v));
+            }
+            var batch = (ComparatorDoubleCorrelation.CorrelationBatch) new ComparatorDoubleCorrelation().prepare(ts);
+            int maxLag = ComparatorDoubleCorrelation.maxLag(n);
+            for (int i = 0; i < ts.size(); i++) {
+                double[] values = new double[n];
+                for (int k = 0; k < n; k++) {
+                    values[k] = ts.get(i).getDouble(k);
+                }
+                double[] expected = referenceBound(new ComparatorDoubleCorrelation.Series(values), n, maxLag);
+                double[] actual = batch.boundOf(i);
+                assertEquals(expected.length, actual.length);
+                for (int k = 0; k < expected.length; k++) {
+                    same(expected[k], actual[k], "n=" + n + " series " + i + " entry " + k);
+                }
+            }
+        }
+    }
 }
