@@ -84,8 +84,10 @@ final class VectorKernels extends Kernels {
         while (k < full) {
             int end = Math.min(full, k + block);
             for (; k < end; k += LANES) {
-                l0 = l0.add(DoubleVector.fromArray(S, x, xo + k).sub(DoubleVector.fromArray(S, y, yo + k)).lanewise(VectorOperators.ABS));
-                l1 = l1.add(DoubleVector.fromArray(S, x, xo + k + 4).sub(DoubleVector.fromArray(S, y, yo + k + 4)).lanewise(VectorOperators.ABS));
+                l0 = l0.add(DoubleVector.fromArray(S, x, xo + k).sub(DoubleVector.fromArray(S, y, yo + k))
+                        .lanewise(VectorOperators.ABS));
+                l1 = l1.add(DoubleVector.fromArray(S, x, xo + k + 4).sub(DoubleVector.fromArray(S, y, yo + k + 4))
+                        .lanewise(VectorOperators.ABS));
             }
             if (join(l0, l1) > exitAt) {
                 return Double.POSITIVE_INFINITY;
