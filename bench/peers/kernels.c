@@ -214,7 +214,7 @@ static double now(clockid_t c) {
 
 int main(int argc, char **argv) {
     if (argc < 5) {
-        fprintf(stderr, "usage: kernels area|area8|corr <file> <rows> <samples> [repeats]\n");
+        fprintf(stderr, "usage: kernels area|area8|areal1|areal1x4|corr <file> <rows> <samples> [repeats]\n");
         return 2;
     }
     const char *work = argv[1];
