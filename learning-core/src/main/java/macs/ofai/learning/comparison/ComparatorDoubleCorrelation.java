@@ -323,7 +323,6 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
          * roots were most of the work of {@link #boundOf}).
          */
         static final class BlockLayout {
-            final int n;
             final int maxLag;
             /** Per window w and block b, at w·(BLOCKS+1) + b: where the block begins; + BLOCKS: where the last ends. */
             final int[] edge;
@@ -331,7 +330,6 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
             final double[] rootWidth;
 
             BlockLayout(int n, int maxLag) {
-                this.n = n;
                 this.maxLag = maxLag;
                 int windows = 2 * maxLag + 1;
                 edge = new int[windows * (BOUND_BLOCKS + 1)];
@@ -353,13 +351,12 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
 
         /** The block sums of every head and tail window of one series (see {@link #bound}). */
         static double[] boundOf(Series x, BlockLayout layout) {
-            int n = layout.n;
             int maxLag = layout.maxLag;
             double[] out = new double[(2 * maxLag + 1) * BOUND_BLOCKS];
             double[] prefix = x.prefix;
             for (int w = 0; w <= 2 * maxLag; w++) {
-                int a = w <= maxLag ? w : w - maxLag;
-                int m = n - a;
+                int e = w * (BOUND_BLOCKS + 1);
+                int m = layout.edge[e + BOUND_BLOCKS] - layout.edge[e]; // the window's length
                 double s = x.windowSum[w];
                 double v = x.windowVar[w];
                 int base = w * BOUND_BLOCKS;
@@ -369,7 +366,6 @@ public final class ComparatorDoubleCorrelation implements Comparator<Double> {
                 }
                 double mean = s / m;
                 double sd = Math.sqrt(v) / m;
-                int e = w * (BOUND_BLOCKS + 1);
                 for (int b = 0; b < BOUND_BLOCKS; b++) {
                     int from = layout.edge[e + b];
                     int to = layout.edge[e + b + 1];
