@@ -2,7 +2,8 @@
 # Boots Debian's kernel under qemu (TCG) with the host's / shared read-only and SHARED_DIR
 # read-write at the same path, loads the CAN modules, brings up vcan0 and runs SCRIPT (a shell
 # script under SHARED_DIR) chrooted into the host's root with a clean environment. The script's
-# exit status is written to OUT_DIR/status; the guest console goes to OUT_DIR/console.log.
+# output is written to OUT_DIR/guest.log and its exit status to OUT_DIR/status when it has ended;
+# the guest console, which also follows the script's output as it runs, goes to OUT_DIR/console.log.
 # Usage: guest-run.sh CACHE_DIR SHARED_DIR OUT_DIR SCRIPT [TIMEOUT_SECONDS]
 # Exits with the script's status, 124 on timeout, 125 when the guest never reported one.
 set -euo pipefail
@@ -44,8 +45,23 @@ mount -t 9p -o trans=virtio,version=9p2000.L,msize=262144,cache=mmap shared /mnt
 ip link set up dev lo
 ip link add dev vcan0 type vcan && ip link set up vcan0
 ip link add dev vcan1 type vcan
-chroot /mnt/host /usr/bin/env -i PATH=/usr/local/bin:/usr/bin:/bin:/usr/sbin:/sbin HOME=/tmp LANG=C.UTF-8 KURT2_GUEST=1 /bin/sh $script > /mnt/host$out/guest.log 2>&1
-echo \$? > /mnt/host$out/status
+# The script's output is kept in the guest's RAM and copied to OUT_DIR at the end, compared and
+# copied again if it differs: written straight onto the 9p share, the JUnit runner's output (which
+# it writes in one burst when the tests have ended) once never arrived on a loaded host, after the
+# script's first line, while the runner's report files and the status did. It is also followed on
+# the serial console, so that console.log shows how far a run that timed out came.
+: > /guest.log
+tail -f /guest.log > /dev/ttyS0 2>/dev/null &
+tailpid=\$!
+chroot /mnt/host /usr/bin/env -i PATH=/usr/local/bin:/usr/bin:/bin:/usr/sbin:/sbin HOME=/tmp LANG=C.UTF-8 KURT2_GUEST=1 /bin/sh $script > /guest.log 2>&1
+rc=\$?
+sleep 1; kill \$tailpid 2>/dev/null
+for try in 1 2 3; do
+  cat /guest.log > /mnt/host$out/guest.log; sync
+  cmp -s /guest.log /mnt/host$out/guest.log && break
+  echo "init: guest.log arrived incomplete on the share (try \$try)" > /dev/ttyS0
+done
+echo \$rc > /mnt/host$out/status
 sync
 umount /mnt/host$shared
 poweroff -f

@@ -12,9 +12,17 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
-import java.util.regex.Matcher;
-import java.util.regex.Pattern;
 import java.util.stream.Stream;
+
+import javax.xml.parsers.DocumentBuilder;
+import javax.xml.parsers.DocumentBuilderFactory;
+
+import org.w3c.dom.Document;
+import org.w3c.dom.Element;
+import org.w3c.dom.Node;
+import org.w3c.dom.NodeList;
+import org.xml.sax.SAXException;
+import org.xml.sax.helpers.DefaultHandler;
 
 /**
  * Runs a package of JUnit tests inside a qemu guest booted from Debian's own kernel with vcan0 up
@@ -26,8 +34,14 @@ public final class QemuGuest {
     private QemuGuest() {
     }
 
-    /** What the guest ran: the tests' output, and how many succeeded and failed. */
-    public record Result(String log, int succeeded, int failed) {
+    /**
+     * What the guest ran: the tests' output, how many succeeded and failed (from the runner's XML
+     * reports), and a line for each failure: the test, and the first line of its message.
+     */
+    public record Result(String log, int succeeded, int failed, List<String> failures) {
+        public Result {
+            failures = List.copyOf(failures);
+        }
     }
 
     /** Skips (or under CI=true fails) when a tool the guest needs is missing. */
@@ -89,13 +103,66 @@ public final class QemuGuest {
             String console = Files.exists(out.resolve("console.log")) ? Files.readString(out.resolve("console.log")) : "";
             fail("the guest did not run the tests (guest-run exit " + rc + "); console:\n" + tail(console, 3000));
         }
-        Matcher succeeded = Pattern.compile("\\[\\s*(\\d+) tests successful\\s*]").matcher(log);
-        Matcher failed = Pattern.compile("\\[\\s*(\\d+) tests failed\\s*]").matcher(log);
-        assertTrue(succeeded.find() && failed.find(), "no test summary in the guest output");
-        Result r = new Result(log, Integer.parseInt(succeeded.group(1)), Integer.parseInt(failed.group(1)));
-        assertEquals(0, r.failed(), r.failed() + " guest tests failed (output above; reports in " + reports + ")");
+        // The runner's XML reports decide, not its console summary: they name each failed test.
+        Result r = fromReports(reports, log);
+        assertTrue(r.succeeded() + r.failed() > 0, "the guest ran no test: no test case in the reports in " + reports
+                + " (guest-run exit " + rc + ")");
+        // on one line, which bin/test's list of failures shows
+        assertEquals(0, r.failed(), r.failed() + " guest test(s) failed: "
+                + String.join("; ", r.failures().stream().map(String::strip).toList()) + " (reports in " + reports + ")");
         assertEquals(0, rc, "the guest's test run exited with " + rc);
         return r;
+    }
+
+    /**
+     * Counts the test cases of the legacy XML reports the console runner wrote into {@code reports}:
+     * a case with a {@code failure} or {@code error} child failed, one with {@code skipped} is not
+     * counted, every other one succeeded.
+     */
+    static Result fromReports(Path reports, String log) throws Exception {
+        int succeeded = 0;
+        List<String> failures = new ArrayList<>();
+        List<Path> files;
+        try (Stream<Path> s = Files.list(reports)) {
+            files = s.filter(f -> f.getFileName().toString().endsWith(".xml")).sorted().toList();
+        }
+        DocumentBuilderFactory factory = DocumentBuilderFactory.newInstance();
+        factory.setFeature("http://apache.org/xml/features/disallow-doctype-decl", true);
+        for (Path f : files) {
+            Document doc;
+            try {
+                DocumentBuilder builder = factory.newDocumentBuilder();
+                builder.setErrorHandler(new DefaultHandler()); // throws on fatal errors without printing them
+                doc = builder.parse(f.toFile());
+            } catch (SAXException e) {
+                throw new AssertionError("the guest's report " + f + " is not well-formed XML: " + e.getMessage(), e);
+            }
+            NodeList cases = doc.getElementsByTagName("testcase");
+            for (int i = 0; i < cases.getLength(); i++) {
+                Element c = (Element) cases.item(i);
+                Element problem = firstChild(c, "failure", "error");
+                if (problem != null) {
+                    String message = problem.getAttribute("message");
+                    if (message.isEmpty()) {
+                        message = problem.getTextContent().strip();
+                    }
+                    String first = message.lines().findFirst().orElse("(no message)");
+                    failures.add("  " + c.getAttribute("classname") + "." + c.getAttribute("name") + ": " + first);
+                } else if (firstChild(c, "skipped") == null) {
+                    succeeded++;
+                }
+            }
+        }
+        return new Result(log, succeeded, failures.size(), failures);
+    }
+
+    private static Element firstChild(Element parent, String... names) {
+        for (Node n = parent.getFirstChild(); n != null; n = n.getNextSibling()) {
+            if (n instanceof Element e && List.of(names).contains(e.getTagName())) {
+                return e;
+            }
+        }
+        return null;
     }
 
     private static Path prepare(Path kurt2Dir, Path build) throws Exception {

@@ -122,7 +122,17 @@ public class RobotGuestTest {
             UnicastRemoteObject.unexportObject(asm, true);
             asm.close();
             UnicastRemoteObject.unexportObject(registry, true);
-            Thread.sleep(300);
+            // candump's last line arrives when the guest schedules it: wait for the hard stop, bounded.
+            long deadline = System.currentTimeMillis() + 10_000;
+            while (System.currentTimeMillis() < deadline) {
+                synchronized (dump) {
+                    if (!dump.isEmpty() && dump.get(dump.size() - 1).endsWith(" 001#00000103FF0103FF")) {
+                        break;
+                    }
+                }
+                Thread.sleep(50);
+            }
+            Thread.sleep(200);
             candump.destroy();
             candump.waitFor();
         }

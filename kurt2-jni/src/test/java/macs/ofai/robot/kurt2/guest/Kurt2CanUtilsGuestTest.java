@@ -28,39 +28,59 @@ class Kurt2CanUtilsGuestTest {
         GuestSupport.requireGuest();
     }
 
-    /** candump -L lines: "(timestamp) vcan0 001#..."; the frame texts. */
+    /** candump -L lines: "(timestamp) vcan0 001#..."; the frame texts, without the probes of {@link #startDump}. */
     private static List<String> frames(GuestSupport.Child dump) {
-        return dump.lines().stream().filter(l -> l.contains(" vcan0 ")).map(l -> l.substring(l.lastIndexOf(' ') + 1)).toList();
+        return dump.lines().stream().filter(l -> l.contains(" vcan0 ")).map(l -> l.substring(l.lastIndexOf(' ') + 1))
+                .filter(f -> !f.startsWith(PROBE_ID + "#")).toList();
+    }
+
+    private static final String PROBE_ID = "7F0";
+
+    /**
+     * candump on vcan0 with {@code filter} and the probe's identifier, returned once it has shown a
+     * probe frame sent by cansend: from then on it sees every frame. (A fixed pause was not enough
+     * under TCG on a loaded host.)
+     */
+    private static GuestSupport.Child startDump(String filter) throws Exception {
+        GuestSupport.Child dump = new GuestSupport.Child(List.of("candump", "-L", "vcan0," + filter + "," + PROBE_ID + ":7FF"));
+        long deadline = System.nanoTime() + 30_000_000_000L;
+        while (System.nanoTime() < deadline) {
+            send(PROBE_ID + "#00");
+            if (dump.await("(", 500) != null) {
+                return dump;
+            }
+        }
+        dump.close();
+        throw new AssertionError("candump showed none of the probe frames in 30 s: " + dump.lines());
     }
 
     @Test
     void candumpSeesTheDriversFramesByteExact() throws Exception {
-        try (GuestSupport.Child dump = new GuestSupport.Child(List.of("candump", "-L", "vcan0,001:7FF"))) {
-            Thread.sleep(300);
+        try (GuestSupport.Child dump = startDump("001:7FF")) {
             Kurt2 base = Kurt2.open(GuestSupport.IFACE, Kurt2Geometry.INDOOR);
-            Thread.sleep(100);
+            awaitTrue(() -> frames(dump).contains("001#0002000000000001"), 10_000);
             base.setWheelSpeeds(0.25, -0.10);
-            Thread.sleep(200);
+            // 25 cm/s = 0019, -10 cm/s = FFF6, omega 0 with the anti-windup bit
+            awaitTrue(() -> frames(dump).stream().filter("001#00020019FFF60001"::equals).count() >= 10, 10_000);
             base.gyroCalibrate();
             base.setRotationUnit(Math.PI);
-            Thread.sleep(100);
+            awaitTrue(() -> frames(dump).contains("001#FF02000000000000"), 10_000);
             base.close();
-            Thread.sleep(300);
+            awaitTrue(() -> frames(dump).contains("001#00000103FF0103FF"), 10_000);
+            Thread.sleep(200); // nothing may follow the hard stop
             List<String> seen = frames(dump);
             assertTrue(seen.contains("001#0002000000000001"), "zero speed before the first command: " + seen);
-            // 25 cm/s = 0019, -10 cm/s = FFF6, omega 0 with the anti-windup bit
             long speedFrames = seen.stream().filter("001#00020019FFF60001"::equals).count();
-            assertTrue(speedFrames >= 10, speedFrames + " SPEED_CM frames in 300 ms: " + seen);
+            assertTrue(speedFrames >= 10, speedFrames + " SPEED_CM frames: " + seen);
             assertTrue(seen.contains("001#FF02000000000000"), "gyro calibrate: " + seen);
             assertEquals("001#00000103FF0103FF", seen.get(seen.size() - 1), "the last frame is the hard stop");
         }
-        try (GuestSupport.Child dump = new GuestSupport.Child(List.of("candump", "-L", "vcan0,080:7FF"))) {
-            Thread.sleep(300);
+        try (GuestSupport.Child dump = startDump("080:7FF")) {
             try (Kurt2 base = Kurt2.open(GuestSupport.IFACE, Kurt2Geometry.INDOOR)) {
                 base.setRotationUnit(Math.PI);
-                Thread.sleep(200);
+                awaitTrue(() -> !frames(dump).isEmpty(), 10_000);
             }
-            Thread.sleep(200);
+            Thread.sleep(200); // and the command is sent once
             assertEquals(List.of("080#0100000000000000"), frames(dump));
         }
     }
@@ -74,7 +94,7 @@ class Kurt2CanUtilsGuestTest {
             send("00A#0580000000000000");
             send("006#025801F41234FFFF");
             // The frames are on the bus once cansend has ended; under TCG the driver's receiver may take a while.
-            awaitTrue(() -> base.latest(Kurt2Sensor.Adc.class) != null, 5000);
+            awaitTrue(() -> base.latest(Kurt2Sensor.Adc.class) != null, 10_000);
             assertEquals(new Kurt2Sensor.Encoder(100, -100), base.latest(Kurt2Sensor.Encoder.class));
             assertEquals(90.0, base.latest(Kurt2Sensor.Gyro.class).angleDegrees(), 1e-9);
             assertEquals(Math.PI / 6, base.latest(Kurt2Sensor.Tilt.class).roll(), 1e-12);
@@ -83,7 +103,7 @@ class Kurt2CanUtilsGuestTest {
             // One encoder frame of -100/+100 ticks turns the base clockwise by 2 * 0.379 * 100 / 21950 / 0.28 * 0.69.
             assertEquals(-2 * 0.379 * 100 / 21950 / 0.28 * 0.69, base.pose().theta(), 1e-12);
             send("009#0102"); // too short for an ENCODER frame: counted and skipped, not fatal
-            awaitTrue(() -> base.malformedFrames() > 0, 5000);
+            awaitTrue(() -> base.malformedFrames() > 0, 10_000);
             Thread.sleep(100);
             assertEquals(1, base.malformedFrames());
             assertEquals(Kurt2.State.RUNNING, base.state());
@@ -133,22 +153,23 @@ class Kurt2CanUtilsGuestTest {
                 Thread.sleep(200);
                 sh("ip", "link", "set", "down", "vcan1");
                 // Under TCG the driver's threads may take a while to be scheduled: wait for the state, bounded.
-                long deadline = System.currentTimeMillis() + 3000;
+                long deadline = System.currentTimeMillis() + 10_000;
                 while (base.state() != Kurt2.State.FAULT && System.currentTimeMillis() < deadline) {
                     Thread.sleep(10);
                 }
-                assertEquals(Kurt2.State.FAULT, base.state(), "3 s after vcan1 went down");
+                assertEquals(Kurt2.State.FAULT, base.state(), "10 s after vcan1 went down");
                 Thread.sleep(100);
                 assertEquals(Kurt2.State.FAULT, base.state(), "the fault must hold while the interface is down");
                 assertEquals("ENETDOWN", base.lastFault().cause().errnoName(), base.lastFault().toString());
                 int before = seen.size();
                 base.setWheelSpeeds(0.3, 0.3); // does not override the pending hard stop
                 sh("ip", "link", "set", "up", "vcan1");
-                deadline = System.currentTimeMillis() + 3000;
+                deadline = System.currentTimeMillis() + 10_000;
                 while (base.state() != Kurt2.State.RUNNING && System.currentTimeMillis() < deadline) {
                     Thread.sleep(10);
                 }
-                Thread.sleep(200);
+                // the hard stop and at least one zero-speed frame after it
+                awaitTrue(() -> seen.size() >= before + 2, 10_000);
                 // a snapshot: the candump thread keeps appending, and a CopyOnWriteArrayList's subList
                 // fails on any later modification
                 List<?> snapshot = List.copyOf(seen);

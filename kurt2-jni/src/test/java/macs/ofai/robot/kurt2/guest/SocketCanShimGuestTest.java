@@ -100,10 +100,10 @@ class SocketCanShimGuestTest {
             long t0 = System.nanoTime();
             assertNull(a.receive(300));
             long ms = (System.nanoTime() - t0) / 1_000_000;
-            assertTrue(ms >= 290 && ms < 3000, "receive(300) returned after " + ms + " ms");
+            assertTrue(ms >= 290 && ms < 10_000, "receive(300) returned after " + ms + " ms");
             t0 = System.nanoTime();
             assertNull(a.receive(0));
-            assertTrue((System.nanoTime() - t0) / 1_000_000 < 500, "receive(0) must not block");
+            assertTrue((System.nanoTime() - t0) / 1_000_000 < 2000, "receive(0) must not block");
         }
     }
 
