@@ -181,16 +181,23 @@ public final class PartitioningJob {
                     + " has no ApplicationSpace '" + spaceID + "' (it has " + module.getApplicationSpaceIDs() + ")");
         }
         progress.accept(String.format("read %d TrajectorySets in %.1f s", space.size(), (System.nanoTime() - t0) / 1e9));
+        // The module's sets go into _new's staging folder (linked, forced) while the space is partitioned.
+        progress.accept("staging " + newLocation + " while partitioning");
         GraphPartitioner p = new GraphPartitioner(Part.POST).onProgress(progress);
-        long t1 = System.nanoTime();
-        p.partition(space);
-        progress.accept(String.format("partitioned in %.1f s: %d DSGs", (System.nanoTime() - t1) / 1e9,
-                p.getNumberOfPartitions()));
-        List<Path> files = new PartitioningOutputs(progress).write(output, space, p, render);
-        space.addPartitioner(PARTITIONER_NAME, p);
-        progress.accept("writing " + newLocation);
-        long t2 = System.nanoTime();
-        Path backup = writer.writeWhole(module, newLocation, ifExists);
+        Path backup;
+        List<Path> files;
+        long t2;
+        try (ApplicationSpacesModuleFileWriter.WholeWrite pending = writer.beginWhole(module, newLocation, ifExists)) {
+            long t1 = System.nanoTime();
+            p.partition(space);
+            progress.accept(String.format("partitioned in %.1f s: %d DSGs", (System.nanoTime() - t1) / 1e9,
+                    p.getNumberOfPartitions()));
+            files = new PartitioningOutputs(progress).write(output, space, p, render);
+            space.addPartitioner(PARTITIONER_NAME, p);
+            progress.accept("writing " + newLocation);
+            t2 = System.nanoTime();
+            backup = pending.finish();
+        }
         progress.accept(String.format("wrote %s in %.1f s%s", newLocation, (System.nanoTime() - t2) / 1e9,
                 backup != null ? "; the previous one is kept as " + backup : ""));
         return new Result(p, newLocation, backup, files);

@@ -198,4 +198,25 @@ public final class IoTestData {
             }
         }
     }
+
+    /** Mounts a 2 MB tmpfs at {@code at} (root and util-linux's mount); whether it could. */
+    public static boolean mountSmallTmpfs(java.nio.file.Path at) throws InterruptedException {
+        try {
+            Process p = new ProcessBuilder("mount", "-t", "tmpfs", "-o", "size=2m", "tmpfs", at.toString())
+                    .redirectErrorStream(true).start();
+            p.getInputStream().readAllBytes();
+            return p.waitFor(30, java.util.concurrent.TimeUnit.SECONDS) && p.exitValue() == 0;
+        } catch (IOException e) {
+            return false;
+        }
+    }
+
+    /** Unmounts what {@link #mountSmallTmpfs} mounted. */
+    public static void umount(java.nio.file.Path at) throws Exception {
+        Process p = new ProcessBuilder("umount", at.toString()).redirectErrorStream(true).start();
+        p.getInputStream().readAllBytes();
+        if (!p.waitFor(30, java.util.concurrent.TimeUnit.SECONDS) || p.exitValue() != 0) {
+            throw new IOException("umount " + at + " failed");
+        }
+    }
 }

@@ -15,7 +15,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.TreeMap;
-import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
 
 import org.junit.jupiter.api.Test;
@@ -170,7 +169,7 @@ class AtomicNewModuleTest {
         // a real full file system: a 2 MB tmpfs (root only; elsewhere skipped, under CI=true failed)
         Path mount = tmp.resolve("small");
         Files.createDirectories(mount);
-        boolean mounted = mount(mount);
+        boolean mounted = macs.ofai.learning.io.IoTestData.mountSmallTmpfs(mount);
         if (!mounted && "true".equals(System.getenv("CI"))) {
             fail("CI=true: cannot mount a small tmpfs (needs root and util-linux's mount)");
         }
@@ -188,25 +187,8 @@ class AtomicNewModuleTest {
                 assertEquals(List.of(), s.toList(), "no staging left behind");
             }
         } finally {
-            umount(mount);
+            macs.ofai.learning.io.IoTestData.umount(mount);
         }
-    }
-
-    static boolean mount(Path at) throws InterruptedException {
-        try {
-            Process p = new ProcessBuilder("mount", "-t", "tmpfs", "-o", "size=2m", "tmpfs", at.toString())
-                    .redirectErrorStream(true).start();
-            p.getInputStream().readAllBytes();
-            return p.waitFor(30, TimeUnit.SECONDS) && p.exitValue() == 0;
-        } catch (IOException e) {
-            return false;
-        }
-    }
-
-    static void umount(Path at) throws Exception {
-        Process p = new ProcessBuilder("umount", at.toString()).redirectErrorStream(true).start();
-        p.getInputStream().readAllBytes();
-        assertTrue(p.waitFor(30, TimeUnit.SECONDS));
     }
 
     static List<Path> backups(Path dir) throws IOException {

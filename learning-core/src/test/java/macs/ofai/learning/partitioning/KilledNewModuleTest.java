@@ -29,13 +29,19 @@ import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleFile
 
 /**
  * The partitioning command killed with SIGKILL (separate JVMs) at 20 random moments of writing
- * {@code <location>_new}, where none existed and where one did: after every kill a reader finds
+ * {@code <location>_new} (from the staging of its sets, which runs beside the partitioning, to its
+ * end), where none existed and where one did: after every kill a reader finds
  * the old {@code _new} (or none, where none was) or the new one, whole — never a mix, never half
  * — no killed run's staging accumulates, and a run to the end leaves no staging folder at all.
  */
 class KilledNewModuleTest {
     private static final String SPACE = "lift";
     private static final int KILLS = 20;
+    /**
+     * The progress line after which the command writes {@code _new}: its sets are staged from then
+     * on, while the space is partitioned, and the rest follows ("writing ...").
+     */
+    private static final String WRITING_BEGINS = "staging ";
 
     private final ApplicationSpacesModuleFileReader reader = new ApplicationSpacesModuleFileReader();
 
@@ -117,13 +123,13 @@ class KilledNewModuleTest {
         return List.copyOf(reader.read(folder).getApplicationSpaces());
     }
 
-    /** Runs the command to the end once; returns how long it took from "writing" to its end. */
+    /** Runs the command to the end once; returns how long it took from "staging" to its end. */
     private static double calibrate(Path tmp, Path loc) throws Exception {
         Process p = command(tmp, loc);
         long writing = -1;
         try (BufferedReader r = new BufferedReader(new InputStreamReader(p.getErrorStream(), StandardCharsets.UTF_8))) {
             for (String line; (line = r.readLine()) != null; ) {
-                if (line.startsWith("writing ")) {
+                if (line.startsWith(WRITING_BEGINS)) {
                     writing = System.nanoTime();
                 }
             }
@@ -131,7 +137,7 @@ class KilledNewModuleTest {
         assertTrue(p.waitFor(300, TimeUnit.SECONDS));
         long end = System.nanoTime();
         assertEquals(0, p.exitValue());
-        assertTrue(writing > 0, "the command says when it starts writing _new");
+        assertTrue(writing > 0, "the command says when it starts writing _new (\"" + WRITING_BEGINS + "...\")");
         return Math.max((end - writing) / 1e9, 0.05);
     }
 
@@ -147,7 +153,7 @@ class KilledNewModuleTest {
             try (BufferedReader r = new BufferedReader(new InputStreamReader(p.getErrorStream(), StandardCharsets.UTF_8))) {
                 for (String line; (line = r.readLine()) != null; ) {
                     lines.incrementAndGet();
-                    if (line.startsWith("writing ")) {
+                    if (line.startsWith(WRITING_BEGINS)) {
                         writing.countDown();
                     }
                 }

@@ -127,16 +127,25 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
     /** Writes the whole module into the new folder {@code staging}, naming {@code shown} in errors. */
     private void writeInto(ApplicationSpacesModule module, List<String> names, Path staging, Path shown,
             Forces forces) throws IOException {
-        try {
-            Files.createDirectory(staging);
-        } catch (IOException e) {
-            throw new StorageException(shown, "cannot create folder " + staging + ": " + AtomicFiles.describe(e), e);
-        }
+        createStaging(staging, shown);
         int i = 0;
         for (ApplicationSpace s : module.getApplicationSpaces()) {
             String name = names.get(i++);
             SpaceTransaction.writeInto(sets, s, staging.resolve(name), shown.resolve(name), forces);
         }
+        writeMarkerInto(module, staging, shown, forces);
+    }
+
+    private static void createStaging(Path staging, Path shown) throws StorageException {
+        try {
+            Files.createDirectory(staging);
+        } catch (IOException e) {
+            throw new StorageException(shown, "cannot create folder " + staging + ": " + AtomicFiles.describe(e), e);
+        }
+    }
+
+    private static void writeMarkerInto(ApplicationSpacesModule module, Path staging, Path shown, Forces forces)
+            throws IOException {
         Path marker = staging.resolve(MARKER);
         AtomicFiles.writeNew(marker, shown.resolve(MARKER), out -> out.write(markerText(module.getID())), false);
         if (forces != null) {
@@ -171,6 +180,192 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
             return ModuleSwap.replace(folder, ifExists, durable, (staging, forces) ->
                     writeInto(module, names, staging, folder, forces));
         }
+    }
+
+    /**
+     * Starts {@link #writeWhole} of {@code module} at {@code folder} and returns at once: its
+     * TrajectorySets are written (linked where unchanged) and forced into the hidden staging folder
+     * on a thread of its own, while the caller goes on — e.g. partitions the space, to add the
+     * partitioner then; {@link WholeWrite#finish} then writes the spaces' derived objects
+     * (partitioners, channel extractors, event characterisers) and the marker as they are at that
+     * moment and puts the module in place, as {@code writeWhole} does. Until then the module's
+     * TrajectorySets must not change (finish refuses when they did), and {@code folder} is held by
+     * this writer as {@code writeWhole} holds it; a process killed meanwhile leaves only the staging
+     * folder, which the next write of {@code folder} removes.
+     *
+     * @throws StorageException naming the folder where it may not be replaced under {@code ifExists},
+     *                          or the ID that has no folder name; nothing is then started
+     */
+    public WholeWrite beginWhole(ApplicationSpacesModule module, Path folder, ExistingModule ifExists)
+            throws IOException {
+        Objects.requireNonNull(module, "ApplicationSpacesModule");
+        Objects.requireNonNull(ifExists, "ifExists");
+        List<String> names = spaceFolders(module, folder);
+        List<ApplicationSpace> spaces = List.copyOf(module.getApplicationSpaces());
+        List<List<TrajectorySet>> sets = new ArrayList<>();
+        List<java.util.Map<String, String>> setNames = new ArrayList<>();
+        for (int i = 0; i < spaces.size(); i++) {
+            sets.add(spaces.get(i).getTrajectorySetList());
+            setNames.add(SpaceTransaction.setNames(spaces.get(i), folder.resolve(names.get(i))));
+        }
+        FolderLocks.Held held = FolderLocks.exclusive(folder);
+        try {
+            ModuleSwap.recover(folder);
+            if (ModuleSwap.isModule(folder)) {
+                settle(folder);
+            }
+            ModuleSwap.check(folder, ifExists);
+        } catch (IOException | RuntimeException e) {
+            held.close();
+            throw e;
+        }
+        return new WholeWrite(module, folder, ifExists, names, spaces, sets, setNames, held);
+    }
+
+    /**
+     * A whole-module write begun by {@link #beginWhole}: its sets are being staged. Exactly one of
+     * {@link #finish} and {@link #close} ends it; {@code close} after {@code finish} does nothing,
+     * so that it may stand in a try-with-resources. Both are called by the thread that began it,
+     * which holds the folder's lock meanwhile.
+     */
+    public final class WholeWrite implements AutoCloseable {
+        private final ApplicationSpacesModule module;
+        private final Path folder;
+        private final List<String> names;
+        private final List<ApplicationSpace> spaces;
+        private final List<List<TrajectorySet>> sets;
+        private final FolderLocks.Held held;
+        private final java.util.concurrent.atomic.AtomicBoolean cancelled = new java.util.concurrent.atomic.AtomicBoolean();
+        private final java.util.concurrent.CompletableFuture<ModuleSwap.Staged> staged = new java.util.concurrent.CompletableFuture<>();
+        private final Thread stager;
+        private boolean ended;
+
+        private WholeWrite(ApplicationSpacesModule module, Path folder, ExistingModule ifExists, List<String> names,
+                List<ApplicationSpace> spaces, List<List<TrajectorySet>> sets, List<java.util.Map<String, String>> setNames,
+                FolderLocks.Held held) {
+            this.module = module;
+            this.folder = folder;
+            this.names = names;
+            this.spaces = spaces;
+            this.sets = sets;
+            this.held = held;
+            stager = new Thread(() -> {
+                try {
+                    staged.complete(ModuleSwap.stage(folder, ifExists, durable, (staging, forces) -> {
+                        createStaging(staging, folder);
+                        for (int i = 0; i < spaces.size(); i++) {
+                            String name = names.get(i);
+                            SpaceTransaction.writeSetsInto(ApplicationSpacesModuleFileWriter.this.sets, sets.get(i),
+                                    setNames.get(i), staging.resolve(name), folder.resolve(name), forces, cancelled::get);
+                        }
+                        if (cancelled.get()) {
+                            throw new java.util.concurrent.CancellationException("the write of " + folder + " was closed");
+                        }
+                    }));
+                } catch (Throwable t) {
+                    staged.completeExceptionally(t);
+                }
+            }, "macs-stage " + folder.getFileName());
+            stager.setDaemon(true);
+            stager.start();
+        }
+
+        /**
+         * Waits for the sets to be staged, writes the spaces' derived objects and the marker, forces
+         * them and puts the module in place; see {@link #writeWhole}.
+         *
+         * @return the dated backup the old module was kept as ({@link ExistingModule#BACKUP}), or null
+         * @throws StorageException naming what could not be written; then {@code folder} is as it was
+         * @throws IllegalStateException if the module's TrajectorySets changed since
+         *                               {@link #beginWhole} (then {@code folder} is as it was), or
+         *                               it was finished or closed before
+         */
+        public Path finish() throws IOException {
+            if (ended) {
+                throw new IllegalStateException("the write of " + folder + " was finished or closed before");
+            }
+            ended = true;
+            try (FolderLocks.Held h = held) {
+                ModuleSwap.Staged s = awaitStaged();
+                try (s) {
+                    List<ApplicationSpace> now = List.copyOf(module.getApplicationSpaces());
+                    boolean same = now.size() == spaces.size();
+                    for (int i = 0; same && i < now.size(); i++) {
+                        same = now.get(i) == spaces.get(i) && sameSets(now.get(i).getTrajectorySetList(), sets.get(i));
+                    }
+                    if (!same) {
+                        throw new IllegalStateException("the ApplicationSpaces or TrajectorySets of module '"
+                                + module.getID() + "' changed while it was being written to " + folder
+                                + "; nothing was written there");
+                    }
+                    return s.finish((staging, forces) -> {
+                        for (int i = 0; i < spaces.size(); i++) {
+                            String name = names.get(i);
+                            SpaceTransaction.writeObjectsInto(spaces.get(i), staging.resolve(name), folder.resolve(name), forces);
+                        }
+                        writeMarkerInto(module, staging, folder, forces);
+                    });
+                }
+            }
+        }
+
+        /** Stops the staging where it was not finished, removes it, and lets go of the folder. */
+        @Override
+        public void close() throws IOException {
+            if (ended) {
+                return;
+            }
+            ended = true;
+            cancelled.set(true);
+            try (FolderLocks.Held h = held) {
+                try {
+                    awaitStaged().close();
+                } catch (IOException | RuntimeException e) {
+                    // the staging failed or was cancelled: it removed itself
+                }
+            }
+        }
+
+        private ModuleSwap.Staged awaitStaged() throws IOException {
+            boolean interrupted = false;
+            try {
+                while (true) {
+                    try {
+                        return staged.get();
+                    } catch (InterruptedException e) {
+                        interrupted = true;
+                    } catch (java.util.concurrent.ExecutionException e) {
+                        Throwable c = e.getCause();
+                        if (c instanceof IOException io) {
+                            throw io;
+                        }
+                        if (c instanceof RuntimeException r) {
+                            throw r;
+                        }
+                        if (c instanceof Error err) {
+                            throw err;
+                        }
+                        throw new IOException("staging " + folder + " failed: " + c, c);
+                    }
+                }
+            } finally {
+                if (interrupted) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        }
+    }
+
+    private static boolean sameSets(List<TrajectorySet> a, List<TrajectorySet> b) {
+        if (a.size() != b.size()) {
+            return false;
+        }
+        for (int i = 0; i < a.size(); i++) {
+            if (a.get(i) != b.get(i)) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /**

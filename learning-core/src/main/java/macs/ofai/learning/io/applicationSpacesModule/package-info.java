@@ -35,7 +35,10 @@
  * (never emptied, a symbolic link never followed), and then refused, kept as a dated backup
  * {@code <name>.backup-<yyyyMMdd-HHmmss>} or replaced, as the caller says
  * ({@link macs.ofai.learning.io.applicationSpacesModule.ExistingModule}). Staging folders of a
- * killed run are removed by the next writer of the same target.
+ * killed run are removed by the next writer of the same target. {@code beginWhole} splits a whole
+ * write in two: the sets are staged on a thread of its own while the caller works on (the
+ * partitioning command partitions meanwhile), and {@code finish} adds the spaces' derived objects
+ * as they then are and swaps the module in, with the same guarantees.
  *
  * <p><b>Incremental writes</b> ({@code writeTrajectorySet}) persist one TrajectorySet as it
  * arrives, durable on return, through the module's write-ahead journal

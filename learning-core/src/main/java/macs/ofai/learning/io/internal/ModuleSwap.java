@@ -36,8 +36,10 @@ public final class ModuleSwap {
     @FunctionalInterface
     public interface Builder {
         /**
-         * Writes the module into {@code staging} (which does not exist yet), recording every
-         * new file and folder in {@code forces} (null where nothing is to be forced).
+         * Writes the module into {@code staging} (which does not exist yet; for
+         * {@link Staged#finish}, it holds what {@link #stage} wrote), recording every new file and
+         * folder, and every folder that got new entries, in {@code forces} (null where nothing is
+         * to be forced).
          */
         void build(Path staging, Forces forces) throws IOException;
     }
@@ -56,6 +58,30 @@ public final class ModuleSwap {
      */
     public static Path replace(Path target, ExistingModule ifExists, boolean durable, Builder builder)
             throws IOException {
+        // one force for everything, at finish
+        try (Staged staged = stage(target, ifExists, durable, builder, false)) {
+            return staged.finish(null);
+        }
+    }
+
+    /**
+     * The first part of {@link #replace}: checks {@code target} as it does, then writes what
+     * {@code builder} writes into the hidden staging folder and, where {@code durable}, forces it;
+     * {@link Staged#finish} adds the rest and puts it in place. Until then {@code target} is as it
+     * was; a process killed meanwhile leaves only the staging folder, which {@link #recover}
+     * removes. Which thread finishes or closes it does not matter.
+     *
+     * @throws StorageException as {@link #replace}; after a failure of {@code builder} the staging
+     *                          is removed
+     */
+    public static Staged stage(Path target, ExistingModule ifExists, boolean durable, Builder builder)
+            throws IOException {
+        return stage(target, ifExists, durable, builder, true);
+    }
+
+    /** {@link #stage}; where not {@code forceNow}, what {@code builder} recorded is forced at finish. */
+    private static Staged stage(Path target, ExistingModule ifExists, boolean durable, Builder builder,
+            boolean forceNow) throws IOException {
         Path parent = target.toAbsolutePath().getParent();
         if (parent == null) {
             throw new StorageException(target, "cannot write a module at the root of a file system");
@@ -64,53 +90,115 @@ public final class ModuleSwap {
         boolean existing = checkTarget(target, ifExists);
         SpaceTransaction.createDurably(parent);
         Path staging = AtomicFiles.temporarySibling(target, "new");
+        Forces forces;
         try {
-            Forces forces = durable ? new Forces() : null;
+            forces = durable ? new Forces() : null;
             builder.build(staging, forces);
-            if (forces != null) {
-                forces.folder(staging);
+            if (forces != null && forceNow) {
                 forces.forceAll();
             }
         } catch (IOException | RuntimeException e) {
             AtomicFiles.deleteQuietly(staging);
             throw e;
         }
-        Path aside = null;
-        if (existing) {
-            aside = AtomicFiles.temporarySibling(target, ifExists == ExistingModule.BACKUP ? "keep" : "old");
+        return new Staged(target, parent, staging, ifExists, existing, forces);
+    }
+
+    /** A new module written (and forced) into its staging folder by {@link #stage}, not yet in place. */
+    public static final class Staged implements AutoCloseable {
+        private final Path target;
+        private final Path parent;
+        private final Path staging;
+        private final ExistingModule ifExists;
+        private final boolean existing;
+        /** Null where nothing is forced; else what is to be forced at finish (empty once forced by stage). */
+        private final Forces forces;
+        private boolean ended;
+
+        private Staged(Path target, Path parent, Path staging, ExistingModule ifExists, boolean existing,
+                Forces forces) {
+            this.target = target;
+            this.parent = parent;
+            this.staging = staging;
+            this.ifExists = ifExists;
+            this.existing = existing;
+            this.forces = forces;
+        }
+
+        /**
+         * Lets {@code rest} (null: nothing) add to the staging folder, which exists now; forces
+         * what it records and the staging folder; then renames an old module aside and the new
+         * one into place, as {@link #replace} does.
+         *
+         * @return the backup the old module was kept as, or null where none was kept
+         * @throws StorageException naming what could not be written; the staging is then removed
+         *                          and {@code target} is as it was
+         * @throws IllegalStateException if it was finished or closed before
+         */
+        public Path finish(Builder rest) throws IOException {
+            if (ended) {
+                throw new IllegalStateException("the staging " + staging + " was finished or closed before");
+            }
+            ended = true;
+            boolean durable = forces != null;
             try {
-                AtomicFiles.moveAtomically(target, aside);
-            } catch (IOException e) {
+                if (rest != null) {
+                    rest.build(staging, forces);
+                }
+                if (forces != null) {
+                    forces.folder(staging);
+                    forces.forceAll();
+                }
+            } catch (IOException | RuntimeException e) {
                 AtomicFiles.deleteQuietly(staging);
                 throw e;
             }
-        }
-        try {
-            AtomicFiles.moveAtomically(staging, target);
-        } catch (IOException e) {
-            if (aside != null) {
-                AtomicFiles.moveAtomically(aside, target);
+            Path aside = null;
+            if (existing) {
+                aside = AtomicFiles.temporarySibling(target, ifExists == ExistingModule.BACKUP ? "keep" : "old");
+                try {
+                    AtomicFiles.moveAtomically(target, aside);
+                } catch (IOException e) {
+                    AtomicFiles.deleteQuietly(staging);
+                    throw e;
+                }
             }
-            AtomicFiles.deleteQuietly(staging);
-            throw e;
-        }
-        FolderLocks.forgetPrepared(target);
-        if (durable) {
-            AtomicFiles.forceFolder(parent);
-        }
-        if (aside == null) {
-            return null;
-        }
-        if (ifExists == ExistingModule.BACKUP) {
-            Path backup = backupName(target);
-            AtomicFiles.moveAtomically(aside, backup);
+            try {
+                AtomicFiles.moveAtomically(staging, target);
+            } catch (IOException e) {
+                if (aside != null) {
+                    AtomicFiles.moveAtomically(aside, target);
+                }
+                AtomicFiles.deleteQuietly(staging);
+                throw e;
+            }
+            FolderLocks.forgetPrepared(target);
             if (durable) {
                 AtomicFiles.forceFolder(parent);
             }
-            return backup;
+            if (aside == null) {
+                return null;
+            }
+            if (ifExists == ExistingModule.BACKUP) {
+                Path backup = backupName(target);
+                AtomicFiles.moveAtomically(aside, backup);
+                if (durable) {
+                    AtomicFiles.forceFolder(parent);
+                }
+                return backup;
+            }
+            AtomicFiles.deleteTree(aside);
+            return null;
         }
-        AtomicFiles.deleteTree(aside);
-        return null;
+
+        /** Removes the staging folder where {@link #finish} was not called; does nothing after it. */
+        @Override
+        public void close() {
+            if (!ended) {
+                ended = true;
+                AtomicFiles.deleteQuietly(staging);
+            }
+        }
     }
 
     /**

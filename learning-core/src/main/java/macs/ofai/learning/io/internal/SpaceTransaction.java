@@ -257,16 +257,49 @@ public final class SpaceTransaction {
 
     private static void writeInto(SetFolderWriter writer, ApplicationSpace space, Map<String, String> names,
             Path folder, Path shown, Forces forces) throws IOException {
+        writeSetsInto(writer, space.getTrajectorySetList(), names, folder, shown, forces, null);
+        writeObjectsInto(space, folder, shown, forces);
+    }
+
+    /**
+     * The first part of {@link #writeInto(SetFolderWriter, ApplicationSpace, Path, Path, Forces)}:
+     * creates the new space folder {@code folder} and writes {@code sets} into it, their folder
+     * names taken from {@code names} (from {@link #setNames}).
+     *
+     * @param stop null, or asked before each set: where it says true, the writing ends with a
+     *             {@link java.util.concurrent.CancellationException}
+     */
+    public static void writeSetsInto(SetFolderWriter writer, List<TrajectorySet> sets, Map<String, String> names,
+            Path folder, Path shown, Forces forces, java.util.function.BooleanSupplier stop) throws IOException {
         SetFolderWriter.createFolder(folder, shown);
-        ParallelIO.map(space.getTrajectorySetList(), set -> {
+        ParallelIO.map(sets, set -> {
+            if (stop != null && stop.getAsBoolean()) {
+                throw new java.util.concurrent.CancellationException("the write of " + shown + " was stopped");
+            }
             String enc = names.get(set.getID());
             writer.write(set, folder.resolve(enc), shown.resolve(enc), forces);
             return null;
         }, ParallelIO.writeThreads());
+        if (forces != null) {
+            forces.folder(folder);
+        }
+    }
+
+    /**
+     * The second part: writes the derived objects of {@code space} (partitioners, channel
+     * extractors, event characterisers) into its space folder {@code folder}, which exists.
+     *
+     * @throws StorageException naming the object that has no file name, or what could not be written
+     */
+    public static void writeObjectsInto(ApplicationSpace space, Path folder, Path shown, Forces forces)
+            throws IOException {
+        checkObjectNames(space, shown);
+        boolean added = false;
         for (Kind<?> k : kinds(space)) {
             if (k.objects.isEmpty()) {
                 continue;
             }
+            added = true;
             Path dir = folder.resolve(k.folder);
             SetFolderWriter.createFolder(dir, shown.resolve(k.folder));
             for (Map.Entry<String, ?> e : k.objects.entrySet()) {
@@ -281,7 +314,7 @@ public final class SpaceTransaction {
                 forces.folder(dir);
             }
         }
-        if (forces != null) {
+        if (forces != null && added) {
             forces.folder(folder);
         }
     }
@@ -450,6 +483,16 @@ public final class SpaceTransaction {
             sets.put(s.getID(), enc);
             checkTrajectoryNames(s, folder.resolve(enc));
         }
+        checkObjectNames(space, folder);
+        return sets;
+    }
+
+    /**
+     * Checks that every derived object of {@code space} has a file name.
+     *
+     * @throws StorageException naming the object's folder under {@code folder} and its name
+     */
+    private static void checkObjectNames(ApplicationSpace space, Path folder) throws StorageException {
         for (Kind<?> k : kinds(space)) {
             for (String name : k.objects.keySet()) {
                 try {
@@ -459,7 +502,6 @@ public final class SpaceTransaction {
                 }
             }
         }
-        return sets;
     }
 
     /**
