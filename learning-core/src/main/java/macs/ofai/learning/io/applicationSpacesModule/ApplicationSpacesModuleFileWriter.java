@@ -21,6 +21,7 @@ import macs.ofai.learning.io.internal.FolderLocks;
 import macs.ofai.learning.io.internal.FolderNames;
 import macs.ofai.learning.io.internal.Forces;
 import macs.ofai.learning.io.internal.ModuleSwap;
+import macs.ofai.learning.io.internal.ParallelIO;
 import macs.ofai.learning.io.internal.SetFolderWriter;
 import macs.ofai.learning.io.internal.SetJournal;
 import macs.ofai.learning.io.internal.SpaceLayout;
@@ -335,17 +336,7 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
                     } catch (InterruptedException e) {
                         interrupted = true;
                     } catch (java.util.concurrent.ExecutionException e) {
-                        Throwable c = e.getCause();
-                        if (c instanceof IOException io) {
-                            throw io;
-                        }
-                        if (c instanceof RuntimeException r) {
-                            throw r;
-                        }
-                        if (c instanceof Error err) {
-                            throw err;
-                        }
-                        throw new IOException("staging " + folder + " failed: " + c, c);
+                        ParallelIO.rethrow(e.getCause());
                     }
                 }
             } finally {

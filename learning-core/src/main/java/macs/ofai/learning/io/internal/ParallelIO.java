@@ -109,9 +109,17 @@ public final class ParallelIO {
         }
     }
 
-    private static void rethrow(Throwable c) throws IOException {
+    /**
+     * Throws {@code c}, the failure of a task run on another thread, as what it was: an I/O error
+     * (also one wrapped in an {@link UncheckedIOException}), an unchecked exception or an error;
+     * anything else wrapped in an IOException.
+     */
+    public static void rethrow(Throwable c) throws IOException {
         if (c instanceof UncheckedIOException u) {
             throw u.getCause();
+        }
+        if (c instanceof IOException io) {
+            throw io;
         }
         if (c instanceof RuntimeException r) {
             throw r;

@@ -37,7 +37,7 @@ class LinkedTrajectoryFilesTest {
     private final ApplicationSpacesModuleFileWriter writer = new ApplicationSpacesModuleFileWriter();
 
     /** The file key (device and inode) of every trajectory file below {@code module}, by relative path. */
-    private static Map<String, Object> inodes(Path module) throws IOException {
+    static Map<String, Object> inodes(Path module) throws IOException {
         Map<String, Object> m = new HashMap<>();
         try (Stream<Path> s = Files.walk(module)) {
             for (Path p : s.filter(f -> f.getFileName().toString().equals("trajectory.xml")).toList()) {

@@ -13,10 +13,7 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.LinkOption;
 import java.nio.file.Path;
-import java.nio.file.attribute.BasicFileAttributes;
-import java.util.HashMap;
 import java.util.List;
-import java.util.Map;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
@@ -51,15 +48,24 @@ class WholeWriteTest {
         return source;
     }
 
-    private static Map<String, Object> inodes(Path module) throws IOException {
-        Map<String, Object> m = new HashMap<>();
-        try (Stream<Path> s = Files.walk(module)) {
-            for (Path p : s.filter(f -> f.getFileName().toString().equals("trajectory.xml")).toList()) {
-                m.put(module.relativize(p).toString(), Files.readAttributes(p, BasicFileAttributes.class,
-                        LinkOption.NOFOLLOW_LINKS).fileKey());
+    /** The module the command wrote from version 1 of the source, at {@code target}; read back. */
+    private ApplicationSpacesModule existing(Path dir, Path target) throws IOException {
+        writer.writeWhole(reader.read(source(dir, 1)), target, ExistingModule.REFUSE);
+        return reader.read(target);
+    }
+
+    /**
+     * {@code writeWhole} replacing {@code target} on another thread, which waits while a write of
+     * this thread holds the folder; its result.
+     */
+    private Path writeFromAnotherThread(ApplicationSpacesModule m, Path target) throws Exception {
+        return CompletableFuture.supplyAsync(() -> {
+            try {
+                return writer.writeWhole(m, target, ExistingModule.REPLACE);
+            } catch (IOException e) {
+                throw new java.io.UncheckedIOException(e);
             }
-        }
-        return m;
+        }).get(60, TimeUnit.SECONDS);
     }
 
     private static List<Path> hidden(Path dir) throws IOException {
@@ -87,18 +93,16 @@ class WholeWriteTest {
         ApplicationSpace back = reader.read(target).getApplicationSpace("lift");
         assertEquals(space, back, "the sets and the partitioner added after begin");
         assertNotNull(back.getPartitioner("GraphPartitioner"));
-        assertEquals(inodes(source), inodes(target), "every unchanged trajectory file is linked");
+        assertEquals(LinkedTrajectoryFilesTest.inodes(source), LinkedTrajectoryFilesTest.inodes(target),
+                "every unchanged trajectory file is linked");
         assertEquals(List.of(), hidden(dir), "no staging left");
     }
 
     @Test
     void anExistingModuleIsKeptAsABackupAtFinish(@TempDir Path dir) throws Exception {
-        Path source = source(dir, 1);
         Path target = dir.resolve("lift_new");
-        writer.writeWhole(reader.read(source), target, ExistingModule.REFUSE);
-        ApplicationSpacesModule old = reader.read(target);
-        source(dir, 2);
-        ApplicationSpacesModule read = reader.read(source);
+        ApplicationSpacesModule old = existing(dir, target);
+        ApplicationSpacesModule read = reader.read(source(dir, 2));
         Path backup;
         try (ApplicationSpacesModuleFileWriter.WholeWrite w = writer.beginWhole(read, target, ExistingModule.BACKUP)) {
             assertEquals(old, reader.read(target), "the old module stays in place while the new one is staged");
@@ -112,12 +116,9 @@ class WholeWriteTest {
 
     @Test
     void closedBeforeFinishLeavesTheOldModuleAndNoStaging(@TempDir Path dir) throws Exception {
-        Path source = source(dir, 1);
         Path target = dir.resolve("lift_new");
-        writer.writeWhole(reader.read(source), target, ExistingModule.REFUSE);
-        ApplicationSpacesModule old = reader.read(target);
-        source(dir, 2);
-        ApplicationSpacesModule read = reader.read(source);
+        ApplicationSpacesModule old = existing(dir, target);
+        ApplicationSpacesModule read = reader.read(source(dir, 2));
         RuntimeException failure = assertThrows(RuntimeException.class, () -> {
             try (ApplicationSpacesModuleFileWriter.WholeWrite w = writer.beginWhole(read, target, ExistingModule.REPLACE)) {
                 throw new RuntimeException("the partitioning failed");
@@ -127,14 +128,7 @@ class WholeWriteTest {
         assertEquals(old, reader.read(target), "the old module, untouched");
         assertEquals(List.of(), hidden(dir), "the staging is removed");
         // and the folder is free again: another thread may write it
-        CompletableFuture<Path> other = CompletableFuture.supplyAsync(() -> {
-            try {
-                return writer.writeWhole(read, target, ExistingModule.REPLACE);
-            } catch (IOException e) {
-                throw new java.io.UncheckedIOException(e);
-            }
-        });
-        assertNull(other.get(60, TimeUnit.SECONDS));
+        assertNull(writeFromAnotherThread(read, target));
         assertEquals(read, reader.read(target));
     }
 
@@ -165,14 +159,7 @@ class WholeWriteTest {
         assertEquals(target.toString(), e.getFile());
         assertEquals(List.of(), hidden(dir));
         // the refusal let go of the folder
-        CompletableFuture<Path> other = CompletableFuture.supplyAsync(() -> {
-            try {
-                return writer.writeWhole(read, target, ExistingModule.REPLACE);
-            } catch (IOException x) {
-                throw new java.io.UncheckedIOException(x);
-            }
-        });
-        assertNull(other.get(60, TimeUnit.SECONDS));
+        assertNull(writeFromAnotherThread(read, target));
     }
 
     @Test
