@@ -47,6 +47,7 @@ run() { # records the RESULT lines of one command
 d="$out/data"
 project_area() {
   run "${java[@]}" area "$d/area_2000x256.f64" 2000 256 1 3
+  run "${java[@]}" area-pairs "$d/area_2000x256.f64" 2000 256 1 3
   run "${java[@]}" area "$d/area_2000x256.f64" 2000 256 "$cores" 3
 }
 peers_area() {

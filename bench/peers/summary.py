@@ -42,8 +42,8 @@ def main():
         print("%-8s %-18s %7d %5d %12.3f %12.4g %12.4g  %s" % (key + (len(rs), wall, units / wall, units / cpu, rs[0][3])))
     print()
 
-    def ratio(work, project_threads, peer, peer_threads, cpu):
-        a = med.get((work, "java", project_threads))
+    def ratio(work, project_threads, peer, peer_threads, cpu, project="java"):
+        a = med.get((work, project, project_threads))
         b = med.get((work, peer, peer_threads))
         if not a or not b:
             return
@@ -55,7 +55,8 @@ def main():
             agree = "checks agree to %.1e" % (abs(ca - cb) / max(abs(cb), 1e-300))
         except ValueError:
             agree = "labels %s" % ("identical" if a[2] == b[2] else "DIFFER: %s vs %s" % (a[2], b[2]))
-        print("%-8s java x%d / %-16s x%d by %-4s: %6.2f   (%s)" % (work, project_threads, peer, peer_threads, how, r, agree))
+        print("%-8s %-10s x%d / %-16s x%d by %-4s: %6.2f   (%s)" % (work, project, project_threads, peer, peer_threads,
+                                                                 how, r, agree))
 
     cores = max([k[2] for k in runs] + [1])
     for cpu in (True, False):
@@ -64,6 +65,7 @@ def main():
         ratio("area", 1, "c-area8", 1, cpu)
         ratio("area", 1, "c-areal1", 1, cpu)
         ratio("area", 1, "c-areal1x4", 1, cpu)
+        ratio("area", 1, "c-areal1", 1, cpu, project="java-pairs")
         ratio("corr", 1, "numpy-fft", 1, cpu)
         ratio("corr", 1, "numpy-gemm", 1, cpu)
         ratio("corr", 1, "c-corr", 1, cpu)

@@ -25,9 +25,11 @@ import macs.ofai.learning.data.GenericTrajectory;
  * line per measurement in the peers' format:
  * {@code RESULT <work> <impl> threads=<t> wall_s=<s> cpu_s=<s> units=<u> check=<c>}.
  *
- * <p>Usage: {@code ProjectSide area|corr|linkage <file> <rows> <samples> <threads> [repeats]}.
+ * <p>Usage: {@code ProjectSide area|area-pairs|corr|linkage <file> <rows> <samples> <threads> [repeats]}.
  * {@code area} and {@code corr}: the distance of every pair i &lt; j (exact, no early exit; the
- * check is the sum of distances); {@code linkage}: single linkage at the Area default threshold
+ * check is the sum of distances), by blocks of rows ({@code DistanceBatch.distances});
+ * {@code area-pairs}: the same pairs one {@code DistanceBatch.distance(i, j)} call each, as a
+ * caller that needs single pairs makes them (the C peer's {@code areal1} loop does the same); {@code linkage}: single linkage at the Area default threshold
  * (the check is the number of clusters and a hash of the labels). CPU time is that of the
  * threads doing the work, so a loaded machine shows in the wall time, not in the CPU time.
  */
@@ -115,6 +117,44 @@ public final class ProjectSide {
         return new Timing(wall, cpuTotal / 1e9, String.format(Locale.ROOT, "%.9e", total));
     }
 
+    /** The distance of every pair i &lt; j, one {@code distance} call each, rows dealt out to {@code threads} threads. */
+    static Timing pairByPair(DistanceBatch batch, int threads) throws InterruptedException {
+        int n = batch.size();
+        AtomicInteger next = new AtomicInteger();
+        double[] sums = new double[threads];
+        long[] cpu = new long[threads];
+        Thread[] ts = new Thread[threads];
+        long t0 = System.nanoTime();
+        for (int w = 0; w < threads; w++) {
+            int me = w;
+            ts[w] = new Thread(() -> {
+                long c0 = CPU.getCurrentThreadCpuTime();
+                double s = 0;
+                for (int i = next.getAndIncrement(); i < n; i = next.getAndIncrement()) {
+                    double r = 0;
+                    for (int j = i + 1; j < n; j++) {
+                        r += batch.distance(i, j);
+                    }
+                    s += r;
+                }
+                sums[me] = s;
+                cpu[me] = CPU.getCurrentThreadCpuTime() - c0;
+            });
+            ts[w].start();
+        }
+        for (Thread t : ts) {
+            t.join();
+        }
+        double wall = (System.nanoTime() - t0) / 1e9;
+        double total = 0;
+        long cpuTotal = 0;
+        for (int w = 0; w < threads; w++) {
+            total += sums[w];
+            cpuTotal += cpu[w];
+        }
+        return new Timing(wall, cpuTotal / 1e9, String.format(Locale.ROOT, "%.9e", total));
+    }
+
     static Timing linkage(DistanceBatch batch, double threshold, int threads) {
         long c0 = processCpu();
         long t0 = System.nanoTime();
@@ -136,7 +176,7 @@ public final class ProjectSide {
 
     public static void main(String[] args) throws Exception {
         if (args.length < 5) {
-            System.err.println("usage: ProjectSide area|corr|linkage <file> <rows> <samples> <threads> [repeats]");
+            System.err.println("usage: ProjectSide area|area-pairs|corr|linkage <file> <rows> <samples> <threads> [repeats]");
             System.exit(2);
         }
         String work = args[0];
@@ -146,23 +186,28 @@ public final class ProjectSide {
         int repeats = args.length > 5 ? Integer.parseInt(args[5]) : 3;
         List<GenericTrajectory<Double>> ts = read(Path.of(args[1]), rows, samples);
         DistanceBatch batch = switch (work) {
-            case "area", "linkage" -> new ComparatorDoubleArea().prepare(ts);
+            case "area", "area-pairs", "linkage" -> new ComparatorDoubleArea().prepare(ts);
             case "corr" -> new ComparatorDoubleCorrelation().prepare(ts);
             default -> throw new IllegalArgumentException("unknown work " + work);
         };
         long pairs = (long) rows * (rows - 1) / 2;
         double units = switch (work) {
-            case "area" -> (double) pairs * samples;   // element-pairs
+            case "area", "area-pairs" -> (double) pairs * samples;   // element-pairs
             case "corr" -> pairs;                      // pairs
             default -> rows;                           // trajectories clustered
         };
         // the first run warms the JIT up and is not reported
         for (int r = 0; r <= repeats; r++) {
-            Timing t = work.equals("linkage") ? linkage(batch, ComparatorDoubleArea.DEFAULT_THRESHOLD, threads)
-                    : allPairs(batch, threads);
+            Timing t = switch (work) {
+                case "linkage" -> linkage(batch, ComparatorDoubleArea.DEFAULT_THRESHOLD, threads);
+                case "area-pairs" -> pairByPair(batch, threads);
+                default -> allPairs(batch, threads);
+            };
             if (r > 0) {
-                System.out.printf(Locale.ROOT, "RESULT %s java threads=%d wall_s=%.4f cpu_s=%.4f units=%.6e check=%s%n",
-                        work, threads, t.wall(), t.cpu(), units, t.check());
+                // pair by pair is the same work as area's, by another implementation
+                System.out.printf(Locale.ROOT, "RESULT %s %s threads=%d wall_s=%.4f cpu_s=%.4f units=%.6e check=%s%n",
+                        work.equals("area-pairs") ? "area" : work, work.equals("area-pairs") ? "java-pairs" : "java",
+                        threads, t.wall(), t.cpu(), units, t.check());
             }
         }
     }

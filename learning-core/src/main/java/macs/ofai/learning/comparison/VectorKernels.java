@@ -42,9 +42,21 @@ final class VectorKernels extends Kernels {
         DoubleVector h1 = l0;
         int full = n & -LANES;
         int k = 0;
-        int block = exitAt == Double.POSITIVE_INFINITY ? full : EXIT_BLOCK;
+        if (exitAt == Double.POSITIVE_INFINITY) {
+            // one counted loop with nothing tested inside: the least set-up (see l1All)
+            for (; k < full; k += LANES) {
+                DoubleVector a0 = DoubleVector.fromArray(S, x, xo + k);
+                DoubleVector b0 = DoubleVector.fromArray(S, y, yo + k);
+                DoubleVector a1 = DoubleVector.fromArray(S, x, xo + k + 4);
+                DoubleVector b1 = DoubleVector.fromArray(S, y, yo + k + 4);
+                l0 = l0.add(a0.sub(b0).lanewise(VectorOperators.ABS));
+                l1 = l1.add(a1.sub(b1).lanewise(VectorOperators.ABS));
+                h0 = h0.add(a0.lanewise(VectorOperators.ABS).max(b0.lanewise(VectorOperators.ABS)));
+                h1 = h1.add(a1.lanewise(VectorOperators.ABS).max(b1.lanewise(VectorOperators.ABS)));
+            }
+        }
         while (k < full) {
-            int end = Math.min(full, k + block);
+            int end = Math.min(full, k + EXIT_BLOCK);
             for (; k < end; k += LANES) {
                 DoubleVector a0 = DoubleVector.fromArray(S, x, xo + k);
                 DoubleVector b0 = DoubleVector.fromArray(S, y, yo + k);
@@ -75,14 +87,15 @@ final class VectorKernels extends Kernels {
 
     @Override
     double l1(double[] x, int xo, double[] y, int yo, int n, double exitAt) {
+        if (exitAt == Double.POSITIVE_INFINITY) {
+            return l1All(x, xo, y, yo, n);
+        }
         DoubleVector l0 = DoubleVector.zero(S);
         DoubleVector l1 = l0;
         int full = n & -LANES;
         int k = 0;
-        // without an exit bound the blocks need no test
-        int block = exitAt == Double.POSITIVE_INFINITY ? full : EXIT_BLOCK;
         while (k < full) {
-            int end = Math.min(full, k + block);
+            int end = Math.min(full, k + EXIT_BLOCK);
             for (; k < end; k += LANES) {
                 l0 = l0.add(DoubleVector.fromArray(S, x, xo + k).sub(DoubleVector.fromArray(S, y, yo + k))
                         .lanewise(VectorOperators.ABS));
@@ -95,6 +108,24 @@ final class VectorKernels extends Kernels {
         }
         double s = l1Tail(x, xo, y, yo, k, n, join(l0, l1));
         return s > exitAt ? Double.POSITIVE_INFINITY : s;
+    }
+
+    /**
+     * {@code l1} without an exit bound: one counted loop, nothing tested inside it, which C2
+     * compiles with the least set-up (a pair of 256 samples spends about as much entering its
+     * loop as summing).
+     */
+    private static double l1All(double[] x, int xo, double[] y, int yo, int n) {
+        DoubleVector l0 = DoubleVector.zero(S);
+        DoubleVector l1 = l0;
+        int full = n & -LANES;
+        for (int k = 0; k < full; k += LANES) {
+            l0 = l0.add(DoubleVector.fromArray(S, x, xo + k).sub(DoubleVector.fromArray(S, y, yo + k))
+                    .lanewise(VectorOperators.ABS));
+            l1 = l1.add(DoubleVector.fromArray(S, x, xo + k + 4).sub(DoubleVector.fromArray(S, y, yo + k + 4))
+                    .lanewise(VectorOperators.ABS));
+        }
+        return l1Tail(x, xo, y, yo, full, n, join(l0, l1));
     }
 
     @Override
