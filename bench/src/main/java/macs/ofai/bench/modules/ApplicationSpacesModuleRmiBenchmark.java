@@ -43,15 +43,18 @@ import macs.ofai.tools.ParameterProvider;
  * writer). A set holds {@code channels} Double channels of {@code samples} samples.
  *
  * <pre>
- * java -jar bench/target/benchmarks.jar ApplicationSpacesModuleRmiBenchmark -f 1 -wi 2 -i 3
+ * java -jar bench/target/benchmarks.jar ApplicationSpacesModuleRmiBenchmark -f 1 -t 8 -p durable=true
  * </pre>
+ * (the defaults: 5 warm-up iterations of 4 s, 4 measured of 5 s; durable adds take about 20 s to
+ * reach their steady rate)
  */
 @State(Scope.Benchmark)
 @BenchmarkMode(Mode.Throughput)
 @OutputTimeUnit(TimeUnit.SECONDS)
 @Fork(value = 1, jvmArgsAppend = {"-Djava.rmi.server.hostname=127.0.0.1"})
-@Warmup(iterations = 2, time = 3)
-@Measurement(iterations = 3, time = 5)
+// durable adds reach their steady rate after about 20 s (the JIT, the journal's first files)
+@Warmup(iterations = 5, time = 4)
+@Measurement(iterations = 4, time = 5)
 public class ApplicationSpacesModuleRmiBenchmark {
 
     @Param({"true", "false"})
