@@ -69,9 +69,6 @@ public final class ProjectSide {
      */
     static Timing allPairs(DistanceBatch batch, int threads) throws InterruptedException {
         int n = batch.size();
-        AtomicInteger next = new AtomicInteger();
-        double[] sums = new double[threads];
-        long[] cpu = new long[threads];
         // four rows at a time (DistanceBatch.distances: the Area batch reads each column once for the
         // four), each row's distances summed in j order
         int block = 4;
@@ -89,37 +86,27 @@ public final class ProjectSide {
             }
             return s;
         };
-        Thread[] ts = new Thread[threads];
-        long t0 = System.nanoTime();
-        for (int w = 0; w < threads; w++) {
-            int me = w;
-            ts[w] = new Thread(() -> {
-                long c0 = CPU.getCurrentThreadCpuTime();
-                double s = 0;
-                for (int i = next.getAndAdd(block); i < n; i = next.getAndAdd(block)) {
-                    s += rows.applyAsDouble(i);
-                }
-                sums[me] = s;
-                cpu[me] = CPU.getCurrentThreadCpuTime() - c0;
-            });
-            ts[w].start();
-        }
-        for (Thread t : ts) {
-            t.join();
-        }
-        double wall = (System.nanoTime() - t0) / 1e9;
-        double total = 0;
-        long cpuTotal = 0;
-        for (int w = 0; w < threads; w++) {
-            total += sums[w];
-            cpuTotal += cpu[w];
-        }
-        return new Timing(wall, cpuTotal / 1e9, String.format(Locale.ROOT, "%.9e", total));
+        return dealt(n, block, threads, rows);
     }
 
     /** The distance of every pair i &lt; j, one {@code distance} call each, rows dealt out to {@code threads} threads. */
     static Timing pairByPair(DistanceBatch batch, int threads) throws InterruptedException {
         int n = batch.size();
+        return dealt(n, 1, threads, i -> {
+            double r = 0;
+            for (int j = i + 1; j < n; j++) {
+                r += batch.distance(i, j);
+            }
+            return r;
+        });
+    }
+
+    /**
+     * {@code item} applied to 0, step, 2·step, … below {@code n}, the items dealt out to
+     * {@code threads} threads as they become free; the check is the sum of what the items return.
+     * CPU time is that of the threads doing the work.
+     */
+    private static Timing dealt(int n, int step, int threads, IntToDoubleFunction item) throws InterruptedException {
         AtomicInteger next = new AtomicInteger();
         double[] sums = new double[threads];
         long[] cpu = new long[threads];
@@ -130,12 +117,8 @@ public final class ProjectSide {
             ts[w] = new Thread(() -> {
                 long c0 = CPU.getCurrentThreadCpuTime();
                 double s = 0;
-                for (int i = next.getAndIncrement(); i < n; i = next.getAndIncrement()) {
-                    double r = 0;
-                    for (int j = i + 1; j < n; j++) {
-                        r += batch.distance(i, j);
-                    }
-                    s += r;
+                for (int i = next.getAndAdd(step); i < n; i = next.getAndAdd(step)) {
+                    s += item.applyAsDouble(i);
                 }
                 sums[me] = s;
                 cpu[me] = CPU.getCurrentThreadCpuTime() - c0;
