@@ -42,21 +42,9 @@ final class VectorKernels extends Kernels {
         DoubleVector h1 = l0;
         int full = n & -LANES;
         int k = 0;
-        if (exitAt == Double.POSITIVE_INFINITY) {
-            // one counted loop with nothing tested inside: the least set-up (see l1All)
-            for (; k < full; k += LANES) {
-                DoubleVector a0 = DoubleVector.fromArray(S, x, xo + k);
-                DoubleVector b0 = DoubleVector.fromArray(S, y, yo + k);
-                DoubleVector a1 = DoubleVector.fromArray(S, x, xo + k + 4);
-                DoubleVector b1 = DoubleVector.fromArray(S, y, yo + k + 4);
-                l0 = l0.add(a0.sub(b0).lanewise(VectorOperators.ABS));
-                l1 = l1.add(a1.sub(b1).lanewise(VectorOperators.ABS));
-                h0 = h0.add(a0.lanewise(VectorOperators.ABS).max(b0.lanewise(VectorOperators.ABS)));
-                h1 = h1.add(a1.lanewise(VectorOperators.ABS).max(b1.lanewise(VectorOperators.ABS)));
-            }
-        }
+        int block = exitAt == Double.POSITIVE_INFINITY ? full : EXIT_BLOCK;
         while (k < full) {
-            int end = Math.min(full, k + EXIT_BLOCK);
+            int end = Math.min(full, k + block);
             for (; k < end; k += LANES) {
                 DoubleVector a0 = DoubleVector.fromArray(S, x, xo + k);
                 DoubleVector b0 = DoubleVector.fromArray(S, y, yo + k);
