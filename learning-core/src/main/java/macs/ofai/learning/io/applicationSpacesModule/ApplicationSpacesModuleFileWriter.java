@@ -8,8 +8,13 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.HashSet;
 import java.util.List;
+import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
+import java.util.concurrent.CancellationException;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.atomic.AtomicBoolean;
 
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.ApplicationSpacesModule;
@@ -204,7 +209,7 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
         List<String> names = spaceFolders(module, folder);
         List<ApplicationSpace> spaces = List.copyOf(module.getApplicationSpaces());
         List<List<TrajectorySet>> sets = new ArrayList<>();
-        List<java.util.Map<String, String>> setNames = new ArrayList<>();
+        List<Map<String, String>> setNames = new ArrayList<>();
         for (int i = 0; i < spaces.size(); i++) {
             sets.add(spaces.get(i).getTrajectorySetList());
             setNames.add(SpaceTransaction.setNames(spaces.get(i), folder.resolve(names.get(i))));
@@ -236,13 +241,13 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
         private final List<ApplicationSpace> spaces;
         private final List<List<TrajectorySet>> sets;
         private final FolderLocks.Held held;
-        private final java.util.concurrent.atomic.AtomicBoolean cancelled = new java.util.concurrent.atomic.AtomicBoolean();
-        private final java.util.concurrent.CompletableFuture<ModuleSwap.Staged> staged = new java.util.concurrent.CompletableFuture<>();
+        private final AtomicBoolean cancelled = new AtomicBoolean();
+        private final CompletableFuture<ModuleSwap.Staged> staged = new CompletableFuture<>();
         private final Thread stager;
         private boolean ended;
 
         private WholeWrite(ApplicationSpacesModule module, Path folder, ExistingModule ifExists, List<String> names,
-                List<ApplicationSpace> spaces, List<List<TrajectorySet>> sets, List<java.util.Map<String, String>> setNames,
+                List<ApplicationSpace> spaces, List<List<TrajectorySet>> sets, List<Map<String, String>> setNames,
                 FolderLocks.Held held) {
             this.module = module;
             this.folder = folder;
@@ -260,7 +265,7 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
                                     setNames.get(i), staging.resolve(name), folder.resolve(name), forces, cancelled::get);
                         }
                         if (cancelled.get()) {
-                            throw new java.util.concurrent.CancellationException("the write of " + folder + " was closed");
+                            throw new CancellationException("the write of " + folder + " was closed");
                         }
                     }));
                 } catch (Throwable t) {
@@ -335,7 +340,7 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
                         return staged.get();
                     } catch (InterruptedException e) {
                         interrupted = true;
-                    } catch (java.util.concurrent.ExecutionException e) {
+                    } catch (ExecutionException e) {
                         ParallelIO.rethrow(e.getCause());
                     }
                 }

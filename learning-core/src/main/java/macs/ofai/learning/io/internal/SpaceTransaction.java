@@ -16,7 +16,9 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import java.util.concurrent.CancellationException;
 import java.util.concurrent.ConcurrentHashMap;
+import java.util.function.BooleanSupplier;
 import java.util.regex.Pattern;
 
 import macs.ofai.learning.data.ApplicationSpace;
@@ -267,14 +269,14 @@ public final class SpaceTransaction {
      * names taken from {@code names} (from {@link #setNames}).
      *
      * @param stop null, or asked before each set: where it says true, the writing ends with a
-     *             {@link java.util.concurrent.CancellationException}
+     *             {@link CancellationException}
      */
     public static void writeSetsInto(SetFolderWriter writer, List<TrajectorySet> sets, Map<String, String> names,
-            Path folder, Path shown, Forces forces, java.util.function.BooleanSupplier stop) throws IOException {
+            Path folder, Path shown, Forces forces, BooleanSupplier stop) throws IOException {
         SetFolderWriter.createFolder(folder, shown);
         ParallelIO.map(sets, set -> {
             if (stop != null && stop.getAsBoolean()) {
-                throw new java.util.concurrent.CancellationException("the write of " + shown + " was stopped");
+                throw new CancellationException("the write of " + shown + " was stopped");
             }
             String enc = names.get(set.getID());
             writer.write(set, folder.resolve(enc), shown.resolve(enc), forces);
