@@ -50,7 +50,9 @@
  * set being replaced readable in its previous version — and after a crash of the whole machine
  * the journal still holds every acknowledged set: the reader takes journaled sets from the
  * journal, and the next writer replays it into the layout. Journals are checkpointed (the layout
- * forced, the journal deleted) in the background as they grow and before every whole-folder
- * write, so that a module whose writer stopped cleanly has none.
+ * forced, the journal deleted, or kept as one of at most two spares, {@code .spare-journal-<n>},
+ * that later journals reuse: their old records are overwritten, never read) in the background as
+ * they grow and before every whole-folder write, which also deletes the spares, so that a module
+ * whose writer stopped cleanly has none.
  */
 package macs.ofai.learning.io.applicationSpacesModule;

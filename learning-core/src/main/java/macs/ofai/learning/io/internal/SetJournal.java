@@ -1,17 +1,21 @@
 package macs.ofai.learning.io.internal;
 
+import java.io.ByteArrayInputStream;
 import java.io.ByteArrayOutputStream;
 import java.io.DataInputStream;
 import java.io.DataOutputStream;
 import java.io.EOFException;
 import java.io.IOException;
+import java.io.InterruptedIOException;
 import java.nio.ByteBuffer;
 import java.nio.channels.FileChannel;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
+import java.util.ArrayDeque;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -41,20 +45,33 @@ import macs.ofai.learning.io.StorageException;
  * first write of a process to a module folder replays and deletes the journals a killed writer
  * left ({@link #recover}).
  *
- * <p>A record is {@code magic, length, CRC-32C, payload}; the payload names the space folder, the
- * set folder and each trajectory folder (encoded names, as in the layout) with its file's bytes.
- * A record cut short or failing its checksum ends the journal: it was being appended when the
- * writer died, and was never acknowledged. The file is extended with zeros ahead of the records,
- * 8 MiB at a time and forced, so that a batch's force writes its bytes only — as databases
- * preallocate their write-ahead logs; the zeros after the last record end the journal as well.
+ * <p>A record is {@code magic, length, CRC-32C, generation, payload}: the generation is the
+ * journal file's number, and the checksum covers it and the payload; the payload names the space
+ * folder, the set folder and each trajectory folder (encoded names, as in the layout) with its
+ * file's bytes. A record cut short or failing its checksum ends the journal: it was being appended
+ * when the writer died, and was never acknowledged. So does a record of another generation: a
+ * checkpointed journal file is not deleted but kept as a spare ({@code .spare-journal-<16 hex>},
+ * at most {@link #SPARES}) and renamed to the next journal's name, its old records overwritten
+ * from the start — as databases recycle their write-ahead log segments, so that a batch's force
+ * writes its bytes only, into blocks the file already has, and the device does not write the
+ * journal's size in zeros first. Where no spare is at hand the file is extended with zeros ahead
+ * of the records, 8 MiB at a time and forced; the zeros after the last record end the journal as
+ * well. Spares hold only what is checkpointed: the first write of a process to a module folder
+ * deletes those an earlier process left, and a whole-folder write deletes them all. Records of the
+ * first format ({@code MJR1}: no generation, in files never recycled) are still read.
  *
  * <p>One instance per module folder and process ({@link #of}); thread-safe. One process at a time
  * may write a module folder; {@link #checkpointAll} is called with the folder held exclusively
  * (no append in progress).
  */
 public final class SetJournal {
-    private static final int MAGIC = 0x4D4A5231; // "MJR1"
+    private static final int MAGIC = 0x4D4A5232; // "MJR2"
+    /** The first format's magic: records without their generation. */
+    private static final int MAGIC_1 = 0x4D4A5231; // "MJR1"
     private static final Pattern NAME = Pattern.compile("\\.journal-([0-9a-f]{16})");
+    private static final Pattern SPARE = Pattern.compile("\\.spare-journal-([0-9a-f]{16})");
+    /** At most this many checkpointed journal files are kept for reuse. */
+    static final int SPARES = 2;
     private static final ConcurrentHashMap<Path, SetJournal> OPEN = new ConcurrentHashMap<>();
 
     /** One trajectory file of a journaled set: its folder name and the file's bytes. */
@@ -78,6 +95,8 @@ public final class SetJournal {
     /** Open generations: layout writes in progress and what they wrote, to force at checkpoint. */
     private final Map<Long, Generation> generations = new HashMap<>();
     private Thread checkpointing;
+    /** Checkpointed journal files kept for reuse, oldest first (at most {@link #SPARES}). */
+    private final ArrayDeque<Path> spares = new ArrayDeque<>();
     /** Why the last background checkpoint failed, until an append has reported it. */
     private IOException checkpointFailure;
 
@@ -88,6 +107,7 @@ public final class SetJournal {
     }
 
     private static final class Pending {
+        /** The record without its generation (filled in by the batch's leader). */
         final byte[] record;
         long generation = -1;
         IOException failure;
@@ -156,6 +176,7 @@ public final class SetJournal {
             }
             ByteBuffer buf = ByteBuffer.allocate(total);
             for (Pending p : batch) {
+                seal(p.record, g);
                 buf.put(p.record);
             }
             buf.flip();
@@ -233,23 +254,82 @@ public final class SetJournal {
                     wait();
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
-                    throw new java.io.InterruptedIOException("interrupted while waiting for the checkpoint of " + folder);
+                    throw new InterruptedIOException("interrupted while waiting for the checkpoint of " + folder);
                 }
                 startCheckpoint();
             }
         }
         long next = Math.max(generation + 1, nextGenerationOnDisk());
         Path file = journalFile(next);
-        try {
-            channel = FileChannel.open(file, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE);
-        } catch (IOException e) {
-            throw new StorageException(file, "cannot create the journal: " + AtomicFiles.describe(e), e);
+        long length = reuse(file);
+        if (length < 0) {
+            try {
+                channel = FileChannel.open(file, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE);
+            } catch (IOException e) {
+                throw new StorageException(file, "cannot create the journal: " + AtomicFiles.describe(e), e);
+            }
+            length = 0;
         }
         AtomicFiles.forceFolder(folder);
         generation = next;
         size = 0;
-        allocated = 0;
+        allocated = length;
         generations.put(next, new Generation());
+    }
+
+    /**
+     * Makes the oldest spare the journal {@code file} and opens it; returns its length (all of
+     * it blocks the file has, durably), or -1 where there is no spare or it cannot be used (gone:
+     * a whole-folder write replaced the folder), and the caller creates the file. Holds this.
+     */
+    private long reuse(Path file) throws StorageException {
+        for (Path spare; (spare = spares.pollFirst()) != null; ) {
+            try {
+                AtomicFiles.moveAtomically(spare, file);
+            } catch (IOException e) {
+                continue;
+            }
+            try {
+                channel = FileChannel.open(file, StandardOpenOption.WRITE);
+                return channel.size();
+            } catch (IOException e) {
+                throw new StorageException(file, "cannot open the journal: " + AtomicFiles.describe(e), e);
+            }
+        }
+        return -1;
+    }
+
+    /**
+     * Retires the checkpointed journal of generation {@code g}: kept as a spare while fewer than
+     * {@link #SPARES} are, deleted otherwise.
+     */
+    private void retire(long g) throws IOException {
+        Path journal = journalFile(g);
+        synchronized (this) {
+            if (spares.size() < SPARES) {
+                Path spare = folder.resolve(String.format(".spare-journal-%016x", g));
+                try {
+                    AtomicFiles.moveAtomically(journal, spare);
+                    spares.addLast(spare);
+                    return;
+                } catch (IOException e) {
+                    // not kept: deleted below, as without spares
+                }
+            }
+        }
+        delete(journal);
+    }
+
+    /** Deletes the spares of {@code moduleFolder}: an earlier process's, or before a whole write. */
+    private static void deleteSpares(Path moduleFolder) throws StorageException {
+        if (!Files.isDirectory(moduleFolder)) {
+            return;
+        }
+        for (Path p : SpaceTransaction.list(moduleFolder)) {
+            if (SPARE.matcher(p.getFileName().toString()).matches()) {
+                delete(p);
+            }
+        }
     }
 
     /**
@@ -321,12 +401,12 @@ public final class SetJournal {
                         wait();
                     } catch (InterruptedException e) {
                         Thread.currentThread().interrupt();
-                        throw new java.io.InterruptedIOException("interrupted while checkpointing " + folder);
+                        throw new InterruptedIOException("interrupted while checkpointing " + folder);
                     }
                 }
             }
             gen.forces.forceAllExisting();
-            delete(journalFile(g));
+            retire(g);
             AtomicFiles.forceFolder(folder);
             synchronized (this) {
                 generations.remove(g);
@@ -362,10 +442,14 @@ public final class SetJournal {
                 running.join();
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
-                throw new java.io.InterruptedIOException("interrupted while checkpointing " + folder);
+                throw new InterruptedIOException("interrupted while checkpointing " + folder);
             }
         }
         checkpointClosed();
+        synchronized (this) {
+            spares.clear();
+        }
+        deleteSpares(folder);
     }
 
     private static void delete(Path journal) throws StorageException {
@@ -404,39 +488,73 @@ public final class SetJournal {
     public static Map<String, Map<String, Entry>> read(Path moduleFolder) throws StorageException {
         Map<String, Map<String, Entry>> out = new LinkedHashMap<>();
         for (Path file : journals(moduleFolder)) {
-            byte[] all;
-            try {
-                all = Files.readAllBytes(file);
+            Matcher m = NAME.matcher(file.getFileName().toString());
+            long g = m.matches() ? Long.parseUnsignedLong(m.group(1), 16) : -1;
+            List<Entry> entries;
+            try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
+                entries = records(ch, g);
             } catch (NoSuchFileException e) {
                 continue; // checkpointed meanwhile: its sets are in the layout
             } catch (IOException e) {
                 throw new StorageException(file, "cannot read the journal: " + AtomicFiles.describe(e), e);
             }
-            ByteBuffer b = ByteBuffer.wrap(all);
-            while (b.remaining() >= 12) {
-                int magic = b.getInt();
-                int length = b.getInt();
-                int crc = b.getInt();
-                if (magic != MAGIC || length < 0 || length > b.remaining()) {
-                    break;
-                }
-                byte[] payload = new byte[length];
-                b.get(payload);
-                CRC32C c = new CRC32C();
-                c.update(payload);
-                if ((int) c.getValue() != crc) {
-                    break;
-                }
-                Entry e;
-                try {
-                    e = decode(payload);
-                } catch (IOException x) {
-                    break;
-                }
+            for (Entry e : entries) {
                 out.computeIfAbsent(e.spaceFolder(), k -> new LinkedHashMap<>()).put(e.setFolder(), e);
             }
         }
         return out;
+    }
+
+    /**
+     * The valid records of the journal {@code ch} of generation {@code g}, read up to the first
+     * that is cut short, fails its checksum, or belongs to another generation (zeros, or what a
+     * reused file held before).
+     */
+    private static List<Entry> records(FileChannel ch, long g) throws IOException {
+        List<Entry> out = new ArrayList<>();
+        long end = ch.size();
+        ByteBuffer head = ByteBuffer.allocate(20);
+        for (long at = 0; end - at >= 12; ) {
+            head.clear().limit(12);
+            if (!readFully(ch, head, at)) {
+                break;
+            }
+            int magic = head.getInt(0);
+            int length = head.getInt(4);
+            int crc = head.getInt(8);
+            int extra = magic == MAGIC ? 8 : magic == MAGIC_1 ? 0 : -1;
+            if (extra < 0 || length < 0 || length > end - at - 12 - extra) {
+                break;
+            }
+            ByteBuffer body = ByteBuffer.allocate(extra + length);
+            if (!readFully(ch, body, at + 12)) {
+                break;
+            }
+            CRC32C c = new CRC32C();
+            c.update(body.array());
+            if ((int) c.getValue() != crc || (extra > 0 && body.getLong(0) != g)) {
+                break;
+            }
+            try {
+                out.add(decode(Arrays.copyOfRange(body.array(), extra, extra + length)));
+            } catch (IOException x) {
+                break;
+            }
+            at += 12 + extra + length;
+        }
+        return out;
+    }
+
+    /** Reads {@code b}'s remaining bytes from {@code ch} at {@code at}; false at the end of the file. */
+    private static boolean readFully(FileChannel ch, ByteBuffer b, long at) throws IOException {
+        while (b.hasRemaining()) {
+            int n = ch.read(b, at);
+            if (n < 0) {
+                return false;
+            }
+            at += n;
+        }
+        return true;
     }
 
     /** The journal files of {@code moduleFolder}, oldest first. */
@@ -467,6 +585,8 @@ public final class SetJournal {
      * @throws StorageException naming what could not be replayed
      */
     public static void recover(Path moduleFolder, Replay replay) throws IOException {
+        // an earlier process's spares: their records are checkpointed, and generations may repeat
+        deleteSpares(moduleFolder);
         List<Path> files = journals(moduleFolder);
         if (files.isEmpty()) {
             return;
@@ -499,15 +619,22 @@ public final class SetJournal {
         }
         d.flush();
         byte[] p = payload.toByteArray();
-        CRC32C c = new CRC32C();
-        c.update(p);
-        ByteBuffer r = ByteBuffer.allocate(12 + p.length);
-        r.putInt(MAGIC).putInt(p.length).putInt((int) c.getValue()).put(p);
+        ByteBuffer r = ByteBuffer.allocate(20 + p.length);
+        r.putInt(MAGIC).putInt(p.length).putInt(0).putLong(-1).put(p);
         return r.array();
     }
 
+    /** Puts the generation {@code g} and the checksum into {@code record} (from {@link #encode}). */
+    private static void seal(byte[] record, long g) {
+        ByteBuffer r = ByteBuffer.wrap(record);
+        r.putLong(12, g);
+        CRC32C c = new CRC32C();
+        c.update(record, 12, record.length - 12);
+        r.putInt(8, (int) c.getValue());
+    }
+
     private static Entry decode(byte[] payload) throws IOException {
-        try (DataInputStream d = new DataInputStream(new java.io.ByteArrayInputStream(payload))) {
+        try (DataInputStream d = new DataInputStream(new ByteArrayInputStream(payload))) {
             String space = d.readUTF();
             String set = d.readUTF();
             int n = d.readInt();

@@ -64,13 +64,34 @@ class GroupCommitTest {
 
     @Test
     void killedWhileEightThreadsWriteLosesNothingAcknowledged(@TempDir Path dir) throws Exception {
-        Path folder = dir.resolve("module");
+        int n = killRounds(dir.resolve("module"), new Random(5));
+        System.out.println("GroupCommitTest: " + n + " acknowledged sets from 8 threads over 3 kills");
+    }
+
+    /**
+     * As above with journals of about three sets each: the kills fall among journals closed,
+     * checkpointed and reused (a spare renamed to the next journal, its old records overwritten).
+     */
+    @Test
+    void killedWhileJournalsAreCheckpointedAndReusedLosesNothingAcknowledged(@TempDir Path dir) throws Exception {
+        int n = killRounds(dir.resolve("module"), new Random(6), "-Dmacs.storage.journalBytes=1000000");
+        System.out.println("GroupCommitTest: " + n + " acknowledged sets over 3 kills, journals of 1 MB reused");
+    }
+
+    /**
+     * Three rounds of a writer JVM (with {@code jvmOptions}) killed at a random moment, each
+     * followed by checking that every set acknowledged so far reads back complete; returns how
+     * many were acknowledged.
+     */
+    private int killRounds(Path folder, Random random, String... jvmOptions) throws Exception {
         String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-        Random random = new Random(5);
         Set<String> acknowledged = ConcurrentHashMap.newKeySet();
         for (int round = 0; round < 3; round++) {
-            Process p = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"),
-                    GroupCrashWriterMain.class.getName(), folder.toString(), "8").redirectErrorStream(true).start();
+            List<String> command = new ArrayList<>(List.of(java));
+            command.addAll(List.of(jvmOptions));
+            command.addAll(List.of("-cp", System.getProperty("java.class.path"),
+                    GroupCrashWriterMain.class.getName(), folder.toString(), "8"));
+            Process p = new ProcessBuilder(command).redirectErrorStream(true).start();
             StringBuilder output = new StringBuilder();
             int before = acknowledged.size();
             Thread pump = new Thread(() -> {
@@ -114,6 +135,6 @@ class GroupCommitTest {
                 assertEquals(GroupCrashWriterMain.set(thread, i), s, "a stored set is complete: " + s.getID());
             }
         }
-        System.out.println("GroupCommitTest: " + acknowledged.size() + " acknowledged sets from 8 threads over 3 kills");
+        return acknowledged.size();
     }
 }

@@ -5,11 +5,15 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
+import java.nio.ByteBuffer;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
+import java.nio.file.attribute.BasicFileAttributes;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
+import java.util.zip.CRC32C;
 import java.util.stream.Stream;
 
 import org.junit.jupiter.api.Test;
@@ -47,13 +51,22 @@ class SetJournalTest {
         return sets;
     }
 
+    /** A record's magic, "MJR2": magic, payload length, CRC-32C, generation (8 bytes), payload. */
+    private static final int MAGIC = 0x4D4A5232;
+
     private static int countRecords(byte[] all) {
-        java.nio.ByteBuffer b = java.nio.ByteBuffer.wrap(all);
-        int n = 0;
-        for (int at = 0; at + 12 <= all.length && b.getInt(at) == 0x4D4A5231; at += 12 + b.getInt(at + 4)) {
-            n++;
+        return recordEnds(all).size();
+    }
+
+    /** Where each record of the journal {@code all} ends, up to the first that is not one. */
+    private static List<Integer> recordEnds(byte[] all) {
+        ByteBuffer b = ByteBuffer.wrap(all);
+        List<Integer> ends = new ArrayList<>();
+        for (int at = 0; at + 20 <= all.length && b.getInt(at) == MAGIC; ) {
+            at += 20 + b.getInt(at + 4);
+            ends.add(at);
         }
-        return n;
+        return ends;
     }
 
     /** What a crash of the machine may leave of unforced folders: every file empty, one folder gone. */
@@ -95,13 +108,10 @@ class SetJournalTest {
         Path journal = journals(folder).get(0);
         byte[] all = Files.readAllBytes(journal);
         // the records end where the zeros the journal is extended with begin
-        java.nio.ByteBuffer b = java.nio.ByteBuffer.wrap(all);
-        int end = 0;
-        while (end + 12 <= all.length && b.getInt(end) == 0x4D4A5231) { // a record's magic, "MJR1"
-            end += 12 + b.getInt(end + 4);
-        }
+        List<Integer> ends = recordEnds(all);
+        int end = ends.get(ends.size() - 1);
         assertEquals(6, countRecords(all), "six records, then zeros");
-        byte[] cut = java.util.Arrays.copyOf(all, Math.max(all.length, end + 20));
+        byte[] cut = Arrays.copyOf(all, Math.max(all.length, end + 20));
         System.arraycopy(all, 0, cut, end, 20); // the start of a record that was never finished
         Files.write(journal, cut);
         damageLayout(folder.resolve(CrashWriterMain.SPACE));
@@ -111,7 +121,7 @@ class SetJournalTest {
         TrajectorySet next = CrashWriterMain.set(6);
         new ApplicationSpacesModuleFileWriter().writeTrajectorySet(CrashWriterMain.SPACE, next, folder);
         assertEquals(1, journals(folder).size(), "the old journal replayed and removed, a new one begun");
-        assertFalse(journals(folder).contains(journal) && java.util.Arrays.equals(Files.readAllBytes(journal), cut),
+        assertFalse(journals(folder).contains(journal) && Arrays.equals(Files.readAllBytes(journal), cut),
                 "the old journal is gone (a new one may have its name)");
         // the layout itself is whole again: read without the journal
         ApplicationSpace layout = new ApplicationSpaceFileReader().read(folder.resolve(CrashWriterMain.SPACE),
@@ -144,6 +154,159 @@ class SetJournalTest {
             } else {
                 System.setProperty("macs.storage.journalBytes", old);
             }
+        }
+    }
+
+    /** The records of the journal {@code all}, each whole (header and payload). */
+    private static List<byte[]> records(byte[] all) {
+        List<byte[]> out = new ArrayList<>();
+        int at = 0;
+        for (int end : recordEnds(all)) {
+            out.add(Arrays.copyOfRange(all, at, end));
+            at = end;
+        }
+        return out;
+    }
+
+    /** {@code record} as a valid record of generation {@code g}: the generation and checksum set. */
+    private static byte[] reseal(byte[] record, long g) {
+        byte[] r = record.clone();
+        ByteBuffer b = ByteBuffer.wrap(r);
+        b.putLong(12, g);
+        CRC32C c = new CRC32C();
+        c.update(r, 12, r.length - 12);
+        b.putInt(8, (int) c.getValue());
+        return r;
+    }
+
+    /** {@code record} in the first format, "MJR1": magic, length, CRC-32C of the payload, payload. */
+    private static byte[] firstFormat(byte[] record) {
+        byte[] payload = Arrays.copyOfRange(record, 20, record.length);
+        CRC32C c = new CRC32C();
+        c.update(payload);
+        return ByteBuffer.allocate(12 + payload.length).putInt(0x4D4A5231).putInt(payload.length)
+                .putInt((int) c.getValue()).put(payload).array();
+    }
+
+    private static byte[] concat(byte[]... parts) {
+        ByteBuffer b = ByteBuffer.allocate(Arrays.stream(parts).mapToInt(x -> x.length).sum() + 4096);
+        for (byte[] p : parts) {
+            b.put(p);
+        }
+        return b.array(); // zeros after the records, as in a journal extended ahead
+    }
+
+    /** The records one writer journals for {@code sets}, in a folder of their own under {@code dir}. */
+    private static List<byte[]> journaled(Path dir, String name, TrajectorySet... sets) throws IOException {
+        Path folder = dir.resolve(name);
+        ApplicationSpacesModuleFileWriter w = new ApplicationSpacesModuleFileWriter();
+        for (TrajectorySet s : sets) {
+            w.writeTrajectorySet(CrashWriterMain.SPACE, s, folder);
+        }
+        List<byte[]> r = records(Files.readAllBytes(journals(folder).get(0)));
+        assertEquals(sets.length, r.size());
+        return r;
+    }
+
+    @Test
+    void aRecordOfAnotherGenerationEndsTheJournalForReadersAndForTheNextWriter(@TempDir Path dir) throws Exception {
+        // what a reused journal file holds: its own generation's records, then what it held before
+        byte[] v1 = journaled(dir, "a", CrashWriterMain.replaced(1)).get(0);
+        byte[] v2 = journaled(dir, "b", CrashWriterMain.replaced(2)).get(0);
+        Path folder = dir.resolve("module");
+        write(folder, 2);
+        Path journal = journals(folder).get(0);
+        long g = Long.parseUnsignedLong(journal.getFileName().toString().substring(".journal-".length()), 16);
+        List<byte[]> own = records(Files.readAllBytes(journal));
+        Files.write(journal, concat(own.get(0), own.get(1), reseal(v2, g), reseal(v1, g + 7), reseal(v1, g - 1)));
+
+        ApplicationSpace space = reader.read(folder).getApplicationSpace(CrashWriterMain.SPACE);
+        assertEquals(CrashWriterMain.replaced(2), space.getTrajectorySet(CrashWriterMain.REPLACED),
+                "the records of other generations after the journal's own are not read");
+        assertEquals(3, space.size());
+
+        Path copy = dir.resolve("copy");
+        copyTree(folder, copy);
+        new ApplicationSpacesModuleFileWriter().writeTrajectorySet(CrashWriterMain.SPACE, CrashWriterMain.set(9), copy);
+        ApplicationSpace layout = new ApplicationSpaceFileReader().read(copy.resolve(CrashWriterMain.SPACE),
+                CrashWriterMain.SPACE);
+        assertEquals(CrashWriterMain.replaced(2), layout.getTrajectorySet(CrashWriterMain.REPLACED),
+                "the next writer replays the journal's own records only");
+        assertEquals(4, layout.size());
+    }
+
+    @Test
+    void recordsOfTheFirstFormatAreStillRead(@TempDir Path dir) throws Exception {
+        List<byte[]> r = journaled(dir, "a", CrashWriterMain.set(0), CrashWriterMain.set(1));
+        Path folder = dir.resolve("module");
+        copyTree(dir.resolve("a"), folder);
+        Files.write(journals(folder).get(0), concat(firstFormat(r.get(0)), firstFormat(r.get(1))));
+        delete(folder.resolve(CrashWriterMain.SPACE).resolve("set 0000")); // in the journal only
+        ApplicationSpace space = reader.read(folder).getApplicationSpace(CrashWriterMain.SPACE);
+        assertEquals(2, space.size());
+        assertEquals(CrashWriterMain.set(0), space.getTrajectorySet(CrashWriterMain.set(0).getID()));
+
+        new ApplicationSpacesModuleFileWriter().writeTrajectorySet(CrashWriterMain.SPACE, CrashWriterMain.set(2), folder);
+        ApplicationSpace layout = new ApplicationSpaceFileReader().read(folder.resolve(CrashWriterMain.SPACE),
+                CrashWriterMain.SPACE);
+        assertEquals(CrashWriterMain.set(0), layout.getTrajectorySet(CrashWriterMain.set(0).getID()),
+                "the next writer replays a journal of the first format");
+        assertEquals(3, layout.size());
+    }
+
+    @Test
+    void checkpointedJournalsAreReusedAndTheSetsReadBackEqual(@TempDir Path dir) throws Exception {
+        Path folder = dir.resolve("module");
+        String old = System.getProperty("macs.storage.journalBytes");
+        System.setProperty("macs.storage.journalBytes", "200000");
+        try {
+            ApplicationSpacesModuleFileWriter w = new ApplicationSpacesModuleFileWriter();
+            w.writeTrajectorySet(CrashWriterMain.SPACE, CrashWriterMain.set(0), folder);
+            Object first = Files.readAttributes(journals(folder).get(0), BasicFileAttributes.class).fileKey();
+            String firstName = journals(folder).get(0).getFileName().toString();
+            List<TrajectorySet> sets = new ArrayList<>(List.of(CrashWriterMain.set(0)));
+            boolean reused = false;
+            for (int i = 1; i < 400 && !reused; i++) {
+                TrajectorySet s = i % 5 == 0 ? CrashWriterMain.replaced(i) : CrashWriterMain.set(i);
+                w.writeTrajectorySet(CrashWriterMain.SPACE, s, folder);
+                sets.removeIf(x -> x.getID().equals(s.getID()));
+                sets.add(s);
+                assertTrue(spares(folder).size() <= 2, "at most two spares: " + spares(folder));
+                for (Path j : journals(folder)) {
+                    if (!j.getFileName().toString().equals(firstName)
+                            && first.equals(Files.readAttributes(j, BasicFileAttributes.class).fileKey())) {
+                        reused = true;
+                    }
+                }
+            }
+            assertTrue(reused, "the first journal, checkpointed, became a later one");
+            ApplicationSpace space = reader.read(folder).getApplicationSpace(CrashWriterMain.SPACE);
+            assertEquals(sets.size(), space.size());
+            for (TrajectorySet s : sets) {
+                assertEquals(s, space.getTrajectorySet(s.getID()), s.getID());
+            }
+            Path copy = dir.resolve("copy");
+            copyTree(folder, copy);
+            assertEquals(space, reader.read(copy).getApplicationSpace(CrashWriterMain.SPACE));
+
+            w.writeApplicationSpace(space, folder);
+            assertEquals(List.of(), spares(folder), "a whole write deletes the spares");
+            assertEquals(space, reader.read(folder).getApplicationSpace(CrashWriterMain.SPACE));
+            // the next process's first write deletes what an earlier one kept
+            new ApplicationSpacesModuleFileWriter().writeTrajectorySet(CrashWriterMain.SPACE, CrashWriterMain.set(500), copy);
+            assertEquals(List.of(), spares(copy), "an earlier process's spares are deleted");
+        } finally {
+            if (old == null) {
+                System.clearProperty("macs.storage.journalBytes");
+            } else {
+                System.setProperty("macs.storage.journalBytes", old);
+            }
+        }
+    }
+
+    private static List<Path> spares(Path folder) throws IOException {
+        try (Stream<Path> s = Files.list(folder)) {
+            return s.filter(p -> p.getFileName().toString().startsWith(".spare-journal-")).sorted().toList();
         }
     }
 
