@@ -492,7 +492,7 @@ public final class SetJournal {
             long g = m.matches() ? Long.parseUnsignedLong(m.group(1), 16) : -1;
             List<Entry> entries;
             try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
-                entries = records(ch, g);
+                entries = records(ch, g, file);
             } catch (NoSuchFileException e) {
                 continue; // checkpointed meanwhile: its sets are in the layout
             } catch (IOException e) {
@@ -509,8 +509,13 @@ public final class SetJournal {
      * The valid records of the journal {@code ch} of generation {@code g}, read up to the first
      * that is cut short, fails its checksum, or belongs to another generation (zeros, or what a
      * reused file held before).
+     *
+     * @throws StorageException naming {@code file} where a record passes its checksum but is not
+     *                          one this program writes (a payload that does not parse, or a
+     *                          folder name that is not the canonical encoding of an ID, such as
+     *                          {@code ..}): the file was made by another program
      */
-    private static List<Entry> records(FileChannel ch, long g) throws IOException {
+    private static List<Entry> records(FileChannel ch, long g, Path file) throws IOException {
         List<Entry> out = new ArrayList<>();
         long end = ch.size();
         ByteBuffer head = ByteBuffer.allocate(20);
@@ -537,8 +542,9 @@ public final class SetJournal {
             }
             try {
                 out.add(decode(Arrays.copyOfRange(body.array(), extra, extra + length)));
-            } catch (IOException x) {
-                break;
+            } catch (IOException | IllegalArgumentException x) {
+                throw new StorageException(file, "the record at byte " + at + " passes its checksum but is not one"
+                        + " this program writes (" + x.getMessage() + "): refusing to read or replay the journal", x);
             }
             at += 12 + extra + length;
         }
@@ -633,10 +639,19 @@ public final class SetJournal {
         r.putInt(8, (int) c.getValue());
     }
 
+    /**
+     * The entry of a record's payload.
+     *
+     * @throws IOException              where the payload does not parse
+     * @throws IllegalArgumentException where a folder name is not the canonical encoding of an ID
+     */
     private static Entry decode(byte[] payload) throws IOException {
         try (DataInputStream d = new DataInputStream(new ByteArrayInputStream(payload))) {
             String space = d.readUTF();
             String set = d.readUTF();
+            // names of the layout's folders, never a path elsewhere: each must decode to an ID
+            FolderNames.decode(space);
+            SpaceLayout.setID(set);
             int n = d.readInt();
             if (n < 0 || n > payload.length) {
                 throw new EOFException("bad count");
@@ -644,6 +659,7 @@ public final class SetJournal {
             List<TrajectoryFile> files = new ArrayList<>(n);
             for (int i = 0; i < n; i++) {
                 String folder = d.readUTF();
+                FolderNames.decode(folder);
                 int len = d.readInt();
                 if (len < 0 || len > payload.length) {
                     throw new EOFException("bad length");

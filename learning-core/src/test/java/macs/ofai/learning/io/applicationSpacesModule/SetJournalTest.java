@@ -2,8 +2,11 @@ package macs.ofai.learning.io.applicationSpacesModule;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.ByteArrayOutputStream;
+import java.io.DataOutputStream;
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.file.Files;
@@ -22,6 +25,7 @@ import org.junit.jupiter.api.io.TempDir;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.TrajectorySet;
 import macs.ofai.learning.io.IoTestData;
+import macs.ofai.learning.io.StorageException;
 import macs.ofai.learning.io.applicationSpace.ApplicationSpaceFileReader;
 
 /**
@@ -301,6 +305,47 @@ class SetJournalTest {
             } else {
                 System.setProperty("macs.storage.journalBytes", old);
             }
+        }
+    }
+
+    /** A record of generation {@code g} whose payload names {@code space}, {@code set} and one file. */
+    static byte[] record(long g, String space, String set, String trajectoryFolder, byte[] xml) throws IOException {
+        ByteArrayOutputStream payload = new ByteArrayOutputStream();
+        DataOutputStream d = new DataOutputStream(payload);
+        d.writeUTF(space);
+        d.writeUTF(set);
+        d.writeInt(1);
+        d.writeUTF(trajectoryFolder);
+        d.writeInt(xml.length);
+        d.write(xml);
+        d.flush();
+        byte[] p = payload.toByteArray();
+        return reseal(ByteBuffer.allocate(20 + p.length).putInt(MAGIC).putInt(p.length).putInt(0).putLong(g).put(p).array(), g);
+    }
+
+    @Test
+    void aRecordNamingAPathOutsideItsFolderIsRefusedNotReplayed(@TempDir Path dir) throws Exception {
+        Path folder = dir.resolve("module");
+        write(folder, 1);
+        Path journal = journals(folder).get(0);
+        long g = Long.parseUnsignedLong(journal.getFileName().toString().substring(".journal-".length()), 16);
+        byte[] own = records(Files.readAllBytes(journal)).get(0);
+        byte[] xml = "<x/>".getBytes(java.nio.charset.StandardCharsets.UTF_8);
+        for (String[] names : new String[][] {{"..", "set", "c"}, {CrashWriterMain.SPACE, "../../outside", "c"},
+                {CrashWriterMain.SPACE, "set", "../c"}, {CrashWriterMain.SPACE, ".hidden", "c"}}) {
+            Path copy = dir.resolve("copy " + names[1].replace('/', '_') + names[2].replace('/', '_') + names[0].length());
+            copyTree(folder, copy);
+            Path j = copy.resolve(journal.getFileName());
+            Files.write(j, concat(own, record(g, names[0], names[1], names[2], xml)));
+            StorageException e = assertThrows(StorageException.class, () -> reader.read(copy));
+            assertTrue(e.getMessage().contains(j.toString()) && e.getMessage().contains("byte " + own.length), e.getMessage());
+            assertThrows(StorageException.class, () -> new ApplicationSpacesModuleFileWriter()
+                    .writeTrajectorySet(CrashWriterMain.SPACE, CrashWriterMain.set(5), copy));
+            assertTrue(Files.exists(j), "the journal is kept");
+        }
+        try (Stream<Path> s = Files.list(dir)) {
+            assertEquals(List.of("module"), s.map(p -> p.getFileName().toString())
+                    .filter(n -> !n.startsWith("copy ")).toList(), "nothing written beside the module folders");
         }
     }
 
