@@ -20,6 +20,7 @@ import java.util.zip.CRC32C;
 import java.util.stream.Stream;
 
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.function.Executable;
 import org.junit.jupiter.api.io.TempDir;
 
 import macs.ofai.learning.data.ApplicationSpace;
@@ -137,11 +138,9 @@ class SetJournalTest {
     }
 
     @Test
-    void journalsAreCheckpointedAsTheyGrowAndBeforeAWholeWrite(@TempDir Path dir) throws Exception {
+    void journalsAreCheckpointedAsTheyGrowAndBeforeAWholeWrite(@TempDir Path dir) throws Throwable {
         Path folder = dir.resolve("module");
-        String old = System.getProperty("macs.storage.journalBytes");
-        System.setProperty("macs.storage.journalBytes", "200000");
-        try {
+        withJournalBytes("200000", () -> {
             List<TrajectorySet> sets = write(folder, 40);
             assertTrue(journals(folder).size() <= 3, "closed journals are checkpointed: " + journals(folder));
             ApplicationSpacesModuleFileWriter w = new ApplicationSpacesModuleFileWriter();
@@ -152,13 +151,7 @@ class SetJournalTest {
             ApplicationSpace layout = new ApplicationSpaceFileReader().read(folder.resolve(CrashWriterMain.SPACE),
                     CrashWriterMain.SPACE);
             assertEquals(space, layout);
-        } finally {
-            if (old == null) {
-                System.clearProperty("macs.storage.journalBytes");
-            } else {
-                System.setProperty("macs.storage.journalBytes", old);
-            }
-        }
+        });
     }
 
     /** The records of the journal {@code all}, each whole (header and payload). */
@@ -259,11 +252,9 @@ class SetJournalTest {
     }
 
     @Test
-    void checkpointedJournalsAreReusedAndTheSetsReadBackEqual(@TempDir Path dir) throws Exception {
+    void checkpointedJournalsAreReusedAndTheSetsReadBackEqual(@TempDir Path dir) throws Throwable {
         Path folder = dir.resolve("module");
-        String old = System.getProperty("macs.storage.journalBytes");
-        System.setProperty("macs.storage.journalBytes", "200000");
-        try {
+        withJournalBytes("200000", () -> {
             ApplicationSpacesModuleFileWriter w = new ApplicationSpacesModuleFileWriter();
             w.writeTrajectorySet(CrashWriterMain.SPACE, CrashWriterMain.set(0), folder);
             Object first = Files.readAttributes(journals(folder).get(0), BasicFileAttributes.class).fileKey();
@@ -299,13 +290,7 @@ class SetJournalTest {
             // the next process's first write deletes what an earlier one kept
             new ApplicationSpacesModuleFileWriter().writeTrajectorySet(CrashWriterMain.SPACE, CrashWriterMain.set(500), copy);
             assertEquals(List.of(), spares(copy), "an earlier process's spares are deleted");
-        } finally {
-            if (old == null) {
-                System.clearProperty("macs.storage.journalBytes");
-            } else {
-                System.setProperty("macs.storage.journalBytes", old);
-            }
-        }
+        });
     }
 
     /** A record of generation {@code g} whose payload names {@code space}, {@code set} and one file. */
@@ -352,6 +337,21 @@ class SetJournalTest {
     private static List<Path> spares(Path folder) throws IOException {
         try (Stream<Path> s = Files.list(folder)) {
             return s.filter(p -> p.getFileName().toString().startsWith(".spare-journal-")).sorted().toList();
+        }
+    }
+
+    /** Runs {@code body} with journals of {@code bytes} bytes (the system property set, then restored). */
+    private static void withJournalBytes(String bytes, Executable body) throws Throwable {
+        String old = System.getProperty("macs.storage.journalBytes");
+        System.setProperty("macs.storage.journalBytes", bytes);
+        try {
+            body.execute();
+        } finally {
+            if (old == null) {
+                System.clearProperty("macs.storage.journalBytes");
+            } else {
+                System.setProperty("macs.storage.journalBytes", old);
+            }
         }
     }
 
