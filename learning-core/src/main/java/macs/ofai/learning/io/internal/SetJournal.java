@@ -518,9 +518,9 @@ public final class SetJournal {
     private static List<Entry> records(FileChannel ch, long g, Path file) throws IOException {
         List<Entry> out = new ArrayList<>();
         long end = ch.size();
-        ByteBuffer head = ByteBuffer.allocate(20);
+        ByteBuffer head = ByteBuffer.allocate(12);
         for (long at = 0; end - at >= 12; ) {
-            head.clear().limit(12);
+            head.clear();
             if (!readFully(ch, head, at)) {
                 break;
             }
