@@ -69,7 +69,7 @@ public final class SetJournal {
     /** The first format's magic: records without their generation. */
     private static final int MAGIC_1 = 0x4D4A5231; // "MJR1"
     private static final Pattern NAME = Pattern.compile("\\.journal-([0-9a-f]{16})");
-    private static final Pattern SPARE = Pattern.compile("\\.spare-journal-([0-9a-f]{16})");
+    private static final Pattern SPARE = Pattern.compile("\\.spare-journal-[0-9a-f]{16}");
     /** At most this many checkpointed journal files are kept for reuse. */
     static final int SPARES = 2;
     private static final ConcurrentHashMap<Path, SetJournal> OPEN = new ConcurrentHashMap<>();
@@ -307,7 +307,7 @@ public final class SetJournal {
         Path journal = journalFile(g);
         synchronized (this) {
             if (spares.size() < SPARES) {
-                Path spare = folder.resolve(String.format(".spare-journal-%016x", g));
+                Path spare = spareFile(g);
                 try {
                     AtomicFiles.moveAtomically(journal, spare);
                     spares.addLast(spare);
@@ -475,6 +475,11 @@ public final class SetJournal {
 
     private Path journalFile(long g) {
         return folder.resolve(String.format(".journal-%016x", g));
+    }
+
+    /** The spare that the checkpointed journal of generation {@code g} becomes. */
+    private Path spareFile(long g) {
+        return folder.resolve(String.format(".spare-journal-%016x", g));
     }
 
     // ------------------------------------------------------------------ reading and recovery
