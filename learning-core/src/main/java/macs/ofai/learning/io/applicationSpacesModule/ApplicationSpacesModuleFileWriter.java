@@ -446,12 +446,7 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
             AtomicFiles.deleteQuietly(tmp);
             throw e;
         }
-        Path aside = null;
-        if (Files.exists(target, LinkOption.NOFOLLOW_LINKS)) {
-            aside = AtomicFiles.temporarySibling(target, "old");
-            AtomicFiles.moveAtomically(target, aside);
-        }
-        AtomicFiles.moveAtomically(tmp, target);
+        Path aside = AtomicFiles.moveInto(tmp, target);
         // what was written under the hidden name is forced later under its final one
         for (Forces.Target t : staged.drain()) {
             Path p = target.resolve(tmp.relativize(t.path()).toString());

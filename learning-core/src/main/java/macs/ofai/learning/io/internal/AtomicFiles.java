@@ -193,6 +193,41 @@ public final class AtomicFiles {
     }
 
     /**
+     * Renames the folder {@code from} to {@code to}, where a folder (or anything) may already be:
+     * that is first renamed aside to a hidden sibling, returned for the caller to delete once the
+     * new one is durable in place (null where nothing was there). The rename is tried first and
+     * the place looked at only where it fails, so that storing a new folder costs one rename and
+     * no exception. Where {@code from} cannot be renamed in after all, what was there is renamed
+     * back before the error is thrown.
+     *
+     * @throws StorageException naming the folder that could not be renamed
+     */
+    public static Path moveInto(Path from, Path to) throws IOException {
+        try {
+            moveAtomically(from, to);
+            return null;
+        } catch (StorageException e) {
+            // a non-empty folder (or a file, or a link) is in the way: renamed aside below
+            if (!Files.exists(to, java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
+                throw e;
+            }
+        }
+        Path aside = temporarySibling(to, "old");
+        moveAtomically(to, aside);
+        try {
+            moveAtomically(from, to);
+        } catch (IOException e) {
+            try {
+                moveAtomically(aside, to);
+            } catch (IOException back) {
+                e.addSuppressed(back);
+            }
+            throw e;
+        }
+        return aside;
+    }
+
+    /**
      * Forces a folder's entries to the device (a rename or a new file in it becomes durable).
      * Where the platform cannot open a folder for that (Windows), this does nothing.
      */

@@ -1,8 +1,6 @@
 package macs.ofai.learning.io.internal;
 
 import java.io.IOException;
-import java.nio.file.Files;
-import java.nio.file.LinkOption;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
@@ -103,12 +101,10 @@ public final class GroupCommit {
                 continue;
             }
             try {
-                if (Files.exists(e.target, LinkOption.NOFOLLOW_LINKS)) {
-                    Path aside = AtomicFiles.temporarySibling(e.target, "old");
-                    AtomicFiles.moveAtomically(e.target, aside);
+                Path aside = AtomicFiles.moveInto(e.staged, e.target);
+                if (aside != null) {
                     asides.add(aside);
                 }
-                AtomicFiles.moveAtomically(e.staged, e.target);
                 byParent.computeIfAbsent(e.target.toAbsolutePath().getParent(), k -> new ArrayList<>()).add(e);
             } catch (IOException x) {
                 e.fail(x);
