@@ -554,6 +554,9 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
     }
 
     private void prepareModuleFolder(Path folder) throws IOException {
+        if (ModuleSwap.isModule(folder)) {
+            return; // marked: what every add after the first finds, with one look
+        }
         if (Files.exists(folder, LinkOption.NOFOLLOW_LINKS)) {
             requireModuleFolder(folder);
         } else {
