@@ -174,13 +174,10 @@ public final class SpaceTransaction {
         List<Path> garbage = new ArrayList<>();
         synchronized (sets) {
             for (Map.Entry<String, Path> e : sets.entrySet()) {
-                Path target = folder.resolve(e.getKey());
-                if (Files.exists(target, LinkOption.NOFOLLOW_LINKS)) {
-                    Path aside = AtomicFiles.temporarySibling(target, "old");
-                    AtomicFiles.moveAtomically(target, aside);
+                Path aside = AtomicFiles.moveInto(e.getValue(), folder.resolve(e.getKey()));
+                if (aside != null) {
                     garbage.add(aside);
                 }
-                AtomicFiles.moveAtomically(e.getValue(), target);
             }
         }
         for (Path p : list(folder)) {
