@@ -15,7 +15,6 @@ import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -546,7 +545,7 @@ public final class SetJournal {
                 break;
             }
             try {
-                out.add(decode(Arrays.copyOfRange(body.array(), extra, extra + length)));
+                out.add(decode(body.array(), extra, length));
             } catch (IOException | IllegalArgumentException x) {
                 throw new StorageException(file, "the record at byte " + at + " passes its checksum but is not one"
                         + " this program writes (" + x.getMessage() + "): refusing to read or replay the journal", x);
@@ -645,20 +644,20 @@ public final class SetJournal {
     }
 
     /**
-     * The entry of a record's payload.
+     * The entry of a record's payload: the {@code length} bytes of {@code record} from {@code offset}.
      *
      * @throws IOException              where the payload does not parse
      * @throws IllegalArgumentException where a folder name is not the canonical encoding of an ID
      */
-    private static Entry decode(byte[] payload) throws IOException {
-        try (DataInputStream d = new DataInputStream(new ByteArrayInputStream(payload))) {
+    private static Entry decode(byte[] record, int offset, int length) throws IOException {
+        try (DataInputStream d = new DataInputStream(new ByteArrayInputStream(record, offset, length))) {
             String space = d.readUTF();
             String set = d.readUTF();
             // names of the layout's folders, never a path elsewhere: each must decode to an ID
             FolderNames.decode(space);
             SpaceLayout.setID(set);
             int n = d.readInt();
-            if (n < 0 || n > payload.length) {
+            if (n < 0 || n > length) {
                 throw new EOFException("bad count");
             }
             List<TrajectoryFile> files = new ArrayList<>(n);
@@ -666,7 +665,7 @@ public final class SetJournal {
                 String folder = d.readUTF();
                 FolderNames.decode(folder);
                 int len = d.readInt();
-                if (len < 0 || len > payload.length) {
+                if (len < 0 || len > length) {
                     throw new EOFException("bad length");
                 }
                 byte[] xml = d.readNBytes(len);
