@@ -1,7 +1,6 @@
 package macs.ofai.learning.partitioning;
 
 import java.io.IOException;
-import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -87,14 +86,16 @@ public final class PartitioningOutputs {
     public List<Path> write(Path folder, ApplicationSpace space, GraphPartitioner p, boolean render) throws IOException {
         Files.createDirectories(folder);
         removeStaleTemporaries(folder);
-        List<Path> written = new ArrayList<>();
-        written.add(text(folder.resolve("SetPartitions.txt"), setPartitions(space, p)));
-        written.add(text(folder.resolve("TrajectoryClusters.txt"), trajectoryClusters(space, p)));
+        // every text file is made first, then all are written and forced together (each still
+        // replaced atomically): one round of forces instead of two flushes a file, one by one
+        Map<Path, String> texts = new LinkedHashMap<>();
+        texts.put(folder.resolve("SetPartitions.txt"), setPartitions(space, p));
+        texts.put(folder.resolve("TrajectoryClusters.txt"), trajectoryClusters(space, p));
         DependencyGraph g = p.getDependencyGraph();
         List<Path> dots = new ArrayList<>();
-        dots.add(text(folder.resolve("graph_before_sum_0.dot"),
+        dots.add(put(texts, folder.resolve("graph_before_sum_0.dot"),
                 dot("graph_before_sum", g.initialNodes(), g.initialEdges(), false)));
-        dots.add(text(folder.resolve("graph.dot"), dot("graph", g.finalNodes(), g.finalEdges(), true)));
+        dots.add(put(texts, folder.resolve("graph.dot"), dot("graph", g.finalNodes(), g.finalEdges(), true)));
         for (DependencySubGraph d : p.getDependencySubGraphs()) {
             List<DependencyGraph.Edge> edges = new ArrayList<>();
             for (DependencyNode a : d.nodes()) {
@@ -104,13 +105,22 @@ public final class PartitioningOutputs {
                     }
                 }
             }
-            dots.add(text(folder.resolve("dsg_" + d.number() + ".dot"), dot("dsg_" + d.number(), d.nodes(), edges, true)));
+            dots.add(put(texts, folder.resolve("dsg_" + d.number() + ".dot"),
+                    dot("dsg_" + d.number(), d.nodes(), edges, true)));
         }
-        written.addAll(dots);
+        Map<Path, AtomicFiles.Content> contents = new LinkedHashMap<>();
+        texts.forEach((file, text) -> contents.put(file, out -> out.write(text.getBytes(StandardCharsets.UTF_8))));
+        AtomicFiles.writeAll(contents);
+        List<Path> written = new ArrayList<>(texts.keySet());
         if (render) {
             written.addAll(render(dots));
         }
         return written;
+    }
+
+    private static Path put(Map<Path, String> texts, Path file, String text) {
+        texts.put(file, text);
+        return file;
     }
 
     /** The temporary files of this class's outputs ({@link AtomicFiles#temporarySibling}). */
@@ -125,11 +135,6 @@ public final class PartitioningOutputs {
                 AtomicFiles.deleteTree(f);
             }
         }
-    }
-
-    private static Path text(Path file, String content) throws IOException {
-        AtomicFiles.write(file, (OutputStream out) -> out.write(content.getBytes(StandardCharsets.UTF_8)));
-        return file;
     }
 
     /** The content of SetPartitions.txt. */

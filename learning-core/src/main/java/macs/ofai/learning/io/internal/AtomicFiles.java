@@ -15,6 +15,11 @@ import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
 import java.nio.file.attribute.BasicFileAttributes;
+import java.util.ArrayList;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
 import java.util.concurrent.ThreadLocalRandom;
 
 /**
@@ -47,6 +52,69 @@ public final class AtomicFiles {
     public static void write(Path target, Content content) throws IOException {
         Path tmp = writeTemporary(target, content, true);
         commit(tmp, target, true);
+    }
+
+    /**
+     * Replaces each of several files atomically, as {@link #write} does one, with their forces
+     * shared: every new content goes into its temporary file, all of them are forced at once
+     * ({@link Forces#forceAll}: up to {@link ParallelIO#forceThreads()} in parallel, so that they
+     * share the device's cache flushes), then each is renamed over its target in the order given
+     * and each folder is forced once. One after another, each file would wait for two flushes of
+     * its own — and behind whatever else the file system is writing back at the time.
+     *
+     * <p>On a failure before the renames, every temporary file is removed and every target is as
+     * it was. A rename that fails leaves that target and the ones after it as they were, the ones
+     * before it replaced (each target holds its old content or its new one whole, never part of
+     * one); their folders are still forced before the error is thrown.
+     *
+     * @param contents each target and what its new content is
+     * @throws IOException what a content or the file system threw; a {@link StorageException}
+     *                     naming the target where the file system failed
+     */
+    public static void writeAll(Map<Path, Content> contents) throws IOException {
+        List<Path[]> written = new ArrayList<>(contents.size());
+        Forces forces = new Forces();
+        try {
+            for (Map.Entry<Path, Content> e : contents.entrySet()) {
+                Path tmp = writeTemporary(e.getKey(), e.getValue(), false);
+                written.add(new Path[] {tmp, e.getKey()});
+                forces.file(tmp);
+            }
+            forces.forceAll();
+        } catch (IOException | RuntimeException e) {
+            for (Path[] w : written) {
+                deleteQuietly(w[0]);
+            }
+            throw e;
+        }
+        Set<Path> folders = new LinkedHashSet<>();
+        IOException failure = null;
+        for (Path[] w : written) {
+            if (failure != null) {
+                deleteQuietly(w[0]);
+                continue;
+            }
+            try {
+                commit(w[0], w[1], false);
+                folders.add(w[1].toAbsolutePath().getParent());
+            } catch (IOException e) {
+                failure = e;
+            }
+        }
+        for (Path folder : folders) {
+            try {
+                forceFolder(folder);
+            } catch (IOException e) {
+                if (failure == null) {
+                    failure = e;
+                } else {
+                    failure.addSuppressed(e);
+                }
+            }
+        }
+        if (failure != null) {
+            throw failure;
+        }
     }
 
     /**
