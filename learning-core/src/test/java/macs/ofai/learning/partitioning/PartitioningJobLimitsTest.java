@@ -37,9 +37,10 @@ class PartitioningJobLimitsTest {
     record Ran(int status, String err) {
     }
 
+    /** Runs the command as bin/PartitioningModule does: with the throughput collector. */
     private static Ran partitioningModule(Path dir, String heap, String... args) throws Exception {
         List<String> cmd = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
-                heap, "-XX:+UseSerialGC", "-cp", System.getProperty("java.class.path"), PartitioningJob.class.getName()));
+                heap, "-XX:+UseParallelGC", "-cp", System.getProperty("java.class.path"), PartitioningJob.class.getName()));
         cmd.addAll(List.of(args));
         Path err = dir.resolve("err.txt");
         Process p = new ProcessBuilder(cmd).directory(dir.toFile()).redirectErrorStream(false)
