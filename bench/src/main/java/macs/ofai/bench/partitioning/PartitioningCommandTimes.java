@@ -40,10 +40,12 @@ import macs.ofai.learning.partitioning.PartitioningJob;
  * printed too.
  *
  * <pre>
- * java -Xmx16g -cp bench/target/benchmarks.jar macs.ofai.bench.partitioning.PartitioningCommandTimes \
+ * java -Xmx16g -XX:+UseParallelGC --add-modules jdk.incubator.vector -cp bench/target/benchmarks.jar \
+ *     macs.ofai.bench.partitioning.PartitioningCommandTimes \
  *     [--existing] [--rounds N] [--dir FOLDER] [--cache warm|cold|as-is] SETS
  * </pre>
- * The module is generated once into {@code FOLDER/lift-SETS} (default: a folder under
+ * ({@code -XX:+UseParallelGC} and the vector module: the options {@code bin/PartitioningModule}
+ * starts the command with.) The module is generated once into {@code FOLDER/lift-SETS} (default: a folder under
  * {@code java.io.tmpdir}, kept between runs) and reused.
  */
 public final class PartitioningCommandTimes {
