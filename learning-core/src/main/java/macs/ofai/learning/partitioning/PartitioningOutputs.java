@@ -86,16 +86,17 @@ public final class PartitioningOutputs {
     public List<Path> write(Path folder, ApplicationSpace space, GraphPartitioner p, boolean render) throws IOException {
         Files.createDirectories(folder);
         removeStaleTemporaries(folder);
-        // every text file is made first, then all are written and forced together (each still
+        // every file's text is made first, then all are written and forced together (each still
         // replaced atomically): one round of forces instead of two flushes a file, one by one
-        Map<Path, String> texts = new LinkedHashMap<>();
-        texts.put(folder.resolve("SetPartitions.txt"), setPartitions(space, p));
-        texts.put(folder.resolve("TrajectoryClusters.txt"), trajectoryClusters(space, p));
+        Map<Path, AtomicFiles.Content> files = new LinkedHashMap<>();
+        files.put(folder.resolve("SetPartitions.txt"), utf8(setPartitions(space, p)));
+        files.put(folder.resolve("TrajectoryClusters.txt"), utf8(trajectoryClusters(space, p)));
         DependencyGraph g = p.getDependencyGraph();
         List<Path> dots = new ArrayList<>();
-        dots.add(put(texts, folder.resolve("graph_before_sum_0.dot"),
-                dot("graph_before_sum", g.initialNodes(), g.initialEdges(), false)));
-        dots.add(put(texts, folder.resolve("graph.dot"), dot("graph", g.finalNodes(), g.finalEdges(), true)));
+        dots.add(folder.resolve("graph_before_sum_0.dot"));
+        files.put(dots.getLast(), utf8(dot("graph_before_sum", g.initialNodes(), g.initialEdges(), false)));
+        dots.add(folder.resolve("graph.dot"));
+        files.put(dots.getLast(), utf8(dot("graph", g.finalNodes(), g.finalEdges(), true)));
         for (DependencySubGraph d : p.getDependencySubGraphs()) {
             List<DependencyGraph.Edge> edges = new ArrayList<>();
             for (DependencyNode a : d.nodes()) {
@@ -105,22 +106,21 @@ public final class PartitioningOutputs {
                     }
                 }
             }
-            dots.add(put(texts, folder.resolve("dsg_" + d.number() + ".dot"),
-                    dot("dsg_" + d.number(), d.nodes(), edges, true)));
+            dots.add(folder.resolve("dsg_" + d.number() + ".dot"));
+            files.put(dots.getLast(), utf8(dot("dsg_" + d.number(), d.nodes(), edges, true)));
         }
-        Map<Path, AtomicFiles.Content> contents = new LinkedHashMap<>();
-        texts.forEach((file, text) -> contents.put(file, out -> out.write(text.getBytes(StandardCharsets.UTF_8))));
-        AtomicFiles.writeAll(contents);
-        List<Path> written = new ArrayList<>(texts.keySet());
+        AtomicFiles.writeAll(files);
+        List<Path> written = new ArrayList<>(files.keySet());
         if (render) {
             written.addAll(render(dots));
         }
         return written;
     }
 
-    private static Path put(Map<Path, String> texts, Path file, String text) {
-        texts.put(file, text);
-        return file;
+    /** A file's content: {@code text} in UTF-8. */
+    private static AtomicFiles.Content utf8(String text) {
+        byte[] bytes = text.getBytes(StandardCharsets.UTF_8);
+        return out -> out.write(bytes);
     }
 
     /** The temporary files of this class's outputs ({@link AtomicFiles#temporarySibling}). */

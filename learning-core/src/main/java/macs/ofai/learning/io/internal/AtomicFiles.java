@@ -72,31 +72,31 @@ public final class AtomicFiles {
      *                     naming the target where the file system failed
      */
     public static void writeAll(Map<Path, Content> contents) throws IOException {
-        List<Path[]> written = new ArrayList<>(contents.size());
+        record Staged(Path tmp, Path target) {
+        }
+        List<Staged> staged = new ArrayList<>(contents.size());
         Forces forces = new Forces();
         try {
             for (Map.Entry<Path, Content> e : contents.entrySet()) {
                 Path tmp = writeTemporary(e.getKey(), e.getValue(), false);
-                written.add(new Path[] {tmp, e.getKey()});
+                staged.add(new Staged(tmp, e.getKey()));
                 forces.file(tmp);
             }
             forces.forceAll();
         } catch (IOException | RuntimeException e) {
-            for (Path[] w : written) {
-                deleteQuietly(w[0]);
-            }
+            staged.forEach(s -> deleteQuietly(s.tmp()));
             throw e;
         }
         Set<Path> folders = new LinkedHashSet<>();
         IOException failure = null;
-        for (Path[] w : written) {
+        for (Staged s : staged) {
             if (failure != null) {
-                deleteQuietly(w[0]);
+                deleteQuietly(s.tmp());
                 continue;
             }
             try {
-                commit(w[0], w[1], false);
-                folders.add(w[1].toAbsolutePath().getParent());
+                commit(s.tmp(), s.target(), false);
+                folders.add(s.target().toAbsolutePath().getParent());
             } catch (IOException e) {
                 failure = e;
             }
