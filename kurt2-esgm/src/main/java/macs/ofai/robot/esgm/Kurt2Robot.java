@@ -6,7 +6,6 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
-import java.util.Locale;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
@@ -161,22 +160,21 @@ public final class Kurt2Robot {
     }
 
     private static void report(BehaviourRunner.Application a, PrintWriter out, SimulatedRobot robot) {
-        String truth = "";
+        SimulatedRobot.Applied applied = null;
         if (robot != null) {
-            var applied = robot.applied();
-            SimulatedRobot.Applied last = applied.isEmpty() ? null : applied.get(applied.size() - 1);
-            if (last != null && last.application() == a && last.truePose() != null) {
-                truth = String.format(Locale.ROOT, "\t%s\t%.3f\t%.3f\t%.4f", last.truth(), last.truePose().x(),
-                        last.truePose().y(), last.truePose().theta());
+            var all = robot.applied();
+            SimulatedRobot.Applied last = all.isEmpty() ? null : all.get(all.size() - 1);
+            if (last != null && last.application() == a) {
+                applied = last;
             }
         }
         if (out != null) {
-            out.println(a.behaviour().name() + "\t" + a.beginMillis() + "\t" + a.endMillis() + "\t" + a.result() + truth);
+            out.println(ApplicationLog.line(a, applied));
         }
         if (a.behaviour() instanceof Behaviour.DriveForward && robot != null) {
             long n = robot.applied(Behaviour.DriveForward.NAME);
             if (n % 10 == 0) {
-                LOG.info("Kurt2Robot: {} drive-forward applications", n);
+                LOG.info("Kurt2Robot: {} drive-forward applications; coverage: {}", n, robot.driveCoverage().summary());
             }
         }
     }

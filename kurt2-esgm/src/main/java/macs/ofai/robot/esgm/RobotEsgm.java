@@ -52,6 +52,7 @@ public final class RobotEsgm extends EntityStructureGenerationModulePOA {
 
     private final Kurt2 base;
     private final BehaviourRunner runner;
+    private final java.util.function.Supplier<macs.ofai.learning.data.types.ColorBlob> camera;
     private final DataStructureConverter converter = new DataStructureConverter();
     private final Map<String, Ring> streams = new LinkedHashMap<>();
     private final Ring stateStream;
@@ -67,12 +68,25 @@ public final class RobotEsgm extends EntityStructureGenerationModulePOA {
      * @throws IllegalArgumentException for a history below 1
      */
     public RobotEsgm(Kurt2 base, BehaviourRunner runner, int history) {
+        this(base, runner, history, null);
+    }
+
+    /**
+     * An ESGM over {@code base}, {@code runner} and the blob detection {@code camera} (null: the
+     * robot has no camera, and the ESGM no camera stream) holding the last {@code history} frames of
+     * each stream.
+     *
+     * @throws IllegalArgumentException for a history below 1
+     */
+    public RobotEsgm(Kurt2 base, BehaviourRunner runner, int history,
+            java.util.function.Supplier<macs.ofai.learning.data.types.ColorBlob> camera) {
         if (history < 1) {
             throw new IllegalArgumentException("an ESGM history of " + history + " frames holds nothing");
         }
         this.base = base;
         this.runner = runner;
-        for (RobotStreams.Stream s : RobotStreams.all()) {
+        this.camera = camera;
+        for (RobotStreams.Stream s : RobotStreams.all(camera != null)) {
             streams.put(s.name(), new Ring(s.entity(), history));
         }
         this.stateStream = streams.get(RobotStreams.BEHAVIOUR_STATE);
@@ -87,8 +101,8 @@ public final class RobotEsgm extends EntityStructureGenerationModulePOA {
      * @throws IllegalArgumentException if the stamp does not follow the last one
      */
     public void sample(long stampMillis) {
-        Object[] values = RobotStreams.sample(base, runner, lastTicks, lastBehaviour);
-        List<RobotStreams.Stream> all = RobotStreams.all();
+        Object[] values = RobotStreams.sample(base, runner, lastTicks, lastBehaviour, camera);
+        List<RobotStreams.Stream> all = RobotStreams.all(camera != null);
         EntityFrame[] frames = new EntityFrame[values.length];
         for (int i = 0; i < values.length; i++) {
             frames[i] = converter.toFrame(values[i]);

@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
 
+import macs.ofai.learning.data.types.ColorBlob;
 import macs.ofai.learning.data.types.Index;
 import macs.ofai.learning.esgm.BehaviourState;
 import macs.ofai.robot.kurt2.AdcChannel;
@@ -38,6 +39,9 @@ import macs.ofai.robot.kurt2.behaviour.BehaviourRunner;
  * <tr><td>ultrasound front</td><td>Double</td><td>cm; no echo reads as the far limit 122.6 cm,
  *     too near as the near limit 23.0 cm</td></tr>
  * <tr><td>tilt roll, tilt pitch</td><td>Double</td><td>rad (TILT_COMP)</td></tr>
+ * <tr><td>camera blob</td><td>ColorBlob</td><td>the blob nearest the centre of the camera's image
+ *     (pixels of a 160 × 120 image, and its colour; area 0 without one): only where the robot has a
+ *     camera ({@link macs.ofai.robot.kurt2.world.Kurt2Camera} in a simulated world)</td></tr>
  * </table>
  *
  * <p>Range readings are reported clamped to the sensor's limits rather than left out, so that every
@@ -59,6 +63,7 @@ public final class RobotStreams {
     public static final String ULTRASOUND_FRONT = "ultrasound front";
     public static final String TILT_ROLL = "tilt roll";
     public static final String TILT_PITCH = "tilt pitch";
+    public static final String CAMERA_BLOB = "camera blob";
     /** The state before any behaviour ran. */
     public static final String NO_BEHAVIOUR = "none";
 
@@ -67,6 +72,7 @@ public final class RobotStreams {
     }
 
     private static final List<Stream> STREAMS;
+    private static final List<Stream> WITH_CAMERA;
 
     static {
         List<Stream> s = new ArrayList<>();
@@ -82,15 +88,22 @@ public final class RobotStreams {
         s.add(new Stream(ULTRASOUND_FRONT, "Double"));
         s.add(new Stream(TILT_ROLL, "Double"));
         s.add(new Stream(TILT_PITCH, "Double"));
-        STREAMS = Collections.unmodifiableList(s);
+        STREAMS = Collections.unmodifiableList(new ArrayList<>(s));
+        s.add(new Stream(CAMERA_BLOB, "ColorBlob"));
+        WITH_CAMERA = Collections.unmodifiableList(s);
     }
 
     private RobotStreams() {
     }
 
-    /** Every stream, in the order above. */
+    /** Every stream of a robot without a camera, in the order above. */
     public static List<Stream> all() {
         return STREAMS;
+    }
+
+    /** Every stream, in the order above; the camera's only where {@code camera} holds. */
+    public static List<Stream> all(boolean camera) {
+        return camera ? WITH_CAMERA : STREAMS;
     }
 
     /** "IR &lt;position&gt;" for an infrared ADC channel, e.g. "IR left front". */
@@ -124,12 +137,14 @@ public final class RobotStreams {
     }
 
     /**
-     * Samples the robot now: one value per stream, in the order of {@link #all()}.
+     * Samples the robot now: one value per stream, in the order of {@link #all(boolean)}.
      *
-     * @param last the encoder tick sums of the previous sample (updated here), for the wheel speeds
+     * @param last   the encoder tick sums of the previous sample (updated here), for the wheel speeds
+     * @param camera the camera's blob detection, or null where the robot has none
      */
-    static Object[] sample(Kurt2 base, BehaviourRunner runner, long[] last, String[] lastBehaviour) {
-        Object[] v = new Object[STREAMS.size()];
+    static Object[] sample(Kurt2 base, BehaviourRunner runner, long[] last, String[] lastBehaviour,
+            java.util.function.Supplier<ColorBlob> camera) {
+        Object[] v = new Object[all(camera != null).size()];
         int i = 0;
         String active = runner.activeBehaviour();
         if (active != null) {
@@ -157,6 +172,9 @@ public final class RobotStreams {
         Kurt2Sensor.Tilt t = base.latest(Kurt2Sensor.Tilt.class);
         v[i++] = t == null ? 0.0 : t.roll();
         v[i++] = t == null ? 0.0 : t.pitch();
+        if (camera != null) {
+            v[i++] = camera.get();
+        }
         return v;
     }
 }

@@ -9,6 +9,7 @@ import macs.ofai.robot.kurt2.Kurt2Geometry;
 import macs.ofai.robot.kurt2.Kurt2Lockstep;
 import macs.ofai.robot.kurt2.Odometry;
 import macs.ofai.robot.kurt2.behaviour.BehaviourRunner;
+import macs.ofai.robot.kurt2.behaviour.Coverage;
 import macs.ofai.robot.kurt2.behaviour.ExplorationPolicy;
 import macs.ofai.robot.kurt2.world.Kurt2Physics;
 import macs.ofai.robot.kurt2.world.World;
@@ -49,7 +50,7 @@ public final class SimulatedRobot implements AutoCloseable {
         loop.driver().setRecording(false);
         this.runner = new BehaviourRunner(loop.driver());
         this.policy = new ExplorationPolicy(runner, ExplorationPolicy.Settings.DEFAULT, seed);
-        this.esgm = new RobotEsgm(loop.driver(), runner, history);
+        this.esgm = new RobotEsgm(loop.driver(), runner, history, loop.simulator()::camera);
         runner.addListener(a -> {
             synchronized (applied) {
                 applied.add(new Applied(a, poseAtBegin, loop.simulator().outcome(a.beginMillis(), a.endMillis())));
@@ -128,6 +129,20 @@ public final class SimulatedRobot implements AutoCloseable {
     public long applied(String behaviour) {
         synchronized (applied) {
             return applied.stream().filter(a -> a.application().behaviour().name().equals(behaviour)).count();
+        }
+    }
+
+    /** Where the drive-forward applications so far began, by true pose (a copy). */
+    public Coverage driveCoverage() {
+        synchronized (applied) {
+            Coverage c = new Coverage();
+            for (Applied a : applied) {
+                if (a.application().behaviour() instanceof macs.ofai.robot.kurt2.behaviour.Behaviour.DriveForward
+                        && a.truePose() != null) {
+                    c.add(a.truePose().x(), a.truePose().y());
+                }
+            }
+            return c;
         }
     }
 

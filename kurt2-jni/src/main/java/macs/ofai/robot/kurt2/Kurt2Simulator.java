@@ -320,6 +320,11 @@ public final class Kurt2Simulator implements AutoCloseable {
         return new Odometry.Pose(physics.x(), physics.y(), physics.theta());
     }
 
+    /** What the camera on the base sees now ({@link macs.ofai.robot.kurt2.world.Kurt2Camera}). */
+    public synchronized macs.ofai.learning.data.types.ColorBlob camera() {
+        return macs.ofai.robot.kurt2.world.Kurt2Camera.see(physics.world(), physics.x(), physics.y(), physics.theta());
+    }
+
     /** The model's current wheel speeds (m/s), left and right. */
     public synchronized double[] wheelSpeeds() {
         return physics.wheelSpeeds();

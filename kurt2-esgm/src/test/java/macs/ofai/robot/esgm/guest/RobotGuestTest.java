@@ -109,7 +109,7 @@ public class RobotGuestTest {
             ApplicationSpace space = stub.getApplicationSpace(Behaviour.DriveForward.NAME);
             assertTrue(space.size() >= DRIVES, space.size() + " drive-forward sets");
             for (TrajectorySet s : space.getTrajectorySets()) {
-                assertEquals(RobotStreams.all().size(), s.size(), s.getID() + " " + s.getTrajectoryIDs());
+                assertEquals(RobotStreams.all(true).size(), s.size(), s.getID() + " " + s.getTrajectoryIDs());
             }
             // The ground truth of every drive beside the recording, for GuestLearningIT to partition on
             // the host (in the emulated guest the partitioning alone took minutes).

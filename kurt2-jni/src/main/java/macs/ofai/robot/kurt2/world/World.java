@@ -31,6 +31,10 @@ import java.util.Set;
  * experimenter DISTANCE                  a light box more than DISTANCE m from its mark is put back
  *                                        on it once the robot is at least 1.5 m from box and mark
  * </pre>
+ * Any item but start and experimenter may end in {@code colour RRGGBB} (hexadecimal red, green,
+ * blue), what the camera sees of it ({@link Kurt2Camera}); unsaid, walls, obstacles and columns are
+ * grey ({@value #FIXED_COLOUR_HEX}), heavy boxes and drums dark red ({@value #HEAVY_COLOUR_HEX}),
+ * light ones carton brown ({@value #LIGHT_COLOUR_HEX}).
  * DEPTH lies along the item's heading, WIDTH across it. Names are unique. Any other line, a
  * missing or malformed number, a side that is not positive, a repeated name, or a box whose mark
  * overlaps a wall, obstacle or other box is a {@link WorldFileException} naming the file and line.
@@ -46,8 +50,19 @@ public final class World {
     /** The experimenter keeps this far from the robot when putting a box back, metres. */
     public static final double EXPERIMENTER_CLEARANCE = 1.5;
 
-    /** Something that does not move: a wall or a fixed obstacle. */
-    public record Fixed(String name, Polygon shape) {
+    /** The colour of walls, obstacles and columns unless the file says otherwise (grey). */
+    public static final String FIXED_COLOUR_HEX = "9a9a9a";
+    /** The colour of heavy boxes and drums unless the file says otherwise (dark red). */
+    public static final String HEAVY_COLOUR_HEX = "7a1f1f";
+    /** The colour of light boxes and drums unless the file says otherwise (carton brown). */
+    public static final String LIGHT_COLOUR_HEX = "c48a45";
+
+    /** Something that does not move: a wall or a fixed obstacle; {@code colour} is 0xRRGGBB. */
+    public record Fixed(String name, Polygon shape, int colour) {
+    }
+
+    /** What a ray hits first: how far, and the item (a {@link Fixed} or a {@link Box}). */
+    public record Hit(double distance, Object item, int colour) {
     }
 
     /** A box: {@code heavy} ones are never moved by the base. */
@@ -61,13 +76,15 @@ public final class World {
         private final double mass;
         private final double markX;
         private final double markY;
+        private final int colour;
         private double x;
         private double y;
         private Polygon shape;
 
         Box(String name, boolean heavy, boolean round, double x, double y, double width, double depth, double heading,
-                double mass) {
+                double mass, int colour) {
             this.name = name;
+            this.colour = colour;
             this.heavy = heavy;
             this.round = round;
             this.width = width;
@@ -80,7 +97,7 @@ public final class World {
         }
 
         Box(Box b) {
-            this(b.name, b.heavy, b.round, b.markX, b.markY, b.width, b.depth, b.heading, b.mass);
+            this(b.name, b.heavy, b.round, b.markX, b.markY, b.width, b.depth, b.heading, b.mass, b.colour);
             moveTo(b.x, b.y);
         }
 
@@ -106,6 +123,11 @@ public final class World {
 
         public boolean heavy() {
             return heavy;
+        }
+
+        /** What the camera sees of it, 0xRRGGBB. */
+        public int colour() {
+            return colour;
         }
 
         /** kg (light boxes; for a heavy one, what the file said). */
@@ -202,7 +224,22 @@ public final class World {
             if (t.length == 0 || t[0].isEmpty()) {
                 continue;
             }
+            Integer colour = null;
+            for (int k = 1; k < t.length; k++) {
+                if (t[k].equals("colour")) {
+                    if (k != t.length - 2) {
+                        throw new Line(source, lineNo, t).error("'colour RRGGBB' ends a line, once");
+                    }
+                    colour = new Line(source, lineNo, t).colour(k + 1);
+                    t = java.util.Arrays.copyOf(t, k);
+                    break;
+                }
+            }
             Line l = new Line(source, lineNo, t);
+            if (colour != null && (t[0].equals("start") || t[0].equals("experimenter"))) {
+                throw l.error("'" + t[0] + "' has no colour");
+            }
+            int fixedColour = colour != null ? colour : Integer.parseInt(FIXED_COLOUR_HEX, 16);
             switch (t[0]) {
                 case "room" -> {
                     l.arity(5, 5);
@@ -214,10 +251,10 @@ public final class World {
                         throw l.error("a room needs an area, not " + (x1 - x0) + " x " + (y1 - y0) + " m");
                     }
                     double w = WALL_THICKNESS;
-                    fixed.add(new Fixed("wall south", Polygon.box(x0 - w, y0 - w, x1 + w, y0)));
-                    fixed.add(new Fixed("wall north", Polygon.box(x0 - w, y1, x1 + w, y1 + w)));
-                    fixed.add(new Fixed("wall west", Polygon.box(x0 - w, y0, x0, y1)));
-                    fixed.add(new Fixed("wall east", Polygon.box(x1, y0, x1 + w, y1)));
+                    fixed.add(new Fixed("wall south", Polygon.box(x0 - w, y0 - w, x1 + w, y0), fixedColour));
+                    fixed.add(new Fixed("wall north", Polygon.box(x0 - w, y1, x1 + w, y1 + w), fixedColour));
+                    fixed.add(new Fixed("wall west", Polygon.box(x0 - w, y0, x0, y1), fixedColour));
+                    fixed.add(new Fixed("wall east", Polygon.box(x1, y0, x1 + w, y1), fixedColour));
                 }
                 case "wall" -> {
                     l.arity(5, 5);
@@ -230,13 +267,13 @@ public final class World {
                         throw l.error("a wall needs two different ends");
                     }
                     fixed.add(new Fixed("wall " + (fixed.size() + 1), Polygon.rectangle((x0 + x1) / 2, (y0 + y1) / 2,
-                            WALL_THICKNESS, len, Math.atan2(y1 - y0, x1 - x0))));
+                            WALL_THICKNESS, len, Math.atan2(y1 - y0, x1 - x0)), fixedColour));
                 }
                 case "obstacle" -> {
                     l.arity(6, 7);
                     String name = l.name(1, names);
                     fixed.add(new Fixed(name, Polygon.rectangle(l.num(2), l.num(3), l.positive(4, "width"),
-                            l.positive(5, "depth"), Math.toRadians(l.optional(6, 0)))));
+                            l.positive(5, "depth"), Math.toRadians(l.optional(6, 0))), fixedColour));
                 }
                 case "box" -> {
                     l.arity(7, 9);
@@ -244,7 +281,7 @@ public final class World {
                     boolean heavy = l.kind(2, name);
                     double mass = t.length > 8 ? l.positive(8, "mass") : DEFAULT_LIGHT_MASS;
                     addBox(l, boxes, fixed, new Box(name, heavy, false, l.num(3), l.num(4), l.positive(5, "width"),
-                            l.positive(6, "depth"), Math.toRadians(l.optional(7, 0)), mass));
+                            l.positive(6, "depth"), Math.toRadians(l.optional(7, 0)), mass, boxColour(colour, heavy)));
                 }
                 case "drum" -> {
                     l.arity(6, 7);
@@ -252,12 +289,13 @@ public final class World {
                     boolean heavy = l.kind(2, name);
                     double d = l.positive(5, "diameter");
                     double mass = t.length > 6 ? l.positive(6, "mass") : DEFAULT_LIGHT_MASS;
-                    addBox(l, boxes, fixed, new Box(name, heavy, true, l.num(3), l.num(4), d, d, 0, mass));
+                    addBox(l, boxes, fixed, new Box(name, heavy, true, l.num(3), l.num(4), d, d, 0, mass,
+                            boxColour(colour, heavy)));
                 }
                 case "column" -> {
                     l.arity(5, 5);
                     String name = l.name(1, names);
-                    fixed.add(new Fixed(name, Polygon.circle(l.num(2), l.num(3), l.positive(4, "diameter"))));
+                    fixed.add(new Fixed(name, Polygon.circle(l.num(2), l.num(3), l.positive(4, "diameter")), fixedColour));
                 }
                 case "start" -> {
                     l.arity(4, 4);
@@ -276,6 +314,10 @@ public final class World {
             }
         }
         return new World(source, fixed, boxes, start[0], start[1], start[2], experimenter);
+    }
+
+    private static int boxColour(Integer colour, boolean heavy) {
+        return colour != null ? colour : Integer.parseInt(heavy ? HEAVY_COLOUR_HEX : LIGHT_COLOUR_HEX, 16);
     }
 
     /** Adds a box or drum on its mark, which must be free. */
@@ -330,6 +372,13 @@ public final class World {
             return v;
         }
 
+        int colour(int i) {
+            if (i >= t.length || !t[i].matches("[0-9a-fA-F]{6}")) {
+                throw error("a colour is six hexadecimal digits RRGGBB, not '" + (i < t.length ? t[i] : "") + "'");
+            }
+            return Integer.parseInt(t[i], 16);
+        }
+
         /** light (false) or heavy (true). */
         boolean kind(int i, String item) {
             return switch (t[i]) {
@@ -357,6 +406,20 @@ public final class World {
             b.add(c);
         }
         return new World(name, fixed, b, startX, startY, startHeading, experimenterDistance);
+    }
+
+    /**
+     * This world in its start state with the robot starting at ({@code x}, {@code y}) heading
+     * {@code heading} radians instead.
+     *
+     * @throws IllegalArgumentException if a coordinate is not finite
+     */
+    public World withStart(double x, double y, double heading) {
+        if (!Double.isFinite(x) || !Double.isFinite(y) || !Double.isFinite(heading)) {
+            throw new IllegalArgumentException("start pose " + x + " " + y + " " + heading + " is not finite");
+        }
+        World w = copy();
+        return new World(name, fixed, w.boxes, x, y, heading, experimenterDistance);
     }
 
     /** Where the world came from (its file, or a description). */
@@ -413,6 +476,29 @@ public final class World {
         }
         for (Box b : boxes) {
             best = Math.min(best, b.shape.raycast(ox, oy, dx, dy));
+        }
+        return best;
+    }
+
+    /**
+     * What a ray from (ox, oy) along {@code direction} (radians) hits first within {@code reach} m,
+     * or null.
+     */
+    public Hit raycastHit(double ox, double oy, double direction, double reach) {
+        double dx = Math.cos(direction);
+        double dy = Math.sin(direction);
+        Hit best = null;
+        for (Fixed f : fixed) {
+            double d = f.shape().raycast(ox, oy, dx, dy);
+            if (d <= reach && (best == null || d < best.distance())) {
+                best = new Hit(d, f, f.colour());
+            }
+        }
+        for (Box b : boxes) {
+            double d = b.shape.raycast(ox, oy, dx, dy);
+            if (d <= reach && (best == null || d < best.distance())) {
+                best = new Hit(d, b, b.colour);
+            }
         }
         return best;
     }
