@@ -45,6 +45,9 @@ import macs.ofai.learning.partitioning.Partitioner;
  * not hold, a channel whose data type changes between sets, and a value that is not finite are
  * errors. Cost: O(members · samples + members · resolution) per (partition, channel, part).
  *
+ * <p>Characterised on a CUE ChannelExtractor, it also learns the space's cue events and what
+ * each foretells ({@link CueModel}, {@link #getCueModel()}).
+ *
  * <p>Config parameter ({@link #from}): {@link #RESOLUTION}. Not thread-safe while
  * {@link #characterise} runs; a characterised instance may be queried from many threads.
  */
@@ -69,6 +72,8 @@ public final class PrototypeEventCharacteriser implements EventCharacteriser {
     private Provenance provenance;
     private ArrayList<TrajectoryPrototype> prototypes = new ArrayList<>();
     private ArrayList<String> notes = new ArrayList<>();
+    /** The cue events learned where the channels are CUE channels (DESIGN 13), or null. */
+    private CueModel cueModel;
 
     /** Prototypes of {@link #DEFAULT_RESOLUTION} points. */
     public PrototypeEventCharacteriser() {
@@ -102,6 +107,32 @@ public final class PrototypeEventCharacteriser implements EventCharacteriser {
      * @throws IllegalArgumentException if they are not
      */
     public static PrototypeEventCharacteriser of(int resolution, Provenance provenance,
+            List<? extends TrajectoryPrototype> prototypes, List<String> notes) {
+        return of(resolution, provenance, prototypes, notes, null);
+    }
+
+    /**
+     * A characterisation made before, with the cue events learned with it (null: none).
+     *
+     * @throws IllegalArgumentException if the prototypes are not as {@link #of(int, Provenance, List, List)} says, or
+     *                                  the cue model names an outcome the provenance has no partition for
+     */
+    public static PrototypeEventCharacteriser of(int resolution, Provenance provenance,
+            List<? extends TrajectoryPrototype> prototypes, List<String> notes, CueModel cueModel) {
+        if (cueModel != null) {
+            for (CueModel.CueEvent e : cueModel.getEvents()) {
+                if (e.outcomes().lastKey() >= provenance.numberOfPartitions()) {
+                    throw new IllegalArgumentException("cue event " + e.number() + " names outcome " + e.outcomes().lastKey()
+                            + " but the provenance has " + provenance.numberOfPartitions() + " partitions");
+                }
+            }
+        }
+        PrototypeEventCharacteriser c = ofPrototypes(resolution, provenance, prototypes, notes);
+        c.cueModel = cueModel;
+        return c;
+    }
+
+    private static PrototypeEventCharacteriser ofPrototypes(int resolution, Provenance provenance,
             List<? extends TrajectoryPrototype> prototypes, List<String> notes) {
         PrototypeEventCharacteriser c = new PrototypeEventCharacteriser(resolution);
         c.provenance = Objects.requireNonNull(provenance, "provenance");
@@ -179,9 +210,19 @@ public final class PrototypeEventCharacteriser implements EventCharacteriser {
                 }
             }
         }
+        CueModel cues = null;
+        if (channels != null && channels.getType() == ChannelExtractor.Type.CUE) {
+            try {
+                cues = CueModel.learn(space, partitioner, channels, skipped);
+            } catch (EventCharacterisationException e) {
+                throw new EventCharacterisationException("ApplicationSpace '" + space.getID() + "', cue events: "
+                        + e.getMessage());
+            }
+        }
         provenance = Provenance.of(space, partitioner, channels);
         prototypes = made;
         notes = skipped;
+        cueModel = cues;
     }
 
     private static List<TrajectorySet> members(ApplicationSpace space, Partitioner partitioner, int p) {
@@ -336,6 +377,14 @@ public final class PrototypeEventCharacteriser implements EventCharacteriser {
         return proto.distance(t);
     }
 
+    /**
+     * The cue events and what each foretells (DESIGN 13), learned where the characterisation was
+     * made on a CUE ChannelExtractor; empty otherwise, or where no partition had a cue channel.
+     */
+    public Optional<CueModel> getCueModel() {
+        return Optional.ofNullable(cueModel);
+    }
+
     @Override
     public boolean isCharacterised() {
         return provenance != null;
@@ -364,7 +413,8 @@ public final class PrototypeEventCharacteriser implements EventCharacteriser {
     @Override
     public boolean equals(Object o) {
         return this == o || o instanceof PrototypeEventCharacteriser c && resolution == c.resolution
-                && Objects.equals(provenance, c.provenance) && prototypes.equals(c.prototypes) && notes.equals(c.notes);
+                && Objects.equals(provenance, c.provenance) && prototypes.equals(c.prototypes) && notes.equals(c.notes)
+                && Objects.equals(cueModel, c.cueModel);
     }
 
     @Override
@@ -375,6 +425,7 @@ public final class PrototypeEventCharacteriser implements EventCharacteriser {
     @Override
     public String toString() {
         return "PrototypeEventCharacteriser[" + resolution + " points, " + prototypes.size() + " prototypes"
+                + (cueModel == null ? "" : ", " + cueModel.getEvents().size() + " cue events")
                 + (provenance == null ? "" : ", of '" + provenance.applicationSpace() + "'") + "]";
     }
 

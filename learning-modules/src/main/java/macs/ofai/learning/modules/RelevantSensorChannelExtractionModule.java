@@ -28,7 +28,7 @@ import macs.ofai.tools.ParameterSchema;
  * it {@code ChannelExtractorType}, accepted as well; created through its
  * {@code (ChannelExtractor.Type)} constructor or its no-argument one), and optionally
  * {@code Partitioner} (the name of the Partitioner in the space to use; default: the only one).
- * The GraphChannelExtractor also takes {@code CueMethod}, {@code MinimumSupport} and
+ * The GraphChannelExtractor also takes {@code CueMethod}, {@code IgnoredCueChannels}, {@code MinimumSupport} and
  * {@code Threshold:<comparator>[:<channel>]} (see {@link GraphAlgorithmOptions}).
  */
 public class RelevantSensorChannelExtractionModule implements RelevantSensorChannelExtractionModuleInterface {
@@ -49,12 +49,16 @@ public class RelevantSensorChannelExtractionModule implements RelevantSensorChan
             .absentMeans("the space's only one").description("the name of the space's Partitioner to use");
     /** {@code CueMethod}: how the GraphChannelExtractor finds CUE channels. */
     public static final Parameter<GraphChannelExtractor.CueMethod> CUE_METHOD = Parameter
-            .choice("CueMethod", GraphChannelExtractor.CueMethod.class).withDefault(GraphChannelExtractor.CueMethod.PREDICTIVE)
-            .description("CUE channels: PREDICTIVE, or WITHIN_PARTITION (spec 5.5 to the letter)");
+            .choice("CueMethod", GraphChannelExtractor.CueMethod.class).withDefault(GraphChannelExtractor.CueMethod.DISCRIMINATIVE)
+            .description("CUE channels: DISCRIMINATIVE, PREDICTIVE, or WITHIN_PARTITION (spec 5.5 to the letter)");
+    /** {@code IgnoredCueChannels}: trajectory IDs never taken for cues (DISCRIMINATIVE). */
+    public static final Parameter<List<String>> IGNORED_CUE_CHANNELS = Parameter.list("IgnoredCueChannels")
+            .absentMeans("none").description("trajectory IDs never taken for cue channels (CueMethod DISCRIMINATIVE), "
+                    + "e.g. the odometry pose, which says nothing of what lies ahead");
 
     /** The options of the GraphChannelExtractor. */
     static final ParameterGroup GRAPH_OPTIONS = new ParameterGroup("GraphChannelExtractor",
-            List.of(CUE_METHOD, GraphAlgorithmOptions.MINIMUM_SUPPORT), List.of(GraphAlgorithmOptions.THRESHOLD));
+            List.of(CUE_METHOD, IGNORED_CUE_CHANNELS, GraphAlgorithmOptions.MINIMUM_SUPPORT), List.of(GraphAlgorithmOptions.THRESHOLD));
 
     /** The accepted parameters. */
     public static final ParameterSchema PARAMETERS = ParameterSchema.of("RelevantSensorChannelExtractionModule", TYPE,
@@ -74,6 +78,7 @@ public class RelevantSensorChannelExtractionModule implements RelevantSensorChan
     private final String classParameter;
     private final GraphAlgorithmOptions options;
     private final GraphChannelExtractor.CueMethod cueMethod;
+    private final Set<String> ignoredCueChannels;
 
     /** @throws macs.ofai.tools.ParameterException naming the parameter at fault */
     public RelevantSensorChannelExtractionModule(ParameterProvider p) {
@@ -89,12 +94,14 @@ public class RelevantSensorChannelExtractionModule implements RelevantSensorChan
         if (extractorClass == GraphChannelExtractor.class) {
             options = GraphAlgorithmOptions.read(p);
             cueMethod = CUE_METHOD.get(p);
+            ignoredCueChannels = new TreeSet<>(IGNORED_CUE_CHANNELS.find(p).orElse(List.of()));
         } else if (GRAPH_OPTIONS.firstGiven(p).isPresent()) {
             throw p.error(GRAPH_OPTIONS.firstGiven(p).get(), "only the GraphChannelExtractor takes this option, not "
                     + extractorClass.getName());
         } else {
             options = null;
             cueMethod = null;
+            ignoredCueChannels = Set.of();
         }
         ChannelExtractor probe = newExtractor();
         if (probe.getType() != type) {
@@ -105,7 +112,8 @@ public class RelevantSensorChannelExtractionModule implements RelevantSensorChan
 
     private ChannelExtractor newExtractor() {
         if (options != null) {
-            return new GraphChannelExtractor(type, cueMethod, options.thresholds(), options.minimumSupport());
+            return new GraphChannelExtractor(type, cueMethod, options.thresholds(), options.minimumSupport(),
+                    ignoredCueChannels);
         }
         return AdmittedClasses.instantiate(extractorClass, ChannelExtractor.Type.class, type, parameters,
                 classParameter);

@@ -33,9 +33,14 @@ public final class GraphChannelExtractorReader implements ChannelExtractorReader
             in.requireChild("MinimumSupport");
             int minimumSupport = in.intText();
             ClusteringThresholds thresholds = ThresholdsXml.read(in);
-            GraphChannelExtractor g = new GraphChannelExtractor(type, method, thresholds, minimumSupport);
+            TreeSet<String> ignored = new TreeSet<>();
             List<Set<String>> channels = new ArrayList<>();
+            List<Double> separation = new ArrayList<>();
             while (in.nextChild()) {
+                if (in.name().equals("IgnoredChannel") && channels.isEmpty()) {
+                    ignored.add(Identifiers.check("<IgnoredChannel>", in.text()));
+                    continue;
+                }
                 if (!in.name().equals("Partition")) {
                     throw in.error("expected <Partition>, found <" + in.name() + ">");
                 }
@@ -48,6 +53,20 @@ public final class GraphChannelExtractorReader implements ChannelExtractorReader
                 if (number != channels.size()) {
                     throw in.error("Partition number " + number + " where " + channels.size() + " was expected");
                 }
+                String score = in.optionalAttribute("separation");
+                if (score != null) {
+                    try {
+                        double v = PlainNumbers.parseDouble(score);
+                        if (!(v >= 0 && v <= 1)) {
+                            throw new NumberFormatException();
+                        }
+                        separation.add(v);
+                    } catch (NumberFormatException e) {
+                        throw in.error("<Partition> attribute separation is not a number in [0, 1]: '" + score + "'");
+                    }
+                } else {
+                    separation.add(Double.NaN);
+                }
                 TreeSet<String> cs = new TreeSet<>();
                 while (in.nextChild()) {
                     if (!in.name().equals("Channel")) {
@@ -57,7 +76,9 @@ public final class GraphChannelExtractorReader implements ChannelExtractorReader
                 }
                 channels.add(cs);
             }
-            g.restore(channels);
+            GraphChannelExtractor g = new GraphChannelExtractor(type, method, thresholds, minimumSupport, ignored);
+            boolean scored = separation.stream().anyMatch(v -> !Double.isNaN(v));
+            g.restore(channels, scored ? separation.stream().mapToDouble(Double::doubleValue).toArray() : new double[0]);
             return g;
         } catch (IllegalArgumentException e) {
             throw in.error(e.getMessage());

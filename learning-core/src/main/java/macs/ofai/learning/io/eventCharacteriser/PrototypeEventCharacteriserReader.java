@@ -5,6 +5,7 @@ import java.util.List;
 import java.util.Set;
 
 import macs.ofai.learning.characterisation.CategoricalPrototype;
+import macs.ofai.learning.characterisation.CueModel;
 import macs.ofai.learning.characterisation.EventCharacteriser;
 import macs.ofai.learning.characterisation.NumericPrototype;
 import macs.ofai.learning.characterisation.PrototypeEventCharacteriser;
@@ -56,6 +57,24 @@ public final class PrototypeEventCharacteriserReader implements EventCharacteris
         Provenance provenance = CharacteriserXml.readProvenance(in);
         in.requireChild("Prototypes");
         List<TrajectoryPrototype> prototypes = new ArrayList<>();
+        prototypes(in, resolution, prototypes);
+        CueModel cueModel = null;
+        if (in.nextChild()) {
+            if (!in.name().equals("CueModel")) {
+                throw in.error("expected <CueModel> or the end, found <" + in.name() + ">");
+            }
+            cueModel = CueModelXml.read(in);
+            in.requireEnd();
+        }
+        try {
+            return PrototypeEventCharacteriser.of(resolution, provenance, prototypes, notes, cueModel);
+        } catch (IllegalArgumentException e) {
+            throw in.error(e.getMessage());
+        }
+    }
+
+    private static void prototypes(XmlInput in, int resolution, List<TrajectoryPrototype> prototypes)
+            throws StorageException {
         while (in.nextChild()) {
             String element = in.name();
             int line = in.line();
@@ -81,12 +100,6 @@ public final class PrototypeEventCharacteriserReader implements EventCharacteris
             } catch (IllegalArgumentException e) {
                 throw new StorageException(in.file(), line, "<" + element + "> of '" + channel + "': " + e.getMessage());
             }
-        }
-        in.requireEnd();
-        try {
-            return PrototypeEventCharacteriser.of(resolution, provenance, prototypes, notes);
-        } catch (IllegalArgumentException e) {
-            throw in.error(e.getMessage());
         }
     }
 

@@ -27,6 +27,7 @@ import macs.ofai.learning.io.xml.XmlOutput;
  *     <Point><Mode>1</Mode><Frequency>1.0</Frequency></Point> …
  *   </CategoricalPrototype>
  * </Prototypes>
+ * <CueModel …>…</CueModel>        (characterised on CUE channels: the cue events, see CueModelXml)
  * }</pre>
  * Read back by {@link PrototypeEventCharacteriserReader}.
  */
@@ -75,6 +76,9 @@ public final class PrototypeEventCharacteriserWriter implements EventCharacteris
             }
         }
         out.end();
+        if (c.getCueModel().isPresent()) {
+            CueModelXml.write(c.getCueModel().get(), out);
+        }
     }
 
     private static void start(XmlOutput out, String element, TrajectoryPrototype p) throws IOException {

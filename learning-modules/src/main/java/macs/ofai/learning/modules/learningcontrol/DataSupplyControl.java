@@ -11,7 +11,9 @@ import java.util.TreeSet;
 import java.util.concurrent.ConcurrentHashMap;
 
 import macs.ofai.learning.channelExtraction.ChannelExtractor;
+import macs.ofai.learning.characterisation.CueModel;
 import macs.ofai.learning.characterisation.EventCharacteriser;
+import macs.ofai.learning.characterisation.PrototypeEventCharacteriser;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.modules.management.RmiEndpoints;
 import macs.ofai.learning.modules.repository.AffordanceEvent;
@@ -46,6 +48,13 @@ import macs.ofai.tools.ParameterSchema;
  * names the EventCharacterisers made from the extractors of its kind (the EventCharacterisation
  * module names them {@code <module>-<extractor>}), or every characteriser of the space where that
  * naming is not followed.
+ *
+ * <p>Where a CUE characteriser learned the space's cue events ({@link CueModel}, DESIGN 13), those
+ * are the CUE events instead: cue event j (numbered by its lowest outcome partition) on its own
+ * channels, with one relation (cue j, B, outcome k) per outcome k that followed it, its number of
+ * TrajectorySets as support, so that a cue that cannot tell two outcomes apart says so with their
+ * frequencies; an outcome no cue event foretells (a DSG holding smaller ones, or of sets without
+ * the cue channels) has the relation (none, B, outcome) with its partition's support.
  */
 public final class DataSupplyControl extends PollingControlModule implements DataSupplyControlModule {
 
@@ -122,6 +131,8 @@ public final class DataSupplyControl extends PollingControlModule implements Dat
         List<AffordanceEvent> events = new ArrayList<>();
         List<AffordanceRelation> relations = new ArrayList<>();
         List<LearnedPartition> partitions = new ArrayList<>();
+        CueModel cues = cueModel(characterisers, cueChars);
+        List<String> outcomeIDs = new ArrayList<>();
         for (int k = 0; k < p.getNumberOfPartitions(); k++) {
             int support = p.getMembers(k).size();
             partitions.add(new LearnedPartition(k, new TreeSet<>(p.getMembers(k)),
@@ -131,6 +142,10 @@ public final class DataSupplyControl extends PollingControlModule implements Dat
                     AffordanceEvent.Kind.OUTCOME, b, partitionerName, k, AffordanceEvent.sorted(outChannels), support,
                     outcomeChars);
             events.add(o);
+            outcomeIDs.add(o.id());
+            if (cues != null) {
+                continue;
+            }
             Set<String> cueChannels = channels(cue, k);
             String cueID = null;
             if (!cueChannels.isEmpty()) {
@@ -142,9 +157,41 @@ public final class DataSupplyControl extends PollingControlModule implements Dat
             }
             relations.add(new AffordanceRelation(cueID, b, o.id(), support));
         }
+        if (cues != null) {
+            // the cue events learned (DESIGN 13): each with the outcomes that followed it, by their sets
+            Set<Integer> foretold = new TreeSet<>();
+            for (CueModel.CueEvent e : cues.getEvents()) {
+                AffordanceEvent c = new AffordanceEvent(AffordanceEvent.idOf(b, partitionerName, e.number(),
+                        AffordanceEvent.Kind.CUE), AffordanceEvent.Kind.CUE, b, partitionerName, e.number(),
+                        AffordanceEvent.sorted(e.channels()), e.support(), cueChars);
+                events.add(c);
+                for (Map.Entry<Integer, Integer> o : e.outcomes().entrySet()) {
+                    if (o.getKey() < outcomeIDs.size()) {
+                        relations.add(new AffordanceRelation(c.id(), b, outcomeIDs.get(o.getKey()), o.getValue()));
+                        foretold.add(o.getKey());
+                    }
+                }
+            }
+            for (int k = 0; k < outcomeIDs.size(); k++) {
+                if (!foretold.contains(k)) { // a DSG holding smaller ones, or of sets without the cue channels
+                    relations.add(new AffordanceRelation(null, b, outcomeIDs.get(k), p.getMembers(k).size()));
+                }
+            }
+        }
         return new BehaviourAffordances(b, appModuleID, partitionerName, System.currentTimeMillis(), space.size(),
                 events, relations, characterisers, p.getClass().getName(), String.valueOf(p.getPart()),
                 new TreeSet<>(space.getTrajectorySetIDs()), partitions);
+    }
+
+    /** The cue events learned by the first of {@code names} that learned any (a PrototypeEventCharacteriser on CUE channels). */
+    private static CueModel cueModel(Map<String, EventCharacteriser> characterisers, List<String> names) {
+        for (String n : names) {
+            if (characterisers.get(n) instanceof PrototypeEventCharacteriser pc && pc.isCharacterised()
+                    && pc.getCueModel().isPresent()) {
+                return pc.getCueModel().get();
+            }
+        }
+        return null;
     }
 
     private static Set<String> channels(Map<String, ChannelExtractor> extractors, int k) {

@@ -66,9 +66,10 @@ public final class AffordanceQuery {
               predict <behaviour> --cues <TrajectorySet folder>...
                                          for each new TrajectorySet (a folder of <trajectory ID>/
                                          trajectory.xml, as an ApplicationSpacesModule stores it):
-                                         the cue event whose pre-application prototypes its
-                                         trajectories are nearest (RMS z-score), and the outcomes
-                                         that cue predicts
+                                         the outcome foreseen from its pre-application view
+                                         ("unknown" where the view is far from every cue
+                                         prototype), its probability, the support, the cue
+                                         event, every outcome's probability, who answered
               history <behaviour>                      its learning runs, oldest first
               doubtful                                 the DSGs whose predictions failed too often
 
@@ -289,31 +290,34 @@ public final class AffordanceQuery {
         if (!known(source, behaviour, err)) {
             return NOT_FOUND;
         }
-        BehaviourAffordances entry = source.getBehaviourAffordances(behaviour);
         // Read and compare every set before printing: an answer appears whole or not at all.
         List<String> lines = new ArrayList<>();
         for (String f : folders) {
-            CueMatch m;
+            CuePrediction p;
             try {
-                m = CueMatch.nearest(entry, CueMatch.readSet(Path.of(f)), "TrajectorySet folder " + f);
+                p = source.predict(behaviour, CueMatch.readSet(Path.of(f)));
             } catch (CueMatch.CueException e) {
                 err.println("AffordanceQuery: " + e.getMessage());
                 return BAD_CUES;
+            } catch (IllegalArgumentException e) {
+                err.println("AffordanceQuery: TrajectorySet folder " + f + ": " + e.getMessage());
+                return BAD_CUES;
             }
-            List<OutcomePrediction> predicted = source.predictOutcomes(behaviour, Set.of(m.event().id()));
-            String head = f + "\t" + m.event().id() + "\t" + String.format(java.util.Locale.ROOT, "%.3f", m.distance())
-                    + "\t" + (m.next() == null ? "-\t-" : m.next().id() + "\t"
-                    + String.format(java.util.Locale.ROOT, "%.3f", m.nextDistance()));
-            if (predicted.isEmpty()) {
-                lines.add(head + "\t-\t-\t-");
+            StringBuilder dist = new StringBuilder();
+            for (CuePrediction.Outcome o : p.outcomes()) {
+                dist.append(dist.isEmpty() ? "" : ",").append(o.event()).append('=').append(fixed(o.probability()));
             }
-            for (OutcomePrediction p : predicted) {
-                lines.add(head + "\t" + p.outcome().id() + "\t" + p.support() + "\t" + list(p.outcome().channels()));
-            }
+            lines.add(f + "\t" + (p.unknown() ? "unknown" : p.outcome().event()) + "\t" + fixed(p.confidence()) + "\t"
+                    + p.support() + "\t" + dash(p.cueEvent()) + "\t" + fixed(p.cueDistance()) + "\t" + dist + "\t"
+                    + p.method());
         }
-        out.println("cues\tcue_event\tdistance\tnext_cue_event\tnext_distance\toutcome_event\tsupport\toutcome_channels");
+        out.println("cues\toutcome_event\tconfidence\tsupport\tcue_event\tcue_distance\toutcomes\tmethod");
         lines.forEach(out::println);
         return OK;
+    }
+
+    private static String fixed(double v) {
+        return Double.isNaN(v) ? "-" : String.format(java.util.Locale.ROOT, "%.3f", v);
     }
 
     private static boolean known(AffordanceRepresentationRepositoryInterface source, String behaviour, PrintStream err)

@@ -11,6 +11,7 @@ import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
 import macs.ofai.learning.characterisation.EventCharacteriser;
+import macs.ofai.learning.data.TrajectorySet;
 import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterface;
 import macs.ofai.learning.parameters.Parameter;
 import macs.ofai.tools.ParameterProvider;
@@ -198,6 +199,20 @@ public class AffordanceRepresentationRepository implements AffordanceRepresentat
     @Override
     public List<OutcomePrediction> predictOutcomes(String behaviour, Set<String> cueEventIDs) throws RemoteException {
         return call("predicting", () -> db.predict(behaviour, cueEventIDs));
+    }
+
+    @Override
+    public CuePrediction predict(String behaviour, TrajectorySet cues) throws RemoteException {
+        java.util.Objects.requireNonNull(cues, "cues");
+        BehaviourAffordances b = getBehaviourAffordances(behaviour);
+        if (b == null) {
+            throw new IllegalArgumentException("no behaviour '" + behaviour + "' in repository " + getID());
+        }
+        try {
+            return CuePrediction.of(b, cues, "TrajectorySet '" + cues.getID() + "'");
+        } catch (CueMatch.CueException e) {
+            throw new IllegalArgumentException(e.getMessage(), e);
+        }
     }
 
     @Override

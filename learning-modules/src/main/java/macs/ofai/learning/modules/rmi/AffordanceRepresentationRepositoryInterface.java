@@ -6,9 +6,11 @@ import java.util.List;
 import java.util.Set;
 
 import macs.ofai.learning.characterisation.EventCharacteriser;
+import macs.ofai.learning.data.TrajectorySet;
 import macs.ofai.learning.modules.repository.Affordance;
 import macs.ofai.learning.modules.repository.AffordanceEvent;
 import macs.ofai.learning.modules.repository.BehaviourAffordances;
+import macs.ofai.learning.modules.repository.CuePrediction;
 import macs.ofai.learning.modules.repository.DoubtfulDsg;
 import macs.ofai.learning.modules.repository.LearningRun;
 import macs.ofai.learning.modules.repository.OutcomePrediction;
@@ -56,6 +58,17 @@ public interface AffordanceRepresentationRepositoryInterface extends Remote {
      * {@code behaviour} where it is not null), by falling number of matched cues, then support.
      */
     List<OutcomePrediction> predictOutcomes(String behaviour, Set<String> cueEventIDs) throws RemoteException;
+
+    /**
+     * What {@code behaviour} will do where its pre-application view is {@code cues} (a
+     * TrajectorySet whose cue channels hold samples before its begin of application): the outcome
+     * events with their probabilities, the cue event, its support, the confidence, and whether the
+     * situation is unknown ({@link CuePrediction}).
+     *
+     * @throws IllegalArgumentException if there is no such behaviour, the set lacks a cue channel,
+     *                                  or the behaviour has nothing to foresee with (the message says which)
+     */
+    CuePrediction predict(String behaviour, TrajectorySet cues) throws RemoteException;
 
     /** The named EventCharacteriser of {@code behaviour}'s entry, or null. */
     EventCharacteriser getEventCharacteriser(String behaviour, String name) throws RemoteException;
