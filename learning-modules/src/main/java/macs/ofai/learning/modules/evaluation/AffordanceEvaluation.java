@@ -31,6 +31,7 @@ import macs.ofai.learning.modules.management.DeploymentReader;
 import macs.ofai.learning.modules.management.ModuleConfig;
 import macs.ofai.learning.modules.management.ModuleConfigException;
 import macs.ofai.learning.modules.repository.AffordanceDatabase;
+import macs.ofai.learning.modules.repository.AffordanceWords;
 import macs.ofai.learning.modules.repository.BehaviourAffordances;
 import macs.ofai.learning.modules.repository.CueMatch;
 import macs.ofai.learning.modules.repository.CuePrediction;
@@ -147,7 +148,7 @@ public final class AffordanceEvaluation {
      */
     public record Result(String behaviour, String trainedOn, int trainSets, int dsgs, String testedOn, int testSets,
             List<PartitionQuality> partitions, List<Answerer> answerers, int unknown, Map<String, Integer> methods,
-            List<String> notes) {
+            List<String> dsgDescriptions, List<String> notes) {
 
         /** The scores of the answerer of that name. */
         public ClassScores scores(String name) {
@@ -268,7 +269,8 @@ public final class AffordanceEvaluation {
                     : counts.entrySet().stream().max(Map.Entry.<String, Integer>comparingByValue()
                             .thenComparing(Map.Entry.comparingByKey(Comparator.reverseOrder()))).orElseThrow().getKey());
         }
-        List<PartitionQuality> quality = partitionQuality(entry, trainSets, trainTruth);
+        List<PartitionQuality> quality = partitionQuality(entry.partitions(),
+                trainSets.stream().map(TrajectorySet::getID).toList(), trainTruth);
         List<String> predicted = new ArrayList<>();
         TreeSet<String> cueChannels = new TreeSet<>();
         entry.events().stream().filter(e -> e.kind() == macs.ofai.learning.modules.repository.AffordanceEvent.Kind.CUE)
@@ -304,8 +306,25 @@ public final class AffordanceEvaluation {
         candidates.removeAll(ignored);
         answerers.add(nearestNeighbour("1-NN all candidate channels", candidates, trainSets, trainTruth, testSets,
                 testTruth, notes));
+        List<String> described = new ArrayList<>();
+        for (LearnedPartition p : entry.partitions()) {
+            Map<String, Integer> counts = new TreeMap<>();
+            p.members().forEach(id -> counts.merge(String.valueOf(train.truth().classOf(id)), 1, Integer::sum));
+            described.add("DSG " + p.number() + " (" + dsgClass.get(p.number()) + "): " + p.members().size() + " sets "
+                    + counts + "; " + String.join(", ", p.dsg().stream().map(Object::toString).toList()));
+            var o = entry.event(macs.ofai.learning.modules.repository.AffordanceEvent.idOf(entry.behaviour(),
+                    entry.partitioner(), p.number(), macs.ofai.learning.modules.repository.AffordanceEvent.Kind.OUTCOME));
+            if (o != null) {
+                described.add("  outcome: " + AffordanceWords.describe(entry, o));
+            }
+        }
+        for (var e : entry.events()) {
+            if (e.kind() == macs.ofai.learning.modules.repository.AffordanceEvent.Kind.CUE) {
+                described.add("cue event " + e.partition() + " (" + e.support() + " sets): " + AffordanceWords.describe(entry, e));
+            }
+        }
         return new Result(entry.behaviour(), trainedOn, trainSets.size(), entry.partitions().size(),
-                test.folder().toString(), testSets.size(), quality, answerers, unknown, methods, notes);
+                test.folder().toString(), testSets.size(), quality, answerers, unknown, methods, described, notes);
     }
 
     /** The most frequent class (the first in order on a tie). */
@@ -326,10 +345,10 @@ public final class AffordanceEvaluation {
      * every class but BLOCKED), the DSG of the best Jaccard index over the labelled sets; DSGs of one
      * set count as nothing.
      */
-    static List<PartitionQuality> partitionQuality(BehaviourAffordances entry, List<TrajectorySet> sets, List<String> truth) {
+    static List<PartitionQuality> partitionQuality(List<LearnedPartition> partitions, List<String> sets, List<String> truth) {
         Map<String, TreeSet<String>> classes = new TreeMap<>();
         for (int i = 0; i < sets.size(); i++) {
-            classes.computeIfAbsent(truth.get(i), k -> new TreeSet<>()).add(sets.get(i).getID());
+            classes.computeIfAbsent(truth.get(i), k -> new TreeSet<>()).add(sets.get(i));
         }
         if (classes.containsKey("BLOCKED") && classes.size() > 2) {
             TreeSet<String> traversable = new TreeSet<>();
@@ -340,14 +359,13 @@ public final class AffordanceEvaluation {
             });
             classes.put("TRAVERSABLE", traversable);
         }
-        TreeSet<String> labelled = new TreeSet<>();
-        sets.forEach(s -> labelled.add(s.getID()));
+        TreeSet<String> labelled = new TreeSet<>(sets);
         List<PartitionQuality> out = new ArrayList<>();
         for (Map.Entry<String, TreeSet<String>> c : classes.entrySet()) {
             int bestDsg = -1;
             int bestSize = 0;
             double best = 0;
-            for (LearnedPartition p : entry.partitions()) {
+            for (LearnedPartition p : partitions) {
                 TreeSet<String> members = new TreeSet<>(p.members());
                 members.retainAll(labelled);
                 if (members.size() < 2) {
@@ -627,6 +645,8 @@ public final class AffordanceEvaluation {
                     .append(q.dsg() < 0 ? "-" : Integer.toString(q.dsg())).append('\t').append(q.dsgSets()).append('\t')
                     .append(f(q.jaccard())).append('\n');
         }
+        b.append("DSGs (training; named by the majority of their sets):\n");
+        r.dsgDescriptions().forEach(d -> b.append("  ").append(d).append('\n'));
         for (Answerer a : r.answerers()) {
             ClassScores s = a.scores();
             b.append('\n').append(a.name());

@@ -13,6 +13,9 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
 
+import macs.ofai.learning.modules.repository.AffordanceEvent;
+import macs.ofai.learning.modules.repository.AffordanceWords;
+import macs.ofai.learning.modules.repository.BehaviourAffordances;
 import macs.ofai.learning.modules.repository.DoubtfulDsg;
 import macs.ofai.learning.modules.repository.RepositoryStatus;
 import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterface;
@@ -165,6 +168,20 @@ final class StatusReport {
                     Map<String, Object> bm = new LinkedHashMap<>();
                     bm.put("behaviour", b);
                     bm.put("affordances", (long) rep.getAffordances(b).size());
+                    BehaviourAffordances entry = rep.getBehaviourAffordances(b);
+                    List<Object> events = new ArrayList<>();
+                    if (entry != null) {
+                        for (AffordanceEvent e : entry.events()) {
+                            Map<String, Object> em = new LinkedHashMap<>();
+                            em.put("event", e.id());
+                            em.put("kind", e.kind().name());
+                            em.put("partition", (long) e.partition());
+                            em.put("support", (long) e.support());
+                            em.put("description", AffordanceWords.describe(entry, e));
+                            events.add(em);
+                        }
+                    }
+                    bm.put("events", events);
                     behaviours.add(bm);
                 }
                 x.put("behaviours", behaviours);
@@ -275,6 +292,13 @@ final class StatusReport {
                 Map<String, Object> bm = (Map<String, Object>) y;
                 b.append("\n  behaviour '").append(bm.get("behaviour")).append("': ")
                         .append(plural((Long) bm.get("affordances"), "affordance"));
+                for (Object ev : (List<Object>) bm.getOrDefault("events", List.of())) {
+                    Map<String, Object> em = (Map<String, Object>) ev;
+                    String words = (String) em.get("description");
+                    b.append("\n    ").append(em.get("kind").equals("CUE") ? "cue " : "outcome ").append(em.get("partition"))
+                            .append(" (").append(em.get("support")).append(" sets)")
+                            .append(words.isEmpty() ? "" : ": " + words);
+                }
             }
             for (Object y : (List<Object>) x.get("doubtful")) {
                 Map<String, Object> dm = (Map<String, Object>) y;

@@ -199,15 +199,18 @@ public final class AffordanceQuery {
                 for (TrackRecord t : source.getTrackRecords(b)) {
                     records.put(t.cueEventID() + "\0" + t.outcomeEventID(), t);
                 }
+                BehaviourAffordances entry = source.getBehaviourAffordances(b);
                 out.println("cue_event\tbehaviour\toutcome_event\tsupport\toutcome_channels\tcue_channels\tcharacterisers"
-                        + "\tuses\tfailures\tdoubtful");
+                        + "\tuses\tfailures\tdoubtful\tcue\toutcome");
                 for (Affordance a : source.getAffordances(b)) {
                     String cue = a.cue() == null ? null : a.cue().id();
                     TrackRecord t = records.get(cue + "\0" + a.outcome().id());
                     out.println(dash(cue) + "\t" + a.behaviour() + "\t" + a.outcome().id() + "\t" + a.support() + "\t"
                             + list(a.outcome().channels()) + "\t" + (a.cue() == null ? "-" : list(a.cue().channels()))
                             + "\t" + list(a.outcome().characterisers()) + "\t" + (t == null ? 0 : t.uses()) + "\t"
-                            + (t == null ? 0 : t.failures()) + "\t" + (t != null && t.doubtful()));
+                            + (t == null ? 0 : t.failures()) + "\t" + (t != null && t.doubtful()) + "\t"
+                            + (a.cue() == null || entry == null ? "-" : words(entry, a.cue())) + "\t"
+                            + (entry == null ? "-" : words(entry, a.outcome())));
                 }
                 return OK;
             }
@@ -314,6 +317,11 @@ public final class AffordanceQuery {
         out.println("cues\toutcome_event\tconfidence\tsupport\tcue_event\tcue_distance\toutcomes\tmethod");
         lines.forEach(out::println);
         return OK;
+    }
+
+    private static String words(BehaviourAffordances entry, AffordanceEvent e) {
+        String w = AffordanceWords.describe(entry, e).replace('\t', ' ');
+        return w.isEmpty() ? "-" : w;
     }
 
     private static String fixed(double v) {

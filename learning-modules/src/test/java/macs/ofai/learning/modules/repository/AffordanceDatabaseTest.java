@@ -188,12 +188,13 @@ class AffordanceDatabaseTest {
             List<String> triples = rows(st, "SELECT coalesce(cue_event, '-'), outcome_event, support, outcome_channels,"
                     + " outcome_characterisers, dsg FROM affordance_triples ORDER BY outcome_event");
             assertEquals(List.of(
-                    "-|Action A/GraphPartitioner/0/OUTCOME|2|Channel A,Index Channel|"
+                    "Action A/GraphPartitioner/0/CUE|Action A/GraphPartitioner/0/OUTCOME|2|Channel A,Index Channel|"
                             + "EventCharacteriserModule-RelevantSensorChannelExtractionModule|0",
                     "Action A/GraphPartitioner/1/CUE|Action A/GraphPartitioner/1/OUTCOME|2|Channel A,Index Channel|"
                             + "EventCharacteriserModule-RelevantSensorChannelExtractionModule|1"), triples);
-            assertEquals(List.of("Action A/GraphPartitioner/1/CUE|Channel A"),
-                    rows(st, "SELECT event_id, channels FROM cue_events"));
+            // the DISCRIMINATIVE cue channels (DESIGN 13): Channel A's view before the action tells both DSGs apart
+            assertEquals(List.of("Action A/GraphPartitioner/0/CUE|Channel A", "Action A/GraphPartitioner/1/CUE|Channel A"),
+                    rows(st, "SELECT event_id, channels FROM cue_events ORDER BY event_id"));
             List<String> kinds = rows(st, "SELECT DISTINCT characteriser, kind FROM event_characterisers ORDER BY characteriser");
             assertEquals(List.of("EventCharacteriserModule-RelevantSensorChannelExtractionModule|PROTOTYPE",
                     "EventCharacteriserModuleNeuralNetwork-RelevantSensorChannelExtractionModuleCue|NEURAL_NETWORK"), kinds);

@@ -80,10 +80,11 @@ class AffordanceQueryTest {
         Ran list = run(env, source, "list", "lift");
         assertEquals(0, list.status(), list.err());
         assertEquals(List.of(
-                "cue_event\tbehaviour\toutcome_event\tsupport\toutcome_channels\tcue_channels\tcharacterisers\tuses\tfailures\tdoubtful",
-                "lift/P/2/CUE\tlift\tlift/P/2/OUTCOME\t5\tout 2,shared\tcue 2\t-\t2\t2\ttrue",
-                "lift/P/1/CUE\tlift\tlift/P/1/OUTCOME\t4\tout 1,shared\tcue 1\t-\t0\t0\tfalse",
-                "lift/P/0/CUE\tlift\tlift/P/0/OUTCOME\t3\tout 0,shared\tcue 0\t-\t0\t0\tfalse"), list.lines());
+                "cue_event\tbehaviour\toutcome_event\tsupport\toutcome_channels\tcue_channels\tcharacterisers\tuses\tfailures"
+                        + "\tdoubtful\tcue\toutcome",
+                "lift/P/2/CUE\tlift\tlift/P/2/OUTCOME\t5\tout 2,shared\tcue 2\t-\t2\t2\ttrue\t-\t-",
+                "lift/P/1/CUE\tlift\tlift/P/1/OUTCOME\t4\tout 1,shared\tcue 1\t-\t0\t0\tfalse\t-\t-",
+                "lift/P/0/CUE\tlift\tlift/P/0/OUTCOME\t3\tout 0,shared\tcue 0\t-\t0\t0\tfalse\t-\t-"), list.lines());
 
         Ran nowhere = run(env, source, "list", "fly");
         assertEquals(3, nowhere.status());
@@ -175,16 +176,19 @@ class AffordanceQueryTest {
         Path far = cueFolder(dir, "far", "range", 90);
         Ran ran = run(Map.of(), source, "predict", "drive", "--cues", near.toString(), far.toString());
         assertEquals(0, ran.status(), ran.err());
-        // 25 cm: z 1 from partition 0's prototype, 7.5 from 1's; 90 cm: z 1 from 1's, 14 from 0's.
-        assertEquals(List.of("cues\tcue_event\tdistance\tnext_cue_event\tnext_distance\toutcome_event\tsupport\toutcome_channels",
-                near + "\tdrive/P/0/CUE\t1.000\tdrive/P/1/CUE\t7.500\tdrive/P/0/OUTCOME\t5\tbumpers",
-                far + "\tdrive/P/1/CUE\t1.000\tdrive/P/0/CUE\t14.000\tdrive/P/1/OUTCOME\t5\tbumpers"), ran.lines());
+        // 25 cm: z 1 from partition 0's prototype (7.5 from 1's); 90 cm: z 1 from 1's (14 from 0's). An entry
+        // learned before cue events: the nearest cue event by its prototypes, the outcome its relation names.
+        assertEquals(List.of("cues\toutcome_event\tconfidence\tsupport\tcue_event\tcue_distance\toutcomes\tmethod",
+                near + "\tdrive/P/0/OUTCOME\t1.000\t5\tdrive/P/0/CUE\t1.000\tdrive/P/0/OUTCOME=1.000\tcue prototypes",
+                far + "\tdrive/P/1/OUTCOME\t1.000\t5\tdrive/P/1/CUE\t1.000\tdrive/P/1/OUTCOME=1.000\tcue prototypes"),
+                ran.lines());
 
         Path wrongChannel = cueFolder(dir, "elsewhere", "light", 25);
         Ran lacking = run(Map.of(), source, "predict", "drive", "--cues", near.toString(), wrongChannel.toString());
         assertEquals(AffordanceQuery.BAD_CUES, lacking.status(), lacking.err());
         assertEquals("", lacking.out(), "nothing printed when one folder fails");
-        assertTrue(lacking.err().contains("TrajectorySet folder " + wrongChannel + ": no trajectory 'range'"), lacking.err());
+        assertTrue(lacking.err().contains("TrajectorySet folder " + wrongChannel + ": ")
+                && lacking.err().contains("no trajectory 'range'"), lacking.err());
         Ran missing = run(Map.of(), source, "predict", "drive", "--cues", dir.resolve("nowhere").toString());
         assertEquals(AffordanceQuery.BAD_CUES, missing.status());
         assertTrue(missing.err().contains("nowhere: does not exist"), missing.err());
