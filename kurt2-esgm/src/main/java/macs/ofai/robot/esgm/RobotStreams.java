@@ -60,6 +60,8 @@ public final class RobotStreams {
     public static final String CURRENT_LEFT = "motor current left";
     public static final String CURRENT_RIGHT = "motor current right";
     public static final String BUMPERS = "bumpers";
+    /** The runner's own stop (BehaviourRunner.stopCode: 1 safety stop, 2 stall, 0 none) until the next behaviour. */
+    public static final String SAFETY_STOP = "safety stop";
     public static final String ULTRASOUND_FRONT = "ultrasound front";
     public static final String TILT_ROLL = "tilt roll";
     public static final String TILT_PITCH = "tilt pitch";
@@ -82,6 +84,7 @@ public final class RobotStreams {
             s.add(new Stream(n, "Double"));
         }
         s.add(new Stream(BUMPERS, "Index"));
+        s.add(new Stream(SAFETY_STOP, "Index"));
         for (AdcChannel c : AdcChannel.infrared()) {
             s.add(new Stream(infrared(c), "Double"));
         }
@@ -165,6 +168,7 @@ public final class RobotStreams {
         v[i++] = (double) Math.max(0, base.adc(AdcChannel.CURRENT_RIGHT));
         Kurt2Sensor.Bumpers b = base.latest(Kurt2Sensor.Bumpers.class);
         v[i++] = new Index(b == null ? 0 : b.bumpers());
+        v[i++] = new Index(runner.stopCode());
         for (AdcChannel c : AdcChannel.infrared()) {
             v[i++] = infraredCm(base.adc(c));
         }

@@ -253,6 +253,25 @@ public final class BehaviourRunner {
         return active == null ? null : active.name();
     }
 
+    /**
+     * How the runner last stopped the base on its own, from that moment until the next behaviour
+     * starts: {@value #STOP_SAFETY} a safety stop (a bumper closed), {@value #STOP_STALL} a stall,
+     * {@value #STOP_NONE} neither (the behaviour runs, or ended otherwise).
+     */
+    public synchronized int stopCode() {
+        if (safetyStop || ending == Result.SAFETY_STOP) {
+            return STOP_SAFETY;
+        }
+        return ending == Result.STALLED ? STOP_STALL : STOP_NONE;
+    }
+
+    /** {@link #stopCode()}: not stopped by the runner. */
+    public static final int STOP_NONE = 0;
+    /** {@link #stopCode()}: a safety stop. */
+    public static final int STOP_SAFETY = 1;
+    /** {@link #stopCode()}: a stall. */
+    public static final int STOP_STALL = 2;
+
     /** Whether no behaviour is active. */
     public synchronized boolean idle() {
         return active == null;

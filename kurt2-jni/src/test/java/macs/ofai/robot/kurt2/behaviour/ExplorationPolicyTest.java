@@ -21,9 +21,13 @@ import org.junit.jupiter.api.Test;
 /**
  * The exploration in the traversability world (kurt2-jni/worlds/traversability.world), in
  * simulated time: the base explores on its own, every outcome of drive-forward occurs, and what
- * its front sensors showed before each drive-forward goes with what the drive did (a clear or far
- * view: free; something close that both front corners see: blocked; something close neither sees:
- * a carton pushed), which is what makes traversability learnable from the recordings.
+ * its front sensors showed before each drive-forward from a plain view goes with what the drive
+ * did (a clear or far view: free; something close that both front corners see: blocked; something
+ * close neither sees: a carton pushed), which is what makes traversability learnable from the
+ * recordings. Drive-forward is tried from views that are not plain too (a share of them, issue
+ * 23), whatever they lead to; and in the gaps world (a 0.7 m gap between a crate and a wall, a
+ * dead end) the base does not wedge: no 20 cm cell holds more than 5 % of the drives, and it
+ * escapes small places by looking around.
  */
 class ExplorationPolicyTest {
     static final Path WORLD = Path.of(System.getProperty("macs.root", "..")).resolve("kurt2-jni/worlds/traversability.world");
@@ -78,21 +82,63 @@ class ExplorationPolicyTest {
             }
             System.out.println("view before drive-forward -> outcome, " + wanted + " drives: " + table + "; escapes "
                     + policy.escapes() + "; " + runner.applications() + " applications in " + loop.steps() / 100 + " s");
-            for (String k : table.keySet()) {
+            int otherViews = 0;
+            for (Map.Entry<String, Integer> e : table.entrySet()) {
+                String k = e.getKey();
                 String view = k.substring(0, k.indexOf(" -> "));
                 String outcome = k.substring(k.indexOf(" -> ") + 4);
                 String expected = switch (view) {
                     case "clear", "far" -> "FREE";
                     case "close wide" -> "BLOCKED";
                     case "close narrow" -> "PUSHED";
-                    default -> "a plain view";
+                    default -> null; // tried from a view that is not plain: anything may happen
                 };
-                assertEquals(expected, outcome, "drives from a '" + view + "' view: " + table);
+                if (expected == null) {
+                    otherViews += e.getValue();
+                } else {
+                    assertEquals(expected, outcome, "drives from a '" + view + "' view: " + table);
+                }
             }
+            assertTrue(policy.anyViewDrives() > 0 && otherViews > 0,
+                    "drive-forward is tried from views that are not plain: " + policy.anyViewDrives() + ", " + table);
             for (Kurt2Physics.Outcome o : Kurt2Physics.Outcome.values()) {
                 assertTrue(table.keySet().stream().anyMatch(k -> k.endsWith(" " + o)), "no drive ended " + o + ": " + table);
             }
             assertEquals(0, loop.lostFrames());
+        }
+    }
+
+    @Test
+    void inTheGapsWorldTheBaseCoversTheRoomAndEscapesSmallPlaces() throws Exception {
+        Path gaps = WORLD.resolveSibling("gaps.world");
+        int wanted = 300;
+        try (Kurt2Lockstep loop = Kurt2Lockstep.inProcess(World.read(gaps), Kurt2Geometry.INDOOR, 1_700_000_000_000L)) {
+            Kurt2 base = loop.driver();
+            base.setRecording(false);
+            BehaviourRunner runner = new BehaviourRunner(base);
+            ExplorationPolicy policy = new ExplorationPolicy(runner, ExplorationPolicy.Settings.DEFAULT, 1);
+            Coverage coverage = new Coverage();
+            List<BehaviourRunner.Application> drives = new ArrayList<>();
+            runner.addListener(a -> {
+                if (a.behaviour() instanceof Behaviour.DriveForward) {
+                    drives.add(a);
+                }
+            });
+            loop.every(BehaviourRunner.CONTROL_PERIOD_MS, t -> {
+                boolean idle = runner.idle();
+                runner.update();
+                policy.update();
+                if (idle && Behaviour.DriveForward.NAME.equals(runner.activeBehaviour())) {
+                    var pose = loop.simulator().pose(); // where the drive begins, as the application log has it
+                    coverage.add(pose.x(), pose.y());
+                }
+            });
+            assertTrue(loop.runPaced(0, () -> drives.size() >= wanted, 4 * 3600_000L),
+                    "only " + drives.size() + " drive-forward applications in 4 hours of simulated time");
+            System.out.println("gaps world, " + wanted + " drives: " + coverage.summary() + "; escapes " + policy.escapes()
+                    + ", of them from small places " + policy.stuckEscapes());
+            assertTrue(coverage.largestShare() <= 0.05, coverage.summary());
+            assertTrue(policy.escapes() > 0, "escape is seen: " + policy.escapes());
         }
     }
 }

@@ -53,8 +53,9 @@ import macs.ofai.tools.SerialFilter;
  * truth, the Jaccard index of the DSG that holds its sets best (a DSG of a single set counts as
  * learning nothing: Jaccard 0).
  *
- * <p>A predicted outcome partition is named by the majority class of its training members; an
- * unknown situation is the answer {@value ClassScores#UNKNOWN}, wrong for every class.
+ * <p>An outcome DSG is named by the majority class of its training members; the class foreseen is
+ * the one of the largest probability summed over its DSGs; an unknown situation is the answer
+ * {@value ClassScores#UNKNOWN}, wrong for every class.
  *
  * <pre>
  * AffordanceEvaluation (--train REC | --store REPOSITORY --train REC) --test REC
@@ -148,7 +149,7 @@ public final class AffordanceEvaluation {
      */
     public record Result(String behaviour, String trainedOn, int trainSets, int dsgs, String testedOn, int testSets,
             List<PartitionQuality> partitions, List<Answerer> answerers, int unknown, Map<String, Integer> methods,
-            List<String> dsgDescriptions, List<String> notes) {
+            List<String> dsgDescriptions, List<String> wrong, List<String> notes) {
 
         /** The scores of the answerer of that name. */
         public ClassScores scores(String name) {
@@ -277,6 +278,7 @@ public final class AffordanceEvaluation {
                 .forEach(e -> cueChannels.addAll(e.channels()));
         int unknown = 0;
         Map<String, Integer> methods = new TreeMap<>();
+        List<String> wrong = new ArrayList<>();
         for (TrajectorySet s : testSets) {
             try {
                 CuePrediction p = CuePrediction.of(entry, s, "test TrajectorySet '" + s.getID() + "'");
@@ -285,7 +287,14 @@ public final class AffordanceEvaluation {
                     unknown++;
                     predicted.add(ClassScores.UNKNOWN);
                 } else {
-                    predicted.add(dsgClass.getOrDefault(p.outcome().partition(), "DSG " + p.outcome().partition()));
+                    predicted.add(mostProbableClass(p, dsgClass));
+                }
+                String truth = test.truth().classOf(s);
+                if (!truth.equals(predicted.get(predicted.size() - 1))) {
+                    wrong.add(String.format(Locale.ROOT, "%s: %s, foreseen %s (cue event %s at %.3f; %s)", s.getID(), truth,
+                            predicted.get(predicted.size() - 1), p.cueEvent(), p.cueDistance(), p.outcomes().stream()
+                                    .map(o -> "DSG " + o.partition() + " " + String.format(Locale.ROOT, "%.2f", o.probability()))
+                                    .toList()));
                 }
             } catch (CueMatch.CueException e) {
                 notes.add(e.getMessage() + ": no prediction (unknown)");
@@ -310,12 +319,25 @@ public final class AffordanceEvaluation {
         for (LearnedPartition p : entry.partitions()) {
             Map<String, Integer> counts = new TreeMap<>();
             p.members().forEach(id -> counts.merge(String.valueOf(train.truth().classOf(id)), 1, Integer::sum));
+            List<String> others = p.members().stream()
+                    .filter(id -> !dsgClass.get(p.number()).equals(train.truth().classOf(id))).limit(6).toList();
             described.add("DSG " + p.number() + " (" + dsgClass.get(p.number()) + "): " + p.members().size() + " sets "
-                    + counts + "; " + String.join(", ", p.dsg().stream().map(Object::toString).toList()));
+                    + counts + (others.isEmpty() ? "" : ", others e.g. " + others) + "; "
+                    + String.join(", ", p.dsg().stream().map(Object::toString).toList()));
             var o = entry.event(macs.ofai.learning.modules.repository.AffordanceEvent.idOf(entry.behaviour(),
                     entry.partitioner(), p.number(), macs.ofai.learning.modules.repository.AffordanceEvent.Kind.OUTCOME));
             if (o != null) {
                 described.add("  outcome: " + AffordanceWords.describe(entry, o));
+            }
+        }
+        for (var c : entry.characterisers().entrySet()) {
+            if (c.getValue() instanceof macs.ofai.learning.characterisation.PrototypeEventCharacteriser pc
+                    && pc.getCueModel().isPresent()) {
+                var m = pc.getCueModel().get();
+                described.add(String.format(Locale.ROOT, "cue model of %s: %d cue events on %s from %d sets; mode threshold %s,"
+                        + " bandwidth %.3f, unknown beyond %.3f; cross-validated accuracy %.3f, macro-F1 %.3f", c.getKey(),
+                        m.getEvents().size(), m.getSpace().channelIDs(), m.getNumberOfSets(), m.getModeThreshold(),
+                        m.getBandwidth(), m.getUnknownDistance(), m.getValidationAccuracy(), m.getValidationMacroF1()));
             }
         }
         for (var e : entry.events()) {
@@ -324,7 +346,25 @@ public final class AffordanceEvaluation {
             }
         }
         return new Result(entry.behaviour(), trainedOn, trainSets.size(), entry.partitions().size(),
-                test.folder().toString(), testSets.size(), quality, answerers, unknown, methods, described, notes);
+                test.folder().toString(), testSets.size(), quality, answerers, unknown, methods, described, wrong, notes);
+    }
+
+    /**
+     * The class of the largest probability: the sum over the outcome DSGs named by it (several DSGs
+     * may be of one class, e.g. blocked head-on and blocked at a corner); the first in order on a tie.
+     */
+    static String mostProbableClass(CuePrediction p, Map<Integer, String> dsgClass) {
+        Map<String, Double> byClass = new TreeMap<>();
+        for (CuePrediction.Outcome o : p.outcomes()) {
+            byClass.merge(dsgClass.getOrDefault(o.partition(), "DSG " + o.partition()), o.probability(), Double::sum);
+        }
+        String best = null;
+        for (Map.Entry<String, Double> e : byClass.entrySet()) {
+            if (best == null || e.getValue() > byClass.get(best)) {
+                best = e.getKey();
+            }
+        }
+        return best;
     }
 
     /** The most frequent class (the first in order on a tie). */
@@ -674,6 +714,10 @@ public final class AffordanceEvaluation {
         }
         b.append("\nunknown situations: ").append(r.unknown()).append(" of ").append(r.testSets()).append("; answered by ")
                 .append(r.methods()).append('\n');
+        if (!r.wrong().isEmpty()) {
+            b.append("foreseen wrong (").append(r.wrong().size()).append("):\n");
+            r.wrong().stream().limit(40).forEach(n -> b.append("  ").append(n).append('\n'));
+        }
         if (!r.notes().isEmpty()) {
             b.append("notes:\n");
             r.notes().stream().limit(30).forEach(n -> b.append("  ").append(n).append('\n'));

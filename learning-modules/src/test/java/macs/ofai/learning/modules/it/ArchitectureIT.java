@@ -197,7 +197,7 @@ class ArchitectureIT {
         // and by a client we did not write, as a planner in another language would
         List<String> triples = ForeignClients.query(database,
                 "SELECT coalesce(cue_event, '-'), behaviour, outcome_event, support FROM affordance_triples ORDER BY outcome_event");
-        assertEquals(List.of("-\tAction A\tAction A/GraphPartitioner/0/OUTCOME\t2",
+        assertEquals(List.of("Action A/GraphPartitioner/0/CUE\tAction A\tAction A/GraphPartitioner/0/OUTCOME\t2",
                 "Action A/GraphPartitioner/1/CUE\tAction A\tAction A/GraphPartitioner/1/OUTCOME\t2"), triples,
                 "affordance_triples as " + kind + "'s own client reads them");
         if (database.password() != null) {
