@@ -8,24 +8,13 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.HashMap;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
-import java.util.Set;
-import java.util.TreeMap;
 import java.util.concurrent.TimeUnit;
-import java.util.stream.Collectors;
 import java.util.stream.Stream;
 
-import macs.ofai.learning.data.TrajectorySet;
 import macs.ofai.learning.esgm.simulator.EsgmSimulator;
-import macs.ofai.learning.modules.repository.AffordanceDatabase;
 import macs.ofai.learning.modules.repository.AffordanceQuery;
-import macs.ofai.learning.modules.repository.BehaviourAffordances;
-import macs.ofai.learning.modules.repository.CueMatch;
-import macs.ofai.learning.modules.repository.DatabaseLocation;
-import macs.ofai.learning.modules.repository.LearnedPartition;
 import macs.ofai.tools.Json;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
@@ -39,13 +28,10 @@ import org.junit.jupiter.api.io.TempDir;
  * instead of 300, partitions each space at its 150th new set instead of every 50th, on free
  * ports), and the test waits on {@code status --json} until the
  * drive-forward space is partitioned on all of them and the repository holds its affordances, one
- * with a cue on a front range sensor. The planner's command then predicts every recorded
- * drive-forward application from its TrajectorySet folder in the module's store
- * ({@code AffordanceQuery --store DIR predict drive-forward --cues FOLDER...}, by the cue events'
- * trajectory prototypes the deployment's EventCharacterisationModule made); each answer is checked
- * against the simulator's ground truth in {@code var/kurt2-applications.tsv} (these are the
- * training sets: the held-out check is RobotLearnsTraversabilityTest's). SIGTERM then stops every
- * process it started.
+ * with a cue on a front range sensor. {@code bin/affordances evaluate} then scores the stored
+ * affordances on a held-out recording of another seed and start pose against the simulator's
+ * truth, beside the majority answer and 1-NN (the training truth from
+ * {@code var/kurt2-applications.tsv}). SIGTERM then stops every process it started.
  */
 class Kurt2DeploymentIT {
     static final int DRIVES = 150;
@@ -185,7 +171,7 @@ class Kurt2DeploymentIT {
             assertTrue((Long) partitioner.get("dsgs") >= 3, "DSGs of drive-forward: " + partitioner);
             System.out.println("the robot's drive-forward affordances:\n" + list);
             assertTrue(frontCue(list), "no affordance has a cue on a front range sensor:\n" + list);
-            predictTheRecordedApplications(dir);
+            foreseeAHeldOutRecording(dir);
         } finally {
             up.destroy(); // SIGTERM: the supervisor stops everything in reverse order
             assertTrue(up.waitFor(120, TimeUnit.SECONDS), "bin/architecture up did not stop on SIGTERM");
@@ -198,72 +184,29 @@ class Kurt2DeploymentIT {
     }
 
     /**
-     * {@code AffordanceQuery predict drive-forward --cues} on every recorded drive-forward set; an
-     * answer is right where most training sets of the outcome event's partition had the set's own
-     * ground truth.
+     * The deployment's affordances foresee a held-out recording of another seed from another start
+     * pose (Kurt2Record): {@code bin/affordances evaluate --store … --train … --train-labels
+     * var/kurt2-applications.tsv --test … --json}, the user's command in its own process, beside
+     * the majority answer and 1-NN.
      */
-    private static void predictTheRecordedApplications(Path dir) throws Exception {
-        Path store = dir.resolve("var/applicationSpacesModules/kurt2/drive-forward");
-        List<Path> folders;
-        try (Stream<Path> s = Files.list(store)) {
-            folders = s.filter(p -> Files.isDirectory(p) && !p.getFileName().toString().startsWith(".")
-                    && !Set.of("partitioners", "channelExtractors", "eventCharacterisers").contains(p.getFileName().toString()))
-                    .sorted().toList();
-        }
-        // The ground truth by begin of application; a set's begin is that of its trajectories.
-        Map<Long, String> truthAt = new HashMap<>();
-        for (String line : Files.readAllLines(dir.resolve("var/kurt2-applications.tsv"))) {
-            String[] f = line.split("\t");
-            if (f[0].equals("drive-forward") && f.length > 4) {
-                truthAt.put(Long.parseLong(f[1]), f[4]);
-            }
-        }
-        Map<String, String> truthOf = new HashMap<>();
-        Map<String, String> folderTruth = new HashMap<>();
-        for (Path folder : folders) {
-            TrajectorySet set = CueMatch.readSet(folder);
-            String truth = truthAt.entrySet().stream().filter(e -> Math.abs(e.getKey() - set.getBeginOfApplication()) <= 20)
-                    .map(Map.Entry::getValue).findFirst().orElseThrow(() -> new AssertionError("no drive-forward began at "
-                            + set.getBeginOfApplication() + " (" + folder + ")"));
-            truthOf.put(set.getID(), truth);
-            folderTruth.put(folder.toString(), truth);
-        }
-        BehaviourAffordances entry;
-        try (AffordanceDatabase db = AffordanceDatabase.openForReading(DatabaseLocation.sqlite(
-                dir.resolve("var/affordanceRepositoryKurt2")))) {
-            entry = db.get("drive-forward");
-        }
-        Map<String, String> outcomeTruth = new HashMap<>();
-        for (LearnedPartition p : entry.partitions()) {
-            Map<String, Long> counts = p.members().stream().filter(truthOf::containsKey)
-                    .collect(Collectors.groupingBy(truthOf::get, Collectors.counting()));
-            counts.entrySet().stream().max(Map.Entry.comparingByValue()).ifPresent(e -> outcomeTruth.put(
-                    "drive-forward/" + entry.partitioner() + "/" + p.number() + "/OUTCOME", e.getKey()));
-        }
-        List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
-                "-cp", System.getProperty("java.class.path"), AffordanceQuery.class.getName(), "--store",
-                dir.resolve("var/affordanceRepositoryKurt2").toString(), "predict", "drive-forward", "--cues"));
-        folders.forEach(f -> command.add(f.toString()));
-        Process q = new ProcessBuilder(command).redirectError(ProcessBuilder.Redirect.INHERIT).start();
-        List<String> answer = new String(q.getInputStream().readAllBytes(), StandardCharsets.UTF_8).lines().toList();
-        assertTrue(q.waitFor(120, TimeUnit.SECONDS));
-        assertEquals(0, q.exitValue(), "AffordanceQuery predict --cues: " + answer);
-        assertEquals(folders.size() + 1, answer.size(), "a line per set: " + answer);
-        Map<String, Integer> confusion = new TreeMap<>();
-        int right = 0;
-        for (String line : answer.subList(1, answer.size())) {
-            String[] f = line.split("\t");
-            assertTrue(f[1].startsWith("drive-forward/") && f[1].endsWith("/CUE"), line);
-            String truth = folderTruth.get(f[0]);
-            String predicted = outcomeTruth.get(f[5]);
-            confusion.merge(truth + " as " + predicted, 1, Integer::sum);
-            if (truth.equals(predicted)) {
-                right++;
-            }
-        }
-        double share = right / (double) folders.size();
-        System.out.printf(Locale.ROOT, "the deployment's %d drive-forward applications predicted by their cues: %s; right %.3f%n",
-                folders.size(), confusion, share);
-        assertTrue(share >= 0.90, "predictions right on " + share + ": " + confusion);
+    private static void foreseeAHeldOutRecording(Path dir) throws Exception {
+        Path heldOut = dir.resolve("held-out");
+        macs.ofai.robot.esgm.Kurt2Record.record(new macs.ofai.robot.esgm.Kurt2Record.Settings(
+                dir.resolve("kurt2-jni/worlds/traversability.world"), heldOut, 3, 150, new double[] {2.0, 6.0, -45}));
+        List<String> command = List.of(ROOT.resolve("bin/affordances").toString(), "evaluate", "--store",
+                dir.resolve("var/affordanceRepositoryKurt2").toString(), "--train",
+                dir.resolve("var/applicationSpacesModules/kurt2").toString(), "--train-labels",
+                dir.resolve("var/kurt2-applications.tsv").toString(), "--test", heldOut.toString(), "--deployment",
+                dir.resolve("config/deployments/kurt2-sim.xml").toString(), "--json");
+        ProcessBuilder pb = new ProcessBuilder(command).redirectError(ProcessBuilder.Redirect.INHERIT);
+        pb.environment().put("MACS_CLASSPATH", System.getProperty("java.class.path"));
+        Process q = pb.start();
+        String json = new String(q.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        assertTrue(q.waitFor(300, TimeUnit.SECONDS), "bin/affordances evaluate did not end");
+        assertEquals(0, q.exitValue(), "bin/affordances evaluate: " + json);
+        Map<String, Object> r = macs.ofai.robot.esgm.HeldOutEvaluation.read(json);
+        System.out.println("the deployment's affordances on a held-out recording (seed 3, another start): "
+                + macs.ofai.robot.esgm.HeldOutEvaluation.summary(r));
+        macs.ofai.robot.esgm.HeldOutEvaluation.assertForesees(r);
     }
 }
