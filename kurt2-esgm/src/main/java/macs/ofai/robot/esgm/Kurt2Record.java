@@ -140,7 +140,7 @@ public final class Kurt2Record {
     /** What was recorded. */
     public record Summary(Path out, long applications, long drives, long escapes, String coverage, double seconds,
             double simulatedSeconds) {
-        String text() {
+        public String text() {
             return String.format(Locale.ROOT, "%s: %d applications, %d of drive-forward, %d escapes; drive-forward "
                     + "coverage: %s; %.0f s simulated in %.0f s", out, applications, drives, escapes, coverage,
                     simulatedSeconds, seconds);
@@ -200,6 +200,7 @@ public final class Kurt2Record {
         Coverage coverage = new Coverage();
         long applications;
         long escapes;
+        long unstored;
         long simulated;
         try {
             registry.rebind("ApplicationSpacesModule", RmiEndpoints.export(asm, "127.0.0.1"));
@@ -221,13 +222,22 @@ public final class Kurt2Record {
                     }
                     robot.runFor(3000, 0); // the last post-application phase
                     long expected = robot.applied().size();
-                    long deadline = System.currentTimeMillis() + 600_000;
-                    while (stored(asm) < expected && System.currentTimeMillis() < deadline) {
+                    // until every application is stored, or none was for 20 s (an application too short
+                    // for the monitor to see, a stall of a few frames, is not stored: said in recording.txt)
+                    long last = stored(asm);
+                    long quietSince = System.currentTimeMillis();
+                    while (last < expected && System.currentTimeMillis() - quietSince < 20_000) {
                         Thread.sleep(50);
+                        long now = stored(asm);
+                        if (now != last) {
+                            last = now;
+                            quietSince = System.currentTimeMillis();
+                        }
                     }
-                    if (stored(asm) < expected) {
+                    unstored = expected - stored(asm);
+                    if (stored(asm) < robot.applied(Behaviour.DriveForward.NAME) / 2) {
                         throw new IllegalStateException("the monitor stored " + stored(asm) + " of " + expected
-                                + " applications in 10 minutes: " + monitor.getWarnings());
+                                + " applications: " + monitor.getWarnings());
                     }
                 } finally {
                     monitor.stopModule();
@@ -251,9 +261,10 @@ public final class Kurt2Record {
         Summary r = new Summary(out, applications, coverage.total(), escapes, coverage.summary(),
                 (System.nanoTime() - wall0) / 1e9, simulated / 1000.0);
         Files.writeString(staging.resolve("recording.txt"), String.format(Locale.ROOT,
-                "world %s%nseed %d%nstart %.3f %.3f %.1f%ndrives %d%napplications %d%nescapes %d%ncoverage %s%n",
+                "world %s%nseed %d%nstart %.3f %.3f %.1f%ndrives %d%napplications %d%nnot stored %d%nescapes %d%n"
+                        + "coverage %s%n",
                 s.world(), s.seed(), world.startX(), world.startY(), Math.toDegrees(world.startHeading()), s.drives(),
-                applications, escapes, coverage.summary()), StandardCharsets.UTF_8);
+                applications, unstored, escapes, coverage.summary()), StandardCharsets.UTF_8);
         return r;
     }
 

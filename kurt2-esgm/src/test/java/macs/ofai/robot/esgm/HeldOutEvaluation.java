@@ -92,8 +92,13 @@ public final class HeldOutEvaluation {
      * {@value #RECALL}; the macro-F1 is at least 10 points above the majority answer's and no more
      * than 5 below the better 1-NN's (which learns from the truth, an oracle the learner has not).
      */
-    @SuppressWarnings("unchecked")
     public static void assertForesees(Map<String, Object> r) {
+        assertForesees(r, RECALL);
+    }
+
+    /** As {@link #assertForesees(Map)}, with another least recall of the frequent classes. */
+    @SuppressWarnings("unchecked")
+    public static void assertForesees(Map<String, Object> r, double recall) {
         String s = summary(r);
         Map<String, Long> trainSets = new java.util.TreeMap<>();
         for (Object o : (List<Object>) r.get("partitions")) {
@@ -104,7 +109,7 @@ public final class HeldOutEvaluation {
         Map<String, Object> ours = answerer(r, "affordances");
         for (var c : ((Map<String, Object>) ours.get("classes")).entrySet()) {
             if (trainSets.getOrDefault(c.getKey(), 0L) >= FREQUENT) {
-                assertTrue(number(((Map<String, Object>) c.getValue()).get("recall")) >= RECALL,
+                assertTrue(number(((Map<String, Object>) c.getValue()).get("recall")) >= recall,
                         "the recall of " + c.getKey() + ": " + s);
             }
         }

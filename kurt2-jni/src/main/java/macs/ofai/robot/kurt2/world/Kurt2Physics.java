@@ -174,6 +174,9 @@ public final class Kurt2Physics {
         experimenter(nowMillis);
     }
 
+    /** The most boxes one sub-step of the base pushes at once. */
+    private static final int MOST_BOXES_PUSHED = 3;
+
     private void subStep(double h, long now) {
         double dl = left * h;
         double dr = right * h;
@@ -188,7 +191,8 @@ public final class Kurt2Physics {
             double ny = y + s * Math.sin(nt);
             Polygon hull = Kurt2Body.hull(nx, ny, nt);
             World.Fixed f = world.fixedOverlap(hull);
-            World.Box b = f == null ? world.boxOverlap(hull, null) : null;
+            Polygon old = Kurt2Body.hull(x, y, theta);
+            World.Box b = f == null ? inTheWay(hull, old, nx, ny) : null;
             if (f != null) {
                 blocked = true;
                 blocker = f.name();
@@ -201,11 +205,26 @@ public final class Kurt2Physics {
                     px = -(b.y() - ny) * dTheta;
                     py = (b.x() - nx) * dTheta;
                 }
-                if (b.heavy() || !push(b, hull, px, py)) {
+                // Every box the hull would overlap is pushed, or the base is blocked: a box left
+                // overlapping the hull (a second one beside the first) would be inside the base.
+                for (int k = 0; b != null && k < MOST_BOXES_PUSHED; k++) {
+                    double bx = px;
+                    double by = py;
+                    if (Math.abs(s) < 1e-9) {
+                        bx = -(b.y() - ny) * dTheta;
+                        by = (b.x() - nx) * dTheta;
+                    }
+                    if (b.heavy() || !push(b, hull, bx, by)) {
+                        blocked = true;
+                        blocker = "box " + b.name();
+                        break;
+                    }
+                    pushed = b;
+                    b = inTheWay(hull, old, nx, ny);
+                }
+                if (!blocked && b != null) {
                     blocked = true;
                     blocker = "box " + b.name();
-                } else {
-                    pushed = b;
                 }
             }
             if (!blocked) {
@@ -217,6 +236,12 @@ public final class Kurt2Physics {
                 if (Math.hypot(x - blockedX, y - blockedY) > CONTACT_RELEASE
                         || Math.abs(theta - blockedTheta) > CONTACT_RELEASE_ANGLE) {
                     frontBlocked = backBlocked = frontBumper = backBumper = false;
+                }
+                // A bumper springs back once the base moves away from what it touched.
+                if (s > 1e-12) {
+                    backBlocked = backBumper = false;
+                } else if (s < -1e-12) {
+                    frontBlocked = frontBumper = false;
                 }
             } else {
                 left = right = 0;
@@ -266,6 +291,28 @@ public final class Kurt2Physics {
 
     private static double follow(double current, double steady, double h) {
         return current + (steady - current) * Math.min(1, h / CURRENT_TIME_CONSTANT);
+    }
+
+    /**
+     * The first box the hull moved to ({@code hull}, centre nx, ny) overlaps, but not one the hull
+     * moves away from: a box that already overlaps the hull where it is ({@code old}; left there by a
+     * chain of pushed boxes, say) and whose centre is further from the hull's new centre than from
+     * its old one. Backing away from a box lodged at the front frees the base instead of pushing the
+     * box into it.
+     */
+    private World.Box inTheWay(Polygon hull, Polygon old, double nx, double ny) {
+        for (World.Box b : world.boxes()) {
+            Polygon shape = b.shapeAt(b.x(), b.y());
+            if (!shape.overlaps(hull)) {
+                continue;
+            }
+            boolean receding = shape.overlaps(old)
+                    && Math.hypot(b.x() - nx, b.y() - ny) > Math.hypot(b.x() - x, b.y() - y) + 1e-9;
+            if (!receding) {
+                return b;
+            }
+        }
+        return null;
     }
 
     /**

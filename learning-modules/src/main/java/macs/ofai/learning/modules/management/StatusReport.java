@@ -1,5 +1,6 @@
 package macs.ofai.learning.modules.management;
 
+import java.nio.file.Path;
 import java.rmi.NotBoundException;
 import java.rmi.Remote;
 import java.rmi.RemoteException;
@@ -88,6 +89,11 @@ final class StatusReport {
                 boolean alive = proc != null && proc.get("pid") instanceof Long pid
                         && ProcessHandle.of(pid).map(ProcessHandle::isAlive).orElse(false);
                 m.put("state", alive ? "up" : proc != null && "finished".equals(proc.get("state")) ? "finished" : "down");
+                int at = pr.args().indexOf("--log-applications");
+                if (at >= 0 && at + 1 < pr.args().size()) {
+                    Path base = d.file().toAbsolutePath().getParent();
+                    m.put("applicationLog", applicationLog(base.resolve(pr.args().get(at + 1)).normalize()));
+                }
             }
             m.put("pid", proc == null ? null : proc.get("pid"));
             m.put("restarts", proc == null ? 0L : proc.get("restarts"));
@@ -98,6 +104,40 @@ final class StatusReport {
         out.put("applicationSpaces", spaces);
         out.put("repositories", repositories);
         return out;
+    }
+
+    /**
+     * What a robot program's application log ({@code --log-applications FILE}: behaviour, begin, end,
+     * result, truth, x, y, heading, 20 cm cell a line) says of the exploration: the applications by
+     * behaviour, the cells they began in, the fullest cell and its share (the coverage).
+     */
+    static Map<String, Object> applicationLog(Path file) {
+        Map<String, Object> x = new LinkedHashMap<>();
+        x.put("file", file.toString());
+        Map<String, Long> byBehaviour = new java.util.TreeMap<>();
+        Map<String, Long> cells = new java.util.TreeMap<>();
+        long n = 0;
+        try (java.util.stream.Stream<String> lines = java.nio.file.Files.lines(file)) {
+            for (String line : (Iterable<String>) lines::iterator) {
+                String[] f = line.split("\t", -1);
+                if (f.length < 9 || line.startsWith("#")) {
+                    continue;
+                }
+                n++;
+                byBehaviour.merge(f[0], 1L, Long::sum);
+                cells.merge(f[8], 1L, Long::sum);
+            }
+        } catch (java.io.IOException | java.io.UncheckedIOException e) {
+            x.put("error", e.getMessage() == null ? e.toString() : e.getMessage());
+            return x;
+        }
+        x.put("applications", n);
+        x.put("behaviours", new LinkedHashMap<String, Object>(byBehaviour));
+        x.put("cells", (long) cells.size());
+        var fullest = cells.entrySet().stream().max(Map.Entry.comparingByValue()).orElse(null);
+        x.put("fullestCell", fullest == null ? null : fullest.getKey());
+        x.put("fullestShare", fullest == null ? 0.0 : (double) fullest.getValue() / n);
+        return x;
     }
 
     /** The names bound in the registry at {@code a}, none where it does not answer. */
@@ -256,6 +296,25 @@ final class StatusReport {
                 str(m.get("pid")), str(m.get("restarts")), note});
         }
         table(rows, b);
+        for (Object o : (List<Object>) r.get("modules")) {
+            Map<String, Object> log = (Map<String, Object>) ((Map<String, Object>) o).get("applicationLog");
+            if (log == null) {
+                continue;
+            }
+            b.append("application log of ").append(((Map<String, Object>) o).get("id")).append(" (").append(log.get("file"))
+                    .append("): ");
+            if (log.get("error") != null) {
+                b.append(log.get("error")).append('\n');
+                continue;
+            }
+            b.append(log.get("applications")).append(" applications ").append(log.get("behaviours")).append(" began in ")
+                    .append(log.get("cells")).append(" cells of 20 cm");
+            if (log.get("fullestCell") != null) {
+                b.append(String.format(Locale.ROOT, "; the fullest (%s) holds %.1f %%", log.get("fullestCell"),
+                        100 * (Double) log.get("fullestShare")));
+            }
+            b.append('\n');
+        }
         for (Object o : (List<Object>) r.get("applicationSpaces")) {
             Map<String, Object> s = (Map<String, Object>) o;
             b.append("\nApplicationSpace '").append(s.get("space")).append("' (").append(s.get("module")).append("): ")
