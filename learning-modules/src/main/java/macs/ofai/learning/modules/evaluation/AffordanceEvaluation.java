@@ -253,6 +253,19 @@ public final class AffordanceEvaluation {
     static Result evaluate(BehaviourAffordances entry, Recording train, Recording test, SortedSet<String> ignored,
             String trainedOn, List<String> notes) throws EvaluationException {
         List<TrajectorySet> trainSets = labelled(train, notes, "training");
+        if (!entry.trajectorySetIDs().isEmpty()) {
+            // what the learning learned from: the partitions' quality and the baselines on the same sets
+            int before = trainSets.size();
+            trainSets = trainSets.stream().filter(s -> entry.trajectorySetIDs().contains(s.getID())).toList();
+            if (trainSets.size() < before) {
+                notes.add("training: " + (before - trainSets.size()) + " labelled TrajectorySet(s) of " + train.folder()
+                        + " were not learned from (the learning saw " + entry.trajectorySetIDs().size() + "): left out");
+            }
+            if (trainSets.isEmpty()) {
+                throw new EvaluationException("the learning of '" + entry.behaviour() + "' was made from none of the "
+                        + "labelled TrajectorySets of " + train.folder());
+            }
+        }
         List<TrajectorySet> testSets = labelled(test, notes, "test");
         List<String> trainTruth = trainSets.stream().map(s -> train.truth().classOf(s)).toList();
         List<String> testTruth = testSets.stream().map(s -> test.truth().classOf(s)).toList();

@@ -31,7 +31,9 @@ import macs.ofai.tools.ParameterSchema;
  * <p>"New" is by TrajectorySet ID: a set replaced under the same ID is not new. A space that
  * already holds a Partitioner of the partitioning module's ID when first seen counts its
  * present sets as included; one without starts from none, so its first {@code Threshold} sets
- * trigger the first partitioning. (The spec says "exceeds"; we partition when the count reaches
+ * trigger the first partitioning. With {@code QuietAfter} S, a space whose sets stopped coming (none
+ * new for S seconds) is partitioned with fewer new sets too, so that the last applications of a
+ * session are learned from. (The spec says "exceeds"; we partition when the count reaches
  * the Threshold, so that Threshold 4 partitions at the 4th new set.) Spaces are partitioned side by
  * side ({@link PollingControlModule#runFor}): one long partitioning keeps no other space waiting.
  *
@@ -58,9 +60,15 @@ public final class PartitioningControlModuleCounterBased extends PollingControlM
             .description("the AffordanceRepresentationRepository whose doubtful DSGs make their space re-partitioned"
                     + " at its next newer TrajectorySet (spec 5.1.5)");
 
+    /** {@code QuietAfter}: seconds without a new set after which a space's fewer new sets are partitioned too. */
+    public static final Parameter<Integer> QUIET_AFTER = Parameter.integer("QuietAfter", 1, 86_400)
+            .absentMeans("never: only Threshold new sets trigger")
+            .description("seconds without a new TrajectorySet in a space after which its new sets are partitioned even"
+                    + " below Threshold (the applications stopped: learn from all of them)");
+
     /** The accepted parameters. */
     public static final ParameterSchema PARAMETERS = baseSchema("PartitioningControlModuleCounterBased")
-            .and(THRESHOLD, PARTITIONING_MODULE, REPOSITORY);
+            .and(THRESHOLD, PARTITIONING_MODULE, REPOSITORY, QUIET_AFTER);
 
     private final int threshold;
     private final RmiEndpoints.ModuleURL partitioningURL;
@@ -69,6 +77,9 @@ public final class PartitioningControlModuleCounterBased extends PollingControlM
     private final RmiEndpoints.ModuleURL repositoryURL;
     private final Map<String, Long> relearnings = new ConcurrentHashMap<>();
     private final Set<String> waitingNoted = ConcurrentHashMap.newKeySet();
+    private final Integer quietAfter;
+    /** Per space: its number of sets when last looked at, and since when (System.nanoTime) it has had that many. */
+    private final Map<String, long[]> lastChange = new ConcurrentHashMap<>();
 
     /** @throws macs.ofai.tools.ParameterException naming the parameter at fault */
     public PartitioningControlModuleCounterBased(ParameterProvider p) {
@@ -76,6 +87,7 @@ public final class PartitioningControlModuleCounterBased extends PollingControlM
         this.threshold = THRESHOLD.get(p);
         this.partitioningURL = PARTITIONING_MODULE.get(p);
         this.repositoryURL = REPOSITORY.get(p);
+        this.quietAfter = QUIET_AFTER.get(p);
         startChecking();
     }
 
@@ -100,7 +112,11 @@ public final class PartitioningControlModuleCounterBased extends PollingControlM
                             : new HashSet<>());
             long fresh = status.trajectorySetIDs().stream().filter(id -> !before.contains(id)).count();
             boolean relearn = fresh > 0 && relearn(doubtful.get(spaceID), status.trajectorySetIDs());
-            if (fresh < threshold && !relearn) {
+            long now = System.nanoTime();
+            long[] seen = lastChange.compute(spaceID, (k, v) -> v == null || v[0] != status.trajectorySets()
+                    ? new long[] {status.trajectorySets(), now} : v);
+            boolean quiet = quietAfter != null && fresh > 0 && now - seen[1] >= quietAfter * 1_000_000_000L;
+            if (fresh < threshold && !relearn && !quiet) {
                 continue;
             }
             String task = "partitioning '" + spaceID + "'";

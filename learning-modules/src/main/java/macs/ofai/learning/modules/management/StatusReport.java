@@ -114,8 +114,7 @@ final class StatusReport {
     static Map<String, Object> applicationLog(Path file) {
         Map<String, Object> x = new LinkedHashMap<>();
         x.put("file", file.toString());
-        Map<String, Long> byBehaviour = new java.util.TreeMap<>();
-        Map<String, Long> cells = new java.util.TreeMap<>();
+        Map<String, Map<String, Long>> cells = new java.util.TreeMap<>();
         long n = 0;
         try (java.util.stream.Stream<String> lines = java.nio.file.Files.lines(file)) {
             for (String line : (Iterable<String>) lines::iterator) {
@@ -124,19 +123,25 @@ final class StatusReport {
                     continue;
                 }
                 n++;
-                byBehaviour.merge(f[0], 1L, Long::sum);
-                cells.merge(f[8], 1L, Long::sum);
+                cells.computeIfAbsent(f[0], k -> new java.util.TreeMap<>()).merge(f[8], 1L, Long::sum);
             }
         } catch (java.io.IOException | java.io.UncheckedIOException e) {
             x.put("error", e.getMessage() == null ? e.toString() : e.getMessage());
             return x;
         }
         x.put("applications", n);
-        x.put("behaviours", new LinkedHashMap<String, Object>(byBehaviour));
-        x.put("cells", (long) cells.size());
-        var fullest = cells.entrySet().stream().max(Map.Entry.comparingByValue()).orElse(null);
-        x.put("fullestCell", fullest == null ? null : fullest.getKey());
-        x.put("fullestShare", fullest == null ? 0.0 : (double) fullest.getValue() / n);
+        Map<String, Object> behaviours = new LinkedHashMap<>();
+        cells.forEach((behaviour, c) -> {
+            long total = c.values().stream().mapToLong(Long::longValue).sum();
+            var fullest = c.entrySet().stream().max(Map.Entry.comparingByValue()).orElseThrow();
+            Map<String, Object> bm = new LinkedHashMap<>();
+            bm.put("applications", total);
+            bm.put("cells", (long) c.size());
+            bm.put("fullestCell", fullest.getKey());
+            bm.put("fullestShare", (double) fullest.getValue() / total);
+            behaviours.put(behaviour, bm);
+        });
+        x.put("behaviours", behaviours);
         return x;
     }
 
@@ -307,11 +312,12 @@ final class StatusReport {
                 b.append(log.get("error")).append('\n');
                 continue;
             }
-            b.append(log.get("applications")).append(" applications ").append(log.get("behaviours")).append(" began in ")
-                    .append(log.get("cells")).append(" cells of 20 cm");
-            if (log.get("fullestCell") != null) {
-                b.append(String.format(Locale.ROOT, "; the fullest (%s) holds %.1f %%", log.get("fullestCell"),
-                        100 * (Double) log.get("fullestShare")));
+            b.append(log.get("applications")).append(" applications; coverage (20 cm cells they began in, the fullest"
+                    + " cell's share):");
+            for (var e : ((Map<String, Object>) log.get("behaviours")).entrySet()) {
+                Map<String, Object> bm = (Map<String, Object>) e.getValue();
+                b.append(String.format(Locale.ROOT, " %s %d in %d cells, %s %.1f %%;", e.getKey(), (Long) bm.get("applications"),
+                        (Long) bm.get("cells"), bm.get("fullestCell"), 100 * (Double) bm.get("fullestShare")));
             }
             b.append('\n');
         }

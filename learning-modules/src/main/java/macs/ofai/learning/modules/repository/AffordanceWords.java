@@ -5,6 +5,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 
+import macs.ofai.learning.characterisation.CategoricalPrototype;
 import macs.ofai.learning.characterisation.CueModel;
 import macs.ofai.learning.characterisation.CueSpace;
 import macs.ofai.learning.characterisation.EventCharacteriser;
@@ -23,7 +24,8 @@ import macs.ofai.learning.data.Part;
  *     "ultrasound front 0.31 (0.12–0.58), low", "camera blob size 9000, red 196 …", "behaviour state
  *     turn (80 %)", and the outcomes that followed it with their numbers of applications.</li>
  * </ul>
- * Numeric channels only for outcomes; at most {@value #MOST_CHANNELS} channels each.
+ * A categorical channel (Index, Action) by its most frequent value along the outcome ("bumpers 0,
+ * then 1 from 45 %"). At most {@value #MOST_CHANNELS} channels an event.
  */
 public final class AffordanceWords {
     /** The most channels an event is described by. */
@@ -44,25 +46,46 @@ public final class AffordanceWords {
                 parts.add("…");
                 break;
             }
-            NumericPrototype p = prototype(entry, e, channel);
-            if (p != null) {
-                parts.add(channel + " " + shape(p.mean(0)));
+            TrajectoryPrototype p = prototype(entry, e, channel);
+            if (p instanceof NumericPrototype n) {
+                parts.add(channel + " " + shape(n.mean(0)));
+            } else if (p instanceof CategoricalPrototype c) {
+                parts.add(channel + " " + modes(c.mode()));
             }
         }
         return String.join("; ", parts);
     }
 
-    private static NumericPrototype prototype(BehaviourAffordances entry, AffordanceEvent e, String channel) {
+    private static TrajectoryPrototype prototype(BehaviourAffordances entry, AffordanceEvent e, String channel) {
         for (String name : e.characterisers()) {
             EventCharacteriser c = entry.characterisers().get(name);
             if (c instanceof PrototypeEventCharacteriser pc) {
                 TrajectoryPrototype t = pc.prototype(e.partition(), channel, Part.POST).orElse(null);
-                if (t instanceof NumericPrototype n) {
-                    return n;
+                if (t != null) {
+                    return t;
                 }
             }
         }
         return null;
+    }
+
+    /** A categorical curve in words: "stays 0", "0, then 1 from 45 %, then 0 from 90 %". */
+    static String modes(String[] mode) {
+        StringBuilder b = new StringBuilder();
+        int n = mode.length;
+        int changes = 0;
+        for (int i = 0; i < n; i++) {
+            if (i == 0) {
+                b.append(mode[0]);
+            } else if (!mode[i].equals(mode[i - 1])) {
+                if (++changes > 3) {
+                    b.append(", …");
+                    break;
+                }
+                b.append(", then ").append(mode[i]).append(" from ").append(pct(i, n));
+            }
+        }
+        return changes == 0 ? "stays " + b : b.toString();
     }
 
     /** A curve in words: stays, rises, falls, rises then falls (with where, in % of the outcome). */
