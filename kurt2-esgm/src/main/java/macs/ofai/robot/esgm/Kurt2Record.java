@@ -76,6 +76,9 @@ public final class Kurt2Record {
         } catch (WorldFileException | IllegalStateException | IOException e) {
             System.err.println("Kurt2Record: " + e.getMessage());
             System.exit(1);
+        } catch (IllegalArgumentException e) { // a start inside something
+            System.err.println("Kurt2Record: " + e.getMessage());
+            System.exit(2);
         }
     }
 
@@ -150,6 +153,7 @@ public final class Kurt2Record {
     /**
      * Records {@code s}.
      *
+     * @throws IllegalArgumentException where the base would start inside a wall or an object
      * @throws IOException           where DIR exists and is not an empty folder, or cannot be written
      * @throws IllegalStateException where the robot or the monitor fails (the message says which)
      */
@@ -157,6 +161,14 @@ public final class Kurt2Record {
         World world = World.read(s.world());
         if (s.start() != null) {
             world = world.withStart(s.start()[0], s.start()[1], s.start()[2]);
+        }
+        var hull = macs.ofai.robot.kurt2.world.Kurt2Body.hull(world.startX(), world.startY(), world.startHeading());
+        var fixed = world.fixedOverlap(hull);
+        var box = world.boxOverlap(hull, null);
+        if (fixed != null || box != null) {
+            throw new IllegalArgumentException(String.format(Locale.ROOT, "--start %.2f %.2f %.0f: the base would stand in %s"
+                    + " (%s)", world.startX(), world.startY(), Math.toDegrees(world.startHeading()),
+                    fixed != null ? fixed.name() : "box " + box.name(), s.world()));
         }
         Path out = s.out().toAbsolutePath().normalize();
         if (Files.exists(out)) {

@@ -195,6 +195,12 @@ class AffordanceDatabaseTest {
             // the DISCRIMINATIVE cue channels (DESIGN 13): Channel A's view before the action tells both DSGs apart
             assertEquals(List.of("Action A/GraphPartitioner/0/CUE|Channel A", "Action A/GraphPartitioner/1/CUE|Channel A"),
                     rows(st, "SELECT event_id, channels FROM cue_events ORDER BY event_id"));
+            // each cue event with the outcomes that followed it and their frequencies (V2)
+            assertEquals(List.of("Action A/GraphPartitioner/0/CUE|Action A/GraphPartitioner/0/OUTCOME|2|2|1000",
+                    "Action A/GraphPartitioner/1/CUE|Action A/GraphPartitioner/1/OUTCOME|2|2|1000"),
+                    rows(st, "SELECT cue_event, outcome_event, support, cue_support, CAST(round(frequency * 1000) AS INTEGER)"
+                            + " FROM cue_outcomes"
+                            + " ORDER BY cue_event, outcome_event"));
             List<String> kinds = rows(st, "SELECT DISTINCT characteriser, kind FROM event_characterisers ORDER BY characteriser");
             assertEquals(List.of("EventCharacteriserModule-RelevantSensorChannelExtractionModule|PROTOTYPE",
                     "EventCharacteriserModuleNeuralNetwork-RelevantSensorChannelExtractionModuleCue|NEURAL_NETWORK"), kinds);
