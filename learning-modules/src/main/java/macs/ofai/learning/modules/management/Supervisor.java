@@ -125,6 +125,9 @@ final class Supervisor implements AutoCloseable {
     private final Path stateFile;
     private volatile boolean stopping;
     private final Instant started = Instant.now();
+    /** The lock on {@code <state file>.lock}, held from the start to the end of this supervisor (the kernel releases it on death). */
+    private java.nio.channels.FileChannel lockChannel;
+    private java.nio.channels.FileLock lock;
 
     /**
      * A supervisor of the processes of {@code deployment} that run on {@code host} (null: those
@@ -156,7 +159,9 @@ final class Supervisor implements AutoCloseable {
     void start() throws StartException, IOException {
         Files.createDirectories(deployment.logs());
         Files.createDirectories(stateFile.getParent());
+        lockDeployment();
         refuseSecondSupervisor();
+        writeState(); // found by status and down from the first instant, while the processes start
         try {
             List<RmiEndpoints.RegistryAddress> registries = deployment.registriesOn(host);
             if (registries.isEmpty() && host == null) {
@@ -191,6 +196,44 @@ final class Supervisor implements AutoCloseable {
         } catch (java.net.UnknownHostException e) {
             return false;
         }
+    }
+
+    /** The lock file of this supervisor's state file. */
+    static Path lockFile(Deployment d, String host) {
+        Path state = stateFile(d, host);
+        return state.resolveSibling(state.getFileName() + ".lock");
+    }
+
+    /**
+     * Takes the deployment's lock (an OS lock on {@link #lockFile}, held for this process's life) and
+     * writes this process's ID into it; refuses where another supervisor holds it, naming its process.
+     */
+    private void lockDeployment() throws StartException, IOException {
+        Path file = lockFile(deployment, host);
+        java.nio.channels.FileChannel ch = java.nio.channels.FileChannel.open(file, java.nio.file.StandardOpenOption.CREATE,
+                java.nio.file.StandardOpenOption.READ, java.nio.file.StandardOpenOption.WRITE);
+        java.nio.channels.FileLock l;
+        try {
+            l = ch.tryLock();
+        } catch (java.nio.channels.OverlappingFileLockException e) {
+            l = null;
+        }
+        if (l == null) {
+            String who;
+            try {
+                who = new String(java.nio.file.Files.readAllBytes(file), StandardCharsets.UTF_8).strip();
+            } finally {
+                ch.close();
+            }
+            throw new StartException("deployment '" + deployment.name() + "' is already up or starting (process "
+                    + (who.isEmpty() ? "unknown" : who) + " holds " + file + "); stop it with bin/architecture down "
+                    + deployment.file() + (host == null ? "" : " --host " + host));
+        }
+        ch.truncate(0);
+        ch.write(java.nio.ByteBuffer.wrap(Long.toString(ProcessHandle.current().pid()).getBytes(StandardCharsets.UTF_8)), 0);
+        ch.force(true);
+        lockChannel = ch;
+        lock = l;
     }
 
     private void refuseSecondSupervisor() throws StartException {
@@ -383,11 +426,21 @@ final class Supervisor implements AutoCloseable {
             out.println("  stopped " + c.id + (c.lastExit == null ? "" : " (status " + c.lastExit + ")"));
             out.flush();
         }
+        if (lock == null) {
+            return; // another supervisor's state: not ours to remove
+        }
         try {
             Files.deleteIfExists(stateFile);
         } catch (IOException e) {
             LOG.warn("cannot remove the state file {}: {}", stateFile, e.toString());
         }
+        try {
+            lock.release();
+            lockChannel.close();
+        } catch (IOException e) {
+            LOG.warn("cannot release the lock {}: {}", lockFile(deployment, host), e.toString());
+        }
+        lock = null;
     }
 
     @Override
