@@ -95,7 +95,7 @@ public final class WorldPicture {
             double cx = px.applyAsDouble(m.x());
             double cy = py.applyAsDouble(m.y());
             g.fill(new Ellipse2D.Double(cx - 3, cy - 3, 6, 6));
-            g.draw(new Line2D.Double(cx, cy, cx + 10 * Math.cos(m.theta()), cy - 10 * Math.sin(m.theta())));
+            g.draw(new Line2D.Double(cx, cy, cx + 10 * StrictMath.cos(m.theta()), cy - 10 * StrictMath.sin(m.theta())));
         }
         g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 14));
         int y = h - legend + 18;

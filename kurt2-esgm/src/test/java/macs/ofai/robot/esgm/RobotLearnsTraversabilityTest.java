@@ -301,7 +301,7 @@ class RobotLearnsTraversabilityTest {
                 trainingModule.toString(), "--train-labels", labels.toString(), "--test", heldOutRecording.toString(),
                 "--deployment", ROOT.resolve("config/deployments/kurt2-sim.xml").toString()));
         System.out.println("held-out (seed " + HELD_OUT_SEED + ", another start): " + HeldOutEvaluation.summary(scored));
-        HeldOutEvaluation.assertForesees(scored);
+        HeldOutEvaluation.assertForesees(scored, HeldOutEvaluation.RECALL, false); // partitions checked above
 
         // The planner's command answers as the evaluation foresaw: AffordanceQuery --store DIR predict
         // BEHAVIOUR --cues FOLDER... on the first held-out sets, written with their pre-application

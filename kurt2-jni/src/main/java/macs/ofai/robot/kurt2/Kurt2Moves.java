@@ -36,7 +36,7 @@ public final class Kurt2Moves {
      */
     public void straight(double metres) throws InterruptedException {
         Odometry.Pose p = base.pose();
-        driveTo(p.x() + metres * Math.cos(p.theta()), p.y() + metres * Math.sin(p.theta()), p.theta());
+        driveTo(p.x() + metres * StrictMath.cos(p.theta()), p.y() + metres * StrictMath.sin(p.theta()), p.theta());
     }
 
     /** Turns by {@code radians} on the spot (positive: counter-clockwise). */
@@ -51,8 +51,8 @@ public final class Kurt2Moves {
         double y = s.y();
         double h = s.theta();
         for (int i = 0; i < 4; i++) {
-            x += side * Math.cos(h);
-            y += side * Math.sin(h);
+            x += side * StrictMath.cos(h);
+            y += side * StrictMath.sin(h);
             driveTo(x, y, h);
             h += Math.PI / 2;
             turnTo(h);
@@ -61,10 +61,10 @@ public final class Kurt2Moves {
 
     /** Drives along heading {@code heading} until the point (gx, gy) is reached and the base is at rest. */
     private void driveTo(double gx, double gy, double heading) throws InterruptedException {
-        double cos = Math.cos(heading);
-        double sin = Math.sin(heading);
+        double cos = StrictMath.cos(heading);
+        double sin = StrictMath.sin(heading);
         Odometry.Pose p0 = base.pose();
-        long deadline = deadline(Math.hypot(gx - p0.x(), gy - p0.y()) / speed);
+        long deadline = deadline(StrictMath.hypot(gx - p0.x(), gy - p0.y()) / speed);
         while (true) {
             Odometry.Pose p = base.pose();
             double along = (gx - p.x()) * cos + (gy - p.y()) * sin;
@@ -108,7 +108,7 @@ public final class Kurt2Moves {
         Odometry.Pose a = base.pose();
         Thread.sleep(60);
         Odometry.Pose b = base.pose();
-        return Math.hypot(b.x() - a.x(), b.y() - a.y()) < 1e-4 && Math.abs(b.theta() - a.theta()) < 1e-4;
+        return StrictMath.hypot(b.x() - a.x(), b.y() - a.y()) < 1e-4 && Math.abs(b.theta() - a.theta()) < 1e-4;
     }
 
     private long deadline(double expectedSeconds) {

@@ -172,12 +172,12 @@ public final class Kurt2Protocol {
         if (raw < 100 || raw > 800) {
             return Double.NaN;
         }
-        return Math.pow(30000.0 / (raw - 10), 1.0 / 1.4) - 10.0;
+        return StrictMath.pow(30000.0 / (raw - 10), 1.0 / 1.4) - 10.0;
     }
 
     /** The raw reading that {@link #infraredCm} maps to {@code cm} (nearest integer; for the simulator). */
     public static int infraredRaw(double cm) {
-        return (int) Math.round(30000.0 / Math.pow(cm + 10.0, 1.4) + 10.0);
+        return (int) Math.round(30000.0 / StrictMath.pow(cm + 10.0, 1.4) + 10.0);
     }
 
     /** Ultrasound (0.10–1.00 m): distance in cm = raw · 0.110652 + 11.9231 for raw in 100..1000, NaN outside. */
@@ -196,7 +196,7 @@ public final class Kurt2Protocol {
     /** Tilt angle in radians: asin((t − 32768) / 3932), g clamped to [−1, 1]. */
     public static double tiltAngle(int t) {
         double g = (t - 32768) / TILT_RAW_PER_G;
-        return Math.asin(Math.max(-1.0, Math.min(1.0, g)));
+        return StrictMath.asin(Math.max(-1.0, Math.min(1.0, g)));
     }
 
     // ------------------------------------------------------------------ big-endian fields

@@ -24,8 +24,8 @@ public final class Odometry {
         double r = geometry.distance(rightTicks);
         theta += geometry.headingChange(l, r);
         double step = (l + r) / 2.0;
-        x += step * Math.cos(theta);
-        y += step * Math.sin(theta);
+        x += step * StrictMath.cos(theta);
+        y += step * StrictMath.sin(theta);
         travelled += Math.abs(step);
     }
 

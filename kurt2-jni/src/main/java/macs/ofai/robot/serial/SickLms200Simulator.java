@@ -180,7 +180,7 @@ public final class SickLms200Simulator extends SerialDeviceSimulator {
     /** The synthetic scene's range at {@code deg} degrees, in cm: a wall 2 m ahead with a 40 cm bump. */
     public static int sceneRangeCm(double deg) {
         double a = Math.toRadians(deg);
-        double wall = 200.0 / Math.max(0.05, Math.sin(a));
+        double wall = 200.0 / Math.max(0.05, StrictMath.sin(a));
         double bump = Math.abs(deg - 90) < 10 ? 40 : 0;
         return (int) Math.min(8000, Math.round(wall - bump));
     }

@@ -153,10 +153,10 @@ public final class BehaviourRunner {
         }
         long now = base.clock().millis();
         Odometry.Pose p = base.pose();
-        boolean atRest = Math.hypot(p.x() - previous.x(), p.y() - previous.y()) < 1e-4
+        boolean atRest = StrictMath.hypot(p.x() - previous.x(), p.y() - previous.y()) < 1e-4
                 && Math.abs(p.theta() - previous.theta()) < 1e-4;
         previous = p;
-        if (Math.hypot(p.x() - progressPose.x(), p.y() - progressPose.y()) > 5e-4
+        if (StrictMath.hypot(p.x() - progressPose.x(), p.y() - progressPose.y()) > 5e-4
                 || Math.abs(p.theta() - progressPose.theta()) > 2e-3) {
             progressPose = p;
             lastProgressMillis = now;
@@ -219,7 +219,7 @@ public final class BehaviourRunner {
 
     private boolean line(Odometry.Pose p, double distance, double speed, int sign) {
         double h = start.theta();
-        double travelled = sign * ((p.x() - start.x()) * Math.cos(h) + (p.y() - start.y()) * Math.sin(h));
+        double travelled = sign * ((p.x() - start.x()) * StrictMath.cos(h) + (p.y() - start.y()) * StrictMath.sin(h));
         double remaining = distance - travelled;
         if (remaining <= DISTANCE_TOLERANCE) {
             return true;

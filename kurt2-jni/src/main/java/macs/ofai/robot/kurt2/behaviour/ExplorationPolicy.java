@@ -154,7 +154,7 @@ public final class ExplorationPolicy {
         }
         for (double[] a : begins) {
             for (double[] b : begins) {
-                if (Math.hypot(a[0] - b[0], a[1] - b[1]) > STUCK_RADIUS_M) {
+                if (StrictMath.hypot(a[0] - b[0], a[1] - b[1]) > STUCK_RADIUS_M) {
                     return false;
                 }
             }

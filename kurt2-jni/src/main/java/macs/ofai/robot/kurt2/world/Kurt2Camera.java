@@ -38,7 +38,7 @@ public final class Kurt2Camera {
     public static final int SATURATION = 60;
 
     /** The focal length, pixels. */
-    private static final double FOCAL = (WIDTH_PX / 2.0) / Math.tan(Math.toRadians(FIELD_OF_VIEW_DEGREES / 2.0));
+    private static final double FOCAL = (WIDTH_PX / 2.0) / StrictMath.tan(Math.toRadians(FIELD_OF_VIEW_DEGREES / 2.0));
     private static final double HALF_FIELD = Math.toRadians(FIELD_OF_VIEW_DEGREES / 2.0);
     private static final double STEP = 2 * HALF_FIELD / (RAYS - 1);
 
@@ -58,8 +58,8 @@ public final class Kurt2Camera {
 
     /** The blob the camera of a base at (x, y) heading {@code theta} (radians) reports in {@code world}. */
     public static ColorBlob see(World world, double x, double y, double theta) {
-        double ox = x + Kurt2Body.HALF_LENGTH * Math.cos(theta);
-        double oy = y + Kurt2Body.HALF_LENGTH * Math.sin(theta);
+        double ox = x + Kurt2Body.HALF_LENGTH * StrictMath.cos(theta);
+        double oy = y + Kurt2Body.HALF_LENGTH * StrictMath.sin(theta);
         World.Hit[] hits = new World.Hit[RAYS];
         for (int i = 0; i < RAYS; i++) {
             // ray 0 at the image's left edge (counter-clockwise of the heading)
@@ -109,8 +109,8 @@ public final class Kurt2Camera {
     private static double[] box(int first, int last, double distance) {
         double left = Math.min(HALF_FIELD, HALF_FIELD - (first - 0.5) * STEP);
         double right = Math.max(-HALF_FIELD, HALF_FIELD - (last + 0.5) * STEP);
-        return new double[] {clamp(WIDTH_PX / 2.0 - FOCAL * Math.tan(left), 0, WIDTH_PX),
-                clamp(WIDTH_PX / 2.0 - FOCAL * Math.tan(right), 0, WIDTH_PX),
+        return new double[] {clamp(WIDTH_PX / 2.0 - FOCAL * StrictMath.tan(left), 0, WIDTH_PX),
+                clamp(WIDTH_PX / 2.0 - FOCAL * StrictMath.tan(right), 0, WIDTH_PX),
                 clamp(HEIGHT_PX / 2.0 - FOCAL * (OBJECT_HEIGHT_M - HEIGHT_M) / distance, 0, HEIGHT_PX),
                 clamp(HEIGHT_PX / 2.0 + FOCAL * HEIGHT_M / distance, 0, HEIGHT_PX)};
     }

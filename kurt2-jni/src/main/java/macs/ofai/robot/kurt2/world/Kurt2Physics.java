@@ -187,8 +187,8 @@ public final class Kurt2Physics {
         String blocker = null;
         if (Math.abs(s) > 1e-12 || Math.abs(dTheta) > 1e-12) {
             double nt = theta + dTheta;
-            double nx = x + s * Math.cos(nt);
-            double ny = y + s * Math.sin(nt);
+            double nx = x + s * StrictMath.cos(nt);
+            double ny = y + s * StrictMath.sin(nt);
             Polygon hull = Kurt2Body.hull(nx, ny, nt);
             World.Fixed f = world.fixedOverlap(hull);
             Polygon old = Kurt2Body.hull(x, y, theta);
@@ -199,8 +199,8 @@ public final class Kurt2Physics {
             } else if (b != null) {
                 // Pushed the way the hull moves: along the heading, or, turning on the spot, the way
                 // the hull's point nearest the box swings.
-                double px = Math.cos(nt) * s;
-                double py = Math.sin(nt) * s;
+                double px = StrictMath.cos(nt) * s;
+                double py = StrictMath.sin(nt) * s;
                 if (Math.abs(s) < 1e-9) {
                     px = -(b.y() - ny) * dTheta;
                     py = (b.x() - nx) * dTheta;
@@ -233,7 +233,7 @@ public final class Kurt2Physics {
                 theta = nt;
                 ticksLeft += geometry.ticks(dl);
                 ticksRight += geometry.ticks(dr);
-                if (Math.hypot(x - blockedX, y - blockedY) > CONTACT_RELEASE
+                if (StrictMath.hypot(x - blockedX, y - blockedY) > CONTACT_RELEASE
                         || Math.abs(theta - blockedTheta) > CONTACT_RELEASE_ANGLE) {
                     frontBlocked = backBlocked = frontBumper = backBumper = false;
                 }
@@ -307,7 +307,7 @@ public final class Kurt2Physics {
                 continue;
             }
             boolean receding = shape.overlaps(old)
-                    && Math.hypot(b.x() - nx, b.y() - ny) > Math.hypot(b.x() - x, b.y() - y) + 1e-9;
+                    && StrictMath.hypot(b.x() - nx, b.y() - ny) > StrictMath.hypot(b.x() - x, b.y() - y) + 1e-9;
             if (!receding) {
                 return b;
             }
@@ -322,7 +322,7 @@ public final class Kurt2Physics {
      * push is tried turned by {@link #SLIDE_ANGLES} either way. A box that can go nowhere is pinned.
      */
     private boolean push(World.Box b, Polygon hull, double px, double py) {
-        double step = Math.hypot(px, py);
+        double step = StrictMath.hypot(px, py);
         if (step < 1e-12) {
             return false;
         }
@@ -331,8 +331,8 @@ public final class Kurt2Physics {
         for (double degrees : SLIDE_ANGLES) {
             for (int side : degrees == 0 ? new int[] {1} : new int[] {1, -1}) {
                 double a = Math.toRadians(degrees * side);
-                double vx = ux * Math.cos(a) - uy * Math.sin(a);
-                double vy = ux * Math.sin(a) + uy * Math.cos(a);
+                double vx = ux * StrictMath.cos(a) - uy * StrictMath.sin(a);
+                double vy = ux * StrictMath.sin(a) + uy * StrictMath.cos(a);
                 double d = shiftClearing(b, hull, vx, vy, step);
                 if (d > 0 && world.tryMove(b, vx * d, vy * d)) {
                     Push p = pushes.computeIfAbsent(b, k -> new Push());
@@ -382,8 +382,8 @@ public final class Kurt2Physics {
             if (b.heavy() || b.displacement() <= limit || pushes.containsKey(b)) {
                 continue;
             }
-            if (Math.hypot(b.x() - x, b.y() - y) < World.EXPERIMENTER_CLEARANCE
-                    || Math.hypot(b.markX() - x, b.markY() - y) < World.EXPERIMENTER_CLEARANCE) {
+            if (StrictMath.hypot(b.x() - x, b.y() - y) < World.EXPERIMENTER_CLEARANCE
+                    || StrictMath.hypot(b.markX() - x, b.markY() - y) < World.EXPERIMENTER_CLEARANCE) {
                 continue;
             }
             double moved = b.displacement();
@@ -438,8 +438,8 @@ public final class Kurt2Physics {
      * within its cast.
      */
     public double range(Kurt2Body.Mount mount) {
-        double c = Math.cos(theta);
-        double s = Math.sin(theta);
+        double c = StrictMath.cos(theta);
+        double s = StrictMath.sin(theta);
         double ox = x + mount.x() * c - mount.y() * s;
         double oy = y + mount.x() * s + mount.y() * c;
         double dir = theta + mount.direction();

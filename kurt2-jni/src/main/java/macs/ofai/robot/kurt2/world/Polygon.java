@@ -29,7 +29,7 @@ public final class Polygon {
         my /= ys.length;
         double r = 0;
         for (int i = 0; i < xs.length; i++) {
-            r = Math.max(r, Math.hypot(xs[i] - mx, ys[i] - my));
+            r = Math.max(r, StrictMath.hypot(xs[i] - mx, ys[i] - my));
         }
         this.cx = mx;
         this.cy = my;
@@ -46,8 +46,8 @@ public final class Polygon {
         if (!(width > 0) || !(depth > 0) || !Double.isFinite(width) || !Double.isFinite(depth)) {
             throw new IllegalArgumentException("a rectangle needs positive sides, not " + width + " x " + depth);
         }
-        double c = Math.cos(heading);
-        double s = Math.sin(heading);
+        double c = StrictMath.cos(heading);
+        double s = StrictMath.sin(heading);
         double hd = depth / 2;
         double hw = width / 2;
         double[][] local = {{hd, -hw}, {hd, hw}, {-hd, hw}, {-hd, -hw}};
@@ -73,13 +73,13 @@ public final class Polygon {
         if (!(diameter > 0) || !Double.isFinite(diameter)) {
             throw new IllegalArgumentException("a circle needs a positive diameter, not " + diameter);
         }
-        double r = diameter / 2 / Math.cos(Math.PI / CIRCLE_SIDES);
+        double r = diameter / 2 / StrictMath.cos(Math.PI / CIRCLE_SIDES);
         double[] xs = new double[CIRCLE_SIDES];
         double[] ys = new double[CIRCLE_SIDES];
         for (int i = 0; i < CIRCLE_SIDES; i++) {
             double a = 2 * Math.PI * i / CIRCLE_SIDES;
-            xs[i] = cx + r * Math.cos(a);
-            ys[i] = cy + r * Math.sin(a);
+            xs[i] = cx + r * StrictMath.cos(a);
+            ys[i] = cy + r * StrictMath.sin(a);
         }
         return new Polygon(xs, ys);
     }
@@ -122,7 +122,7 @@ public final class Polygon {
 
     /** Whether the two polygons share an area (touching edges do not count). */
     public boolean overlaps(Polygon o) {
-        if (Math.hypot(cx - o.cx, cy - o.cy) >= radius + o.radius) {
+        if (StrictMath.hypot(cx - o.cx, cy - o.cy) >= radius + o.radius) {
             return false;
         }
         return !separated(this, o) && !separated(o, this);
@@ -135,7 +135,7 @@ public final class Polygon {
             int j = (i + 1) % n;
             double nx = a.ys[j] - a.ys[i];
             double ny = a.xs[i] - a.xs[j];
-            double len = Math.hypot(nx, ny);
+            double len = StrictMath.hypot(nx, ny);
             nx /= len;
             ny /= len;
             double aMin = Double.POSITIVE_INFINITY;

@@ -153,7 +153,7 @@ public final class World {
 
         /** How far the box stands from its mark. */
         public double displacement() {
-            return Math.hypot(x - markX, y - markY);
+            return StrictMath.hypot(x - markX, y - markY);
         }
 
         public Polygon shape() {
@@ -262,12 +262,12 @@ public final class World {
                     double y0 = l.num(2);
                     double x1 = l.num(3);
                     double y1 = l.num(4);
-                    double len = Math.hypot(x1 - x0, y1 - y0);
+                    double len = StrictMath.hypot(x1 - x0, y1 - y0);
                     if (!(len > 0)) {
                         throw l.error("a wall needs two different ends");
                     }
                     fixed.add(new Fixed("wall " + (fixed.size() + 1), Polygon.rectangle((x0 + x1) / 2, (y0 + y1) / 2,
-                            WALL_THICKNESS, len, Math.atan2(y1 - y0, x1 - x0)), fixedColour));
+                            WALL_THICKNESS, len, StrictMath.atan2(y1 - y0, x1 - x0)), fixedColour));
                 }
                 case "obstacle" -> {
                     l.arity(6, 7);
@@ -468,8 +468,8 @@ public final class World {
      * {@link Double#POSITIVE_INFINITY}.
      */
     public double raycast(double ox, double oy, double direction) {
-        double dx = Math.cos(direction);
-        double dy = Math.sin(direction);
+        double dx = StrictMath.cos(direction);
+        double dy = StrictMath.sin(direction);
         double best = Double.POSITIVE_INFINITY;
         for (Fixed f : fixed) {
             best = Math.min(best, f.shape().raycast(ox, oy, dx, dy));
@@ -485,8 +485,8 @@ public final class World {
      * or null.
      */
     public Hit raycastHit(double ox, double oy, double direction, double reach) {
-        double dx = Math.cos(direction);
-        double dy = Math.sin(direction);
+        double dx = StrictMath.cos(direction);
+        double dy = StrictMath.sin(direction);
         Hit best = null;
         for (Fixed f : fixed) {
             double d = f.shape().raycast(ox, oy, dx, dy);
