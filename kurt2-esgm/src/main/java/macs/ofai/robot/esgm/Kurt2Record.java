@@ -52,7 +52,7 @@ public final class Kurt2Record {
     private Kurt2Record() {
     }
 
-    /** What to record. */
+    /** What to record; {@code start} is x, y (m) and the heading in radians (the command line takes degrees), or null. */
     public record Settings(Path world, Path out, long seed, int drives, double[] start) {
     }
 

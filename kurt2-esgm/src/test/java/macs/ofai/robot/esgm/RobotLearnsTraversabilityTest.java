@@ -65,7 +65,7 @@ class RobotLearnsTraversabilityTest {
     /** The held-out recording: another seed, another start pose, this many drive-forward applications. */
     static final int HELD_OUT = 150;
     static final long HELD_OUT_SEED = 3;
-    static final double[] HELD_OUT_START = {2.0, 6.0, -45};
+    static final double[] HELD_OUT_START = {2.0, 6.0, Math.toRadians(-45)};
     static final Path ROOT = Path.of(System.getProperty("macs.root", "..")).toAbsolutePath().normalize();
     static final long SEED = 2;
     static final String SPACE = Behaviour.DriveForward.NAME;

@@ -192,7 +192,7 @@ class Kurt2DeploymentIT {
     private static void foreseeAHeldOutRecording(Path dir) throws Exception {
         Path heldOut = dir.resolve("held-out");
         macs.ofai.robot.esgm.Kurt2Record.record(new macs.ofai.robot.esgm.Kurt2Record.Settings(
-                dir.resolve("kurt2-jni/worlds/traversability.world"), heldOut, 3, 150, new double[] {2.0, 6.0, -45}));
+                dir.resolve("kurt2-jni/worlds/traversability.world"), heldOut, 3, 150, new double[] {2.0, 6.0, Math.toRadians(-45)}));
         List<String> command = List.of(ROOT.resolve("bin/affordances").toString(), "evaluate", "--store",
                 dir.resolve("var/affordanceRepositoryKurt2").toString(), "--train",
                 dir.resolve("var/applicationSpacesModules/kurt2").toString(), "--train-labels",

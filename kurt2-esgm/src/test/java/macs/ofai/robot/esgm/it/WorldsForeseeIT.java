@@ -41,7 +41,7 @@ class WorldsForeseeIT {
         Kurt2Record.Summary training = Kurt2Record.record(new Kurt2Record.Settings(file, dir.resolve("training"), 1, 300,
                 null));
         Kurt2Record.Summary heldOut = Kurt2Record.record(new Kurt2Record.Settings(file, dir.resolve("held-out"), 2, 150,
-                new double[] {x, y, heading}));
+                new double[] {x, y, Math.toRadians(heading)}));
         System.out.println(world + ": " + training.text() + "\n" + world + ": " + heldOut.text());
 
         // coverage and escapes, from the application log
