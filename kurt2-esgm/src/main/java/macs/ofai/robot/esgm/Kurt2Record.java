@@ -218,14 +218,8 @@ public final class Kurt2Record {
             registry.rebind("ApplicationSpacesModule", RmiEndpoints.export(asm, "127.0.0.1"));
             try (SimulatedRobot robot = SimulatedRobot.inProcess(world, s.seed(), 60_000, ORIGIN_MILLIS).maxBacklog(3_000);
                     RobotEsgmServer server = RobotEsgmServer.start(robot.esgm(), "127.0.0.1", 0)) {
-                Map<String, String> p = new HashMap<>();
-                p.put("ESGM", server.corbaloc());
-                p.put("ApplicationSpacesModuleInterface", "//127.0.0.1:" + port + "/ApplicationSpacesModule");
-                p.put("PreApplicationLength", "1000");
-                p.put("PostApplicationLength", "1000");
-                p.put("PullInterval", "20");
-                p.put("StartAt", "OLDEST");
-                BehaviourMonitoringModuleESGM monitor = new BehaviourMonitoringModuleESGM(ParameterProvider.of(p,
+                BehaviourMonitoringModuleESGM monitor = new BehaviourMonitoringModuleESGM(ParameterProvider.of(
+                        monitorParameters(server.corbaloc(), "//127.0.0.1:" + port + "/ApplicationSpacesModule"),
                         "BehaviourMonitoringModule"));
                 try {
                     if (!robot.run(() -> robot.applied(Behaviour.DriveForward.NAME) >= s.drives(), 48 * 3600_000L, 0)) {
@@ -278,6 +272,22 @@ public final class Kurt2Record {
                 s.world(), s.seed(), world.startX(), world.startY(), Math.toDegrees(world.startHeading()), s.drives(),
                 applications, unstored, escapes, coverage.summary()), StandardCharsets.UTF_8);
         return r;
+    }
+
+    /**
+     * The BehaviourMonitoringModuleESGM's parameters for a recording of the robot whose ESGM is at
+     * {@code esgm} into the ApplicationSpacesModule at {@code asmUrl}: those of
+     * {@code config/BehaviourMonitoringModuleESGMKurt2.xml}, from the oldest frame on.
+     */
+    public static Map<String, String> monitorParameters(String esgm, String asmUrl) {
+        Map<String, String> p = new HashMap<>();
+        p.put("ESGM", esgm);
+        p.put("ApplicationSpacesModuleInterface", asmUrl);
+        p.put("PreApplicationLength", "1000");
+        p.put("PostApplicationLength", "1000");
+        p.put("PullInterval", "20");
+        p.put("StartAt", "OLDEST");
+        return p;
     }
 
     private static long stored(ApplicationSpacesModule asm) {

@@ -115,15 +115,8 @@ class RobotLearnsTraversabilityTest {
         try (SimulatedRobot robot = SimulatedRobot.inProcess(World.read(WORLD), SEED, 30_000, System.currentTimeMillis())
                 .maxBacklog(2_000);
                 RobotEsgmServer server = RobotEsgmServer.start(robot.esgm(), "127.0.0.1", 0)) {
-            Map<String, String> p = new HashMap<>();
-            p.put("ESGM", server.corbaloc());
-            p.put("ApplicationSpacesModuleInterface", asmUrl);
-            p.put("PreApplicationLength", "1000");
-            p.put("PostApplicationLength", "1000");
-            p.put("PullInterval", "20");
-            p.put("StartAt", "OLDEST");
-            BehaviourMonitoringModuleESGM monitor = new BehaviourMonitoringModuleESGM(ParameterProvider.of(p,
-                    "BehaviourMonitoringModule"));
+            BehaviourMonitoringModuleESGM monitor = new BehaviourMonitoringModuleESGM(ParameterProvider.of(
+                    Kurt2Record.monitorParameters(server.corbaloc(), asmUrl), "BehaviourMonitoringModule"));
             try {
                 assertTrue(robot.run(() -> robot.applied(SPACE) >= TRAINING, 6 * 3600_000L, 0),
                         "the robot did not apply drive-forward " + TRAINING + " times in 6 h");

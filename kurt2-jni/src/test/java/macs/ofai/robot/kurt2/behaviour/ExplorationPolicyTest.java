@@ -50,19 +50,20 @@ class ExplorationPolicyTest {
         return "other";
     }
 
-    @Test
-    void theViewBeforeADriveTellsItsOutcome() throws Exception {
-        int wanted = 200;
-        try (Kurt2Lockstep loop = Kurt2Lockstep.inProcess(World.read(WORLD), Kurt2Geometry.INDOOR, 1_700_000_000_000L)) {
+    /** The base exploring a world in simulated time: its drive-forward applications, and a hook at the begin of each. */
+    record Exploration(Kurt2Lockstep loop, Kurt2 base, BehaviourRunner runner, ExplorationPolicy policy,
+            List<BehaviourRunner.Application> drives, List<java.util.function.LongConsumer> hooks) implements AutoCloseable {
+
+        static Exploration of(Path world, long seed) throws Exception {
+            Kurt2Lockstep loop = Kurt2Lockstep.inProcess(World.read(world), Kurt2Geometry.INDOOR, 1_700_000_000_000L);
             Kurt2 base = loop.driver();
             base.setRecording(false);
             BehaviourRunner runner = new BehaviourRunner(base);
-            ExplorationPolicy policy = new ExplorationPolicy(runner, ExplorationPolicy.Settings.DEFAULT, 2);
-            Map<Long, String> views = new HashMap<>();
-            List<BehaviourRunner.Application> drives = new ArrayList<>();
+            ExplorationPolicy policy = new ExplorationPolicy(runner, ExplorationPolicy.Settings.DEFAULT, seed);
+            Exploration e = new Exploration(loop, base, runner, policy, new ArrayList<>(), new ArrayList<>());
             runner.addListener(a -> {
                 if (a.behaviour() instanceof Behaviour.DriveForward) {
-                    drives.add(a);
+                    e.drives().add(a);
                 }
             });
             loop.every(BehaviourRunner.CONTROL_PERIOD_MS, t -> {
@@ -70,9 +71,33 @@ class ExplorationPolicyTest {
                 runner.update();
                 policy.update();
                 if (idle && Behaviour.DriveForward.NAME.equals(runner.activeBehaviour())) {
-                    views.put(t, view(base));
+                    e.hooks().forEach(h -> h.accept(t));
                 }
             });
+            return e;
+        }
+
+        /** Calls {@code hook} with the time of each drive-forward's begin. */
+        void atDriveBegin(java.util.function.LongConsumer hook) {
+            hooks.add(hook);
+        }
+
+        @Override
+        public void close() throws Exception {
+            loop.close();
+        }
+    }
+
+    @Test
+    void theViewBeforeADriveTellsItsOutcome() throws Exception {
+        int wanted = 200;
+        try (Exploration x = Exploration.of(WORLD, 2)) {
+            Kurt2Lockstep loop = x.loop();
+            BehaviourRunner runner = x.runner();
+            ExplorationPolicy policy = x.policy();
+            List<BehaviourRunner.Application> drives = x.drives();
+            Map<Long, String> views = new HashMap<>();
+            x.atDriveBegin(t -> views.put(t, view(x.base())));
             assertTrue(loop.runPaced(0, () -> drives.size() >= wanted, 3 * 3600_000L),
                     "only " + drives.size() + " drive-forward applications in 3 hours of simulated time");
             Map<String, Integer> table = new TreeMap<>();
@@ -112,26 +137,14 @@ class ExplorationPolicyTest {
     void inTheGapsWorldTheBaseCoversTheRoomAndEscapesSmallPlaces() throws Exception {
         Path gaps = WORLD.resolveSibling("gaps.world");
         int wanted = 300;
-        try (Kurt2Lockstep loop = Kurt2Lockstep.inProcess(World.read(gaps), Kurt2Geometry.INDOOR, 1_700_000_000_000L)) {
-            Kurt2 base = loop.driver();
-            base.setRecording(false);
-            BehaviourRunner runner = new BehaviourRunner(base);
-            ExplorationPolicy policy = new ExplorationPolicy(runner, ExplorationPolicy.Settings.DEFAULT, 1);
+        try (Exploration e = Exploration.of(gaps, 1)) {
+            Kurt2Lockstep loop = e.loop();
+            ExplorationPolicy policy = e.policy();
+            List<BehaviourRunner.Application> drives = e.drives();
             Coverage coverage = new Coverage();
-            List<BehaviourRunner.Application> drives = new ArrayList<>();
-            runner.addListener(a -> {
-                if (a.behaviour() instanceof Behaviour.DriveForward) {
-                    drives.add(a);
-                }
-            });
-            loop.every(BehaviourRunner.CONTROL_PERIOD_MS, t -> {
-                boolean idle = runner.idle();
-                runner.update();
-                policy.update();
-                if (idle && Behaviour.DriveForward.NAME.equals(runner.activeBehaviour())) {
-                    var pose = loop.simulator().pose(); // where the drive begins, as the application log has it
-                    coverage.add(pose.x(), pose.y());
-                }
+            e.atDriveBegin(t -> {
+                var pose = loop.simulator().pose(); // where the drive begins, as the application log has it
+                coverage.add(pose.x(), pose.y());
             });
             assertTrue(loop.runPaced(0, () -> drives.size() >= wanted, 4 * 3600_000L),
                     "only " + drives.size() + " drive-forward applications in 4 hours of simulated time");
