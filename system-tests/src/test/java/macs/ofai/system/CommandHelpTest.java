@@ -54,6 +54,13 @@ class CommandHelpTest {
     }
 
     @Test
+    void statusNamesAnUnknownOption() throws Exception {
+        Ran r = run("bin/architecture", "status", "--untill", "x");
+        assertEquals(2, r.status(), r.out());
+        assertTrue(r.out().contains("unknown option '--untill'"), r.out());
+    }
+
+    @Test
     void affordancesPassesTlsOnToTheQuery() throws Exception {
         Ran r = run("bin/affordances", "--tls", "/nonexistent-tls-folder", "--url", "//127.0.0.1:1/Repository", "behaviours");
         assertFalse(r.out().contains("unknown question"), r.out());

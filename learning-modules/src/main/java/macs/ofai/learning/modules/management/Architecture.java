@@ -231,17 +231,21 @@ public final class Architecture {
                 case "--json" -> json = true;
                 case "--until" -> {
                     if (++i >= options.size()) {
+                        err.println("status: --until needs an ApplicationSpace");
                         return usage(err);
                     }
                     until = options.get(i);
                 }
                 case "--timeout" -> {
                     if (++i >= options.size() || !options.get(i).matches("[0-9]{1,6}")) {
+                        err.println("status: --timeout needs a number of seconds (0-999999)");
                         return usage(err);
                     }
                     timeout = Long.parseLong(options.get(i));
                 }
                 default -> {
+                    err.println("status: unknown option '" + options.get(i) + "' (it takes --json, --until <space>,"
+                            + " --timeout <s>)");
                     return usage(err);
                 }
             }
