@@ -453,14 +453,14 @@ public final class AffordanceEvaluation {
             throw new EvaluationException(name + ": no channel of " + channels + " is in every training set");
         }
         try {
-            CueSpace space0 = CueSpace.fit(train, common, CueSpace.DEFAULT_POINTS);
+            // fitted on the sets it covers only (CueSpace.fit): those are the neighbours
+            CueSpace space = CueSpace.fit(train, common, CueSpace.DEFAULT_POINTS);
             for (int i = 0; i < train.size(); i++) {
-                if (space0.covers(train.get(i))) {
+                if (space.covers(train.get(i))) {
                     usable.add(train.get(i));
                     labels.add(trainTruth.get(i));
                 }
             }
-            CueSpace space = CueSpace.fit(usable, common, CueSpace.DEFAULT_POINTS);
             List<CueSpace.View> views = usable.stream().map(space::view).toList();
             List<String> predicted = new ArrayList<>();
             int missing = 0;

@@ -49,13 +49,9 @@ public final class GroundTruth {
      */
     public static GroundTruth ofApplicationLog(Path file, String behaviour) throws IOException {
         NavigableMap<Long, String> out = new TreeMap<>();
-        List<String> lines = Files.readAllLines(file, StandardCharsets.UTF_8);
-        for (int i = 0; i < lines.size(); i++) {
-            String line = lines.get(i);
-            if (line.isBlank() || line.startsWith("#")) {
-                continue;
-            }
-            String[] f = line.split("\t", -1);
+        for (Row r : rows(file)) {
+            int i = r.index();
+            String[] f = r.fields();
             if (f.length < 5) {
                 throw new IOException(file + " line " + (i + 1) + ": an application log line has at least 5 tab-separated "
                         + "fields (behaviour, begin, end, result, truth), this one " + f.length);
@@ -79,13 +75,9 @@ public final class GroundTruth {
      */
     public static GroundTruth ofLabels(Path file) throws IOException {
         Map<String, String> out = new TreeMap<>();
-        List<String> lines = Files.readAllLines(file, StandardCharsets.UTF_8);
-        for (int i = 0; i < lines.size(); i++) {
-            String line = lines.get(i);
-            if (line.isBlank() || line.startsWith("#")) {
-                continue;
-            }
-            String[] f = line.split("\t", -1);
+        for (Row r : rows(file)) {
+            int i = r.index();
+            String[] f = r.fields();
             if (f.length != 2 || f[0].isBlank() || f[1].isBlank()) {
                 throw new IOException(file + " line " + (i + 1) + ": expected <TrajectorySet ID><TAB><class>");
             }
@@ -94,6 +86,23 @@ public final class GroundTruth {
             }
         }
         return new GroundTruth(file, new TreeMap<>(), out);
+    }
+
+    /** A line of a tab-separated file: its index (0 the first) and fields. */
+    private record Row(int index, String[] fields) {
+    }
+
+    /** The lines of {@code file} that are neither blank nor comments ({@code #}), split at tabs. */
+    private static List<Row> rows(Path file) throws IOException {
+        List<String> lines = Files.readAllLines(file, StandardCharsets.UTF_8);
+        List<Row> out = new java.util.ArrayList<>();
+        for (int i = 0; i < lines.size(); i++) {
+            String line = lines.get(i);
+            if (!line.isBlank() && !line.startsWith("#")) {
+                out.add(new Row(i, line.split("\t", -1)));
+            }
+        }
+        return out;
     }
 
     /** Where the labels come from. */
