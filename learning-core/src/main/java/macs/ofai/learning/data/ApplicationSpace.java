@@ -56,12 +56,22 @@ public final class ApplicationSpace implements Serializable {
      * @throws IdentifierException if its ID differs from a held set's only in case
      */
     public void addTrajectorySet(TrajectorySet set) {
-        Objects.requireNonNull(set, "TrajectorySet");
+        requireAddable(set);
         Map<String, String> folds = setFolds();
-        Identifiers.requireNoFoldCollision("TrajectorySet ID", set.getID(), folds,
-                "ApplicationSpace '" + Identifiers.printable(id) + "'");
         sets.put(set.getID(), set);
         folds.put(Identifiers.foldKey(set.getID()), set.getID());
+    }
+
+    /**
+     * Checks, changing nothing, that {@link #addTrajectorySet} would take {@code set}: so that a
+     * store can refuse an add before it writes anything.
+     *
+     * @throws IdentifierException if its ID differs from a held set's only in case
+     */
+    public void requireAddable(TrajectorySet set) {
+        Objects.requireNonNull(set, "TrajectorySet");
+        Identifiers.requireNoFoldCollision("TrajectorySet ID", set.getID(), setFolds(),
+                "ApplicationSpace '" + Identifiers.printable(id) + "'");
     }
 
     private Map<String, String> setFolds() {

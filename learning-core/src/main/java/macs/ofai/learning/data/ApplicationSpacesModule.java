@@ -54,6 +54,25 @@ public final class ApplicationSpacesModule implements Serializable {
         }
     }
 
+    /**
+     * Checks, changing nothing, that {@code set} could be added to space {@code spaceID} (created
+     * where missing), so that a store can refuse an add before it writes anything; returns whether
+     * the space exists.
+     *
+     * @throws IdentifierException if the space ID is invalid or differs from a held space's only in
+     *         case, or the set's ID differs from a held set's only in case
+     */
+    public boolean requireAddable(String spaceID, TrajectorySet set) {
+        String id = Identifiers.normalize("ApplicationSpace ID", spaceID);
+        ApplicationSpace s = spaces.get(id);
+        if (s == null) {
+            requireNoFoldCollision(id);
+            return false;
+        }
+        s.requireAddable(set);
+        return true;
+    }
+
     /** The space of that ID, or null. */
     public ApplicationSpace getApplicationSpace(String spaceID) {
         return spaces.get(spaceID);

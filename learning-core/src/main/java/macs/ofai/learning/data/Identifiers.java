@@ -15,8 +15,13 @@ import java.util.Locale;
  * <li>is not blank and takes at most {@value #MAX_UTF8_BYTES} bytes in UTF-8;</li>
  * <li>holds no control character: no C0 or C1 control (NUL, TAB, CR, LF, ESC, DEL, …), no line or
  * paragraph separator (U+2028, U+2029), no bidirectional formatting character (U+061C, U+200E,
- * U+200F, U+202A–U+202E, U+2066–U+2069, which make an ID display as another), and no unpaired
- * surrogate;</li>
+ * U+200F, U+202A–U+202E, U+2066–U+2069, which make an ID display as another), no other
+ * default-ignorable code point (Unicode's Default_Ignorable_Code_Point: the soft hyphen U+00AD,
+ * the zero-width space U+200B, the word joiner and invisible operators U+2060–U+206F, U+FEFF, tag
+ * characters U+E0000–U+E0FFF, …: invisible, they would make "U+200B ts01" look like "ts01")
+ * except the three that scripts and emoji need — the zero-width (non-)joiner U+200C, U+200D and
+ * the variation selectors U+FE00–U+FE0F — which {@link #foldKey} passes over, so that an ID with
+ * a joiner cannot be held beside the same ID without; and no unpaired surrogate;</li>
  * <li>is in Unicode normalisation form C (NFC). {@link #normalize} turns any other form into NFC,
  * so {@code "café"} typed with a combining accent (NFD) and with a precomposed {@code é} are one
  * ID; constructors normalise, a serialised object or a stored file whose ID is not NFC is
@@ -61,17 +66,14 @@ public final class Identifiers {
         if (id.isBlank()) {
             throw new IdentifierException(kind + " '" + id + "' is blank");
         }
-        for (int i = 0; i < id.length(); i++) {
-            char c = id.charAt(i);
-            if (Character.isHighSurrogate(c) && i + 1 < id.length() && Character.isLowSurrogate(id.charAt(i + 1))) {
-                i++;
-                continue;
-            }
+        for (int i = 0; i < id.length(); ) {
+            int c = id.codePointAt(i);
             if (isRefused(c)) {
                 throw new IdentifierException(kind + " '" + printable(id) + "' holds " + describe(c)
-                        + " at position " + i + " (IDs may hold no control, line-breaking or bidirectional"
-                        + " formatting character)");
+                        + " at position " + i + " (IDs may hold no control, line-breaking, bidirectional"
+                        + " formatting or invisible (default-ignorable) character)");
             }
+            i += Character.charCount(c);
         }
         int bytes = id.getBytes(StandardCharsets.UTF_8).length;
         if (bytes > MAX_UTF8_BYTES) {
@@ -95,17 +97,40 @@ public final class Identifiers {
         }
     }
 
-    private static boolean isRefused(char c) {
+    /** Whether code point {@code c} (an unpaired surrogate where {@code codePointAt} gave one) is refused. */
+    private static boolean isRefused(int c) {
         return Character.isISOControl(c)
-                || c == '\u2028' || c == '\u2029'
-                || c == '\u061C' || c == '\u200E' || c == '\u200F'
-                || (c >= '\u202A' && c <= '\u202E') || (c >= '\u2066' && c <= '\u2069')
-                || Character.isSurrogate(c);
+                || c == 0x2028 || c == 0x2029
+                || (c >= Character.MIN_SURROGATE && c <= Character.MAX_SURROGATE)
+                || isDefaultIgnorable(c);
     }
 
-    private static String describe(char c) {
-        String kind = Character.isSurrogate(c) ? "an unpaired surrogate" : "the character";
-        return kind + String.format(" U+%04X", (int) c);
+    /**
+     * Unicode's Default_Ignorable_Code_Point (DerivedCoreProperties.txt, stable since Unicode 5.1):
+     * characters that render as nothing. Includes the bidirectional formatting characters.
+     */
+    static boolean isDefaultIgnorable(int c) {
+        return !isJoinerOrSelector(c) && isDefaultIgnorableCodePoint(c);
+    }
+
+    /** The default-ignorable code points that IDs may hold: U+200C, U+200D, U+FE00–U+FE0F. */
+    private static boolean isJoinerOrSelector(int c) {
+        return c == 0x200C || c == 0x200D || (c >= 0xFE00 && c <= 0xFE0F);
+    }
+
+    private static boolean isDefaultIgnorableCodePoint(int c) {
+        return c == 0x00AD || c == 0x034F || c == 0x061C || c == 0x115F || c == 0x1160
+                || c == 0x17B4 || c == 0x17B5 || (c >= 0x180B && c <= 0x180F)
+                || (c >= 0x200B && c <= 0x200F) || (c >= 0x202A && c <= 0x202E) || (c >= 0x2060 && c <= 0x206F)
+                || c == 0x3164 || (c >= 0xFE00 && c <= 0xFE0F) || c == 0xFEFF || c == 0xFFA0
+                || (c >= 0xFFF0 && c <= 0xFFF8) || (c >= 0x1BCA0 && c <= 0x1BCA3) || (c >= 0x1D173 && c <= 0x1D17A)
+                || (c >= 0xE0000 && c <= 0xE0FFF);
+    }
+
+    private static String describe(int c) {
+        String kind = c >= Character.MIN_SURROGATE && c <= Character.MAX_SURROGATE ? "an unpaired surrogate"
+                : "the character";
+        return kind + String.format(" U+%04X", c);
     }
 
     /**
@@ -117,16 +142,14 @@ public final class Identifiers {
             return "null";
         }
         StringBuilder b = new StringBuilder(Math.min(id.length(), 90));
-        for (int i = 0; i < id.length() && b.length() < 80; i++) {
-            char c = id.charAt(i);
-            boolean pair = Character.isHighSurrogate(c) && i + 1 < id.length() && Character.isLowSurrogate(id.charAt(i + 1));
-            if (pair) {
-                b.append(c).append(id.charAt(++i));
-            } else if (isRefused(c)) {
-                b.append(String.format("\\u%04X", (int) c));
+        for (int i = 0; i < id.length() && b.length() < 80; ) {
+            int c = id.codePointAt(i);
+            if (isRefused(c)) {
+                b.append(String.format("\\u%04X", c));
             } else {
-                b.append(c);
+                b.appendCodePoint(c);
             }
+            i += Character.charCount(c);
         }
         if (b.length() >= 80 && id.length() > 80) {
             b.setLength(77);
@@ -138,7 +161,9 @@ public final class Identifiers {
     /**
      * The key under which IDs that differ only in case compare equal: the NFC form upper-cased and
      * then lower-cased in the root locale (so that {@code "STRASSE"}, {@code "Straße"} and
-     * {@code "strasse"} share one key, as they would on a case-insensitive file system).
+     * {@code "strasse"} share one key, as they would on a case-insensitive file system), without
+     * the invisible joiners and variation selectors an ID may hold (so that an ID cannot be held
+     * beside its look-alike).
      */
     public static String foldKey(String id) {
         boolean ascii = true;
@@ -148,7 +173,9 @@ public final class Identifiers {
         if (ascii) {
             return id.toLowerCase(Locale.ROOT);
         }
-        String n = Normalizer.normalize(id, Normalizer.Form.NFC);
+        StringBuilder visible = new StringBuilder(id.length());
+        id.codePoints().filter(c -> !isJoinerOrSelector(c)).forEach(visible::appendCodePoint);
+        String n = Normalizer.normalize(visible, Normalizer.Form.NFC);
         return Normalizer.normalize(n.toUpperCase(Locale.ROOT).toLowerCase(Locale.ROOT), Normalizer.Form.NFC);
     }
 
@@ -165,8 +192,8 @@ public final class Identifiers {
         String other = index.get(foldKey(id));
         if (other != null && !other.equals(id)) {
             throw new IdentifierException(kind + " '" + printable(id) + "' differs from '" + printable(other)
-                    + "' of " + container + " only in case: the two would share one folder on a"
-                    + " case-insensitive file system (rename one)");
+                    + "' of " + container + " only in case (or in an invisible joiner): the two would share one"
+                    + " folder on a case-insensitive file system, or look alike (rename one)");
         }
     }
 }

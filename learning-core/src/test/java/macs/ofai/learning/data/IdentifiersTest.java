@@ -47,6 +47,31 @@ class IdentifiersTest {
     }
 
     @Test
+    void invisibleCharactersCannotMakeALookAlike() {
+        // default-ignorable code points render as nothing: "\u200Bts01" would look like "ts01"
+        for (String id : List.of("\u200Bts01", "ts01\uFEFF", "ts\u00AD01", "ts\u206001", "ts01\uDB40\uDC01",
+                "ts\u180E01", "ts\u3164")) {
+            IdentifierException e = assertThrows(IdentifierException.class, () -> new TrajectorySet(id), id);
+            assertTrue(e.getMessage().contains("invisible"), e.getMessage());
+            assertTrue(e.getMessage().contains("\\u"), "the message shows the character: " + e.getMessage());
+        }
+        // the joiners that scripts and emoji need stay allowed, but cannot sit beside their look-alike
+        ApplicationSpace space = new ApplicationSpace("s");
+        space.addTrajectorySet(new TrajectorySet("ts01"));
+        IdentifierException twin = assertThrows(IdentifierException.class,
+                () -> space.addTrajectorySet(new TrajectorySet("ts\u200D01")));
+        assertTrue(twin.getMessage().contains("invisible joiner"), twin.getMessage());
+        assertThrows(IdentifierException.class, () -> space.requireAddable(new TrajectorySet("ts\uFE0F01")));
+        assertEquals(List.of("ts01"), List.copyOf(space.getTrajectorySetIDs()));
+        ApplicationSpacesModule m = new ApplicationSpacesModule("m");
+        m.getOrCreateApplicationSpace("push");
+        assertThrows(IdentifierException.class, () -> m.requireAddable("pu\u200Csh", new TrajectorySet("a")));
+        assertTrue(m.requireAddable("push", new TrajectorySet("a")));
+        assertEquals(false, m.requireAddable("lift", new TrajectorySet("a")));
+        assertEquals(List.of("push"), List.copyOf(m.getApplicationSpaceIDs()), "requireAddable changes nothing");
+    }
+
+    @Test
     void idsAreNormalisedToNfcSoTheTwoCafesAreOneSet() {
         assertNotEquals(NFC, NFD);
         TrajectorySet a = new TrajectorySet(NFD);

@@ -24,6 +24,7 @@ import macs.ofai.learning.channelExtraction.ChannelExtractor;
 import macs.ofai.learning.characterisation.EventCharacteriser;
 import macs.ofai.learning.characterisation.NeuralNetworkEventCharacteriser;
 import macs.ofai.learning.data.ApplicationSpace;
+import macs.ofai.learning.data.Identifiers;
 import macs.ofai.learning.data.TrajectorySet;
 import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleReader;
 import macs.ofai.learning.io.applicationSpacesModule.ApplicationSpacesModuleReaderFactory;
@@ -155,6 +156,8 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
     private final ReentrantReadWriteLock storeLock = new ReentrantReadWriteLock();
     /** Adds of the same TrajectorySet (by hash of space and set ID) write and apply in order. */
     private final ReentrantLock[] sameSet = new ReentrantLock[64];
+    /** Adds that create a space hold it, so that two spaces differing only in case cannot both pass the check. */
+    private final ReentrantLock newSpaces = new ReentrantLock();
     private final Object initialising = new Object();
     private final String existingWriterLocation;
     private final Map<String, Long> adds = new HashMap<>();
@@ -379,32 +382,86 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         storeLock.readLock().lock();
         try {
             requireOpen();
-            ReentrantLock same = sameSet[Math.floorMod(applicationSpaceID.hashCode() * 31 + set.getID().hashCode(),
-                    sameSet.length)];
+            // IDs that differ only in case share a lock: of two such adds, the second sees the first
+            ReentrantLock same = sameSet[Math.floorMod(Identifiers.foldKey(applicationSpaceID).hashCode() * 31
+                    + Identifiers.foldKey(set.getID()).hashCode(), sameSet.length)];
             same.lock();
             try {
-                if (writer != null && persistEach) {
-                    try {
-                        initialiseWriter();
-                        writer.writeTrajectorySet(applicationSpaceID, set, writerLocation);
-                    } catch (IOException e) {
-                        throw new RemoteException("ApplicationSpacesModule " + data.getID() + ": TrajectorySet '"
-                                + set.getID() + "' of '" + applicationSpaceID + "' could not be stored (not added): "
-                                + e.getMessage(), e);
-                    }
+                // refused before anything is written: a refused add leaves no trace
+                boolean newSpace = !addable(applicationSpaceID, set);
+                if (newSpace) {
+                    newSpaces.lock(); // spaces whose IDs differ only in case: one at a time
                 }
-                lock.writeLock().lock();
                 try {
-                    data.getOrCreateApplicationSpace(applicationSpaceID).addTrajectorySet(set);
-                    adds.merge(applicationSpaceID, 1L, Long::sum);
+                    if (newSpace) {
+                        addable(applicationSpaceID, set);
+                    }
+                    store(applicationSpaceID, set);
                 } finally {
-                    lock.writeLock().unlock();
+                    if (newSpace) {
+                        newSpaces.unlock();
+                    }
                 }
             } finally {
                 same.unlock();
             }
         } finally {
             storeLock.readLock().unlock();
+        }
+    }
+
+    /** Whether the space exists; refuses (changing nothing) a set that the space would refuse. */
+    private boolean addable(String spaceID, TrajectorySet set) {
+        lock.writeLock().lock();
+        try {
+            return data.requireAddable(spaceID, set);
+        } finally {
+            lock.writeLock().unlock();
+        }
+    }
+
+    /** Writes the set (durable adds) and then holds it; a set not held is not left stored. */
+    private void store(String spaceID, TrajectorySet set) throws RemoteException {
+        boolean written = false;
+        boolean replacing = false;
+        if (writer != null && persistEach) {
+            lock.readLock().lock();
+            try {
+                ApplicationSpace s = data.getApplicationSpace(spaceID);
+                replacing = s != null && s.getTrajectorySet(set.getID()) != null;
+            } finally {
+                lock.readLock().unlock();
+            }
+            try {
+                initialiseWriter();
+                writer.writeTrajectorySet(spaceID, set, writerLocation);
+                written = true;
+            } catch (IOException e) {
+                throw new RemoteException("ApplicationSpacesModule " + data.getID() + ": TrajectorySet '"
+                        + set.getID() + "' of '" + spaceID + "' could not be stored (not added): "
+                        + e.getMessage(), e);
+            }
+        }
+        RuntimeException refused = null;
+        lock.writeLock().lock();
+        try {
+            data.getOrCreateApplicationSpace(spaceID).addTrajectorySet(set);
+            adds.merge(spaceID, 1L, Long::sum);
+        } catch (RuntimeException e) {
+            refused = e;
+        } finally {
+            lock.writeLock().unlock();
+        }
+        if (refused != null) {
+            if (written && !replacing) {
+                // checked before the write, so not expected; but what is not held must not stay stored
+                try {
+                    writer.removeTrajectorySet(spaceID, set.getID(), writerLocation);
+                } catch (IOException r) {
+                    refused.addSuppressed(r);
+                }
+            }
+            throw refused;
         }
     }
 

@@ -23,6 +23,7 @@ import macs.ofai.learning.io.internal.AtomicFiles;
 import macs.ofai.learning.io.internal.FolderNames;
 import macs.ofai.learning.io.internal.SetJournal;
 import macs.ofai.learning.io.internal.SpaceLayout;
+import macs.ofai.learning.io.internal.StrayFolders;
 import macs.ofai.learning.io.internal.SpaceTransaction;
 import macs.ofai.learning.io.internal.StoredFile;
 import macs.ofai.learning.io.MediaType;
@@ -131,6 +132,12 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
                 setFolders.put(target, p);
             }
         });
+        // a folder that breaks a rule of the layout is passed over, never a reason to refuse the store
+        for (StrayFolders.Stray stray : StrayFolders.among(folder, new ArrayList<>(setFolders.keySet()),
+                SpaceLayout::setID, "TrajectorySet").values()) {
+            StrayFolders.passOver(stray);
+            setFolders.remove(stray.folder().getFileName().toString());
+        }
         setFolders.keySet().removeAll(journaled.keySet());
         List<Map.Entry<String, Path>> entries = new ArrayList<>(setFolders.entrySet());
         List<TrajectorySet> sets;
@@ -162,7 +169,11 @@ public final class ApplicationSpaceFileReader implements ApplicationSpaceReader 
             try {
                 space.addTrajectorySet(s);
             } catch (IllegalArgumentException e) {
-                throw new StorageException(where, e.getMessage(), e);
+                if (i < entries.size()) {
+                    throw new StorageException(where, e.getMessage(), e);
+                }
+                // a journaled set that a folder's set already holds up to case: the folder's is older
+                StrayFolders.passOver(new StrayFolders.Stray(where, "journaled: " + e.getMessage()));
             }
         }
         readObjects(folder.resolve(SpaceLayout.PARTITIONERS), space, Kind.PARTITIONER);

@@ -18,6 +18,7 @@ import macs.ofai.learning.io.MediaType;
 import macs.ofai.learning.io.StorageException;
 import macs.ofai.learning.io.applicationSpace.ApplicationSpaceFileReader;
 import macs.ofai.learning.io.internal.SpaceLayout;
+import macs.ofai.learning.io.internal.StrayFolders;
 import macs.ofai.learning.io.trajectory.GenericTrajectoryXMLFileReader;
 
 /**
@@ -77,9 +78,20 @@ public final class ApplicationSpacesModuleFileReader implements ApplicationSpace
         // sets acknowledged since the last checkpoint are read from the journal (after a crash of
         // the machine their folders may be incomplete)
         Map<String, Map<String, SetJournal.Entry>> journaled = new java.util.HashMap<>(SetJournal.read(folder));
+        List<String> spaceNames = new ArrayList<>();
         for (Path p : entries) {
             String name = p.getFileName().toString();
-            if (FolderNames.isInternal(name) || !Files.isDirectory(p)) {
+            if (!FolderNames.isInternal(name) && Files.isDirectory(p)) {
+                spaceNames.add(name);
+            }
+        }
+        // a folder that breaks a rule of the layout is passed over, never a reason to refuse the store
+        Map<String, StrayFolders.Stray> strays = StrayFolders.among(folder, spaceNames, FolderNames::decode,
+                "ApplicationSpace");
+        strays.values().forEach(StrayFolders::passOver);
+        for (Path p : entries) {
+            String name = p.getFileName().toString();
+            if (FolderNames.isInternal(name) || !Files.isDirectory(p) || strays.containsKey(name)) {
                 continue;
             }
             add(module, spaces.read(p, decode(name, p), journaled.getOrDefault(name, Map.of())), p);

@@ -30,6 +30,7 @@ import macs.ofai.learning.io.internal.ParallelIO;
 import macs.ofai.learning.io.internal.SetFolderWriter;
 import macs.ofai.learning.io.internal.SetJournal;
 import macs.ofai.learning.io.internal.SpaceLayout;
+import macs.ofai.learning.io.internal.StrayFolders;
 import macs.ofai.learning.io.internal.SpaceTransaction;
 import macs.ofai.learning.io.internal.StoredFile;
 import macs.ofai.learning.io.trajectory.GenericTrajectoryXMLFileWriter;
@@ -425,13 +426,23 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
             SpaceTransaction.createDurably(space);
             FolderLocks.prepareOnce(space, () -> SpaceTransaction.recover(space));
             SetJournal journal = SetJournal.of(folder);
-            long generation = journal.append(new SetJournal.Entry(name, enc, files));
+            SetJournal.Receipt receipt = journal.append(new SetJournal.Entry(name, enc, files));
             // durable now; the layout follows, forced at the journal's checkpoint
             Forces forces = new Forces();
+            boolean published = false;
             try {
                 publish(files, target, forces);
+                published = true;
+            } catch (IOException | RuntimeException e) {
+                // refused: the record goes too, so that neither a reader nor a recovery brings it back
+                try {
+                    journal.revoke(receipt);
+                } catch (IOException r) {
+                    e.addSuppressed(r);
+                }
+                throw e;
             } finally {
-                journal.applied(generation, forces);
+                journal.applied(receipt, published ? forces : null);
             }
         }
     }
@@ -458,7 +469,14 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
         }
         forces.folder(target.toAbsolutePath().getParent());
         if (aside != null) {
-            AtomicFiles.deleteTree(aside);
+            try {
+                AtomicFiles.deleteTree(aside);
+            } catch (IOException e) {
+                // the set is in place; what it replaced stays under its hidden name, which readers
+                // pass over while the set's folder exists, and the next whole write removes
+                System.getLogger(ApplicationSpacesModuleFileWriter.class.getName()).log(System.Logger.Level.WARNING,
+                        "could not delete " + aside + " (what " + target + " replaced): " + e.getMessage());
+            }
         }
     }
 
@@ -470,6 +488,7 @@ public final class ApplicationSpacesModuleFileWriter implements ApplicationSpace
         FolderLocks.prepareOnce(folder, () -> {
             ModuleSwap.recover(folder);
             replayJournal(folder);
+            StrayFolders.quarantine(folder);
         });
     }
 

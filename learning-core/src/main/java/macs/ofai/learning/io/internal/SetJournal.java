@@ -67,6 +67,13 @@ public final class SetJournal {
     private static final int MAGIC = 0x4D4A5232; // "MJR2"
     /** The first format's magic: records without their generation. */
     private static final int MAGIC_1 = 0x4D4A5231; // "MJR1"
+    /**
+     * A revoked record's magic ("MJRV"): an append whose set could not be written into the layout
+     * (the add was refused), overwritten in place so that neither a reader nor a replay takes it;
+     * the rest of the record is kept, so that it still passes its checksum and the records after
+     * it are read.
+     */
+    private static final int MAGIC_REVOKED = 0x4D4A5256;
     private static final Pattern NAME = Pattern.compile("\\.journal-([0-9a-f]{16})");
     private static final Pattern SPARE = Pattern.compile("\\.spare-journal-[0-9a-f]{16}");
     /** At most this many checkpointed journal files are kept for reuse. */
@@ -79,6 +86,10 @@ public final class SetJournal {
 
     /** One journaled set: its space and set folder names and its trajectory files. */
     public record Entry(String spaceFolder, String setFolder, List<TrajectoryFile> files) {
+    }
+
+    /** Where an appended record is: its generation (journal file) and its first byte in it. */
+    public record Receipt(long generation, long offset) {
     }
 
     private final Path folder;
@@ -109,6 +120,7 @@ public final class SetJournal {
         /** The record without its generation (filled in by the batch's leader). */
         final byte[] record;
         long generation = -1;
+        long offset = -1;
         IOException failure;
 
         Pending(byte[] record) {
@@ -138,18 +150,54 @@ public final class SetJournal {
     /**
      * Appends {@code entry} and returns once it is durable in the journal, together with the
      * entries other threads append meanwhile. The caller then writes the set into the layout and
-     * calls {@link #applied} with the generation returned, whatever happens.
+     * calls {@link #applied} with the receipt returned, whatever happens; where the layout could
+     * not be written (the add is refused), it first calls {@link #revoke}.
      *
-     * @return the generation (journal file) the entry went into
+     * @return where the entry went
      * @throws StorageException naming the journal where it cannot be written or forced
      */
-    public long append(Entry entry) throws IOException {
+    public Receipt append(Entry entry) throws IOException {
         Pending mine = new Pending(encode(entry));
         batches.submit(mine);
         if (mine.failure != null) {
             throw mine.failure;
         }
-        return mine.generation;
+        return new Receipt(mine.generation, mine.offset);
+    }
+
+    /**
+     * Revokes the record of {@code receipt} (before {@link #applied} is called for it): its magic
+     * is overwritten in place (4 bytes in blocks the file already has, so a full device does not
+     * stop it) and forced; readers and recovery then skip it, as if it had never been appended.
+     *
+     * @throws StorageException naming the journal where it cannot be written or forced
+     */
+    public void revoke(Receipt receipt) throws IOException {
+        ByteBuffer magic = ByteBuffer.allocate(4).putInt(0, MAGIC_REVOKED);
+        synchronized (this) {
+            Path file = journalFile(receipt.generation());
+            try {
+                if (receipt.generation() == generation && channel != null) {
+                    writeFully(channel, magic, receipt.offset());
+                    channel.force(false);
+                } else {
+                    // rotated meanwhile: closed, not yet checkpointed (the record is in flight)
+                    try (FileChannel ch = FileChannel.open(file, StandardOpenOption.WRITE)) {
+                        writeFully(ch, magic, receipt.offset());
+                        ch.force(false);
+                    }
+                }
+            } catch (IOException e) {
+                throw new StorageException(file, "cannot revoke the record at byte " + receipt.offset()
+                        + " of the journal: " + AtomicFiles.describe(e), e);
+            }
+        }
+    }
+
+    private static void writeFully(FileChannel ch, ByteBuffer b, long at) throws IOException {
+        while (b.hasRemaining()) {
+            at += ch.write(b, at);
+        }
     }
 
     /** Writes and forces one batch (the caller leads it; appends wait meanwhile). */
@@ -176,6 +224,7 @@ public final class SetJournal {
             ByteBuffer buf = ByteBuffer.allocate(total);
             for (Pending p : batch) {
                 seal(p.record, g);
+                p.offset = start + buf.position();
                 buf.put(p.record);
             }
             buf.flip();
@@ -332,12 +381,12 @@ public final class SetJournal {
     }
 
     /**
-     * Records that the set appended in generation {@code g} has been written into the layout (or
+     * Records that the set appended with {@code receipt} has been written into the layout (or
      * could not be: {@code forces} null), with what must be forced before the journal may go.
      */
-    public void applied(long g, Forces forces) {
+    public void applied(Receipt receipt, Forces forces) {
         synchronized (this) {
-            Generation gen = generations.get(g);
+            Generation gen = generations.get(receipt.generation());
             if (gen == null) {
                 return;
             }
@@ -512,7 +561,7 @@ public final class SetJournal {
     /**
      * The valid records of the journal {@code ch} of generation {@code g}, read up to the first
      * that is cut short, fails its checksum, or belongs to another generation (zeros, or what a
-     * reused file held before).
+     * reused file held before); revoked records are passed over.
      *
      * @throws StorageException naming {@code file} where a record passes its checksum but is not
      *                          one this program writes (a payload that does not parse, or a
@@ -531,7 +580,7 @@ public final class SetJournal {
             int magic = head.getInt(0);
             int length = head.getInt(4);
             int crc = head.getInt(8);
-            int extra = magic == MAGIC ? 8 : magic == MAGIC_1 ? 0 : -1;
+            int extra = magic == MAGIC || magic == MAGIC_REVOKED ? 8 : magic == MAGIC_1 ? 0 : -1;
             if (extra < 0 || length < 0 || length > end - at - 12 - extra) {
                 break;
             }
@@ -543,6 +592,10 @@ public final class SetJournal {
             c.update(body.array());
             if ((int) c.getValue() != crc || (extra > 0 && body.getLong(0) != g)) {
                 break;
+            }
+            if (magic == MAGIC_REVOKED) {
+                at += 12 + extra + length;
+                continue;
             }
             try {
                 out.add(decode(body.array(), extra, length));

@@ -249,10 +249,12 @@ class ApplicationSpacesModuleFailureTest {
         assertTrue(e.getMessage().contains("holds no trajectory.xml"), e.getMessage());
         assertEquals(traj.toString(), e.getFile());
 
+        // a folder whose name is no ID's is passed over (PoisonFolderNamesTest), never a refusal to read
         stored(dir.resolve("m3"));
         Files.createDirectories(dir.resolve("m3/Action A/bad%zzname"));
-        e = assertThrows(StorageException.class, () -> reader.read(dir.resolve("m3")));
-        assertTrue(e.getMessage().contains("bad%zzname") && e.getMessage().contains("two hex digits"), e.getMessage());
+        stored(dir.resolve("m4"));
+        assertEquals(reader.read(dir.resolve("m4")).getApplicationSpace("Action A").getTrajectorySetIDs(),
+                reader.read(dir.resolve("m3")).getApplicationSpace("Action A").getTrajectorySetIDs());
     }
 
     @Test

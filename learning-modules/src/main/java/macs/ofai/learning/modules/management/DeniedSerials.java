@@ -56,6 +56,7 @@ final class DeniedSerials {
      */
     static DeniedSerials read(Path file, String where, String parameter) throws TlsSetupException {
         try {
+            TlsSettings.checkTrusted(file, where, parameter);
             BasicFileAttributes a = Files.readAttributes(file, BasicFileAttributes.class);
             return new DeniedSerials(file, where, parse(file, where), a.lastModifiedTime(), a.size());
         } catch (NoSuchFileException e) {

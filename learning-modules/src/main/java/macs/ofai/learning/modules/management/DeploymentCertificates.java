@@ -319,8 +319,10 @@ public final class DeploymentCertificates {
             keytool(env, "-exportcert", "-keystore", staging.resolve(CA_KEY_STORE).toString(), "-storepass:env", CA_PASS,
                     "-alias", CA_ALIAS, "-rfc", "-file", staging.resolve(CA_CERT).toString());
             makePrivate(staging.resolve(CA_KEY_STORE));
+            setMode(staging.resolve(CA_CERT), "rw-r--r--");
             if (Files.exists(ca.resolve(ISSUED))) {
                 Files.copy(ca.resolve(ISSUED), staging.resolve(ISSUED));
+                setMode(staging.resolve(ISSUED), "rw-r--r--");
             }
             Path denied = deniedSerials();
             if (!Files.exists(denied)) {
@@ -402,11 +404,14 @@ public final class DeploymentCertificates {
             Files.delete(csr);
             Files.delete(issued);
             makePrivate(staging.resolve(KEY_STORE));
+            setMode(staging.resolve(TRUST_STORE), "rw-r--r--"); // keytool leaves the umask's mode
             Files.copy(deniedSerials(), staging.resolve(DENIED_SERIALS));
+            setMode(staging.resolve(DENIED_SERIALS), "rw-r--r--");
             swapIn(staging, target, renew);
             Files.writeString(ca.resolve(ISSUED), cert.getSerialNumber().toString(16) + "\t" + host + "\t"
                     + cert.getNotAfter().toInstant() + "\t" + cert.getSubjectX500Principal().getName() + "\n",
                     StandardCharsets.UTF_8, StandardOpenOption.CREATE, StandardOpenOption.APPEND);
+            setMode(ca.resolve(ISSUED), "rw-r--r--");
             return cert;
         } catch (IOException e) {
             deleteStaging(staging);
@@ -530,7 +535,7 @@ public final class DeploymentCertificates {
 
     private Path staging(String name) throws CertificatesException {
         try {
-            Files.createDirectories(dir);
+            makeFolders(dir);
             Path s = Files.createTempDirectory(dir, "." + name + ".staging-");
             setMode(s, "rwx------");
             return s;
@@ -621,6 +626,30 @@ public final class DeploymentCertificates {
 
     private static void makePrivate(Path file) throws IOException {
         setMode(file, "rw-------");
+    }
+
+    /**
+     * Creates {@code folder} and its missing parents, each {@code rwx------} whatever the umask,
+     * and takes group and others' write permission from {@code folder} where it existed: whoever
+     * can write the folder could swap a host's stores.
+     */
+    private static void makeFolders(Path folder) throws IOException {
+        Path abs = folder.toAbsolutePath().normalize();
+        java.util.ArrayDeque<Path> missing = new java.util.ArrayDeque<>();
+        for (Path p = abs; p != null && !Files.exists(p); p = p.getParent()) {
+            missing.push(p);
+        }
+        for (Path p : missing) {
+            Files.createDirectory(p);
+            setMode(p, "rwx------");
+        }
+        if (Files.getFileAttributeView(abs, PosixFileAttributeView.class) != null) {
+            var perms = new java.util.HashSet<>(Files.getPosixFilePermissions(abs));
+            if (perms.remove(java.nio.file.attribute.PosixFilePermission.GROUP_WRITE)
+                    | perms.remove(java.nio.file.attribute.PosixFilePermission.OTHERS_WRITE)) {
+                Files.setPosixFilePermissions(abs, perms);
+            }
+        }
     }
 
     private static void setMode(Path p, String mode) throws IOException {

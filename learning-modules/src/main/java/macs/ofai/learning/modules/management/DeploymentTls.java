@@ -1,7 +1,6 @@
 package macs.ofai.learning.modules.management;
 
 import java.io.IOException;
-import java.io.InputStream;
 import java.net.InetAddress;
 import java.net.InetSocketAddress;
 import java.net.ServerSocket;
@@ -148,12 +147,21 @@ public final class DeploymentTls {
     }
 
     private static KeyStore open(TlsSettings.Named store, char[] password, String parameter) throws TlsSetupException {
-        try (InputStream in = Files.newInputStream(store.path())) {
+        try {
             if (parameter.equals(ModuleParameters.TLS_KEY_STORE.name())) {
                 TlsSettings.checkPrivate(store.path(), store.where(), parameter);
+            } else {
+                TlsSettings.checkTrusted(store.path(), store.where(), parameter);
+            }
+            byte[] bytes = Files.readAllBytes(store.path());
+            // a PKCS12 file without a MAC loads with any password: whoever can write it needs none
+            if (!Pkcs12.hasMac(bytes)) {
+                throw new TlsSetupException(parameter, store.where() + ": " + store.path() + " is a PKCS12 store"
+                        + " without an integrity check (no MAC, as a password-less store is): anyone who could write"
+                        + " it could add a CA of their own; make it again with a password (bin/architecture certs)");
             }
             KeyStore ks = KeyStore.getInstance("PKCS12");
-            ks.load(in, password);
+            ks.load(new java.io.ByteArrayInputStream(bytes), password);
             return ks;
         } catch (NoSuchFileException e) {
             throw new TlsSetupException(parameter, store.where() + ": no such key store " + store.path());

@@ -73,6 +73,41 @@ final class SetFeeder {
         if (!Files.isDirectory(folder)) {
             throw new IllegalArgumentException(folder + ": " + (Files.exists(folder) ? "is not a folder" : "does not exist"));
         }
+        List<Path> sets = setFoldersIn(folder, spaceID);
+        Path root = folder.toRealPath();
+        for (Path set : sets) {
+            requireInside(root, folder, set);
+        }
+        return sets;
+    }
+
+    /**
+     * Refuses a set folder that is, or holds, a symbolic link leading out of the fed folder
+     * {@code root} (its real path): {@code add} reads what the user named, nothing else — a link
+     * to another folder, or a {@code trajectory.xml} linked to {@code /etc/shadow}, is named and
+     * nothing is added. Links that stay inside the fed folder are followed.
+     */
+    private static void requireInside(Path root, Path folder, Path set) throws IOException {
+        List<Path> look = new ArrayList<>();
+        look.add(set);
+        for (Path c : children(set)) {
+            look.add(c);
+            look.add(c.resolve(TRAJECTORY_FILE));
+        }
+        for (Path p : look) {
+            if (!Files.exists(p, java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
+                continue;
+            }
+            Path real = p.toRealPath();
+            if (!real.startsWith(root)) {
+                throw new IllegalArgumentException(p + " leads out of " + folder + " (to " + real + ", through a symbolic"
+                        + " link): add reads only what the folder holds; nothing was added (copy the file in, or feed"
+                        + " the folder it is in)");
+            }
+        }
+    }
+
+    private static List<Path> setFoldersIn(Path folder, String spaceID) throws IOException {
         if (isSet(folder)) {
             return List.of(folder);
         }

@@ -168,7 +168,8 @@ public record TlsSettings(Named keyStore, Named trustStore, Path passwordFile, S
 
     /**
      * Refuses a file that its group or others may read or write (where the file system knows POSIX
-     * permissions): a private key or password open to every user of a host is no secret.
+     * permissions): a private key or password open to every user of a host is no secret. It must
+     * also pass {@link #checkTrusted}.
      */
     static void checkPrivate(Path file, String where, String parameter) throws IOException, TlsSetupException {
         PosixFileAttributeView view = Files.getFileAttributeView(file, PosixFileAttributeView.class);
@@ -183,5 +184,54 @@ public record TlsSettings(Named keyStore, Named trustStore, Path passwordFile, S
                         + java.nio.file.attribute.PosixFilePermissions.toString(perms) + "): chmod 600 " + file);
             }
         }
+        checkTrusted(file, where, parameter);
+    }
+
+    /**
+     * Refuses trust material that someone else could have changed (where the file system knows
+     * POSIX permissions): a file not owned by the user this process runs as, or that its group or
+     * others may write, or in a folder that they may write (they could put another file in its
+     * place). Whoever can write a trust store can add a CA of their own.
+     */
+    static void checkTrusted(Path file, String where, String parameter) throws IOException, TlsSetupException {
+        PosixFileAttributeView view = Files.getFileAttributeView(file, PosixFileAttributeView.class);
+        if (view == null) {
+            return;
+        }
+        var attributes = view.readAttributes();
+        Set<PosixFilePermission> perms = attributes.permissions();
+        if (perms.contains(PosixFilePermission.GROUP_WRITE) || perms.contains(PosixFilePermission.OTHERS_WRITE)) {
+            throw new TlsSetupException(parameter, where + ": " + file + " may be written by others ("
+                    + java.nio.file.attribute.PosixFilePermissions.toString(perms) + "): chmod go-w " + file);
+        }
+        Object owner = uid(file);
+        Object self = ownUid();
+        if (owner != null && self != null && !owner.equals(self)) {
+            throw new TlsSetupException(parameter, where + ": " + file + " belongs to " + attributes.owner().getName()
+                    + " (uid " + owner + "), not to the user this program runs as (uid " + self + "): chown it, or"
+                    + " run as its owner");
+        }
+        Path folder = file.toAbsolutePath().getParent();
+        if (folder != null) {
+            Set<PosixFilePermission> fp = Files.getPosixFilePermissions(folder);
+            if (fp.contains(PosixFilePermission.GROUP_WRITE) || fp.contains(PosixFilePermission.OTHERS_WRITE)) {
+                throw new TlsSetupException(parameter, where + ": the folder " + folder + " of " + file
+                        + " may be written by others (" + java.nio.file.attribute.PosixFilePermissions.toString(fp)
+                        + "): they could put a file of their own in its place; chmod go-w " + folder);
+            }
+        }
+    }
+
+    private static Object uid(Path p) {
+        try {
+            return Files.getAttribute(p, "unix:uid", java.nio.file.LinkOption.NOFOLLOW_LINKS);
+        } catch (IOException | UnsupportedOperationException | IllegalArgumentException e) {
+            return null;
+        }
+    }
+
+    /** The effective uid of this process (Linux: the owner of /proc/self), or null where unknown. */
+    private static Object ownUid() {
+        return uid(Path.of("/proc/self"));
     }
 }
