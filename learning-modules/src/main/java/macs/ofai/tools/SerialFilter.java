@@ -41,6 +41,12 @@ import macs.ofai.learning.data.TrajectorySet;
  * stream allocates memory as its data arrives, not on the word of a length field (about 40
  * requests of 69 bytes, each claiming a {@code double[1000000]}, used to pin a 256 MB heap).</li>
  * </ul>
+ * <p><b>Bounds, over all streams.</b> What the streams being read claim beyond the bytes they
+ * received, less {@value #FREE_SLACK} bytes each (what a small call needs, never refused), is at
+ * most {@link #globalSlack()} bytes together (a quarter of the heap, at least 16 MiB): 450
+ * connections each claiming a {@code double[65536]} on 95 bytes used to exhaust a 256 MiB module.
+ * A stream whose claim would exceed it is REJECTED with a message saying so (logged at most once a
+ * second); a stream's share is given back as its data arrives, and when it is collected.
  * and, by what the stream's first top-level object is:
  * <ul>
  * <li>a {@link TrajectorySet} (an {@code addTrajectorySet} call): at most
@@ -71,6 +77,83 @@ public final class SerialFilter implements ObjectInputFilter {
     public static final long MAX_ARRAY = 65_536;
     /** How many bytes the arrays claimed so far may exceed the bytes received. */
     public static final long CLAIM_SLACK = 1L << 20;
+    /** The part of a stream's claims beyond its bytes that does not count against {@link #globalSlack()}. */
+    public static final long FREE_SLACK = 64L << 10;
+    /** What the streams being read claim beyond their bytes and {@link #FREE_SLACK}, together. */
+    private static final java.util.concurrent.atomic.AtomicLong OUTSTANDING = new java.util.concurrent.atomic.AtomicLong();
+    private static final java.lang.ref.Cleaner CLEANER = java.lang.ref.Cleaner.create();
+    private static final java.util.concurrent.atomic.AtomicLong LAST_COLLECTION = new java.util.concurrent.atomic.AtomicLong();
+    private static final java.util.concurrent.atomic.AtomicLong LAST_WARNING = new java.util.concurrent.atomic.AtomicLong();
+
+    /**
+     * The most bytes all streams together may claim beyond what they received and
+     * {@link #FREE_SLACK} each: system property {@code macs.serial.globalSlack}, default a quarter
+     * of the maximum heap, at least 16 MiB.
+     */
+    public static long globalSlack() {
+        return Long.getLong("macs.serial.globalSlack", Math.max(16L << 20, Runtime.getRuntime().maxMemory() / 4));
+    }
+
+    /** What the streams being read hold against {@link #globalSlack()} now, in bytes. */
+    public static long outstanding() {
+        return OUTSTANDING.get();
+    }
+
+    /** A stream's share of the global budget; released by its filter or, when collected, by the cleaner. */
+    private static final class Share implements Runnable {
+        private long held;
+
+        /** Sets the share to {@code want} bytes if the budget allows; false (unchanged) where it does not. */
+        synchronized boolean set(long want) {
+            long delta = want - held;
+            if (delta <= 0) {
+                OUTSTANDING.addAndGet(delta);
+                held = want;
+                return true;
+            }
+            long limit = globalSlack();
+            while (true) {
+                long now = OUTSTANDING.get();
+                if (now + delta > limit) {
+                    return false;
+                }
+                if (OUTSTANDING.compareAndSet(now, now + delta)) {
+                    held = want;
+                    return true;
+                }
+            }
+        }
+
+        @Override
+        public synchronized void run() {
+            OUTSTANDING.addAndGet(-held);
+            held = 0;
+        }
+    }
+
+    /**
+     * Takes {@code want} bytes for {@code share}; where the budget is spent, once every 2 s, asks
+     * for a collection (shares of streams already done are given back when they are collected)
+     * and tries again.
+     */
+    private static boolean take(Share share, long want) {
+        if (share.set(want)) {
+            return true;
+        }
+        long now = System.nanoTime();
+        long last = LAST_COLLECTION.get();
+        if (now - last > 2_000_000_000L && LAST_COLLECTION.compareAndSet(last, now)) {
+            System.gc();
+            try {
+                Thread.sleep(50); // the cleaner runs the released shares' actions meanwhile
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+            return share.set(want);
+        }
+        return false;
+    }
+
     /** The most references of a stream holding a TrajectorySet: four a sample and 1 Mi for the rest. */
     public static final long SET_REFERENCES = 4L * TrajectorySet.MAX_SAMPLES + (1L << 20);
 
@@ -378,6 +461,7 @@ public final class SerialFilter implements ObjectInputFilter {
         private long maxReferences = Math.max(1L << 20, Runtime.getRuntime().maxMemory() / 16);
         private long claimed;
         private boolean topLevelStubAdmitted;
+        private Share share;
 
         StreamFilter(StubPolicy stubs) {
             this.stubs = stubs;
@@ -407,6 +491,25 @@ public final class SerialFilter implements ObjectInputFilter {
                 claimed += info.arrayLength() * elementBytes(c.getComponentType());
                 if (claimed > info.streamBytes() + CLAIM_SLACK) {
                     return Status.REJECTED;
+                }
+            }
+            long beyond = Math.max(0, claimed - info.streamBytes() - FREE_SLACK);
+            if (beyond > 0 || share != null) {
+                if (share == null) {
+                    share = new Share();
+                    CLEANER.register(this, share);
+                }
+                if (!take(share, beyond)) {
+                    String why = "calls in flight hold " + (outstanding() >> 10) + " KiB of arrays not received yet, the"
+                            + " most all calls together may (macs.serial.globalSlack " + (globalSlack() >> 10)
+                            + " KiB): this call's " + (beyond >> 10) + " KiB are refused; try again";
+                    long t = System.nanoTime();
+                    long last = LAST_WARNING.get();
+                    if (t - last > 1_000_000_000L && LAST_WARNING.compareAndSet(last, t)) {
+                        System.getLogger(SerialFilter.class.getName()).log(System.Logger.Level.WARNING,
+                                "refused a stream: " + why + " (logged at most once a second)");
+                    }
+                    throw new IllegalStateException(why);
                 }
             }
             if (c == null) {

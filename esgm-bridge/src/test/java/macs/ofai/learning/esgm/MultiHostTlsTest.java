@@ -365,4 +365,53 @@ class MultiHostTlsTest {
         assertTrue(esgm.contains("TLSv1.3") && esgm.contains("CertificateRequest"), esgm);
         awaitMore(simulator, refused, simBefore);
     }
+
+    /**
+     * Issue 28, item 2: about 100 idle TCP connections per port from a host without a certificate
+     * made a member's add fail and the modules' logs grow 1.1 MB a minute. Now a stranger holds at
+     * most a few handshake slots per port: with 200 idle connections to the registry's and the
+     * ApplicationSpacesModule's port (reopened as they are closed), a member lists, adds and
+     * counts as usual, and each log grows by a few lines.
+     */
+    @Test
+    @Order(6)
+    @Timeout(400)
+    void idleConnectionsOfAStrangerDoNotStarveTheMembers() throws Exception {
+        int port = asmPort();
+        long t0 = System.nanoTime();
+        assertTrue(member("planner", "list").startsWith("list: OK"));
+        double usual = (System.nanoTime() - t0) / 1e9;
+        String refused = "TLS refused a connection from /" + intruder;
+        long asmLines = count(asm, refused);
+        long registryLines = count(registry, refused);
+        int asmBytes = asm.output().length();
+        int registryBytes = registry.output().length();
+        try (JavaProcess idle = net.java("intruder", "IdleConnections", dir, List.of(), IdleConnections.class.getName(),
+                learner, "200", "40", Integer.toString(registryPort), Integer.toString(port))) {
+            idle.awaitLine(l -> l.startsWith("holding "), 60_000);
+            long a = System.nanoTime();
+            String list = member("planner", "list");
+            String add = member("planner", "add", "ApplicationSpacesModule", "idle-test", "during-idle");
+            String count = member("planner", "count", "ApplicationSpacesModule", "idle-test");
+            double took = (System.nanoTime() - a) / 1e9;
+            assertTrue(list.startsWith("list: OK") && list.contains("ApplicationSpacesModule"), list);
+            assertTrue(add.startsWith("add: OK"), add);
+            assertEquals("count: OK 1", count);
+            assertTrue(took < 3 * usual + 30, "three member commands took " + took + " s during the attack, one "
+                    + usual + " s before");
+            assertEquals(0, idle.awaitExit(120_000), idle.output());
+            show("the stranger", idle.output().strip() + "; the member's list, add and count took " + String.format("%.1f", took)
+                    + " s (one list before: " + String.format("%.1f", usual) + " s)");
+        }
+        long asmMore = count(asm, refused) - asmLines;
+        long registryMore = count(registry, refused) - registryLines;
+        int asmGrew = asm.output().length() - asmBytes;
+        int registryGrew = registry.output().length() - registryBytes;
+        show("refusal lines logged during the 40 s", "ApplicationSpacesModule " + asmMore + " lines, " + asmGrew
+                + " bytes; registry " + registryMore + " lines, " + registryGrew + " bytes");
+        assertTrue(asmMore >= 1 && registryMore >= 1, "the refusals are not logged");
+        // one line per peer and kind of refusal every 10 s: a 40 s attack costs a few dozen lines at most, not thousands
+        assertTrue(asmMore <= 25 && registryMore <= 25, asmMore + " / " + registryMore + " lines");
+        assertTrue(asmGrew < 32_000 && registryGrew < 32_000, asmGrew + " / " + registryGrew + " bytes");
+    }
 }

@@ -11,6 +11,10 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 
+import macs.ofai.learning.esgm.simulator.EsgmSimulator;
+import macs.ofai.learning.modules.management.DeploymentTls;
+import macs.ofai.learning.modules.management.TlsSettings;
+import macs.ofai.learning.modules.management.TlsSetupException;
 import macs.ofai.robot.kurt2.Kurt2;
 import macs.ofai.robot.kurt2.Kurt2Geometry;
 import macs.ofai.robot.kurt2.behaviour.Behaviour;
@@ -57,6 +61,8 @@ public final class Kurt2Robot {
         int port = RobotEsgmServer.DEFAULT_PORT;
         int history = 100_000;
         Path log = null;
+        Path tlsFolder = null;
+        boolean plainOnNetwork = false;
         for (int i = 0; i < args.length; i++) {
             String a = args[i];
             switch (a) {
@@ -70,6 +76,8 @@ public final class Kurt2Robot {
                 case "--port" -> port = (int) number(args, ++i, a);
                 case "--history" -> history = (int) number(args, ++i, a);
                 case "--log-applications" -> log = Path.of(value(args, ++i, a));
+                case "--tls" -> tlsFolder = Path.of(value(args, ++i, a));
+                case "--plain-iiop-on-network" -> plainOnNetwork = true;
                 case "-h", "--help" -> {
                     System.out.println(usage());
                     return;
@@ -80,6 +88,7 @@ public final class Kurt2Robot {
         if ((world == null) == (base == null)) {
             fail("give either --world FILE (a simulated base) or --base INTERFACE (the real one)");
         }
+        transport = transport(host, tlsFolder, plainOnNetwork);
         try (PrintWriter out = log == null ? null : new PrintWriter(Files.newBufferedWriter(log, StandardCharsets.UTF_8,
                 StandardOpenOption.CREATE, StandardOpenOption.APPEND), true)) {
             if (world != null) {
@@ -90,12 +99,46 @@ public final class Kurt2Robot {
         }
     }
 
+    /** How the ESGM serves; the deployment's TLS is installed here where {@code --tls} names a host folder. */
+    private static EsgmSimulator.Transport transport;
+
+    private static EsgmSimulator.Transport transport(String host, Path tlsFolder, boolean plainOnNetwork) {
+        if (tlsFolder != null && plainOnNetwork) {
+            fail("--tls and --plain-iiop-on-network exclude each other");
+        }
+        if (tlsFolder != null) {
+            try {
+                DeploymentTls.install(DeploymentTls.load(TlsSettings.fromFolder(tlsFolder)));
+            } catch (TlsSetupException e) {
+                fail("--tls " + tlsFolder + ": " + e.getMessage());
+            }
+            return EsgmSimulator.Transport.TLS;
+        }
+        boolean loopback;
+        try {
+            loopback = java.net.InetAddress.getByName(host).isLoopbackAddress();
+        } catch (java.net.UnknownHostException e) {
+            fail("--host " + host + ": unknown host");
+            return null;
+        }
+        if (loopback) {
+            return EsgmSimulator.Transport.PLAIN;
+        }
+        if (!plainOnNetwork) {
+            fail("--host " + host + " is not a loopback address: serve the ESGM over TLS (--tls <host folder>, made by"
+                    + " bin/architecture certs), or give --plain-iiop-on-network on a closed lab network");
+        }
+        System.err.println("Kurt2Robot: WARNING: --plain-iiop-on-network: serving every sensor stream in plain IIOP on "
+                + host + "; anyone who can reach it can read them. Use this on a closed lab network only.");
+        return EsgmSimulator.Transport.PLAIN_ON_NETWORK;
+    }
+
     private static void simulated(World world, String iface, double speed, long seed, long drives, String host, int port,
             int history, PrintWriter out) throws Exception {
         try (SimulatedRobot robot = (iface == null
                 ? SimulatedRobot.inProcess(world, seed, history, System.currentTimeMillis())
                 : SimulatedRobot.onInterface(iface, world, seed, history, System.currentTimeMillis())).maxBacklog(3000);
-                RobotEsgmServer server = RobotEsgmServer.start(robot.esgm(), host, port)) {
+                RobotEsgmServer server = RobotEsgmServer.start(robot.esgm(), host, port, transport)) {
             announce(server, "simulated in " + world.name() + (iface == null ? "" : " over " + iface) + " at speed " + speed);
             robot.runner().addListener(a -> report(a, out, robot));
             CountDownLatch stop = stopSignal();
@@ -144,7 +187,7 @@ public final class Kurt2Robot {
                     LOG.error("Kurt2Robot: control step failed: {}", e.toString());
                 }
             }, 0, BehaviourRunner.CONTROL_PERIOD_MS, TimeUnit.MILLISECONDS);
-            try (RobotEsgmServer server = RobotEsgmServer.start(esgm, host, port)) {
+            try (RobotEsgmServer server = RobotEsgmServer.start(esgm, host, port, transport)) {
                 announce(server, "the base on " + iface + " in real time");
                 stopSignal().await();
             } finally {
@@ -230,7 +273,11 @@ public final class Kurt2Robot {
         return "usage: Kurt2Robot --world FILE [--interface vcan0] [--speed 20 (0 = as fast as possible)] [--seed 1]\n"
                 + "                  [--drives N] [--host 127.0.0.1] [--port " + RobotEsgmServer.DEFAULT_PORT
                 + "] [--history 100000] [--log-applications FILE]\n"
+                + "                  [--tls HOST_FOLDER | --plain-iiop-on-network]\n"
                 + "       Kurt2Robot --base can0 [--seed 1] [--drives N] [--host 127.0.0.1] [--port "
-                + RobotEsgmServer.DEFAULT_PORT + "] [--log-applications FILE]";
+                + RobotEsgmServer.DEFAULT_PORT + "] [--log-applications FILE]\n"
+                + "                  [--tls HOST_FOLDER | --plain-iiop-on-network]\n"
+                + "  On a --host that is not loopback the ESGM serves over the deployment's TLS only (--tls names\n"
+                + "  this host's folder made by bin/architecture certs), or plain with --plain-iiop-on-network.";
     }
 }

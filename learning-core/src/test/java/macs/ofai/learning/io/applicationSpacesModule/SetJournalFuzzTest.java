@@ -53,7 +53,8 @@ class SetJournalFuzzTest {
         ByteBuffer b = ByteBuffer.wrap(out);
         for (int at = 0; at + 12 <= out.length; ) {
             int magic = b.getInt(at);
-            int extra = magic == 0x4D4A5232 ? 8 : magic == 0x4D4A5231 ? 0 : -1;
+            // MJR2 and MJRV (a revoked record) carry the generation; MJR1 does not
+            int extra = magic == 0x4D4A5232 || magic == 0x4D4A5256 ? 8 : magic == 0x4D4A5231 ? 0 : -1;
             int length = b.getInt(at + 4);
             if (extra < 0 || length < 0 || length > out.length - at - 12 - extra) {
                 break;

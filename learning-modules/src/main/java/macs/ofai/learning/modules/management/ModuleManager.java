@@ -160,6 +160,9 @@ public final class ModuleManager {
         }
         try {
             tls.ifPresent(DeploymentTls::install);
+            if (tls.isEmpty() && RmiEndpoints.isLoopback(RmiEndpoints.RegistryAddress.parse(config.registryHost()).host())) {
+                RmiEndpoints.loopbackOnlyCalls(); // a stub in a call cannot send this module elsewhere
+            }
         } catch (IllegalStateException e) {
             err.println(config.file() + ": " + e.getMessage());
             return RUNTIME_ERROR;
@@ -511,6 +514,9 @@ public final class ModuleManager {
         }
         try {
             tls.ifPresent(DeploymentTls::install);
+            if (tls.isEmpty() && RmiEndpoints.isLoopback(address.host())) {
+                RmiEndpoints.loopbackOnlyCalls();
+            }
         } catch (IllegalStateException e) {
             err.println(e.getMessage());
             return RUNTIME_ERROR;

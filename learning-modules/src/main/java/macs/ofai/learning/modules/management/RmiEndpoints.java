@@ -220,14 +220,64 @@ public final class RmiEndpoints {
         }
     }
 
-    /** A server socket factory that binds to one address (loopback by default). */
+    /**
+     * Makes every plain RMI connection of this JVM reach loopback addresses only: for a JVM that
+     * serves on loopback (no TLS, no {@code PlainRmiOnNetwork}). A stub passed in a call (the
+     * {@code ApplicationSpacesModuleInterface} of {@code partition}) names the host its calls go
+     * to; without this, a caller could make a loopback-only module open connections to any address.
+     * Stubs with a socket factory of their own (the deployment's TLS, which authenticates the
+     * server) are not affected. Does nothing where it was done before in this JVM.
+     *
+     * @throws IllegalStateException where another RMI socket factory was installed
+     */
+    public static synchronized void loopbackOnlyCalls() {
+        java.rmi.server.RMISocketFactory current = java.rmi.server.RMISocketFactory.getSocketFactory();
+        if (current instanceof LoopbackOnlySocketFactory) {
+            return;
+        }
+        if (current != null) {
+            throw new IllegalStateException("another RMI socket factory is installed: " + current);
+        }
+        try {
+            java.rmi.server.RMISocketFactory.setSocketFactory(new LoopbackOnlySocketFactory());
+        } catch (IOException e) {
+            throw new IllegalStateException("cannot install the loopback-only RMI socket factory: " + e, e);
+        }
+    }
+
+    /** RMI's default sockets, connecting to loopback addresses only. */
+    static final class LoopbackOnlySocketFactory extends java.rmi.server.RMISocketFactory {
+        @Override
+        public Socket createSocket(String host, int port) throws IOException {
+            InetAddress a = InetAddress.getByName(host);
+            if (!a.isLoopbackAddress()) {
+                throw new java.net.ConnectException("refused to connect to " + host + ":" + port + ": this module serves"
+                        + " plain RMI on loopback and calls loopback endpoints only (a stub passed to it named that"
+                        + " address)");
+            }
+            return new Socket(a, port);
+        }
+
+        @Override
+        public ServerSocket createServerSocket(int port) throws IOException {
+            return new ServerSocket(port);
+        }
+    }
+
+    /**
+     * A server socket factory that binds to one address (loopback by default). On a loopback
+     * address it serves only connections of this process's user ({@link LocalPeers}).
+     */
     public record BoundServerSocketFactory(String bindAddress) implements RMIServerSocketFactory {
         @Override
         public ServerSocket createServerSocket(int port) throws IOException {
+            InetAddress a = bindAddress == null ? null : InetAddress.getByName(bindAddress);
+            if (a != null && a.isLoopbackAddress()) {
+                return LocalPeers.sameUser(a, port, 128);
+            }
             ServerSocket s = new ServerSocket();
             s.setReuseAddress(true);
-            s.bind(bindAddress == null ? new InetSocketAddress(port)
-                    : new InetSocketAddress(InetAddress.getByName(bindAddress), port), 128);
+            s.bind(a == null ? new InetSocketAddress(port) : new InetSocketAddress(a, port), 128);
             return s;
         }
     }

@@ -2,6 +2,7 @@ package macs.ofai.learning.modules.management;
 
 import java.io.IOException;
 import java.io.InterruptedIOException;
+import java.net.InetAddress;
 import java.net.InetSocketAddress;
 import java.net.ServerSocket;
 import java.net.Socket;
@@ -28,18 +29,32 @@ import org.slf4j.LoggerFactory;
  * A listening socket whose {@link #accept()} hands out only connections whose peer completed the
  * TLS handshake with a certificate of the deployment (DESIGN.md section 9). A thread of its own
  * accepts the TCP connections; each handshake runs on a virtual thread of its own, bounded in time
- * ({@link DeploymentTls#HANDSHAKE_TIMEOUT_MILLIS}) and in number ({@value #MAX_HANDSHAKES} at
- * once; more are closed at once), so that a peer that connects and sends nothing, or sends no TLS,
- * never holds up anyone else and never reaches the code that reads requests (RMI's or IIOP's).
+ * ({@link DeploymentTls#HANDSHAKE_TIMEOUT_MILLIS} from the accept) and in number: at most
+ * {@value #MAX_HANDSHAKES} at once, of which at most {@value #MAX_HANDSHAKES_PER_PEER} from one peer
+ * address; a peer's further connections wait for a slot of their own address (at most
+ * {@value #MAX_WAITING_PER_PEER} wait; more are closed at once), within the same deadline. So a
+ * peer that connects and sends nothing, or sends no TLS, never holds up anyone else and never
+ * reaches the code that reads requests (RMI's or IIOP's): a stranger with any number of idle
+ * connections holds {@value #MAX_HANDSHAKES_PER_PEER} slots, the members keep the rest, and a
+ * member host whose modules all connect at once waits its turn rather than being refused. An
+ * authenticated peer may hold {@value #MAX_CONNECTIONS_PER_PEER} connections at once.
  *
  * <p>Every refusal is logged at WARNING with the peer's address, the port and the reason: no client
  * certificate, a certificate of another CA, an expired or denied one, one that does not name the
- * peer, not TLS at all (plain RMI), a handshake that timed out.
+ * peer, not TLS at all (plain RMI), a handshake that timed out, too many at once — at most one
+ * line per peer and kind of refusal every {@value RefusalLog#INTERVAL_MILLIS} ms, with the count
+ * of the others ({@link RefusalLog}).
  */
 final class TlsServerSocket extends ServerSocket {
 
     /** Handshakes in progress at most. */
     static final int MAX_HANDSHAKES = 64;
+    /** Handshakes in progress from one peer address at most. */
+    static final int MAX_HANDSHAKES_PER_PEER = 8;
+    /** Connections of one peer address waiting for a handshake slot at most. */
+    static final int MAX_WAITING_PER_PEER = 64;
+    /** Authenticated connections of one peer address open at once at most. */
+    static final int MAX_CONNECTIONS_PER_PEER = 256;
 
     private static final Logger LOG = LoggerFactory.getLogger(TlsServerSocket.class);
     /** Put into the queue by close() so that a waiting accept() returns. */
@@ -48,6 +63,9 @@ final class TlsServerSocket extends ServerSocket {
     private final DeploymentTls tls;
     private final BlockingQueue<Socket> authenticated = new LinkedBlockingQueue<>();
     private final Semaphore handshakes = new Semaphore(MAX_HANDSHAKES);
+    /** Per peer address: handshakes in progress, authenticated connections open. */
+    private final java.util.concurrent.ConcurrentHashMap<InetAddress, Peer> perPeer = new java.util.concurrent.ConcurrentHashMap<>();
+    private final RefusalLog refusals = new RefusalLog(LOG);
     private volatile boolean closing;
 
     TlsServerSocket(DeploymentTls tls, InetSocketAddress bind, int backlog) throws IOException {
@@ -76,25 +94,121 @@ final class TlsServerSocket extends ServerSocket {
                 pause();
                 continue;
             }
-            if (!handshakes.tryAcquire()) {
-                refused(raw.getRemoteSocketAddress(), MAX_HANDSHAKES + " handshakes are in progress already");
+            InetAddress peer = raw.getInetAddress();
+            long deadline = System.nanoTime() + DeploymentTls.HANDSHAKE_TIMEOUT_MILLIS * 1_000_000L;
+            Peer slot;
+            try {
+                slot = admit(peer);
+            } catch (Refused r) {
+                refused(raw.getRemoteSocketAddress(), r.getMessage());
                 closeQuietly(raw);
                 continue;
             }
             Thread.ofVirtual().name("TLS handshake " + raw.getRemoteSocketAddress()).start(() -> {
+                Socket opened = null;
                 try {
-                    handshake(raw);
+                    opened = handshakeInTurn(raw, slot, deadline);
                 } finally {
-                    handshakes.release();
+                    leave(peer, opened);
                 }
             });
         }
     }
 
-    private void handshake(Socket raw) {
+    /** One peer address: its handshake slots, its connections waiting or in a handshake, its authenticated ones. */
+    private static final class Peer {
+        final Semaphore slots = new Semaphore(MAX_HANDSHAKES_PER_PEER);
+        int pending;
+        final List<Socket> open = new ArrayList<>();
+
+        int openConnections() {
+            open.removeIf(Socket::isClosed);
+            return open.size();
+        }
+    }
+
+    /** Why a connection is refused before its handshake. */
+    private static final class Refused extends Exception {
+        Refused(String why) {
+            super(why, null, false, false);
+        }
+    }
+
+    /**
+     * Counts a connection of {@code peer} in and returns its address's slots, or refuses it: too
+     * many of the address wait already, or it has {@value #MAX_CONNECTIONS_PER_PEER} open.
+     */
+    private Peer admit(InetAddress peer) throws Refused {
+        String[] why = new String[1];
+        Peer p = perPeer.compute(peer, (k, c) -> {
+            Peer n = c == null ? new Peer() : c;
+            if (n.pending >= MAX_HANDSHAKES_PER_PEER + MAX_WAITING_PER_PEER) {
+                why[0] = n.pending + " connections from this address wait for their handshake already";
+            } else if (n.openConnections() >= MAX_CONNECTIONS_PER_PEER) {
+                why[0] = MAX_CONNECTIONS_PER_PEER + " connections from this address are open already";
+            } else {
+                n.pending++;
+            }
+            return n;
+        });
+        if (why[0] != null) {
+            perPeer.computeIfPresent(peer, (k, n) -> n.pending <= 0 && n.openConnections() == 0 ? null : n);
+            throw new Refused(why[0]);
+        }
+        return p;
+    }
+
+    /** A connection of {@code peer} is through its handshake, with the authenticated {@code opened} or none (null). */
+    private void leave(InetAddress peer, Socket opened) {
+        perPeer.computeIfPresent(peer, (k, n) -> {
+            n.pending--;
+            if (opened != null) {
+                n.open.add(opened);
+            }
+            return n.pending <= 0 && n.openConnections() == 0 ? null : n;
+        });
+    }
+
+    /** Waits for a slot of the peer's address and one of all, then runs the handshake; by {@code deadline}. */
+    private Socket handshakeInTurn(Socket raw, Peer peer, long deadline) {
+        try {
+            if (!peer.slots.tryAcquire(remaining(deadline), TimeUnit.NANOSECONDS)) {
+                refused(raw.getRemoteSocketAddress(), "no handshake slot within " + DeploymentTls.HANDSHAKE_TIMEOUT_MILLIS
+                        + " ms: " + MAX_HANDSHAKES_PER_PEER + " handshakes from this address were in progress");
+                closeQuietly(raw);
+                return null;
+            }
+            try {
+                if (!handshakes.tryAcquire(remaining(deadline), TimeUnit.NANOSECONDS)) {
+                    refused(raw.getRemoteSocketAddress(), "no handshake slot within " + DeploymentTls.HANDSHAKE_TIMEOUT_MILLIS
+                            + " ms: " + MAX_HANDSHAKES + " handshakes were in progress");
+                    closeQuietly(raw);
+                    return null;
+                }
+                try {
+                    return handshake(raw, deadline);
+                } finally {
+                    handshakes.release();
+                }
+            } finally {
+                peer.slots.release();
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            closeQuietly(raw);
+            return null;
+        }
+    }
+
+    private static long remaining(long deadline) {
+        return Math.max(0, deadline - System.nanoTime());
+    }
+
+    /** The handshake; returns the authenticated socket (handed to accept()), or null where it was refused. */
+    private Socket handshake(Socket raw, long deadline) {
         SocketAddress peer = raw.getRemoteSocketAddress();
         try {
-            raw.setSoTimeout(DeploymentTls.HANDSHAKE_TIMEOUT_MILLIS);
+            raw.setSoTimeout((int) Math.max(1000, remaining(deadline) / 1_000_000L));
             raw.setTcpNoDelay(true); // see DeploymentTls.connect
             SSLSocket s = tls.serverSide(raw);
             s.startHandshake();
@@ -102,21 +216,33 @@ final class TlsServerSocket extends ServerSocket {
             raw.setSoTimeout(0);
             if (closing) {
                 closeQuietly(s);
-                return;
+                return null;
             }
             authenticated.add(s);
             if (closing && authenticated.remove(s)) {
                 closeQuietly(s); // close() ran meanwhile: no accept() will take it
+                return null;
             }
+            return s;
         } catch (IOException | java.security.cert.CertificateException | RuntimeException e) {
             refused(peer, reason(e));
             closeQuietly(raw);
+            return null;
         }
     }
 
     private void refused(SocketAddress peer, String reason) {
-        LOG.warn("TLS refused a connection from " + peer + " to port " + getLocalPort()
-                + ": " + reason);
+        InetAddress address = peer instanceof InetSocketAddress a ? a.getAddress() : null;
+        java.util.function.Supplier<String> line = () -> "TLS refused a connection from " + peer + " to port "
+                + getLocalPort() + ": " + reason;
+        if (address == null) {
+            LOG.warn(line.get());
+        } else {
+            // the kind: the reason up to its details ("no client certificate", "the certificate expired")
+            int cut = reason.indexOf('(');
+            String kind = (cut > 0 ? reason.substring(0, cut) : reason).replaceAll("\\d+", "#");
+            refusals.refused(address, kind.length() > 60 ? kind.substring(0, 60) : kind, line);
+        }
     }
 
     /** The reason of a failed handshake in words, with the JDK's own message. */

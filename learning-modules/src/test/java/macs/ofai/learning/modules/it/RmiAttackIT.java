@@ -1,6 +1,7 @@
 package macs.ofai.learning.modules.it;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -152,6 +153,49 @@ class RmiAttackIT {
                 (System.nanoTime() - t0) / 1e9);
         assertTrue(module.process().isAlive(), procs.allOutput());
         assertEquals(1, asm.getNumberOfTrajectorySets("space"));
+    }
+
+    /**
+     * Issue 28, item 4: each call's bound held, but 200 connections of 95 bytes each claiming a
+     * {@code double[65536]} held 217 MiB, and 400–450 gave OutOfMemoryError in a 256 MiB module.
+     * The claims of all calls together are bounded now: the module lives, logs the refusals, and
+     * a member's add is served during the attack.
+     */
+    @Test
+    void claimsInBulkAreBoundedTogetherAndAMemberIsServed() throws Exception {
+        Jrmp.Target target = Jrmp.Target.of(asm);
+        long before = heapUsed();
+        byte[] call = Jrmp.call(target, addHash(), "space", new double[65_536]);
+        int cut = Jrmp.afterFirstArrayLength(call, 65_536);
+        int bytes = 0;
+        int sent = 0;
+        for (int i = 0; i < 450; i++) {
+            try {
+                Jrmp.Sent s = Jrmp.send(target, call, cut);
+                open.add(s);
+                bytes = s.bytes();
+                sent++;
+            } catch (IOException e) {
+                // refused at once: fine
+            }
+        }
+        Thread.sleep(3000); // the module reads what it was sent
+        long pinned = heapUsed();
+        System.out.printf("RmiAttackIT: %d of 450 claims sent; module heap %d MiB 3 s later%n", sent, pinned >> 20);
+        TrajectorySet real = TestSets.of("member", 4, 2000);
+        asm.addTrajectorySet("space", real);
+        assertEquals(real, asm.getTrajectorySet("space", "member"));
+        long during = heapUsed();
+        System.out.printf("RmiAttackIT: 450 connections of %d bytes each claiming a double[65536]: module heap %d MiB"
+                + " before, %d MiB during (after a full GC); a member's add was served%n", bytes, before >> 20, during >> 20);
+        assertTrue(module.process().isAlive(), procs.allOutput());
+        String output = module.output();
+        assertFalse(output.contains("OutOfMemoryError"), output);
+        assertTrue(output.contains("calls in flight hold"), "the refusals are not logged:\n" + output);
+        assertTrue(output.lines().filter(l -> l.contains("calls in flight hold")).count() < 60,
+                "the refusals are logged one by one");
+        // while the claims are open (the read timeout, 4 s here, closes them later) they hold at most the budget
+        assertTrue(pinned - before < 110L << 20, "the claims hold " + ((pinned - before) >> 20) + " MiB");
     }
 
     @Test
