@@ -61,6 +61,16 @@ class CommandHelpTest {
     }
 
     @Test
+    void theCommandsThemselvesSayNothingOfIncubatorModules() throws Exception {
+        // the Vector API is for the modules' kernels: their logs carry the JVM's warning, the commands do not
+        for (String[] c : new String[][] {{"bin/architecture", "--help"}, {"bin/architecture", "status", "--untill", "x"},
+            {"bin/architecture", "status", "--help"}}) {
+            Ran r = run(c);
+            assertFalse(r.out().contains("incubator"), String.join(" ", c) + ": " + r.out());
+        }
+    }
+
+    @Test
     void affordancesPassesTlsOnToTheQuery() throws Exception {
         Ran r = run("bin/affordances", "--tls", "/nonexistent-tls-folder", "--url", "//127.0.0.1:1/Repository", "behaviours");
         assertFalse(r.out().contains("unknown question"), r.out());

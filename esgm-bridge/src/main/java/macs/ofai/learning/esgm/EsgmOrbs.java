@@ -82,6 +82,9 @@ public final class EsgmOrbs {
         if (!plainOnNetwork) {
             p.setProperty("jacorb.net.socket_factory", LoopbackSocketFactory.class.getName());
         }
+        // on loopback: only this user's connections (other users of the machine read nothing)
+        p.setProperty("jacorb.net.server_socket_factory", macs.ofai.learning.esgm.iiop.SameUserServerSocketFactory.class
+                .getName());
         p.setProperty("OAPort", Integer.toString(port));
         p.setProperty("jacorb.implname", implName);
         // A server that only answers needs no long client-side waits, but bound them anyway.

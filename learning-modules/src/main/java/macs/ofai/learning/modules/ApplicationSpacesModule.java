@@ -161,6 +161,8 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
     private final Object initialising = new Object();
     private final String existingWriterLocation;
     private final Map<String, Long> adds = new HashMap<>();
+    /** The lock on {@code <ModuleLocationWriter>.lock}, held until {@link #close()}; null without a writer. */
+    private final macs.ofai.tools.ProcessLock writerLock;
     private final Map<String, Map<String, Long>> partitionerRevisions = new HashMap<>();
     private final Map<String, Map<String, Long>> extractorRevisions = new HashMap<>();
     private final Map<String, Map<String, Long>> characteriserRevisions = new HashMap<>();
@@ -186,50 +188,75 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         this.persistEach = PERSIST_EACH.get(p);
         this.existingWriterLocation = EXISTING_WRITER_LOCATION.get(p);
         Path w = LOCATION_WRITER.get(p);
-        if (w != null) {
-            try {
-                this.writer = ApplicationSpacesModuleWriterFactory.getWriter(MEDIUM_WRITER.get(p), PACKAGE_WRITER.get(p));
-            } catch (IOException e) {
-                throw p.error(MEDIUM_WRITER.name(), e.getMessage(), e);
+        // one writer per store, from the first instant: taken before anything is read
+        this.writerLock = w == null ? null : lockWriterLocation(p, w);
+        try {
+            if (w != null) {
+                try {
+                    this.writer = ApplicationSpacesModuleWriterFactory.getWriter(MEDIUM_WRITER.get(p), PACKAGE_WRITER.get(p));
+                } catch (IOException e) {
+                    throw p.error(MEDIUM_WRITER.name(), e.getMessage(), e);
+                }
+                this.writerLocation = w.toString();
+                this.marker = w.resolveSibling(w.getFileName() + ".open");
+            } else {
+                this.writer = null;
+                this.writerLocation = null;
+                this.marker = null;
             }
-            this.writerLocation = w.toString();
-            this.marker = w.resolveSibling(w.getFileName() + ".open");
-        } else {
-            this.writer = null;
-            this.writerLocation = null;
-            this.marker = null;
+            boolean recovering = marker != null && Files.exists(marker);
+            boolean resuming = false;
+            if (recovering) {
+                this.data = read(p, LOCATION_WRITER, MEDIUM_WRITER, PACKAGE_WRITER);
+                LOG.info("{}: ApplicationSpacesModule {} recovered from {} (the last run did not stop cleanly): {}",
+                        p.getSource(), data.getID(), writerLocation, summary(data));
+            } else if (ID.isGiven(p) && existingWriterLocation.equals("resume") && holdsData(p)) {
+                this.data = read(p, LOCATION_WRITER, MEDIUM_WRITER, PACKAGE_WRITER);
+                resuming = true;
+                LOG.info("{}: ApplicationSpacesModule {} resumed from {} ({} resume): {}", p.getSource(), data.getID(),
+                        writerLocation, EXISTING_WRITER_LOCATION.name(), summary(data));
+            } else if (ID.isGiven(p)) {
+                this.data = new macs.ofai.learning.data.ApplicationSpacesModule(ID.get(p));
+            } else {
+                this.data = read(p, LOCATION_READER, MEDIUM_READER, PACKAGE_READER);
+            }
+            // where the writer location is not the reader location, it must hold the whole module before
+            // the first set is written there incrementally; done at the first add, so that a create
+            // test (ModuleManager -c) writes nothing
+            boolean sameFolder = writer != null && LOCATION_READER.isGiven(p) && samePlace(LOCATION_READER.get(p), w);
+            sameFolder |= resuming;
+            this.writerInitialised = writer == null || !persistEach || recovering || sameFolder;
+            // what the first write would replace: the writer location's content, unless it is this
+            // module's own store (read from there, or recovered from there)
+            this.writerLocationReady = writer == null || recovering || sameFolder
+                    || !existingData(p) || existingWriterLocation.equals("replace");
+            for (ApplicationSpace s : data.getApplicationSpaces()) {
+                adds.put(s.getID(), 0L);
+                s.getPartitioners().keySet().forEach(n -> revisions(partitionerRevisions, s.getID()).put(n, 1L));
+                s.getChannelExtractors().keySet().forEach(n -> revisions(extractorRevisions, s.getID()).put(n, 1L));
+                s.getEventCharacterisers().keySet().forEach(n -> revisions(characteriserRevisions, s.getID()).put(n, 1L));
+            }
+        } catch (RuntimeException e) {
+            if (writerLock != null) {
+                writerLock.close(); // refused to start: the store is free for the next one
+            }
+            throw e;
         }
-        boolean recovering = marker != null && Files.exists(marker);
-        boolean resuming = false;
-        if (recovering) {
-            this.data = read(p, LOCATION_WRITER, MEDIUM_WRITER, PACKAGE_WRITER);
-            LOG.info("{}: ApplicationSpacesModule {} recovered from {} (the last run did not stop cleanly): {}",
-                    p.getSource(), data.getID(), writerLocation, summary(data));
-        } else if (ID.isGiven(p) && existingWriterLocation.equals("resume") && holdsData(p)) {
-            this.data = read(p, LOCATION_WRITER, MEDIUM_WRITER, PACKAGE_WRITER);
-            resuming = true;
-            LOG.info("{}: ApplicationSpacesModule {} resumed from {} ({} resume): {}", p.getSource(), data.getID(),
-                    writerLocation, EXISTING_WRITER_LOCATION.name(), summary(data));
-        } else if (ID.isGiven(p)) {
-            this.data = new macs.ofai.learning.data.ApplicationSpacesModule(ID.get(p));
-        } else {
-            this.data = read(p, LOCATION_READER, MEDIUM_READER, PACKAGE_READER);
-        }
-        // where the writer location is not the reader location, it must hold the whole module before
-        // the first set is written there incrementally; done at the first add, so that a create
-        // test (ModuleManager -c) writes nothing
-        boolean sameFolder = writer != null && LOCATION_READER.isGiven(p) && samePlace(LOCATION_READER.get(p), w);
-        sameFolder |= resuming;
-        this.writerInitialised = writer == null || !persistEach || recovering || sameFolder;
-        // what the first write would replace: the writer location's content, unless it is this
-        // module's own store (read from there, or recovered from there)
-        this.writerLocationReady = writer == null || recovering || sameFolder
-                || !existingData(p) || existingWriterLocation.equals("replace");
-        for (ApplicationSpace s : data.getApplicationSpaces()) {
-            adds.put(s.getID(), 0L);
-            s.getPartitioners().keySet().forEach(n -> revisions(partitionerRevisions, s.getID()).put(n, 1L));
-            s.getChannelExtractors().keySet().forEach(n -> revisions(extractorRevisions, s.getID()).put(n, 1L));
-            s.getEventCharacterisers().keySet().forEach(n -> revisions(characteriserRevisions, s.getID()).put(n, 1L));
+    }
+
+    /**
+     * Takes the OS lock {@code <ModuleLocationWriter>.lock} for this process's life (released by
+     * the kernel if it dies), or refuses to start naming the process that holds it.
+     */
+    private static macs.ofai.tools.ProcessLock lockWriterLocation(ParameterProvider p, Path w) {
+        Path file = w.resolveSibling(w.getFileName() + ".lock");
+        try {
+            return macs.ofai.tools.ProcessLock.tryTake(file).orElseThrow(() -> p.error(LOCATION_WRITER.name(), w
+                    + " is being written by another ApplicationSpacesModule (process "
+                    + macs.ofai.tools.ProcessLock.holder(file) + " holds " + file + "): one writer per store; stop that"
+                    + " one first, or give this module another " + LOCATION_WRITER.name()));
+        } catch (IOException e) {
+            throw p.error(LOCATION_WRITER.name(), "cannot take the writer's lock " + file + ": " + e.getMessage(), e);
         }
     }
 
@@ -739,6 +766,9 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         storeLock.writeLock().lock();
         try {
             closed = true;
+            if (writerLock != null) {
+                writerLock.close();
+            }
         } finally {
             storeLock.writeLock().unlock();
         }

@@ -179,7 +179,7 @@ class Kurt2DeploymentIT {
         for (long pid : children) {
             assertTrue(ProcessHandle.of(pid).map(h -> !h.isAlive()).orElse(true), "process " + pid + " outlived the deployment");
         }
-        assertTrue(Files.readString(dir.resolve("var/log/Kurt2Robot.log")).contains(DRIVES + " drive-forward applications"),
+        assertTrue(Files.readString(dir.resolve("var/log/kurt2-sim/latest/Kurt2Robot.log")).contains(DRIVES + " drive-forward applications"),
                 "the robot's log");
     }
 

@@ -28,8 +28,9 @@ import macs.ofai.tools.SerialFilter;
  * architecture down   &lt;deployment.xml&gt;                 stop the one running (from another shell)
  * architecture status &lt;deployment.xml&gt; [--json] [--until &lt;space&gt;] [--timeout S]
  *                                                         ask every module (after the space's affordances are stored)
- * architecture add    &lt;deployment.xml&gt; [--to //host/ID] [--wait S] &lt;ApplicationSpace&gt; &lt;folder&gt;
+ * architecture add    &lt;deployment.xml&gt; [--to //host/ID] [--wait S] [--new-space] &lt;ApplicationSpace&gt; &lt;folder&gt;
  *                                                         feed TrajectorySets to its ApplicationSpacesModule
+ *                                                         (a space it does not hold, beside others: --new-space)
  * </pre>
  *
  * <p>Across hosts, {@code up --host NAME} starts the processes of one host (each host runs its own
@@ -57,7 +58,8 @@ public final class Architecture {
                    architecture down   <deployment.xml> [--host NAME]
                    architecture status <deployment.xml> [--host NAME] [--json] [--until <ApplicationSpace>] [--timeout S]
                                        [--tls FOLDER]
-                   architecture add    <deployment.xml> [--to //host/ID] [--wait S] [--tls FOLDER] <ApplicationSpace> <folder>
+                   architecture add    <deployment.xml> [--to //host/ID] [--wait S] [--new-space] [--tls FOLDER]
+                                       <ApplicationSpace> <folder>
             --tls FOLDER: a host's certificate folder (bin/architecture certs), for a deployment across hosts""";
 
     private Architecture() {
@@ -150,7 +152,7 @@ public final class Architecture {
         }
         Supervisor s = new Supervisor(d, host, tls, Supervisor.Launch.ofThisJvm(), out);
         out.println("starting deployment " + d.name() + " (" + d.file() + ")" + (host == null ? "" : " on host " + host)
-                + "; logs in " + d.logs());
+                + "; logs in " + s.runLogs() + " (" + Supervisor.logsOf(d, host).resolve("latest") + ")");
         CountDownLatch stopped = new CountDownLatch(1);
         Thread hook = new Thread(() -> {
             s.stop();
@@ -250,6 +252,17 @@ public final class Architecture {
                 }
             }
         }
+        if (DeploymentTls.installed().isEmpty()) {
+            // a deployment across hosts answers only over TLS: without a certificate every module looks down
+            List<String> remote = d.modules().stream().map(d::registryOf).filter(a -> !RmiEndpoints.isLoopback(a.host()))
+                    .map(Object::toString).distinct().toList();
+            if (!remote.isEmpty()) {
+                err.println("note: the modules at " + String.join(", ", remote) + " speak TLS only: without a"
+                        + " certificate they answer nothing and show as down here; give --tls <host folder> (made by"
+                        + " bin/architecture certs " + d.file() + ", e.g. " + DeploymentCertificates.defaultFolder(d)
+                        .resolve("<host>") + ")");
+            }
+        }
         Map<String, Object> report = StatusReport.collect(d, Supervisor.readState(d, hostOption));
         if (until != null) {
             long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(timeout);
@@ -279,7 +292,14 @@ public final class Architecture {
     private static int add(Deployment d, List<String> options, PrintStream out, PrintStream err, boolean terminal) {
         RmiEndpoints.ModuleURL to = null;
         long wait = 120;
-        while (options.size() >= 2 && (options.get(0).equals("--to") || options.get(0).equals("--wait"))) {
+        boolean newSpace = false;
+        while (!options.isEmpty() && options.get(0).equals("--new-space")
+                || options.size() >= 2 && (options.get(0).equals("--to") || options.get(0).equals("--wait"))) {
+            if (options.get(0).equals("--new-space")) {
+                newSpace = true;
+                options = options.subList(1, options.size());
+                continue;
+            }
             if (options.get(0).equals("--to")) {
                 try {
                     to = RmiEndpoints.ModuleURL.parse(options.get(1));
@@ -333,15 +353,40 @@ public final class Architecture {
                 sleep(500);
             }
         }
+        // a space that does not exist beside others is most likely a typo ("Acton A"): asked for, not made
+        try {
+            java.util.Set<String> spaces = module.getApplicationSpaceIDs();
+            String wanted = java.text.Normalizer.normalize(space, java.text.Normalizer.Form.NFC);
+            if (!newSpace && !spaces.isEmpty() && !spaces.contains(wanted)) {
+                err.println("add: " + to + " holds no ApplicationSpace '" + space + "' (it holds " + spaces + "):"
+                        + " give --new-space to create it, or name one of those");
+                return USAGE;
+            }
+        } catch (RemoteException e) {
+            err.println("no answer from the ApplicationSpacesModule at " + to + ": " + e.getMessage());
+            return RUNTIME_ERROR;
+        }
         out.println("adding " + sets.size() + " TrajectorySets from " + folder + " to ApplicationSpace '" + space
                 + "' of " + to);
+        SetFeeder feeder = new SetFeeder(module, to.toString(), out, err, terminal);
+        // SIGTERM or Ctrl-C: say what was done and how to finish (sets already there are skipped)
+        Thread interrupted = new Thread(() -> {
+            SetFeeder.Result so = feeder.stop(10_000); // the set being added is finished first
+            err.println((terminal ? "\n" : "") + "add interrupted: " + so.added() + " added, " + so.skipped()
+                    + " already there, " + so.failed() + " failed of " + sets.size() + "; run the same command again"
+                    + " to add the rest (the sets already there are skipped)");
+            err.flush();
+        }, "add-interrupted");
+        Runtime.getRuntime().addShutdownHook(interrupted);
         SetFeeder.Result r;
         try {
-            r = new SetFeeder(module, to.toString(), out, err, terminal).add(space, sets);
+            r = feeder.add(space, sets);
         } catch (SetFeeder.LostConnection e) {
+            removeHook(interrupted);
             err.println(e.getMessage() + "; run the same command again to add the rest");
             return RUNTIME_ERROR;
         }
+        removeHook(interrupted);
         out.println(r.added() + " added, " + r.skipped() + " already there, " + r.failed() + " failed");
         return r.failed() > 0 ? SOME_FAILED : OK;
     }

@@ -93,7 +93,7 @@ public final class LocalPeers {
     }
 
     /** A server socket on {@code bind} that hands out only connections of this process's user (see the class comment). */
-    static ServerSocket sameUser(InetAddress bind, int port, int backlog) throws IOException {
+    public static ServerSocket sameUser(InetAddress bind, int port, int backlog) throws IOException {
         OptionalInt own = ownUid();
         if (own.isEmpty()) {
             if (!warned) {

@@ -169,6 +169,33 @@ final class SetFeeder {
      *
      * @throws LostConnection where the module stopped answering (the sets acknowledged before stay)
      */
+    /** The counts of the add in progress (read by another thread: an interrupted add reports them). */
+    private volatile int added;
+    private volatile int skipped;
+    private volatile int failed;
+
+    private volatile boolean stopRequested;
+    private final java.util.concurrent.CountDownLatch left = new java.util.concurrent.CountDownLatch(1);
+
+    /** What the add in progress (or the last one) has done so far. */
+    Result soFar() {
+        return new Result(added, skipped, failed);
+    }
+
+    /**
+     * Asks the add in progress to stop after the set it is adding (from another thread: SIGTERM
+     * or Ctrl-C), waits up to {@code millis} for it, and returns what it has done.
+     */
+    Result stop(long millis) {
+        stopRequested = true;
+        try {
+            left.await(millis, java.util.concurrent.TimeUnit.MILLISECONDS);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+        return soFar();
+    }
+
     Result add(String spaceID, List<Path> folders) throws LostConnection {
         Set<String> present;
         try {
@@ -177,51 +204,58 @@ final class SetFeeder {
             throw new LostConnection(target + " does not answer: " + e.getMessage(), e);
         }
         ApplicationSpaceFileReader reader = new ApplicationSpaceFileReader();
-        int added = 0;
-        int skipped = 0;
-        int failed = 0;
+        added = 0;
+        skipped = 0;
+        failed = 0;
         int done = 0;
-        for (Path f : folders) {
-            String id;
-            try {
-                id = ApplicationSpaceFileReader.idOfFolder(f);
-            } catch (StorageException e) {
-                err.println(problem(e.getMessage()));
-                failed++;
-                continue;
-            }
-            if (present.contains(id)) {
-                skipped++;
-            } else {
+        try {
+            for (Path f : folders) {
+                if (stopRequested) {
+                    break;
+                }
+                String id;
                 try {
-                    TrajectorySet set = reader.readTrajectorySet(f, id);
-                    module.addTrajectorySet(spaceID, set);
-                    added++;
-                    present.add(id);
-                    if (!terminal) {
-                        out.println("added TrajectorySet " + id + " (" + (done + 1) + "/" + folders.size() + ")");
-                    }
+                    id = ApplicationSpaceFileReader.idOfFolder(f);
                 } catch (StorageException e) {
                     err.println(problem(e.getMessage()));
                     failed++;
-                } catch (IllegalArgumentException e) {
-                    err.println(problem(f + ": " + target + " refused TrajectorySet '" + id + "': " + e.getMessage()));
-                    failed++;
-                } catch (RemoteException e) {
-                    Throwable c = e.getCause();
-                    if (c instanceof IllegalArgumentException || e.getMessage() != null
-                            && e.getMessage().contains("could not be stored")) {
+                    continue;
+                }
+                if (present.contains(id)) {
+                    skipped++;
+                } else {
+                    try {
+                        TrajectorySet set = reader.readTrajectorySet(f, id);
+                        module.addTrajectorySet(spaceID, set);
+                        added++;
+                        present.add(id);
+                        if (!terminal) {
+                            out.println("added TrajectorySet " + id + " (" + (done + 1) + "/" + folders.size() + ")");
+                        }
+                    } catch (StorageException e) {
+                        err.println(problem(e.getMessage()));
+                        failed++;
+                    } catch (IllegalArgumentException e) {
                         err.println(problem(f + ": " + target + " refused TrajectorySet '" + id + "': " + e.getMessage()));
                         failed++;
-                    } else {
-                        progress(done, folders.size(), added, skipped, failed);
-                        throw new LostConnection(target + " stopped answering at TrajectorySet '" + id + "' ("
-                                + added + " added before): " + e.getMessage(), e);
+                    } catch (RemoteException e) {
+                        Throwable c = e.getCause();
+                        if (c instanceof IllegalArgumentException || e.getMessage() != null
+                                && e.getMessage().contains("could not be stored")) {
+                            err.println(problem(f + ": " + target + " refused TrajectorySet '" + id + "': " + e.getMessage()));
+                            failed++;
+                        } else {
+                            progress(done, folders.size(), added, skipped, failed);
+                            throw new LostConnection(target + " stopped answering at TrajectorySet '" + id + "' ("
+                                    + added + " added before): " + e.getMessage(), e);
+                        }
                     }
                 }
+                done++;
+                progress(done, folders.size(), added, skipped, failed);
             }
-            done++;
-            progress(done, folders.size(), added, skipped, failed);
+        } finally {
+            left.countDown();
         }
         if (terminal) {
             out.println();

@@ -19,6 +19,8 @@ import macs.ofai.learning.modules.repository.AffordanceWords;
 import macs.ofai.learning.modules.repository.BehaviourAffordances;
 import macs.ofai.learning.modules.repository.DoubtfulDsg;
 import macs.ofai.learning.modules.repository.RepositoryStatus;
+import macs.ofai.learning.modules.EventCharacterisationModule;
+import macs.ofai.learning.modules.RelevantSensorChannelExtractionModule;
 import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterface;
 import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
@@ -216,6 +218,11 @@ final class StatusReport {
                     BehaviourAffordances entry = rep.getBehaviourAffordances(b);
                     List<Object> events = new ArrayList<>();
                     if (entry != null) {
+                        // what the current run was made from: status --until compares it with the space's round
+                        bm.put("partitioner", entry.partitioner());
+                        bm.put("trajectorySets", (long) entry.trajectorySets());
+                        bm.put("characterisers", List.copyOf(new java.util.TreeSet<>(entry.characterisers().keySet())));
+                        bm.put("learned", Instant.ofEpochMilli(entry.learnedAtMillis()).toString());
                         for (AffordanceEvent e : entry.events()) {
                             Map<String, Object> em = new LinkedHashMap<>();
                             em.put("event", e.id());
@@ -377,27 +384,86 @@ final class StatusReport {
     }
 
     /**
-     * Returns whether, in {@code report}, the space {@code spaceID} has a Partitioner and a
-     * repository holds affordances of that behaviour.
+     * Whether {@code spaceID} has been through a whole learning round (what {@code status --until}
+     * waits for): the space holds a partitioner; at least as many channel extractors and as many
+     * event characterisers stored since that partitioner as the deployment has
+     * RelevantSensorChannelExtractionModules and EventCharacterisationModules; and the repository's
+     * current run of the behaviour was made from that partitioner's sets (as many) with every one
+     * of those characterisers, and holds affordances.
      */
     @SuppressWarnings("unchecked")
     static boolean learned(Map<String, Object> report, String spaceID) {
-        boolean partitioned = false;
+        long extractionModules = 0;
+        long characterisationModules = 0;
+        for (Object o : (List<Object>) report.get("modules")) {
+            Object type = ((Map<String, Object>) o).get("type");
+            if (RelevantSensorChannelExtractionModule.class.getName().equals(type)) {
+                extractionModules++;
+            } else if (EventCharacterisationModule.class.getName().equals(type)) {
+                characterisationModules++;
+            }
+        }
+        Map<String, Object> space = null;
         for (Object o : (List<Object>) report.get("applicationSpaces")) {
             Map<String, Object> s = (Map<String, Object>) o;
             if (spaceID.equals(s.get("space")) && !((List<Object>) s.get("partitioners")).isEmpty()) {
-                partitioned = true;
+                space = s;
             }
+        }
+        if (space == null) {
+            return false;
+        }
+        Instant partitioned = Instant.MIN;
+        Map<String, Long> setsOf = new java.util.HashMap<>();
+        for (Object o : (List<Object>) space.get("partitioners")) {
+            Map<String, Object> p = (Map<String, Object>) o;
+            partitioned = later(partitioned, p.get("learned"));
+            setsOf.put((String) p.get("name"), (Long) p.get("sets"));
+        }
+        if (fresh((List<Object>) space.get("channelExtractors"), partitioned).size() < extractionModules) {
+            return false;
+        }
+        List<String> characterisers = fresh((List<Object>) space.get("eventCharacterisers"), partitioned);
+        if (characterisers.size() < characterisationModules) {
+            return false;
         }
         for (Object o : (List<Object>) report.get("repositories")) {
             for (Object b : (List<Object>) ((Map<String, Object>) o).get("behaviours")) {
                 Map<String, Object> bm = (Map<String, Object>) b;
-                if (partitioned && spaceID.equals(bm.get("behaviour")) && (Long) bm.get("affordances") > 0) {
+                if (!spaceID.equals(bm.get("behaviour")) || (Long) bm.get("affordances") == 0) {
+                    continue;
+                }
+                Long sets = setsOf.get((String) bm.get("partitioner"));
+                List<Object> used = (List<Object>) bm.getOrDefault("characterisers", List.of());
+                if ((sets == null || sets.equals(bm.get("trajectorySets"))) && used.containsAll(characterisers)) {
                     return true;
                 }
             }
         }
         return false;
+    }
+
+    /** The later of {@code t} and the ISO time {@code iso} (null: not known, {@code t}). */
+    private static Instant later(Instant t, Object iso) {
+        if (iso == null) {
+            return t;
+        }
+        Instant i = Instant.parse((String) iso);
+        return i.isAfter(t) ? i : t;
+    }
+
+    /** The names of the derived objects stored at or after {@code since} (or when their time is unknown). */
+    @SuppressWarnings("unchecked")
+    private static List<String> fresh(List<Object> objects, Instant since) {
+        List<String> out = new ArrayList<>();
+        for (Object o : objects) {
+            Map<String, Object> m = (Map<String, Object>) o;
+            Object t = m.get("learned");
+            if (t == null || !Instant.parse((String) t).isBefore(since)) {
+                out.add((String) m.get("name"));
+            }
+        }
+        return out;
     }
 
     /** "1 DSG", "2 DSGs". */

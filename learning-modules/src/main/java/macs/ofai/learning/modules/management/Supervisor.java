@@ -64,6 +64,11 @@ final class Supervisor implements AutoCloseable {
                     opts.add(a);
                 }
             }
+            // the modules' kernels use the Vector API where the supervisor was told the JDK has it (bin/architecture
+            // checks): the incubator warning then goes to their logs, not to the terminal of up
+            if (Boolean.getBoolean("macs.child.vector") && opts.stream().noneMatch(a -> a.startsWith("--add-modules"))) {
+                opts.add("--add-modules=jdk.incubator.vector");
+            }
             String more = System.getProperty(CHILD_OPTIONS);
             if (more != null && !more.isBlank()) {
                 opts.addAll(List.of(more.strip().split("\\s*,\\s*")));
@@ -90,7 +95,7 @@ final class Supervisor implements AutoCloseable {
             this.id = id;
             this.spec = spec;
             this.registry = registry;
-            this.log = deployment.logs().resolve(id + ".log");
+            this.log = runLogs.resolve(id + ".log");
         }
 
         String kind() {
@@ -125,9 +130,10 @@ final class Supervisor implements AutoCloseable {
     private final Path stateFile;
     private volatile boolean stopping;
     private final Instant started = Instant.now();
+    /** This run's log folder: {@code <logs>/<deployment>[-<host>]/<UTC start time>}. */
+    private final Path runLogs;
     /** The lock on {@code <state file>.lock}, held from the start to the end of this supervisor (the kernel releases it on death). */
-    private java.nio.channels.FileChannel lockChannel;
-    private java.nio.channels.FileLock lock;
+    private macs.ofai.tools.ProcessLock lock;
 
     /**
      * A supervisor of the processes of {@code deployment} that run on {@code host} (null: those
@@ -142,6 +148,42 @@ final class Supervisor implements AutoCloseable {
         this.launch = Objects.requireNonNull(launch, "launch");
         this.out = Objects.requireNonNull(out, "out");
         this.stateFile = stateFile(deployment, host);
+        this.runLogs = logsOf(deployment, host).resolve(java.time.format.DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss")
+                .withZone(java.time.ZoneOffset.UTC).format(started));
+    }
+
+    /**
+     * The folder of the runs' logs of {@code d}'s part on {@code host} (null: this machine):
+     * {@code <logs>/<deployment>[-<host>]}, holding one folder per run (its UTC start time) and
+     * {@code latest}, a link to the newest.
+     */
+    static Path logsOf(Deployment d, String host) {
+        return d.logs().resolve(d.name() + (host == null ? "" : "-" + host));
+    }
+
+    /** This run's log folder. */
+    Path runLogs() {
+        return runLogs;
+    }
+
+    /** Makes {@code <logs of the deployment>/latest} link to this run's folder (replacing the link only). */
+    private void linkLatest() {
+        Path latest = runLogs.resolveSibling("latest");
+        Path tmp = runLogs.resolveSibling(".latest-" + ProcessHandle.current().pid());
+        try {
+            Files.deleteIfExists(tmp);
+            Files.createSymbolicLink(tmp, runLogs.getFileName());
+            if (Files.exists(latest, java.nio.file.LinkOption.NOFOLLOW_LINKS)
+                    && !Files.isSymbolicLink(latest)) {
+                Files.delete(tmp); // something the user made: left alone
+                return;
+            }
+            Files.move(tmp, latest, java.nio.file.StandardCopyOption.ATOMIC_MOVE,
+                    java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+        } catch (IOException | UnsupportedOperationException e) {
+            out.println("note: cannot link " + latest + " to this run's logs (" + e.getMessage() + "); they are in "
+                    + runLogs);
+        }
     }
 
     /** The state file of the supervisor of {@code d}'s part on {@code host} (null: this machine). */
@@ -157,10 +199,11 @@ final class Supervisor implements AutoCloseable {
      *                        started is stopped again
      */
     void start() throws StartException, IOException {
-        Files.createDirectories(deployment.logs());
         Files.createDirectories(stateFile.getParent());
         lockDeployment();
         refuseSecondSupervisor();
+        Files.createDirectories(runLogs);
+        linkLatest();
         writeState(); // found by status and down from the first instant, while the processes start
         try {
             List<RmiEndpoints.RegistryAddress> registries = deployment.registriesOn(host);
@@ -210,30 +253,13 @@ final class Supervisor implements AutoCloseable {
      */
     private void lockDeployment() throws StartException, IOException {
         Path file = lockFile(deployment, host);
-        java.nio.channels.FileChannel ch = java.nio.channels.FileChannel.open(file, java.nio.file.StandardOpenOption.CREATE,
-                java.nio.file.StandardOpenOption.READ, java.nio.file.StandardOpenOption.WRITE);
-        java.nio.channels.FileLock l;
-        try {
-            l = ch.tryLock();
-        } catch (java.nio.channels.OverlappingFileLockException e) {
-            l = null;
-        }
-        if (l == null) {
-            String who;
-            try {
-                who = new String(java.nio.file.Files.readAllBytes(file), StandardCharsets.UTF_8).strip();
-            } finally {
-                ch.close();
-            }
+        java.util.Optional<macs.ofai.tools.ProcessLock> l = macs.ofai.tools.ProcessLock.tryTake(file);
+        if (l.isEmpty()) {
             throw new StartException("deployment '" + deployment.name() + "' is already up or starting (process "
-                    + (who.isEmpty() ? "unknown" : who) + " holds " + file + "); stop it with bin/architecture down "
+                    + macs.ofai.tools.ProcessLock.holder(file) + " holds " + file + "); stop it with bin/architecture down "
                     + deployment.file() + (host == null ? "" : " --host " + host));
         }
-        ch.truncate(0);
-        ch.write(java.nio.ByteBuffer.wrap(Long.toString(ProcessHandle.current().pid()).getBytes(StandardCharsets.UTF_8)), 0);
-        ch.force(true);
-        lockChannel = ch;
-        lock = l;
+        lock = l.get();
     }
 
     private void refuseSecondSupervisor() throws StartException {
@@ -434,12 +460,7 @@ final class Supervisor implements AutoCloseable {
         } catch (IOException e) {
             LOG.warn("cannot remove the state file {}: {}", stateFile, e.toString());
         }
-        try {
-            lock.release();
-            lockChannel.close();
-        } catch (IOException e) {
-            LOG.warn("cannot release the lock {}: {}", lockFile(deployment, host), e.toString());
-        }
+        lock.close();
         lock = null;
     }
 

@@ -1,6 +1,7 @@
 package macs.ofai.learning.modules.it;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -221,8 +222,15 @@ class ArchitectureCommandIT {
             second.destroy();
             assertTrue(second.waitFor(180, TimeUnit.SECONDS), "the second up ended after SIGTERM:\n" + Files.readString(again));
         }
-        assertTrue(Files.readString(dir.resolve("var/log/ApplicationSpacesModule.log")).contains("resumed from"),
+        // logs per run: var/log/learning/<run>/<ID>.log, latest linked; the second run's own log says it resumed
+        assertTrue(Files.readString(dir.resolve("var/log/learning/latest/ApplicationSpacesModule.log")).contains("resumed from"),
                 "the module says it resumed");
+        try (var runs = Files.list(dir.resolve("var/log/learning"))) {
+            List<Path> folders = runs.filter(p -> !p.getFileName().toString().equals("latest")).sorted().toList();
+            assertEquals(2, folders.size(), "one log folder per run: " + folders);
+            assertFalse(Files.readString(folders.get(0).resolve("ApplicationSpacesModule.log")).contains("resumed from"),
+                    "the first run's log holds the first run only");
+        }
     }
 
     @Test
@@ -251,12 +259,27 @@ class ArchitectureCommandIT {
             while (countLines(addLog, "added TrajectorySet") < 40 && add.isAlive() && System.nanoTime() < end) {
                 Thread.sleep(20);
             }
-            assertTrue(add.isAlive(), "add still running when killed:\n" + Files.readString(addLog));
-            add.descendants().forEach(ProcessHandle::destroyForcibly);
-            add.destroyForcibly();
-            add.waitFor(30, TimeUnit.SECONDS);
+            assertTrue(add.isAlive(), "add still running when stopped:\n" + Files.readString(addLog));
+            // SIGTERM (as Ctrl-C): the add says how far it got and how to finish
+            add.descendants().forEach(ProcessHandle::destroy);
+            add.destroy();
+            assertTrue(add.waitFor(30, TimeUnit.SECONDS));
+            String stopped = Files.readString(addLog);
+            assertTrue(stopped.contains("add interrupted: ") && stopped.contains("run the same command again"), stopped);
             long first = (Long) space(status(dir, port), "lift").get("trajectorySets");
             assertTrue(first > 0 && first < 300, first + " sets after the kill");
+            assertTrue(stopped.contains("add interrupted: " + first + " added")
+                    || stopped.contains("add interrupted: " + (first - 1) + " added"), first + " sets stored:\n" + stopped);
+            // a space the module does not hold, beside one it holds: a typo, asked for rather than made
+            Path typoLog = dir.resolve("typo.log");
+            Process typo = start(dir, port, typoLog, "add", "lfit", folder.toString());
+            assertTrue(typo.waitFor(120, TimeUnit.SECONDS));
+            String typoText = Files.readString(typoLog);
+            assertEquals(2, typo.exitValue(), typoText);
+            assertTrue(typoText.contains("holds no ApplicationSpace 'lfit'") && typoText.contains("[lift]")
+                    && typoText.contains("--new-space"), typoText);
+            assertEquals(List.of("lift"), ((List<?>) status(dir, port).get("applicationSpaces")).stream()
+                    .map(o -> ((Map<?, ?>) o).get("space")).toList(), "nothing made for the typo");
             String again = run(dir, port, "add", "lift", folder.toString());
             assertTrue(again.contains("already there, 0 failed"), again);
             Map<String, Object> s = space(status(dir, port), "lift");

@@ -120,6 +120,28 @@ class RefusedAddsIT {
         assertEquals(List.of(SPACE), List.copyOf(again.getApplicationSpaceIDs()));
     }
 
+    /** Issue 29, item 1: one writer per store — a second module on the same writer location is refused before it reads. */
+    @Test
+    void aSecondWriterOfTheSameStoreIsRefusedNamingTheFirst() throws Exception {
+        Workspace.create(dir);
+        procs = new ModuleProcesses(dir.resolve("logs"));
+        procs.startRegistry();
+        ModuleProcesses.Launched first = procs.startModule(Workspace.config(dir, "ApplicationSpacesModuleEmpty.xml"));
+        ModuleProcesses.Launched second = procs.launch("second", macs.ofai.learning.modules.management.ModuleManager.class
+                .getName(), Workspace.config(dir, "ApplicationSpacesModuleEmpty.xml").toString());
+        int status = second.waitFor(java.time.Duration.ofSeconds(60));
+        String out = second.output();
+        assertEquals(1, status, out);
+        assertTrue(out.contains("is being written by another ApplicationSpacesModule (process " + first.process().pid()),
+                out);
+        assertFalse(out.contains("resumed from") || out.contains("recovered from"), "the second read the store: " + out);
+        // the first is unharmed, and once it is gone (even by kill -9) the store is free again
+        RmiEndpoints.ModuleURL.parse("//127.0.0.1:" + procs.port() + "/ApplicationSpacesModule")
+                .lookup(ApplicationSpacesModuleInterface.class).addTrajectorySet(SPACE, TestSets.of("ts01", 3, 40));
+        killModule();
+        assertEquals(1, start().getNumberOfTrajectorySets(SPACE));
+    }
+
     @Test
     void aStrayTwinLaidByHandIsPassedOverAndQuarantined() throws Exception {
         Workspace.create(dir);

@@ -215,6 +215,20 @@ class AffordanceDatabaseTest {
             assertTrue(nodes.contains("Index Channel/") && nodes.contains("Channel A/"), nodes);
             assertEquals(List.of("ts00", "ts01", "ts02", "ts03"),
                     rows(st, "SELECT trajectory_set_id FROM run_trajectory_set ORDER BY trajectory_set_id"));
+            // the times as ISO 8601 UTC beside the milliseconds (V3), to the millisecond
+            for (String view : List.of("affordance_triples", "affordance_history", "partitioner_provenance")) {
+                for (String row : rows(st, "SELECT learned_at, learned_at_utc FROM " + view)) {
+                    String[] f = row.split("\\|");
+                    assertEquals(java.time.Instant.ofEpochMilli(Long.parseLong(f[0])), java.time.Instant.parse(f[1]),
+                            view + ": " + row);
+                    assertTrue(f[1].matches("\\d{4}-\\d\\d-\\d\\dT\\d\\d:\\d\\d:\\d\\d\\.\\d{3}Z"), view + ": " + row);
+                }
+            }
+            for (String row : rows(st, "SELECT stored_at, stored_at_utc, removed_at_utc FROM affordance_history")) {
+                String[] f = row.split("\\|");
+                assertEquals(java.time.Instant.ofEpochMilli(Long.parseLong(f[0])), java.time.Instant.parse(f[1]), row);
+                assertEquals("null", f[2], "a current run was never removed: " + row);
+            }
         }
     }
 
