@@ -305,8 +305,18 @@ final class Supervisor implements AutoCloseable {
         p.onExit().thenRun(() -> exited(c, p));
     }
 
+    /** util-linux's setsid, where this machine has it (else null). */
+    private static final Path SETSID = java.util.stream.Stream.of("/usr/bin/setsid", "/bin/setsid").map(Path::of)
+            .filter(Files::isExecutable).findFirst().orElse(null);
+
     private List<String> command(Child c) {
         List<String> cmd = new ArrayList<>();
+        // each child in a session and process group of its own: Ctrl-C in the terminal of up reaches up
+        // alone, which stops the children in reverse order (without, the terminal's SIGINT reached them all
+        // at once); setsid execs the JVM in place, so the process started is the JVM
+        if (SETSID != null) {
+            cmd.add(SETSID.toString());
+        }
         cmd.add(launch.java().toString());
         cmd.addAll(launch.jvmOptions());
         cmd.add("-Djdk.serialFilterFactory=macs.ofai.tools.SerialFilter$Factory");

@@ -37,7 +37,8 @@ import org.slf4j.LoggerFactory;
  * reaches the code that reads requests (RMI's or IIOP's): a stranger with any number of idle
  * connections holds {@value #MAX_HANDSHAKES_PER_PEER} slots, the members keep the rest, and a
  * member host whose modules all connect at once waits its turn rather than being refused. An
- * authenticated peer may hold {@value #MAX_CONNECTIONS_PER_PEER} connections at once.
+ * authenticated peer may hold {@value #MAX_CONNECTIONS_PER_PEER} connections at once, all peers
+ * together {@value #MAX_CONNECTIONS}.
  *
  * <p>Every refusal is logged at WARNING with the peer's address, the port and the reason: no client
  * certificate, a certificate of another CA, an expired or denied one, one that does not name the
@@ -55,6 +56,8 @@ final class TlsServerSocket extends ServerSocket {
     static final int MAX_WAITING_PER_PEER = 64;
     /** Authenticated connections of one peer address open at once at most. */
     static final int MAX_CONNECTIONS_PER_PEER = 256;
+    /** Authenticated connections open at once at most, of all peers. */
+    static final int MAX_CONNECTIONS = 1024;
 
     private static final Logger LOG = LoggerFactory.getLogger(TlsServerSocket.class);
     /** Put into the queue by close() so that a waiting accept() returns. */
@@ -66,6 +69,8 @@ final class TlsServerSocket extends ServerSocket {
     /** Per peer address: handshakes in progress, authenticated connections open. */
     private final java.util.concurrent.ConcurrentHashMap<InetAddress, Peer> perPeer = new java.util.concurrent.ConcurrentHashMap<>();
     private final RefusalLog refusals = new RefusalLog(LOG);
+    /** The authenticated connections open, of all peers (as counted at the last look of each peer). */
+    private final java.util.concurrent.atomic.AtomicInteger openConnections = new java.util.concurrent.atomic.AtomicInteger();
     private volatile boolean closing;
 
     TlsServerSocket(DeploymentTls tls, InetSocketAddress bind, int backlog) throws IOException {
@@ -116,14 +121,36 @@ final class TlsServerSocket extends ServerSocket {
     }
 
     /** One peer address: its handshake slots, its connections waiting or in a handshake, its authenticated ones. */
-    private static final class Peer {
+    private final class Peer {
         final Semaphore slots = new Semaphore(MAX_HANDSHAKES_PER_PEER);
         int pending;
         final List<Socket> open = new ArrayList<>();
 
+        /** Its open connections, the closed ones forgotten (called inside the map's compute for its key). */
         int openConnections() {
+            int before = open.size();
             open.removeIf(Socket::isClosed);
+            openConnections.addAndGet(open.size() - before);
             return open.size();
+        }
+
+        void opened(Socket s) {
+            open.add(s);
+            openConnections.incrementAndGet();
+        }
+    }
+
+    private volatile long lastSweep = System.nanoTime();
+
+    /** Every few seconds: forgets the closed connections of every peer, and the peers with none. */
+    private void sweep() {
+        long now = System.nanoTime();
+        if (now - lastSweep < 5_000_000_000L) {
+            return;
+        }
+        lastSweep = now;
+        for (InetAddress a : new ArrayList<>(perPeer.keySet())) {
+            perPeer.computeIfPresent(a, (k, n) -> n.openConnections() == 0 && n.pending <= 0 ? null : n);
         }
     }
 
@@ -139,6 +166,7 @@ final class TlsServerSocket extends ServerSocket {
      * many of the address wait already, or it has {@value #MAX_CONNECTIONS_PER_PEER} open.
      */
     private Peer admit(InetAddress peer) throws Refused {
+        sweep();
         String[] why = new String[1];
         Peer p = perPeer.compute(peer, (k, c) -> {
             Peer n = c == null ? new Peer() : c;
@@ -146,6 +174,8 @@ final class TlsServerSocket extends ServerSocket {
                 why[0] = n.pending + " connections from this address wait for their handshake already";
             } else if (n.openConnections() >= MAX_CONNECTIONS_PER_PEER) {
                 why[0] = MAX_CONNECTIONS_PER_PEER + " connections from this address are open already";
+            } else if (openConnections.get() >= MAX_CONNECTIONS) {
+                why[0] = MAX_CONNECTIONS + " connections are open already";
             } else {
                 n.pending++;
             }
@@ -163,7 +193,7 @@ final class TlsServerSocket extends ServerSocket {
         perPeer.computeIfPresent(peer, (k, n) -> {
             n.pending--;
             if (opened != null) {
-                n.open.add(opened);
+                n.opened(opened);
             }
             return n.pending <= 0 && n.openConnections() == 0 ? null : n;
         });
