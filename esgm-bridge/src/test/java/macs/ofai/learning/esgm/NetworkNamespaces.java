@@ -65,10 +65,24 @@ final class NetworkNamespaces implements AutoCloseable {
 
     /** Makes a namespace per name in {@code names}, all on one bridge, addresses .2, .3, … of a new /24. */
     NetworkNamespaces(String... names) throws IOException, InterruptedException {
+        this(null, List.of(names));
+    }
+
+    /** As {@link #NetworkNamespaces(String...)}, on the /24 {@code subnetPrefix} ("10.0.0."). */
+    static NetworkNamespaces onSubnet(String subnetPrefix, String... names) throws IOException, InterruptedException {
+        return new NetworkNamespaces(subnetPrefix, List.of(names));
+    }
+
+    /**
+     * Makes a namespace per name in {@code names}, all on one bridge, addresses .2, .3, … of the
+     * /24 {@code subnet} ("10.0.0."; null: a new one). The namespaces are joined to nothing else, so
+     * a fixed subnet (one a document names) meets no network of the machine's.
+     */
+    private NetworkNamespaces(String subnetPrefix, List<String> names) throws IOException, InterruptedException {
         long pid = ProcessHandle.current().pid();
         ThreadLocalRandom r = ThreadLocalRandom.current();
         tag = Long.toString(pid % 1296, 36) + Integer.toString(r.nextInt(1296), 36);
-        String subnet = "10." + (100 + pid % 100) + "." + r.nextInt(256) + ".";
+        String subnet = subnetPrefix != null ? subnetPrefix : "10." + (100 + pid % 100) + "." + r.nextInt(256) + ".";
         lan = "macs-" + tag + "-lan";
         try {
             add(lan);

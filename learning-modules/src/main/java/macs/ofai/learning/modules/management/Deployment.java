@@ -118,10 +118,17 @@ public record Deployment(Path file, String name, String description, Path logs, 
 
     /**
      * Returns the registry module {@code m} binds in: its RegistryHost, with the deployment
-     * registry's port where it names none.
+     * registry's port where it names none; for a module placed on a host whose RegistryHost is
+     * loopback, that host's address ({@link Placement}).
      */
     public RmiEndpoints.RegistryAddress registryOf(Module m) {
-        return RmiEndpoints.RegistryAddress.parse(m.config().registryHost(), registry.port());
+        RmiEndpoints.RegistryAddress a = RmiEndpoints.RegistryAddress.parse(m.config().registryHost(), registry.port());
+        String address = m.host() == null ? null : hosts.get(m.host());
+        if (address != null && RmiEndpoints.isLoopback(a.host())) {
+            // a module placed on a host binds in that host's registry (Placement derives its RegistryHost)
+            return new RmiEndpoints.RegistryAddress(address, a.port());
+        }
+        return a;
     }
 
     /** Returns the URL of module {@code id} at its registry (the deployment's for an unknown ID). */

@@ -139,6 +139,9 @@ public final class ModuleManager {
         Optional<DeploymentTls> tls;
         try {
             config = ModuleConfigReader.read(path);
+            // started by the supervisor of a host of a deployment: what follows from where it runs
+            ModuleConfig read = config;
+            config = Placement.ofThisJvm().map(pl -> pl.apply(read)).orElse(read);
             type = checkType(config);
             checkParameters(config, type);
             checkHost(config);

@@ -90,6 +90,12 @@ final class StatusReport {
                 m.put("host", p.host());
                 boolean alive = proc != null && proc.get("pid") instanceof Long pid
                         && ProcessHandle.of(pid).map(ProcessHandle::isAlive).orElse(false);
+                if (proc == null && pr.ready() != null && pr.ready().startsWith("port:")) {
+                    // not supervised here (another host's program, or up of another shell): its port tells
+                    String address = p.host() == null ? "127.0.0.1" : d.hosts().getOrDefault(p.host(), "127.0.0.1");
+                    alive = listens(address, Integer.parseInt(pr.ready().substring(5)));
+                    m.put("endpoint", address + ":" + pr.ready().substring(5));
+                }
                 m.put("state", alive ? "up" : proc != null && "finished".equals(proc.get("state")) ? "finished" : "down");
                 int at = pr.args().indexOf("--log-applications");
                 if (at >= 0 && at + 1 < pr.args().size()) {
@@ -464,6 +470,16 @@ final class StatusReport {
             }
         }
         return out;
+    }
+
+    /** Whether something accepts connections at {@code host:port} (within a second). */
+    private static boolean listens(String host, int port) {
+        try (java.net.Socket s = new java.net.Socket()) {
+            s.connect(new java.net.InetSocketAddress(host, port), 1000);
+            return true;
+        } catch (java.io.IOException e) {
+            return false;
+        }
     }
 
     /** "1 DSG", "2 DSGs". */

@@ -335,13 +335,38 @@ final class Supervisor implements AutoCloseable {
                 cmd.addAll(List.of("--tls", tls.toString()));
             }
         } else if (c.spec instanceof Deployment.Module m) {
+            if (address != null) {
+                // across hosts: RegistryHost, TLS parameters and the URLs of the other hosts' modules are
+                // derived from the deployment (Placement), the LAModule file stays as it is
+                cmd.addAll(cmd.indexOf("-cp"), Placement.of(deployment, host, tls).jvmOptions());
+            }
             cmd.add(ModuleManager.class.getName());
             cmd.add(m.config().file().toAbsolutePath().toString());
         } else if (c.spec instanceof Deployment.Program pr) {
             cmd.add(pr.main());
-            cmd.addAll(pr.args());
+            cmd.addAll(programArgs(pr, address));
         }
         return cmd;
+    }
+
+    /**
+     * A program's arguments with {@code ${host}} replaced by its host's address (127.0.0.1 on
+     * this machine) and {@code ${tls}} by its host's certificate folder; without one, a
+     * {@code ${tls}} argument is left out together with the option before it ({@code --tls}).
+     */
+    private List<String> programArgs(Deployment.Program pr, String address) {
+        List<String> out = new ArrayList<>();
+        for (String a : pr.args()) {
+            if (a.equals("${tls}") && tls == null) {
+                if (!out.isEmpty() && out.get(out.size() - 1).startsWith("--")) {
+                    out.remove(out.size() - 1);
+                }
+                continue;
+            }
+            out.add(a.replace("${host}", address == null ? "127.0.0.1" : address)
+                    .replace("${tls}", tls == null ? "" : tls.toAbsolutePath().toString()));
+        }
+        return out;
     }
 
     private boolean isUp(Child c, long logOffset) throws IOException {
