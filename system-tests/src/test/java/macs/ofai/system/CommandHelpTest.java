@@ -61,6 +61,17 @@ class CommandHelpTest {
     }
 
     @Test
+    void architecturesUsageNamesEveryCommandAndTheDefaultDeployment() throws Exception {
+        Ran r = run("bin/architecture", "--help");
+        assertEquals(0, r.status(), r.out());
+        for (String c : List.of("up", "down", "status", "add", "certs")) {
+            assertTrue(r.out().contains("architecture " + c + " "), c + " is missing from the usage:\n" + r.out());
+        }
+        assertTrue(r.out().contains("[<deployment.xml>]") && r.out().contains("config/deployments/learning.xml"), r.out());
+        assertTrue(r.out().contains("--new-space"), r.out());
+    }
+
+    @Test
     void theCommandsThemselvesSayNothingOfIncubatorModules() throws Exception {
         // the Vector API is for the modules' kernels: their logs carry the JVM's warning, the commands do not
         for (String[] c : new String[][] {{"bin/architecture", "--help"}, {"bin/architecture", "status", "--untill", "x"},

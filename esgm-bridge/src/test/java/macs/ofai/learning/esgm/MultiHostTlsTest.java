@@ -387,7 +387,7 @@ class MultiHostTlsTest {
         int asmBytes = asm.output().length();
         int registryBytes = registry.output().length();
         try (JavaProcess idle = net.java("intruder", "IdleConnections", dir, List.of(), IdleConnections.class.getName(),
-                learner, "200", "40", Integer.toString(registryPort), Integer.toString(port))) {
+                learner, "200", "25", Integer.toString(registryPort), Integer.toString(port))) {
             idle.awaitLine(l -> l.startsWith("holding "), 60_000);
             long a = System.nanoTime();
             String list = member("planner", "list");
@@ -407,11 +407,11 @@ class MultiHostTlsTest {
         long registryMore = count(registry, refused) - registryLines;
         int asmGrew = asm.output().length() - asmBytes;
         int registryGrew = registry.output().length() - registryBytes;
-        show("refusal lines logged during the 40 s", "ApplicationSpacesModule " + asmMore + " lines, " + asmGrew
+        show("refusal lines logged during the 25 s", "ApplicationSpacesModule " + asmMore + " lines, " + asmGrew
                 + " bytes; registry " + registryMore + " lines, " + registryGrew + " bytes");
         assertTrue(asmMore >= 1 && registryMore >= 1, "the refusals are not logged");
-        // one line per peer and kind of refusal every 10 s: a 40 s attack costs a few dozen lines at most, not thousands
-        assertTrue(asmMore <= 25 && registryMore <= 25, asmMore + " / " + registryMore + " lines");
+        // one line per peer and kind of refusal every 10 s: a 25 s attack costs a few dozen lines at most, not thousands
+        assertTrue(asmMore <= 20 && registryMore <= 20, asmMore + " / " + registryMore + " lines");
         assertTrue(asmGrew < 32_000 && registryGrew < 32_000, asmGrew + " / " + registryGrew + " bytes");
     }
 }

@@ -137,6 +137,8 @@ class ReadmeAcrossHostsTest {
                 if (s.background()) {
                     ups.add(r);
                     r.awaitOutput(" is up; ENTER", 400);
+                    assertTrue(r.output().contains("lab.xml --host " + s.host() + "` stops it"),
+                            "the banner names the down that finds this host's part:\n" + r.output());
                     System.out.println("ReadmeAcrossHostsTest: " + s.host() + "$ " + s.command() + "\n"
                             + r.output().lines().filter(l -> l.startsWith("  up ")).reduce("", (x, y) -> x + y + "\n"));
                     continue;
@@ -157,8 +159,12 @@ class ReadmeAcrossHostsTest {
             assertTrue(java.util.Arrays.equals(shipped, Files.readAllBytes(dir.resolve("config/deployments/lab.xml"))),
                     "lab.xml was edited");
         } finally {
-            for (int i = ups.size() - 1; i >= 0; i--) {
-                ups.get(i).close();
+            // SIGTERM to every host's up at once: each stops its own part
+            for (Running u : ups) {
+                u.process.destroy();
+            }
+            for (Running u : ups) {
+                u.close();
             }
         }
     }

@@ -16,6 +16,7 @@ import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
+import macs.ofai.tools.CommandLine;
 import macs.ofai.tools.Json;
 import macs.ofai.tools.SerialFilter;
 
@@ -53,14 +54,49 @@ public final class Architecture {
     static final int RUNTIME_ERROR = 3;
     static final int SOME_FAILED = 4;
 
-    private static final String USAGE_TEXT = """
-            usage: architecture up     <deployment.xml> [--host NAME] [--tls FOLDER]
-                   architecture down   <deployment.xml> [--host NAME]
-                   architecture status <deployment.xml> [--host NAME] [--json] [--until <ApplicationSpace>] [--timeout S]
-                                       [--tls FOLDER]
-                   architecture add    <deployment.xml> [--to //host/ID] [--wait S] [--new-space] [--tls FOLDER]
-                                       <ApplicationSpace> <folder>
-            --tls FOLDER: a host's certificate folder (bin/architecture certs), for a deployment across hosts""";
+    private static final CommandLine.Option HOST = CommandLine.Option.value("--host", "NAME",
+            "one host's part of a deployment across hosts (a Host of the deployment file)");
+    private static final CommandLine.Option TLS = CommandLine.Option.value("--tls", "FOLDER",
+            "a host's certificate folder (bin/architecture certs), for a deployment across hosts");
+    private static final CommandLine.Option JSON = CommandLine.Option.flag("--json", "the report as JSON");
+    private static final CommandLine.Option UNTIL = CommandLine.Option.value("--until", "<ApplicationSpace>",
+            "first wait for a whole learning round of that space");
+    private static final CommandLine.Option TIMEOUT = CommandLine.Option.value("--timeout", "S", "[0-9]{1,6}",
+            "how long --until waits at most, in seconds (default 300)");
+    private static final CommandLine.Option TO = CommandLine.Option.value("--to", "//host/ID",
+            "the ApplicationSpacesModule to feed (default: the deployment's)");
+    private static final CommandLine.Option WAIT = CommandLine.Option.value("--wait", "S", "[0-9]{1,6}",
+            "how long to wait for the module to answer, in seconds (default 120)");
+    private static final CommandLine.Option NEW_SPACE = CommandLine.Option.flag("--new-space",
+            "create the ApplicationSpace where the module holds others but not it");
+    private static final CommandLine.Option OUT = CommandLine.Option.value("--out", "DIR",
+            "where the certificates go (default var/certs/<deployment>)");
+
+    /** The commands, declared once: their parsing and the usage text come from here. */
+    static final List<CommandLine> COMMANDS = List.of(
+            new CommandLine("up", List.of(HOST, TLS), List.of()),
+            new CommandLine("down", List.of(HOST, TLS), List.of()),
+            new CommandLine("status", List.of(HOST, JSON, UNTIL, TIMEOUT, TLS), List.of()),
+            new CommandLine("add", List.of(TO, WAIT, NEW_SPACE, TLS), List.of("<ApplicationSpace>", "<folder>")),
+            // run by bin/architecture through DeploymentCertificates; listed here for the usage
+            new CommandLine("certs", List.of(OUT), List.of()));
+
+    private static final String USAGE_TEXT = usageText();
+
+    private static String usageText() {
+        StringBuilder b = new StringBuilder();
+        for (CommandLine c : COMMANDS) {
+            b.append(c.usage(b.length() == 0 ? "usage: architecture " : "       architecture ",
+                    "                               ").replace(c.name() + " [", padded(c.name()) + "[<deployment.xml>] ["))
+                    .append('\n');
+        }
+        return b.append("<deployment.xml>: config/deployments/learning.xml where not given (bin/architecture)\n")
+                .append(CommandLine.help(COMMANDS)).toString();
+    }
+
+    private static String padded(String command) {
+        return command + " ".repeat(Math.max(1, 7 - command.length()));
+    }
 
     private Architecture() {
     }
@@ -78,36 +114,42 @@ public final class Architecture {
         }
         List<String> rest = new ArrayList<>(List.of(args).subList(1, args.length));
         String command = args[0];
-        if (!List.of("up", "down", "status", "add").contains(command) || rest.isEmpty()) {
-            err.println(USAGE_TEXT);
+        CommandLine declared = COMMANDS.stream().filter(c -> c.name().equals(command) && !command.equals("certs"))
+                .findFirst().orElse(null);
+        if (declared == null) {
+            err.println("architecture: unknown command '" + command + "'\n" + USAGE_TEXT);
+            return USAGE;
+        }
+        if (rest.isEmpty() || rest.get(0).startsWith("--")) {
+            if (rest.contains("--help") || rest.contains("-h")) {
+                out.println(USAGE_TEXT);
+                return OK;
+            }
+            err.println("architecture " + command + ": the deployment file is missing\n" + USAGE_TEXT);
+            return USAGE;
+        }
+        String file = rest.remove(0);
+        if (rest.contains("--help") || rest.contains("-h")) {
+            out.println(USAGE_TEXT);
+            return OK;
+        }
+        CommandLine.Parsed given;
+        try {
+            given = declared.parse(rest);
+        } catch (CommandLine.UsageException e) {
+            err.println(e.getMessage() + "\n" + USAGE_TEXT);
             return USAGE;
         }
         Deployment d;
         try {
-            d = DeploymentReader.read(Path.of(rest.remove(0)));
+            d = DeploymentReader.read(Path.of(file));
         } catch (ModuleConfigException e) {
             err.println(e.getMessage());
             return CONFIG_ERROR;
         }
-        Path tls = null;
-        int t = rest.indexOf("--tls");
-        if (t >= 0) {
-            if (t + 1 >= rest.size()) {
-                return usage(err);
-            }
-            tls = Path.of(rest.get(t + 1));
-            rest.remove(t + 1);
-            rest.remove(t);
-        }
-        String host = null;
-        int h = rest.indexOf("--host");
-        if (h >= 0) {
-            if (h + 1 >= rest.size() || command.equals("add")) {
-                return usage(err);
-            }
-            host = rest.get(h + 1);
-            rest.remove(h + 1);
-            rest.remove(h);
+        Path tls = given.value(TLS.name()).map(Path::of).orElse(null);
+        String host = given.value(HOST.name()).orElse(null);
+        if (host != null) {
             if (!d.hosts().containsKey(host)) {
                 err.println(d.file() + ": no host '" + host + "' (hosts: " + d.hosts().keySet() + ")");
                 return CONFIG_ERROR;
@@ -126,16 +168,11 @@ public final class Architecture {
             }
         }
         return switch (command) {
-            case "up" -> rest.isEmpty() ? up(d, host, tls, in, out, err) : usage(err);
-            case "down" -> rest.isEmpty() ? down(d, host, out, err) : usage(err);
-            case "status" -> status(d, rest, host, out, err);
-            default -> add(d, rest, out, err, terminal);
+            case "up" -> up(d, host, tls, in, out, err);
+            case "down" -> down(d, host, out, err);
+            case "status" -> status(d, given, host, out, err);
+            default -> add(d, given, out, err, terminal);
         };
-    }
-
-    private static int usage(PrintStream err) {
-        err.println(USAGE_TEXT);
-        return USAGE;
     }
 
     private static int up(Deployment d, String host, Path tls, InputStream in, PrintStream out, PrintStream err) {
@@ -169,7 +206,7 @@ public final class Architecture {
         out.println();
         out.print(StatusReport.text(StatusReport.collect(d, Supervisor.readState(d, hostOption))));
         out.println("\ndeployment " + d.name() + " is up; ENTER, Ctrl-C or `bin/architecture down " + d.file()
-                + "` stops it");
+                + (host == null ? "" : " --host " + host) + "` stops it");
         out.flush();
         waitForEnter(in);
         removeHook(hook);
@@ -223,35 +260,11 @@ public final class Architecture {
         return OK;
     }
 
-    private static int status(Deployment d, List<String> options, String hostOption, PrintStream out,
+    private static int status(Deployment d, CommandLine.Parsed given, String hostOption, PrintStream out,
             PrintStream err) {
-        boolean json = false;
-        String until = null;
-        long timeout = 300;
-        for (int i = 0; i < options.size(); i++) {
-            switch (options.get(i)) {
-                case "--json" -> json = true;
-                case "--until" -> {
-                    if (++i >= options.size()) {
-                        err.println("status: --until needs an ApplicationSpace");
-                        return usage(err);
-                    }
-                    until = options.get(i);
-                }
-                case "--timeout" -> {
-                    if (++i >= options.size() || !options.get(i).matches("[0-9]{1,6}")) {
-                        err.println("status: --timeout needs a number of seconds (0-999999)");
-                        return usage(err);
-                    }
-                    timeout = Long.parseLong(options.get(i));
-                }
-                default -> {
-                    err.println("status: unknown option '" + options.get(i) + "' (it takes --json, --until <space>,"
-                            + " --timeout <s>)");
-                    return usage(err);
-                }
-            }
-        }
+        boolean json = given.has(JSON.name());
+        String until = given.value(UNTIL.name()).orElse(null);
+        long timeout = given.value(TIMEOUT.name()).map(Long::parseLong).orElse(300L);
         if (DeploymentTls.installed().isEmpty()) {
             // a deployment across hosts answers only over TLS: without a certificate every module looks down
             List<String> remote = d.modules().stream().map(d::registryOf).filter(a -> !RmiEndpoints.isLoopback(a.host()))
@@ -289,34 +302,19 @@ public final class Architecture {
         }
     }
 
-    private static int add(Deployment d, List<String> options, PrintStream out, PrintStream err, boolean terminal) {
+    private static int add(Deployment d, CommandLine.Parsed given, PrintStream out, PrintStream err, boolean terminal) {
         RmiEndpoints.ModuleURL to = null;
-        long wait = 120;
-        boolean newSpace = false;
-        while (!options.isEmpty() && options.get(0).equals("--new-space")
-                || options.size() >= 2 && (options.get(0).equals("--to") || options.get(0).equals("--wait"))) {
-            if (options.get(0).equals("--new-space")) {
-                newSpace = true;
-                options = options.subList(1, options.size());
-                continue;
+        if (given.has(TO.name())) {
+            try {
+                to = RmiEndpoints.ModuleURL.parse(given.value(TO.name()).get());
+            } catch (IllegalArgumentException e) {
+                err.println("--to: " + e.getMessage());
+                return USAGE;
             }
-            if (options.get(0).equals("--to")) {
-                try {
-                    to = RmiEndpoints.ModuleURL.parse(options.get(1));
-                } catch (IllegalArgumentException e) {
-                    err.println("--to: " + e.getMessage());
-                    return USAGE;
-                }
-            } else if (options.get(1).matches("[0-9]{1,6}")) {
-                wait = Long.parseLong(options.get(1));
-            } else {
-                return usage(err);
-            }
-            options = options.subList(2, options.size());
         }
-        if (options.size() != 2) {
-            return usage(err);
-        }
+        long wait = given.value(WAIT.name()).map(Long::parseLong).orElse(120L);
+        boolean newSpace = given.has(NEW_SPACE.name());
+        List<String> options = given.arguments();
         String space = options.get(0);
         Path folder = Path.of(options.get(1));
         if (to == null) {
