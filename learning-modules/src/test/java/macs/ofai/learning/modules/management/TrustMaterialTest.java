@@ -95,8 +95,10 @@ class TrustMaterialTest {
     void storesOfAnotherUserAreRefused() throws Exception {
         Path host = host();
         Path trust = host.resolve(DeploymentCertificates.TRUST_STORE);
+        org.junit.jupiter.api.Assumptions.assumeTrue("root".equals(System.getProperty("user.name")),
+                "giving a file to another user needs root (CI runs as root): skipped");
         var nobody = trust.getFileSystem().getUserPrincipalLookupService().lookupPrincipalByName("nobody");
-        Files.setOwner(trust, nobody); // root may; the test runs as root in CI
+        Files.setOwner(trust, nobody);
         TlsSetupException e = refused(host);
         assertTrue(e.getMessage().contains("belongs to nobody"), e.getMessage());
     }
