@@ -45,8 +45,20 @@ class CommandHelpTest {
     }
 
     @Test
+    void everyLauncherAnswersHelpWithoutBuildingAnything() throws Exception {
+        for (String c : List.of("bin/test", "bin/PartitioningModule", "bin/ModuleManager", "bin/affordances", "bin/fuzz",
+                "bin/architecture")) {
+            Ran r = run(c, "--help");
+            assertEquals(0, r.status(), c + " --help: " + r.out());
+            assertTrue(r.out().contains("usage"), c + " --help: " + r.out());
+            assertFalse(r.out().contains("[INFO]") || r.out().contains("building") || r.out().contains("BUILD"),
+                    c + " --help built something: " + r.out());
+        }
+    }
+
+    @Test
     void anUnknownOptionIsNamed() throws Exception {
-        for (String c : List.of("bin/install-test-tools", "bin/classpath")) {
+        for (String c : List.of("bin/install-test-tools", "bin/classpath", "bin/fuzz")) {
             Ran r = run(c, "--bogus");
             assertEquals(2, r.status(), c + ": " + r.out());
             assertTrue(r.out().contains("unknown option '--bogus'"), c + ": " + r.out());

@@ -15,9 +15,11 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 /**
- * README.md's walkthrough ("Watch it learn"), run as written, in a fresh copy of the repository
- * (so the launchers build what they need themselves): it ends with AffordanceQuery printing the
- * affordances of "Action A", and leaves no process behind.
+ * README.md's runnable sections in order, as written, in one fresh copy of the repository (so the
+ * launchers build what they need themselves): the main job (its SetPartitions.txt as the README
+ * shows it), the walkthrough ("Watch it learn": it ends with AffordanceQuery printing the
+ * affordances of "Action A", and leaves no process behind), then the ESGM demo (the lifting
+ * session's eight applications in two partitions, in the store the walkthrough left).
  */
 class ReadmeWalkthroughIT {
 
@@ -104,17 +106,40 @@ class ReadmeWalkthroughIT {
         }
     }
 
+    /** The first command of "The two commands" (the main job), as written. */
+    static String mainJob(String readme) {
+        int h = readme.indexOf("## The two commands");
+        int open = readme.indexOf("```sh\n", h);
+        int close = readme.indexOf("```", open + 6);
+        assertTrue(h >= 0 && open > h && close > open, "README.md has the two commands");
+        List<String> lines = readme.substring(open + 6, close).lines().toList();
+        for (int i = 0; i + 1 < lines.size(); i++) {
+            if (lines.get(i).startsWith("# 1.")) {
+                return lines.get(i + 1);
+            }
+        }
+        throw new AssertionError("no command after '# 1.' in the two commands");
+    }
+
     @Test
     void theWalkthroughEndsWithTheAffordances(@TempDir Path dir) throws Exception {
         Path copy = Repository.copy(dir.resolve("checkout"));
-        String script = walkthrough(Files.readString(copy.resolve("README.md"), StandardCharsets.UTF_8));
+        // the README's runnable sections in order, in one fresh copy (issue 29, item 5): first the main job
+        String readme = Files.readString(copy.resolve("README.md"), StandardCharsets.UTF_8);
+        String job = runAsWritten(copy, mainJob(readme), dir.resolve("main-job.log"), 20, "the main job", null);
+        List<String> demoPartitions = Files.readAllLines(copy.resolve("out/SetPartitions.txt"));
+        assertEquals(List.of("ts00\t0\t0", "ts01\t0\t0", "ts02\t1\t1", "ts03\t1\t1"), demoPartitions,
+                "the main job's SetPartitions.txt as the README shows it");
+        String script = walkthrough(readme);
         assertTrue(script.contains("bin/affordances list"), script);
         // a registry port of its own, so that runs side by side do not meet; the commands are as written
         String out = runAsWritten(copy, script, dir.resolve("walkthrough.log"), 20, "the walkthrough",
                 "-Dmacs.rmi.registryPort=" + freePort());
         // the first command builds the project (Maven through the wrapper): no JDK warning before it
-        assertTrue(!out.contains("sun.misc.Unsafe") && !out.contains("terminally deprecated"),
-                "a JDK warning in the walkthrough's output:\n" + out);
+        for (String o : List.of(job, out)) {
+            assertTrue(!o.contains("sun.misc.Unsafe") && !o.contains("terminally deprecated"),
+                    "a JDK warning in the output:\n" + o);
+        }
         int list = out.lastIndexOf("+ bin/affordances list");
         assertTrue(list >= 0, out);
         List<String> rows = out.substring(list).lines().skip(1)
