@@ -13,6 +13,7 @@ module macs.learning.core {
 
     exports macs.ofai.learning.channelExtraction;
     exports macs.ofai.learning.characterisation;
+    exports macs.ofai.learning.command;
     exports macs.ofai.learning.clustering;
     exports macs.ofai.learning.comparison;
     exports macs.ofai.learning.data;

@@ -19,6 +19,7 @@ import java.util.stream.Stream;
 import macs.ofai.learning.channelExtraction.ChannelExtractor;
 import macs.ofai.learning.characterisation.CueSpace;
 import macs.ofai.learning.characterisation.EventCharacterisationException;
+import macs.ofai.learning.command.CommandLine;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.TrajectorySet;
 import macs.ofai.learning.modules.ApplicationSpacesModule;
@@ -76,26 +77,32 @@ public final class AffordanceEvaluation {
     /** The deployment whose learning modules learn, relative to the project folder. */
     public static final String DEFAULT_DEPLOYMENT = "config/deployments/kurt2-sim.xml";
 
-    static final String HELP = """
-            AffordanceEvaluation: how well the affordances foresee what a behaviour will do
+    private static final CommandLine.Option TRAIN = CommandLine.Option.value("--train", "<recording>",
+            "learn from this recording (with --store: the learned sets, for the partitions' Jaccard and the baselines)")
+            .asRequired();
+    private static final CommandLine.Option STORE = CommandLine.Option.value("--store", "<repository>",
+            "take the affordances from this repository (its folder or .sqlite file) instead of learning them");
+    private static final CommandLine.Option TEST = CommandLine.Option.value("--test", "<recording>",
+            "foresee the applications of this recording").asRequired();
+    private static final CommandLine.Option BEHAVIOUR = CommandLine.Option.value("--behaviour", "<b>",
+            "the behaviour (default drive-forward)");
+    private static final CommandLine.Option DEPLOYMENT = CommandLine.Option.value("--deployment", "<file>",
+            "whose PartitioningModule, RelevantSensorChannelExtractionModules and EventCharacterisationModules"
+                    + " learn (default " + DEFAULT_DEPLOYMENT + ")");
+    private static final CommandLine.Option TRAIN_LABELS = CommandLine.Option.value("--train-labels", "<file>",
+            "the truth of the training sets (default: the recording's applications.tsv or labels.tsv)");
+    private static final CommandLine.Option TEST_LABELS = CommandLine.Option.value("--test-labels", "<file>",
+            "the same for the test sets");
+    private static final CommandLine.Option JSON = CommandLine.Option.flag("--json", "one JSON object instead of the tables");
 
-            usage: bin/affordances evaluate --train <recording> --test <recording> [options]
-                   bin/affordances evaluate --store <repository> --train <recording> --test <recording> [options]
+    /** The command, declared once: its parsing and its usage come from here. */
+    static final CommandLine COMMAND = new CommandLine("evaluate", List.of(STORE, TRAIN, TEST, BEHAVIOUR, DEPLOYMENT,
+            TRAIN_LABELS, TEST_LABELS, JSON), List.of());
 
-              --train <recording>     learn from this recording (with --store: the learned sets, for
-                                      the partitions' Jaccard and the baselines)
-              --store <repository>    take the affordances from this repository (its folder or
-                                      .sqlite file) instead of learning them
-              --test <recording>      foresee the applications of this recording
-              --behaviour <b>         the behaviour (default drive-forward)
-              --deployment <file>     whose PartitioningModule, RelevantSensorChannelExtractionModules
-                                      and EventCharacterisationModules learn (default
-                                      config/deployments/kurt2-sim.xml)
-              --train-labels <file>   the truth of the training sets (default: the recording's
-                                      applications.tsv or labels.tsv)
-              --test-labels <file>    the same for the test sets
-              --json                  one JSON object instead of the tables
-
+    static final String HELP = "AffordanceEvaluation: how well the affordances foresee what a behaviour will do\n\n"
+            + COMMAND.usage("usage: bin/affordances ", "                       ") + "\n\n"
+            + CommandLine.help(List.of(COMMAND)) + "\n\n"
+            + """
             a recording: a folder with an ApplicationSpacesModule and applications.tsv (Kurt2Record
             writes both) or labels.tsv (<TrajectorySet ID><TAB><class> a line)
             exit status: 0 evaluated, 1 cannot read or learn, 2 wrong usage
@@ -164,10 +171,6 @@ public final class AffordanceEvaluation {
 
     /** Runs the command; @return the exit status */
     public static int run(String[] args, PrintStream out, PrintStream err) {
-        if (args.length == 1 && (args[0].equals("--help") || args[0].equals("-h"))) {
-            out.print(HELP);
-            return OK;
-        }
         Options o;
         try {
             o = parse(args);
@@ -175,6 +178,10 @@ public final class AffordanceEvaluation {
             err.println("AffordanceEvaluation: " + e.getMessage());
             err.print(HELP);
             return USAGE;
+        }
+        if (o == null) {
+            out.print(HELP);
+            return OK;
         }
         try {
             Result r = evaluate(o);
@@ -187,39 +194,21 @@ public final class AffordanceEvaluation {
     }
 
     static Options parse(String[] args) throws UsageException {
-        Path train = null;
-        Path store = null;
-        Path test = null;
-        String behaviour = "drive-forward";
-        Path deployment = null;
-        Path trainLabels = null;
-        Path testLabels = null;
-        boolean json = false;
-        for (int i = 0; i < args.length; i++) {
-            String a = args[i];
-            if (a.equals("--json")) {
-                json = true;
-                continue;
-            }
-            if (i + 1 >= args.length) {
-                throw new UsageException(a.startsWith("--") ? a + " needs a value" : "unexpected argument '" + a + "'");
-            }
-            String v = args[++i];
-            switch (a) {
-                case "--train" -> train = Path.of(v);
-                case "--store" -> store = Path.of(v);
-                case "--test" -> test = Path.of(v);
-                case "--behaviour" -> behaviour = v;
-                case "--deployment" -> deployment = Path.of(v);
-                case "--train-labels" -> trainLabels = Path.of(v);
-                case "--test-labels" -> testLabels = Path.of(v);
-                default -> throw new UsageException("unknown option '" + a + "'");
-            }
+        CommandLine.Parsed p;
+        try {
+            p = COMMAND.parse(List.of(args));
+        } catch (CommandLine.UsageException e) {
+            throw new UsageException(e.getMessage());
         }
-        if (train == null || test == null) {
-            throw new UsageException("give --train and --test");
+        if (p.help()) {
+            return null;
         }
-        return new Options(train, store, test, behaviour, deployment, trainLabels, testLabels, json);
+        return new Options(path(p, TRAIN), path(p, STORE), path(p, TEST), p.value(BEHAVIOUR.name()).orElse("drive-forward"),
+                path(p, DEPLOYMENT), path(p, TRAIN_LABELS), path(p, TEST_LABELS), p.has(JSON.name()));
+    }
+
+    private static Path path(CommandLine.Parsed p, CommandLine.Option o) {
+        return p.value(o.name()).map(Path::of).orElse(null);
     }
 
     /** A recording's sets of the behaviour and their truth. */

@@ -16,7 +16,7 @@ import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
-import macs.ofai.tools.CommandLine;
+import macs.ofai.learning.command.CommandLine;
 import macs.ofai.tools.Json;
 import macs.ofai.tools.SerialFilter;
 
@@ -72,14 +72,20 @@ public final class Architecture {
     private static final CommandLine.Option OUT = CommandLine.Option.value("--out", "DIR",
             "where the certificates go (default var/certs/<deployment>)");
 
+    /** The deployment file, first where given (bin/architecture gives it always). */
+    private static final CommandLine.Argument DEPLOYMENT = CommandLine.Argument.leading("<deployment.xml>", ".*\\.xml");
+    /** Where the deployment file is not given: relative to the project folder. */
+    static final String DEFAULT_DEPLOYMENT = "config/deployments/learning.xml";
+
     /** The commands, declared once: their parsing and the usage text come from here. */
     static final List<CommandLine> COMMANDS = List.of(
-            new CommandLine("up", List.of(HOST, TLS), List.of()),
-            new CommandLine("down", List.of(HOST, TLS), List.of()),
-            new CommandLine("status", List.of(HOST, JSON, UNTIL, TIMEOUT, TLS), List.of()),
-            new CommandLine("add", List.of(TO, WAIT, NEW_SPACE, TLS), List.of("<ApplicationSpace>", "<folder>")),
+            new CommandLine("up", List.of(HOST, TLS), List.of(DEPLOYMENT)),
+            new CommandLine("down", List.of(HOST, TLS), List.of(DEPLOYMENT)),
+            new CommandLine("status", List.of(HOST, JSON, UNTIL, TIMEOUT, TLS), List.of(DEPLOYMENT)),
+            new CommandLine("add", List.of(TO, WAIT, NEW_SPACE, TLS), List.of(DEPLOYMENT,
+                    CommandLine.Argument.of("<ApplicationSpace>"), CommandLine.Argument.of("<folder>"))),
             // run by bin/architecture through DeploymentCertificates; listed here for the usage
-            new CommandLine("certs", List.of(OUT), List.of()));
+            new CommandLine("certs", List.of(OUT), List.of(DEPLOYMENT)));
 
     private static final String USAGE_TEXT = usageText();
 
@@ -87,15 +93,10 @@ public final class Architecture {
         StringBuilder b = new StringBuilder();
         for (CommandLine c : COMMANDS) {
             b.append(c.usage(b.length() == 0 ? "usage: architecture " : "       architecture ",
-                    "                               ").replace(c.name() + " [", padded(c.name()) + "[<deployment.xml>] ["))
-                    .append('\n');
+                    "                               ")).append('\n');
         }
-        return b.append("<deployment.xml>: config/deployments/learning.xml where not given (bin/architecture)\n")
+        return b.append("<deployment.xml>: " + DEFAULT_DEPLOYMENT + " where not given\n")
                 .append(CommandLine.help(COMMANDS)).toString();
-    }
-
-    private static String padded(String command) {
-        return command + " ".repeat(Math.max(1, 7 - command.length()));
     }
 
     private Architecture() {
@@ -120,19 +121,6 @@ public final class Architecture {
             err.println("architecture: unknown command '" + command + "'\n" + USAGE_TEXT);
             return USAGE;
         }
-        if (rest.isEmpty() || rest.get(0).startsWith("--")) {
-            if (rest.contains("--help") || rest.contains("-h")) {
-                out.println(USAGE_TEXT);
-                return OK;
-            }
-            err.println("architecture " + command + ": the deployment file is missing\n" + USAGE_TEXT);
-            return USAGE;
-        }
-        String file = rest.remove(0);
-        if (rest.contains("--help") || rest.contains("-h")) {
-            out.println(USAGE_TEXT);
-            return OK;
-        }
         CommandLine.Parsed given;
         try {
             given = declared.parse(rest);
@@ -140,6 +128,13 @@ public final class Architecture {
             err.println(e.getMessage() + "\n" + USAGE_TEXT);
             return USAGE;
         }
+        if (given.help()) {
+            out.println(USAGE_TEXT);
+            return OK;
+        }
+        String home = System.getProperty("macs.home");
+        String file = given.argument(DEPLOYMENT.name())
+                .orElse((home == null ? Path.of(DEFAULT_DEPLOYMENT) : Path.of(home, DEFAULT_DEPLOYMENT)).toString());
         Deployment d;
         try {
             d = DeploymentReader.read(Path.of(file));
@@ -314,9 +309,8 @@ public final class Architecture {
         }
         long wait = given.value(WAIT.name()).map(Long::parseLong).orElse(120L);
         boolean newSpace = given.has(NEW_SPACE.name());
-        List<String> options = given.arguments();
-        String space = options.get(0);
-        Path folder = Path.of(options.get(1));
+        String space = given.argument("<ApplicationSpace>").orElseThrow();
+        Path folder = Path.of(given.argument("<folder>").orElseThrow());
         if (to == null) {
             var asm = d.moduleOfType("macs.ofai.learning.modules.ApplicationSpacesModule");
             if (asm.isEmpty()) {

@@ -48,27 +48,30 @@ public final class LocalPeers {
         int peerPort = s.getPort();
         int ourPort = s.getLocalPort();
         boolean readable = false;
-        for (Path table : TABLES) {
-            List<String> lines;
-            try {
-                lines = Files.readAllLines(table);
-            } catch (IOException e) {
-                continue;
-            }
-            readable = true;
-            for (int i = 1; i < lines.size(); i++) {
-                String[] f = lines.get(i).trim().split("\\s+");
-                if (f.length < 8) {
-                    continue;
-                }
-                // the peer's socket: local = its port, remote = ours
-                if (port(f[1]) == peerPort && port(f[2]) == ourPort && loopback(f[1])) {
-                    try {
-                        return OptionalInt.of(Integer.parseInt(f[7]));
-                    } catch (NumberFormatException e) {
-                        // a malformed line: go on
+        // an IPv4 peer is in tcp, unless the server socket is a dual-stack one (then tcp6 holds it as
+        // ::ffff:127.x): the likelier table first, the other only where the first has no such socket
+        List<Path> order = s.getInetAddress() instanceof java.net.Inet6Address ? TABLES.reversed() : TABLES;
+        for (Path table : order) {
+            // read up to the peer's line only: the table grows with the machine's sockets
+            try (java.io.BufferedReader r = Files.newBufferedReader(table)) {
+                readable = true;
+                r.readLine(); // the header
+                for (String line = r.readLine(); line != null; line = r.readLine()) {
+                    String[] f = line.trim().split("\\s+");
+                    if (f.length < 8) {
+                        continue;
+                    }
+                    // the peer's socket: local = its port, remote = ours
+                    if (port(f[1]) == peerPort && port(f[2]) == ourPort && loopback(f[1])) {
+                        try {
+                            return OptionalInt.of(Integer.parseInt(f[7]));
+                        } catch (NumberFormatException e) {
+                            // a malformed line: go on
+                        }
                     }
                 }
+            } catch (IOException e) {
+                // this table cannot be read: the other may
             }
         }
         return readable ? OptionalInt.of(-1) : OptionalInt.empty();
@@ -138,6 +141,15 @@ public final class LocalPeers {
                 } catch (IOException e) {
                     // closing a refused connection: nothing to do about a failure
                 }
+            }
+        }
+
+        @Override
+        public void close() throws IOException {
+            try {
+                super.close();
+            } finally {
+                refusals.close();
             }
         }
     }

@@ -19,7 +19,7 @@ import org.slf4j.Logger;
  * and a stranger that opens connections as fast as it can costs a few lines a minute per kind,
  * not megabytes.
  */
-final class RefusalLog {
+final class RefusalLog implements AutoCloseable {
     /** The interval of one logged line per peer and kind. */
     static final long INTERVAL_MILLIS = 10_000;
     /** Peers and kinds remembered at most; beyond, the oldest are forgotten (the counts are a courtesy). */
@@ -42,10 +42,33 @@ final class RefusalLog {
 
     private final Logger log;
     private final Map<Key, State> keys = new ConcurrentHashMap<>();
+    private final java.util.concurrent.ScheduledFuture<?> flushing;
 
     RefusalLog(Logger log) {
         this.log = log;
-        FLUSH.scheduleWithFixedDelay(this::flush, INTERVAL_MILLIS, INTERVAL_MILLIS / 5, TimeUnit.MILLISECONDS);
+        flushing = FLUSH.scheduleWithFixedDelay(this::flush, INTERVAL_MILLIS, INTERVAL_MILLIS / 5, TimeUnit.MILLISECONDS);
+    }
+
+    /**
+     * Logs what is counted and not yet logged, and ends the periodic flush (the owner's server
+     * socket closed: nothing more will be refused here).
+     */
+    @Override
+    public void close() {
+        if (flushing.cancel(false)) {
+            for (State s : keys.values()) {
+                synchronized (s) {
+                    s.logged = 0; // every interval counts as over
+                }
+            }
+            flush();
+            keys.clear();
+        }
+    }
+
+    /** Whether the periodic flush still runs (for tests). */
+    boolean flushing() {
+        return !flushing.isDone();
     }
 
     /**

@@ -363,6 +363,7 @@ final class TlsServerSocket extends ServerSocket {
                 }
             }
             authenticated.add(CLOSED);
+            refusals.close();
         }
     }
 

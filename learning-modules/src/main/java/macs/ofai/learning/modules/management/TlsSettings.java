@@ -205,7 +205,8 @@ public record TlsSettings(Named keyStore, Named trustStore, Path passwordFile, S
                     + java.nio.file.attribute.PosixFilePermissions.toString(perms) + "): chmod go-w " + file);
         }
         Object owner = uid(file);
-        Object self = ownUid();
+        java.util.OptionalInt own = LocalPeers.ownUid();
+        Object self = own.isPresent() ? (Object) own.getAsInt() : null;
         if (owner != null && self != null && !owner.equals(self)) {
             throw new TlsSetupException(parameter, where + ": " + file + " belongs to " + attributes.owner().getName()
                     + " (uid " + owner + "), not to the user this program runs as (uid " + self + "): chown it, or"
@@ -228,10 +229,5 @@ public record TlsSettings(Named keyStore, Named trustStore, Path passwordFile, S
         } catch (IOException | UnsupportedOperationException | IllegalArgumentException e) {
             return null;
         }
-    }
-
-    /** The effective uid of this process (Linux: the owner of /proc/self), or null where unknown. */
-    private static Object ownUid() {
-        return uid(Path.of("/proc/self"));
     }
 }

@@ -11,6 +11,7 @@ import java.util.Map;
 import java.util.Set;
 import java.util.TreeSet;
 
+import macs.ofai.learning.command.CommandLine;
 import macs.ofai.learning.modules.management.DeploymentTls;
 import macs.ofai.learning.modules.management.ModuleConfigException;
 import macs.ofai.learning.modules.management.ModuleConfigReader;
@@ -39,44 +40,66 @@ public final class AffordanceQuery {
     /** Exit status: a cue TrajectorySet cannot be read or lacks a cue channel. */
     public static final int BAD_CUES = 4;
 
-    static final String HELP = """
-            AffordanceQuery: the questions a planner asks the Affordance Representation Repository
+    private static final CommandLine.Option TLS = CommandLine.Option.value("--tls", "<host folder>",
+            "this host's TLS folder (DeploymentCertificates), for a repository module across hosts (--url over TLS 1.3)");
+    private static final CommandLine.Option STORE = CommandLine.Option.value("--store", "<folder|file>",
+            "source: the embedded SQLite database (the module's RepositoryLocation folder, or the .sqlite file), read-only");
+    private static final CommandLine.Option JDBC = CommandLine.Option.value("--jdbc", "<url>",
+            "source: a PostgreSQL database (user and password also from MACS_REPOSITORY_USER, MACS_REPOSITORY_PASSWORD)");
+    private static final CommandLine.Option USER = CommandLine.Option.value("--user", "<u>", "with --jdbc: the user");
+    private static final CommandLine.Option PASSWORD_FILE = CommandLine.Option.value("--password-file", "<f>",
+            "with --jdbc: a file holding the password");
+    private static final CommandLine.Option CONFIG = CommandLine.Option.value("--config", "<LAModule file>",
+            "source: the database the repository module's config file names");
+    private static final CommandLine.Option URL = CommandLine.Option.value("--url", "//host[:port]/ID",
+            "source: the running repository module, over RMI");
+    private static final CommandLine.Option BEHAVIOUR = CommandLine.Option.value("--behaviour", "<b>",
+            "predict: only the affordances of this behaviour");
+    private static final CommandLine.Option CUES = CommandLine.Option.flag("--cues",
+            "predict: the arguments are new TrajectorySet folders (<trajectory ID>/trajectory.xml each), foreseen from"
+                    + " their pre-application views");
+    private static final List<CommandLine.Option> SOURCES = List.of(STORE, JDBC, CONFIG, URL);
+    private static final List<CommandLine.Option> OPTIONS = List.of(TLS, STORE, JDBC, USER, PASSWORD_FILE, CONFIG, URL,
+            BEHAVIOUR, CUES);
 
-            usage: AffordanceQuery <source> <question>
-                   AffordanceQuery --tls <host folder> <source> <question>
-                   AffordanceQuery --help
+    /** The questions, declared once: the parsing of their arguments and the usage come from here. */
+    static final List<CommandLine> QUESTIONS = List.of(
+            CommandLine.of("behaviours", List.of(), List.of()),
+            CommandLine.of("list", List.of(), List.of("<behaviour>")),
+            CommandLine.of("predict", List.of(BEHAVIOUR), List.of("<cue event>...")),
+            CommandLine.of("predict", List.of(CUES.asRequired()), List.of("<behaviour>", "<TrajectorySet folder>...")),
+            CommandLine.of("history", List.of(), List.of("<behaviour>")),
+            CommandLine.of("doubtful", List.of(), List.of()));
+    private static final String[] ANSWERS = {
+        "the behaviours with a current learning",
+        "its affordances, with their track records",
+        "the outcomes these cue events predict",
+        "for each new TrajectorySet: the outcome foreseen from its pre-application view (\"unknown\" where it is\n"
+                + "           far from every cue prototype), its probability, the support, the cue event, every\n"
+                + "           outcome's probability, who answered",
+        "its learning runs, oldest first",
+        "the DSGs whose predictions failed too often"};
+    /** The whole command line: the source options anywhere, then the question and its arguments. */
+    private static final CommandLine COMMAND = CommandLine.of("AffordanceQuery", OPTIONS, List.of("<question>",
+            "[<argument>...]"));
 
-            --tls <host folder>          this host's TLS folder (DeploymentCertificates: key store,
-                                         trust store, password file, deny list), for a repository
-                                         module of a deployment across hosts (--url over TLS 1.3)
+    static final String HELP = help();
 
-            source:
-              --store <folder|file>      the embedded SQLite database (the module's RepositoryLocation
-                                         folder, or the .sqlite file), read-only
-              --jdbc <url> [--user <u>] [--password-file <f>]
-                                         a PostgreSQL database (user and password also from the
-                                         environment: MACS_REPOSITORY_USER, MACS_REPOSITORY_PASSWORD)
-              --config <LAModule file>   the database the repository module's config file names
-              --url //host[:port]/ID     the running repository module, over RMI
-
-            question:
-              behaviours                               the behaviours with a current learning
-              list <behaviour>                         its affordances, with their track records
-              predict [--behaviour <b>] <cue event>... the outcomes these cue events predict
-              predict <behaviour> --cues <TrajectorySet folder>...
-                                         for each new TrajectorySet (a folder of <trajectory ID>/
-                                         trajectory.xml, as an ApplicationSpacesModule stores it):
-                                         the outcome foreseen from its pre-application view
-                                         ("unknown" where the view is far from every cue
-                                         prototype), its probability, the support, the cue
-                                         event, every outcome's probability, who answered
-              history <behaviour>                      its learning runs, oldest first
-              doubtful                                 the DSGs whose predictions failed too often
-
-            exit status: 0 answered, 1 the repository cannot be read, 2 wrong usage,
-                         3 the behaviour or event named is not in the repository,
-                         4 a cue TrajectorySet cannot be read or lacks a cue channel
-            """;
+    private static String help() {
+        StringBuilder b = new StringBuilder("AffordanceQuery: the questions a planner asks the Affordance Representation"
+                + " Repository\n\n");
+        for (int i = 0; i < QUESTIONS.size(); i++) {
+            b.append(QUESTIONS.get(i).usage(i == 0 ? "usage: AffordanceQuery [--tls <host folder>] <source> "
+                    : "       AffordanceQuery [--tls <host folder>] <source> ", "           ")).append('\n');
+            b.append("           ").append(ANSWERS[i]).append('\n');
+        }
+        return b.append("<source>: --store, --jdbc [--user] [--password-file], --config or --url\n\n")
+                .append(CommandLine.help(List.of(new CommandLine("", OPTIONS, List.of())))).append("\n\n").append("""
+                exit status: 0 answered, 1 the repository cannot be read, 2 wrong usage,
+                             3 the behaviour or event named is not in the repository,
+                             4 a cue TrajectorySet cannot be read or lacks a cue channel
+                """).toString();
+    }
 
     private AffordanceQuery() {
     }
@@ -88,37 +111,39 @@ public final class AffordanceQuery {
 
     /** Runs the command with the environment {@code env}; @return the exit status */
     public static int run(String[] args, PrintStream out, PrintStream err, Map<String, String> env) {
-        if (args.length == 1 && (args[0].equals("--help") || args[0].equals("-h"))) {
+        CommandLine.Parsed given;
+        try {
+            given = COMMAND.parse(List.of(args));
+            if (!given.help()) {
+                check(given);
+            }
+        } catch (CommandLine.UsageException | UsageException e) {
+            err.println("AffordanceQuery: " + e.getMessage().replaceFirst("^AffordanceQuery: ", ""));
+            err.print(HELP);
+            return USAGE;
+        }
+        if (given.help()) {
             out.print(HELP);
             return OK;
         }
-        List<String> rest = new ArrayList<>(List.of(args));
-        if (rest.size() >= 2 && rest.get(0).equals("--tls")) {
+        if (given.has(TLS.name())) {
+            String folder = given.value(TLS.name()).orElseThrow();
             try {
-                DeploymentTls.install(DeploymentTls.load(TlsSettings.fromFolder(Path.of(rest.get(1)))));
+                DeploymentTls.install(DeploymentTls.load(TlsSettings.fromFolder(Path.of(folder))));
             } catch (TlsSetupException | IllegalStateException e) {
-                err.println("AffordanceQuery: --tls " + rest.get(1) + ": " + e.getMessage());
+                err.println("AffordanceQuery: --tls " + folder + ": " + e.getMessage());
                 return UNREADABLE;
             }
-            rest.subList(0, 2).clear();
         }
         Source source;
         try {
-            source = source(rest, env);
-        } catch (UsageException e) {
-            err.println("AffordanceQuery: " + e.getMessage());
-            err.print(HELP);
-            return USAGE;
+            source = source(given, env);
         } catch (IOException | NotBoundException | IllegalArgumentException e) {
             err.println("AffordanceQuery: " + e.getMessage());
             return UNREADABLE;
         }
         try (source) {
-            return answer(source, rest, out, err);
-        } catch (UsageException e) {
-            err.println("AffordanceQuery: " + e.getMessage());
-            err.print(HELP);
-            return USAGE;
+            return answer(source, given, out, err);
         } catch (IOException e) {
             err.println("AffordanceQuery: " + e.getMessage());
             return UNREADABLE;
@@ -131,67 +156,90 @@ public final class AffordanceQuery {
         }
     }
 
-    /** Takes the source options off the front of {@code rest}. */
-    private static Source source(List<String> rest, Map<String, String> env)
-            throws UsageException, IOException, NotBoundException {
-        if (rest.size() < 2) {
-            throw new UsageException(rest.isEmpty() ? "no source and no question" : "no question");
+    /**
+     * Checks what the declarations cannot: one source, its options only with it, the question's
+     * options and arguments (by its declaration).
+     */
+    private static void check(CommandLine.Parsed given) throws UsageException, CommandLine.UsageException {
+        List<String> sources = SOURCES.stream().map(CommandLine.Option::name).filter(given::has).toList();
+        if (sources.size() != 1) {
+            throw new UsageException(sources.isEmpty() ? "no source (--store, --jdbc, --config or --url)"
+                    : "one source only, not " + String.join(" and ", sources));
         }
-        String kind = rest.remove(0);
-        String where = rest.remove(0);
-        switch (kind) {
-            case "--store" -> {
-                return Source.of(AffordanceDatabase.openForReading(DatabaseLocation.sqlite(Path.of(where))));
+        for (CommandLine.Option o : List.of(USER, PASSWORD_FILE)) {
+            if (given.has(o.name()) && !given.has(JDBC.name())) {
+                throw new UsageException(o.name() + " goes with --jdbc");
             }
-            case "--jdbc" -> {
-                String user = env.get(DatabaseLocation.USER_VARIABLE);
-                Path passwordFile = null;
-                while (rest.size() >= 2 && (rest.get(0).equals("--user") || rest.get(0).equals("--password-file"))) {
-                    String opt = rest.remove(0);
-                    String value = rest.remove(0);
-                    if (opt.equals("--user")) {
-                        user = value;
-                    } else {
-                        passwordFile = Path.of(value);
-                    }
-                }
-                DatabaseLocation loc = DatabaseLocation.jdbc(where, user, DatabaseLocation.password(passwordFile, env));
-                return Source.of(AffordanceDatabase.openForReading(loc));
-            }
-            case "--config" -> {
-                AffordanceRepresentationRepository.Settings s;
-                try {
-                    s = AffordanceRepresentationRepository.Settings.of(ModuleConfigReader.read(Path.of(where)).parameters(), env);
-                } catch (ModuleConfigException e) {
-                    throw new IOException(e.getMessage(), e);
-                }
-                return Source.of(AffordanceDatabase.openForReading(s.database()));
-            }
-            case "--url" -> {
-                return new Source(RmiEndpoints.ModuleURL.parse(where)
-                        .lookup(AffordanceRepresentationRepositoryInterface.class), null);
-            }
-            default -> throw new UsageException("unknown source '" + kind + "'");
         }
+        String question = given.argument("<question>").orElseThrow();
+        List<String> words = given.arguments("<argument>");
+        CommandLine declared = question(given);
+        if (declared == null) {
+            throw new UsageException(QUESTIONS.stream().anyMatch(q -> q.name().equals(question))
+                    ? "predict takes either --behaviour or --cues, not both"
+                    : "unknown question '" + question + "' (questions: behaviours, list, predict, history, doubtful)");
+        }
+        for (CommandLine.Option o : List.of(BEHAVIOUR, CUES)) {
+            if (given.has(o.name()) && declared.options().stream().noneMatch(d -> d.name().equals(o.name()))) {
+                throw new UsageException(o.name() + " is an option of " + (o == CUES ? "predict <behaviour> --cues"
+                        : "predict <cue event>...") + ", not of " + question);
+            }
+        }
+        // its options were taken with the others: its arguments by its declaration
+        new CommandLine(declared.name(), List.of(), declared.arguments()).parse(words);
     }
 
-    private static int answer(Source s, List<String> rest, PrintStream out, PrintStream err)
-            throws UsageException, IOException {
-        AffordanceRepresentationRepositoryInterface source = s.repo();
-        if (rest.isEmpty()) {
-            throw new UsageException("no question");
+    /** The declaration of the question given (predict: by --cues), or null. */
+    private static CommandLine question(CommandLine.Parsed given) {
+        String q = given.argument("<question>").orElse("");
+        if (q.equals("predict")) {
+            if (given.has(CUES.name()) && given.has(BEHAVIOUR.name())) {
+                return null;
+            }
+            return given.has(CUES.name()) ? QUESTIONS.get(3) : QUESTIONS.get(2);
         }
-        String question = rest.get(0);
-        List<String> args = rest.subList(1, rest.size());
+        return QUESTIONS.stream().filter(c -> c.name().equals(q)).findFirst().orElse(null);
+    }
+
+    /** Opens the one source given. */
+    private static Source source(CommandLine.Parsed given, Map<String, String> env) throws IOException, NotBoundException {
+        if (given.has(STORE.name())) {
+            return Source.of(AffordanceDatabase.openForReading(DatabaseLocation.sqlite(Path.of(given.value(STORE.name())
+                    .orElseThrow()))));
+        }
+        if (given.has(JDBC.name())) {
+            String user = given.value(USER.name()).orElse(env.get(DatabaseLocation.USER_VARIABLE));
+            Path passwordFile = given.value(PASSWORD_FILE.name()).map(Path::of).orElse(null);
+            DatabaseLocation loc = DatabaseLocation.jdbc(given.value(JDBC.name()).orElseThrow(), user,
+                    DatabaseLocation.password(passwordFile, env));
+            return Source.of(AffordanceDatabase.openForReading(loc));
+        }
+        if (given.has(CONFIG.name())) {
+            AffordanceRepresentationRepository.Settings s;
+            try {
+                s = AffordanceRepresentationRepository.Settings.of(ModuleConfigReader.read(Path.of(given.value(
+                        CONFIG.name()).orElseThrow())).parameters(), env);
+            } catch (ModuleConfigException e) {
+                throw new IOException(e.getMessage(), e);
+            }
+            return Source.of(AffordanceDatabase.openForReading(s.database()));
+        }
+        return new Source(RmiEndpoints.ModuleURL.parse(given.value(URL.name()).orElseThrow())
+                .lookup(AffordanceRepresentationRepositoryInterface.class), null);
+    }
+
+    private static int answer(Source s, CommandLine.Parsed given, PrintStream out, PrintStream err) throws IOException {
+        AffordanceRepresentationRepositoryInterface source = s.repo();
+        String question = given.argument("<question>").orElseThrow();
+        List<String> args = given.arguments("<argument>");
         switch (question) {
             case "behaviours" -> {
-                none(args, question);
                 out.println("behaviour");
                 source.getBehaviours().forEach(out::println);
                 return OK;
             }
             case "list" -> {
-                String b = one(args, question);
+                String b = args.get(0);
                 if (!known(source, b, err)) {
                     return NOT_FOUND;
                 }
@@ -215,18 +263,11 @@ public final class AffordanceQuery {
                 return OK;
             }
             case "predict" -> {
-                if (args.size() >= 2 && args.get(1).equals("--cues")) {
-                    return predictFromCues(source, args.get(0), args.subList(2, args.size()), out, err);
+                if (given.has(CUES.name())) {
+                    return predictFromCues(source, args.get(0), args.subList(1, args.size()), out, err);
                 }
-                String behaviour = null;
+                String behaviour = given.value(BEHAVIOUR.name()).orElse(null);
                 List<String> cueArgs = args;
-                if (args.size() >= 2 && args.get(0).equals("--behaviour")) {
-                    behaviour = args.get(1);
-                    cueArgs = args.subList(2, args.size());
-                }
-                if (cueArgs.isEmpty()) {
-                    throw new UsageException("predict: name at least one cue event");
-                }
                 if (behaviour != null && !known(source, behaviour, err)) {
                     return NOT_FOUND;
                 }
@@ -252,7 +293,7 @@ public final class AffordanceQuery {
                 return OK;
             }
             case "history" -> {
-                String b = one(args, question);
+                String b = args.get(0);
                 List<LearningRun> runs = source.getHistory(b);
                 if (runs.isEmpty()) {
                     err.println("AffordanceQuery: behaviour '" + b + "' was never stored in the repository");
@@ -269,7 +310,6 @@ public final class AffordanceQuery {
                 return OK;
             }
             case "doubtful" -> {
-                none(args, question);
                 out.println("behaviour\tpartitioner\trun\tdsg\tuses\tfailures\tmarked_at");
                 for (DoubtfulDsg d : source.getDoubtfulDsgs()) {
                     out.println(d.behaviour() + "\t" + d.partitioner() + "\t" + d.runID() + "\t" + d.dsg() + "\t" + d.uses()
@@ -277,7 +317,7 @@ public final class AffordanceQuery {
                 }
                 return OK;
             }
-            default -> throw new UsageException("unknown question '" + question + "'");
+            default -> throw new IllegalStateException("question '" + question + "' passed the check");
         }
     }
 
@@ -286,10 +326,7 @@ public final class AffordanceQuery {
      * first folder that cannot be read or compared ends the answer (exit {@link #BAD_CUES}).
      */
     private static int predictFromCues(AffordanceRepresentationRepositoryInterface source, String behaviour,
-            List<String> folders, PrintStream out, PrintStream err) throws UsageException, IOException {
-        if (folders.isEmpty()) {
-            throw new UsageException("predict " + behaviour + " --cues: name at least one TrajectorySet folder");
-        }
+            List<String> folders, PrintStream out, PrintStream err) throws IOException {
         if (!known(source, behaviour, err)) {
             return NOT_FOUND;
         }
@@ -337,19 +374,6 @@ public final class AffordanceQuery {
         err.println("AffordanceQuery: no behaviour '" + behaviour + "' in the repository (it holds: "
                 + (all.isEmpty() ? "none" : String.join(", ", all)) + ")");
         return false;
-    }
-
-    private static void none(List<String> args, String question) throws UsageException {
-        if (!args.isEmpty()) {
-            throw new UsageException(question + " takes no argument");
-        }
-    }
-
-    private static String one(List<String> args, String question) throws UsageException {
-        if (args.size() != 1) {
-            throw new UsageException(question + " takes one behaviour");
-        }
-        return args.get(0);
     }
 
     private static String dash(String s) {

@@ -47,12 +47,24 @@ class AffordanceQueryTest {
         Ran help = run(Map.of(), List.of("--help"));
         assertEquals(0, help.status());
         assertTrue(help.out().startsWith("AffordanceQuery: the questions a planner asks"), help.out());
-        assertTrue(help.out().contains("usage: AffordanceQuery <source> <question>"));
+        assertTrue(help.out().contains("usage: AffordanceQuery [--tls <host folder>] <source> behaviours"), help.out());
+        assertTrue(help.out().contains("<source> predict --cues <behaviour> <TrajectorySet folder>..."), help.out());
         assertEquals(2, run(Map.of(), List.of()).status());
-        Ran unknown = run(Map.of(), List.of("--store", dir.toString()), "nonsense");
+        // a wrong question is wrong usage, said before any database is opened
+        Ran nonsense = run(Map.of(), List.of("--store", dir.toString()), "nonsense");
+        assertEquals(2, nonsense.status(), nonsense.err());
+        assertTrue(nonsense.err().contains("unknown question 'nonsense'"), nonsense.err());
+        Ran unknown = run(Map.of(), List.of("--store", dir.toString()), "behaviours");
         assertEquals(1, unknown.status(), "no database there: " + unknown.err());
         assertTrue(unknown.err().contains("no affordance repository database"), unknown.err());
-        assertEquals(2, run(Map.of(), List.of("--teleport", "x"), "behaviours").status());
+        Ran teleport = run(Map.of(), List.of("--teleport", "x"), "behaviours");
+        assertEquals(2, teleport.status());
+        assertTrue(teleport.err().contains("unknown option '--teleport'"), teleport.err());
+        assertTrue(run(Map.of(), List.of("--store", dir.toString()), "list").err().contains("list takes <behaviour>"));
+        assertTrue(run(Map.of(), List.of("--store", dir.toString(), "--url", "//127.0.0.1/X"), "behaviours").err()
+                .contains("one source only, not --store and --url"));
+        assertTrue(run(Map.of(), List.of("--store", dir.toString(), "--cues"), "history", "b").err()
+                .contains("--cues is an option of predict"));
     }
 
     @ParameterizedTest
