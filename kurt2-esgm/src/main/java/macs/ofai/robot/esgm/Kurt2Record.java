@@ -17,6 +17,7 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.stream.Stream;
 
+import macs.ofai.learning.command.CommandLine;
 import macs.ofai.learning.esgm.BehaviourMonitoringModuleESGM;
 import macs.ofai.learning.esgm.simulator.EsgmSimulator;
 import macs.ofai.learning.modules.ApplicationSpacesModule;
@@ -82,62 +83,47 @@ public final class Kurt2Record {
         }
     }
 
+    private static final String NUMBER = "-?[0-9]+(\\.[0-9]*)?([eE][-+]?[0-9]+)?";
+    private static final CommandLine.Option WORLD = CommandLine.Option.value("--world", "FILE",
+            "the world (kurt2-jni/worlds/*.world)").asRequired();
+    private static final CommandLine.Option OUT = CommandLine.Option.value("--out", "DIR",
+            "where the recording goes: a new (or empty) folder, written whole or not at all").asRequired();
+    private static final CommandLine.Option SEED = CommandLine.Option.value("--seed", "N", "-?[0-9]{1,18}",
+            "the exploration's random seed (default 1)");
+    private static final CommandLine.Option DRIVES = CommandLine.Option.value("--drives", "N", "[0-9]{1,6}",
+            "how many drive-forward applications to record, 1..100000 (default 300)");
+    private static final CommandLine.Option START = CommandLine.Option.values("--start", List.of("X", "Y", "DEG"), NUMBER,
+            "the start pose: metres and heading in degrees (default: the world's start)");
+    /** The command, declared once: its parsing and usage come from here. */
+    static final CommandLine COMMAND = new CommandLine("Kurt2Record", List.of(WORLD, OUT, SEED, DRIVES, START), List.of());
+
     static String usage() {
-        return "usage: Kurt2Record --world FILE --out DIR [--seed 1] [--drives 300] [--start X Y HEADING-DEGREES]";
+        return COMMAND.usage("usage: ", "         ") + "\n" + CommandLine.help(List.of(COMMAND));
     }
 
     /** Parses the command line; null for --help. */
     static Settings parse(String[] args) {
-        Path world = null;
-        Path out = null;
-        long seed = 1;
-        int drives = 300;
-        double[] start = null;
-        for (int i = 0; i < args.length; i++) {
-            String a = args[i];
-            switch (a) {
-                case "--world" -> world = Path.of(value(args, ++i, a));
-                case "--out" -> out = Path.of(value(args, ++i, a));
-                case "--seed" -> seed = (long) number(args, ++i, a);
-                case "--drives" -> {
-                    double d = number(args, ++i, a);
-                    if (d < 1 || d > 100_000 || d != Math.rint(d)) {
-                        throw new IllegalArgumentException("--drives takes a whole number 1..100000, not " + args[i]);
-                    }
-                    drives = (int) d;
-                }
-                case "--start" -> start = new double[] {number(args, ++i, a), number(args, ++i, a),
-                        Math.toRadians(number(args, ++i, a))};
-                case "-h", "--help" -> {
-                    return null;
-                }
-                default -> throw new IllegalArgumentException("unknown option '" + a + "'");
-            }
-        }
-        if (world == null || out == null) {
-            throw new IllegalArgumentException("give --world FILE and --out DIR");
-        }
-        return new Settings(world, out, seed, drives, start);
-    }
-
-    private static String value(String[] args, int i, String option) {
-        if (i >= args.length) {
-            throw new IllegalArgumentException(option + " needs a value");
-        }
-        return args[i];
-    }
-
-    private static double number(String[] args, int i, String option) {
-        String v = value(args, i, option);
+        CommandLine.Parsed p;
         try {
-            double d = Double.parseDouble(v);
-            if (!Double.isFinite(d)) {
-                throw new NumberFormatException();
-            }
-            return d;
-        } catch (NumberFormatException e) {
-            throw new IllegalArgumentException(option + " takes a number, not '" + v + "'");
+            p = COMMAND.parse(List.of(args));
+        } catch (CommandLine.UsageException e) {
+            throw new IllegalArgumentException(e.getMessage().replaceFirst("^Kurt2Record: ", ""));
         }
+        if (p.help()) {
+            return null;
+        }
+        int drives = Integer.parseInt(p.value(DRIVES.name()).orElse("300"));
+        if (drives < 1 || drives > 100_000) {
+            throw new IllegalArgumentException("--drives takes a whole number 1..100000, not " + drives);
+        }
+        double[] start = null;
+        if (p.has(START.name())) {
+            List<String> v = p.values(START.name());
+            start = new double[] {Double.parseDouble(v.get(0)), Double.parseDouble(v.get(1)),
+                Math.toRadians(Double.parseDouble(v.get(2)))};
+        }
+        return new Settings(Path.of(p.value(WORLD.name()).orElseThrow()), Path.of(p.value(OUT.name()).orElseThrow()),
+                Long.parseLong(p.value(SEED.name()).orElse("1")), drives, start);
     }
 
     /** What was recorded. */

@@ -6,11 +6,13 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
+import java.util.List;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 
+import macs.ofai.learning.command.CommandLine;
 import macs.ofai.learning.esgm.simulator.EsgmSimulator;
 import macs.ofai.learning.modules.management.DeploymentTls;
 import macs.ofai.learning.modules.management.TlsSettings;
@@ -49,40 +51,69 @@ public final class Kurt2Robot {
     private Kurt2Robot() {
     }
 
+    private static final String NUMBER = "[0-9]+(\\.[0-9]*)?";
+    private static final CommandLine.Option WORLD = CommandLine.Option.value("--world", "FILE",
+            "a simulated base in this world (kurt2-jni/worlds/*.world)");
+    private static final CommandLine.Option INTERFACE = CommandLine.Option.value("--interface", "IF",
+            "with --world: board and driver on two sockets of this CAN interface (vcan0), else in one process");
+    private static final CommandLine.Option BASE = CommandLine.Option.value("--base", "IF",
+            "the real Kurt2 base on this CAN interface (can0)");
+    private static final CommandLine.Option SPEED = CommandLine.Option.value("--speed", "X", NUMBER,
+            "with --world: times real time (default 20; 0 = as fast as the machine computes)");
+    private static final CommandLine.Option SEED = CommandLine.Option.value("--seed", "N", "-?[0-9]{1,18}",
+            "the exploration's random seed (default 1)");
+    private static final CommandLine.Option DRIVES = CommandLine.Option.value("--drives", "N", "[0-9]{1,18}",
+            "stop exploring after N drive-forward applications (default: never)");
+    private static final CommandLine.Option HOST = CommandLine.Option.value("--host", "ADDRESS",
+            "where the ESGM serves (default 127.0.0.1; elsewhere over --tls only)");
+    private static final CommandLine.Option PORT = CommandLine.Option.value("--port", "N", "[0-9]{1,5}",
+            "the ESGM's port (default " + RobotEsgmServer.DEFAULT_PORT + ")");
+    private static final CommandLine.Option HISTORY = CommandLine.Option.value("--history", "N", "[0-9]{1,9}",
+            "with --world: samples each stream keeps (default 100000)");
+    private static final CommandLine.Option LOG_APPLICATIONS = CommandLine.Option.value("--log-applications", "FILE",
+            "append a line per application (behaviour, times, result; with --world the truth and the true pose)");
+    private static final CommandLine.Option TLS = CommandLine.Option.value("--tls", "HOST_FOLDER",
+            "serve IIOP over the deployment's TLS (this host's folder made by bin/architecture certs)");
+    private static final CommandLine.Option PLAIN = CommandLine.Option.flag("--plain-iiop-on-network",
+            "serve plain IIOP on a --host that is not loopback (a closed lab network only)");
+    /** The command, declared once: its parsing and usage come from here. */
+    static final List<CommandLine> COMMANDS = List.of(
+            new CommandLine("Kurt2Robot", List.of(WORLD.asRequired(), INTERFACE, SPEED, SEED, DRIVES, HOST, PORT, HISTORY,
+                    LOG_APPLICATIONS, TLS, PLAIN), List.of()),
+            new CommandLine("Kurt2Robot", List.of(BASE.asRequired(), SEED, DRIVES, HOST, PORT, LOG_APPLICATIONS, TLS,
+                    PLAIN), List.of()));
+    private static final CommandLine ANY = new CommandLine("Kurt2Robot", List.of(WORLD, INTERFACE, BASE, SPEED, SEED,
+            DRIVES, HOST, PORT, HISTORY, LOG_APPLICATIONS, TLS, PLAIN), List.of());
+
     /** Runs the robot; see the class comment. */
     public static void main(String[] args) throws Exception {
-        Path world = null;
-        String iface = null;
-        String base = null;
-        double speed = 20;
-        long seed = 1;
-        long drives = Long.MAX_VALUE;
-        String host = "127.0.0.1";
-        int port = RobotEsgmServer.DEFAULT_PORT;
-        int history = 100_000;
-        Path log = null;
-        Path tlsFolder = null;
-        boolean plainOnNetwork = false;
-        for (int i = 0; i < args.length; i++) {
-            String a = args[i];
-            switch (a) {
-                case "--world" -> world = Path.of(value(args, ++i, a));
-                case "--interface" -> iface = value(args, ++i, a);
-                case "--base" -> base = value(args, ++i, a);
-                case "--speed" -> speed = number(args, ++i, a);
-                case "--seed" -> seed = (long) number(args, ++i, a);
-                case "--drives" -> drives = (long) number(args, ++i, a);
-                case "--host" -> host = value(args, ++i, a);
-                case "--port" -> port = (int) number(args, ++i, a);
-                case "--history" -> history = (int) number(args, ++i, a);
-                case "--log-applications" -> log = Path.of(value(args, ++i, a));
-                case "--tls" -> tlsFolder = Path.of(value(args, ++i, a));
-                case "--plain-iiop-on-network" -> plainOnNetwork = true;
-                case "-h", "--help" -> {
-                    System.out.println(usage());
-                    return;
+        CommandLine.Parsed p = null;
+        try {
+            p = ANY.parse(List.of(args));
+        } catch (CommandLine.UsageException e) {
+            fail(e.getMessage().replaceFirst("^Kurt2Robot: ", ""));
+        }
+        if (p.help()) {
+            System.out.println(usage());
+            return;
+        }
+        Path world = p.value(WORLD.name()).map(Path::of).orElse(null);
+        String iface = p.value(INTERFACE.name()).orElse(null);
+        String base = p.value(BASE.name()).orElse(null);
+        double speed = Double.parseDouble(p.value(SPEED.name()).orElse("20"));
+        long seed = Long.parseLong(p.value(SEED.name()).orElse("1"));
+        long drives = Long.parseLong(p.value(DRIVES.name()).orElse(Long.toString(Long.MAX_VALUE)));
+        String host = p.value(HOST.name()).orElse("127.0.0.1");
+        int port = Integer.parseInt(p.value(PORT.name()).orElse(Integer.toString(RobotEsgmServer.DEFAULT_PORT)));
+        int history = Integer.parseInt(p.value(HISTORY.name()).orElse("100000"));
+        Path log = p.value(LOG_APPLICATIONS.name()).map(Path::of).orElse(null);
+        Path tlsFolder = p.value(TLS.name()).map(Path::of).orElse(null);
+        boolean plainOnNetwork = p.has(PLAIN.name());
+        if (base != null) {
+            for (CommandLine.Option o : List.of(INTERFACE, SPEED, HISTORY)) {
+                if (p.has(o.name())) {
+                    fail(o.name() + " goes with --world, not with --base");
                 }
-                default -> fail("unknown option '" + a + "'");
             }
         }
         if ((world == null) == (base == null)) {
@@ -247,37 +278,16 @@ public final class Kurt2Robot {
         return stop;
     }
 
-    private static String value(String[] args, int i, String option) {
-        if (i >= args.length) {
-            fail(option + " needs a value");
-        }
-        return args[i];
-    }
-
-    private static double number(String[] args, int i, String option) {
-        String v = value(args, i, option);
-        try {
-            return Double.parseDouble(v);
-        } catch (NumberFormatException e) {
-            fail(option + " takes a number, not '" + v + "'");
-            return 0;
-        }
-    }
-
     private static void fail(String message) {
         System.err.println("Kurt2Robot: " + message + "\n" + usage());
         System.exit(2);
     }
 
     private static String usage() {
-        return "usage: Kurt2Robot --world FILE [--interface vcan0] [--speed 20 (0 = as fast as possible)] [--seed 1]\n"
-                + "                  [--drives N] [--host 127.0.0.1] [--port " + RobotEsgmServer.DEFAULT_PORT
-                + "] [--history 100000] [--log-applications FILE]\n"
-                + "                  [--tls HOST_FOLDER | --plain-iiop-on-network]\n"
-                + "       Kurt2Robot --base can0 [--seed 1] [--drives N] [--host 127.0.0.1] [--port "
-                + RobotEsgmServer.DEFAULT_PORT + "] [--log-applications FILE]\n"
-                + "                  [--tls HOST_FOLDER | --plain-iiop-on-network]\n"
-                + "  On a --host that is not loopback the ESGM serves over the deployment's TLS only (--tls names\n"
-                + "  this host's folder made by bin/architecture certs), or plain with --plain-iiop-on-network.";
+        return COMMANDS.get(0).usage("usage: ", "                  ") + "\n"
+                + COMMANDS.get(1).usage("       ", "                  ") + "\n"
+                + CommandLine.help(COMMANDS) + "\n"
+                + "  On a --host that is not loopback the ESGM serves over the deployment's TLS only (--tls), or plain\n"
+                + "  with --plain-iiop-on-network.";
     }
 }

@@ -11,6 +11,7 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 
+import macs.ofai.learning.command.CommandLine;
 import macs.ofai.robot.kurt2.world.Kurt2Body;
 import macs.ofai.robot.kurt2.world.Kurt2Physics;
 import macs.ofai.robot.kurt2.world.World;
@@ -386,23 +387,30 @@ public final class Kurt2Simulator implements AutoCloseable {
      * Usage: {@code Kurt2Simulator [--interface vcan0] [--geometry indoor|outdoor] [--world FILE] [--seconds N]}.
      */
     public static void main(String[] args) throws Exception {
-        String iface = "vcan0";
-        String geometry = "indoor";
-        World world = World.emptyRoom(ROOM_HALF_SIZE);
-        double seconds = -1;
-        for (int i = 0; i < args.length; i++) {
-            switch (args[i]) {
-                case "--interface" -> iface = value(args, ++i);
-                case "--geometry" -> geometry = value(args, ++i);
-                case "--world" -> world = World.read(Path.of(value(args, ++i)));
-                case "--seconds" -> seconds = Double.parseDouble(value(args, ++i));
-                default -> {
-                    System.err.println("usage: Kurt2Simulator [--interface vcan0] [--geometry indoor|outdoor] [--world FILE]"
-                            + " [--seconds N]");
-                    System.exit(2);
-                }
-            }
+        CommandLine command = new CommandLine("Kurt2Simulator", List.of(
+                CommandLine.Option.value("--interface", "IF", "the SocketCAN interface it answers on (default vcan0)"),
+                CommandLine.Option.value("--geometry", "indoor|outdoor", "indoor|outdoor", "the base's wheels (default indoor)"),
+                CommandLine.Option.value("--world", "FILE", "the world (default an empty room)"),
+                CommandLine.Option.value("--seconds", "N", "[0-9]+(\\.[0-9]*)?",
+                        "print the pose after N seconds and exit (default: answer pose/quit on standard input)")),
+                List.of());
+        String usage = command.usage("usage: ", "       ") + "\n" + CommandLine.help(List.of(command));
+        CommandLine.Parsed p;
+        try {
+            p = command.parse(List.of(args));
+        } catch (CommandLine.UsageException e) {
+            System.err.println(e.getMessage() + "\n" + usage);
+            System.exit(2);
+            return;
         }
+        if (p.help()) {
+            System.out.println(usage);
+            return;
+        }
+        String iface = p.value("--interface").orElse("vcan0");
+        String geometry = p.value("--geometry").orElse("indoor");
+        World world = p.has("--world") ? World.read(Path.of(p.value("--world").orElseThrow())) : World.emptyRoom(ROOM_HALF_SIZE);
+        double seconds = Double.parseDouble(p.value("--seconds").orElse("-1"));
         try (Kurt2Simulator sim = new Kurt2Simulator(SocketCanBus.open(iface), Kurt2Geometry.named(geometry), world)) {
             System.out.println("ready " + iface);
             System.out.flush();
@@ -431,10 +439,4 @@ public final class Kurt2Simulator implements AutoCloseable {
         System.out.flush();
     }
 
-    static String value(String[] args, int i) {
-        if (i >= args.length) {
-            throw new IllegalArgumentException("option " + args[i - 1] + " needs a value");
-        }
-        return args[i];
-    }
 }

@@ -339,13 +339,34 @@ public record CommandLine(String name, List<Option> options, List<Argument> argu
         Map<String, String> seen = new LinkedHashMap<>();
         for (CommandLine c : commands) {
             for (Option o : c.options()) {
-                seen.putIfAbsent(o.helpKey(), o.help() + (o.required() ? " (required)" : ""));
+                seen.putIfAbsent(o.helpKey(), o.help());
             }
         }
         int w = seen.keySet().stream().mapToInt(String::length).max().orElse(0);
         StringJoiner j = new StringJoiner("\n");
-        seen.forEach((k, v) -> j.add("  " + k + " ".repeat(w - k.length() + 2) + v));
+        seen.forEach((k, v) -> j.add(wrap("  " + k + " ".repeat(w - k.length() + 2), v)));
         return j.toString();
+    }
+
+    /** {@code head} then {@code text}, wrapped at about 110 columns, the further lines under the text's first. */
+    private static String wrap(String head, String text) {
+        StringBuilder b = new StringBuilder(head);
+        String indent = " ".repeat(Math.min(head.length(), 40));
+        int column = head.length();
+        boolean first = true;
+        for (String word : text.split(" ")) {
+            if (!first && column + 1 + word.length() > 110) {
+                b.append('\n').append(indent);
+                column = indent.length();
+            } else if (!first) {
+                b.append(' ');
+                column++;
+            }
+            b.append(word);
+            column += word.length();
+            first = false;
+        }
+        return b.toString();
     }
 
     int argumentIndex(String n) {

@@ -4,9 +4,9 @@ import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 
+import macs.ofai.learning.command.CommandLine;
 import macs.ofai.learning.data.ApplicationSpace;
 import macs.ofai.learning.data.ApplicationSpacesModule;
 import macs.ofai.learning.data.Part;
@@ -44,13 +44,21 @@ public final class PartitioningJob {
     /** The name the new partitioner is stored under in the ApplicationSpace. */
     public static final String PARTITIONER_NAME = "GraphPartitioner";
 
-    private static final String USAGE = """
-            usage: PartitioningModule [--output DIR] [--no-png] [--replace] <ApplicationSpacesModule location> <ApplicationSpace ID>
+    private static final CommandLine.Option OUTPUT = CommandLine.Option.value("--output", "DIR",
+            "where the text, dot and image files go (default: the current folder)").alias("-o");
+    private static final CommandLine.Option NO_PNG = CommandLine.Option.flag("--no-png", "no PNGs, even where Graphviz is installed");
+    private static final CommandLine.Option REPLACE = CommandLine.Option.flag("--replace",
+            "delete an existing <location>_new once the new one is in (default: keep it as <location>_new.backup-<date>)");
+    /** The command, declared once: its parsing and usage come from here. */
+    static final CommandLine COMMAND = CommandLine.of("PartitioningModule", List.of(OUTPUT, NO_PNG, REPLACE),
+            List.of("<ApplicationSpacesModule location>", "<ApplicationSpace ID>"));
+    private static final String USAGE = COMMAND.usage("usage: ", "         ") + "\n" + """
               Partitions the ApplicationSpace with the GraphPartitioner (Part POST, spec 5.4) and writes
               SetPartitions.txt, TrajectoryClusters.txt, graph_before_sum_0.dot, graph.dot and dsg_<n>.dot
-              into DIR (default: the current folder), PNGs where Graphviz is installed, and
-              <location>_new with the old data and the new partitioner. An existing <location>_new
-              is kept as <location>_new.backup-<date>, or with --replace deleted once the new one is in.""";
+              into DIR, PNGs where Graphviz is installed, and <location>_new with the old data and the new
+              partitioner. An existing <location>_new is kept as <location>_new.backup-<date>, or with
+              --replace deleted once the new one is in.
+            """ + CommandLine.help(List.of(COMMAND));
 
     /**
      * What a run produced.
@@ -71,38 +79,21 @@ public final class PartitioningJob {
 
     /** Runs the command; returns the exit status. */
     public static int run(String[] args, PrintStream out, PrintStream err) {
-        Path output = Path.of("");
-        boolean png = true;
-        ExistingModule ifExists = ExistingModule.BACKUP;
-        List<String> positional = new ArrayList<>();
-        for (int i = 0; i < args.length; i++) {
-            switch (args[i]) {
-                case "-h", "--help" -> {
-                    out.println(USAGE);
-                    return 0;
-                }
-                case "-o", "--output" -> {
-                    if (i + 1 >= args.length) {
-                        err.println("PartitioningModule: " + args[i] + " needs a folder\n" + USAGE);
-                        return 2;
-                    }
-                    output = Path.of(args[++i]);
-                }
-                case "--no-png" -> png = false;
-                case "--replace" -> ifExists = ExistingModule.REPLACE;
-                default -> {
-                    if (args[i].startsWith("--") && positional.isEmpty()) {
-                        err.println("PartitioningModule: unknown option " + args[i] + "\n" + USAGE);
-                        return 2;
-                    }
-                    positional.add(args[i]);
-                }
-            }
-        }
-        if (positional.size() != 2) {
-            err.println("PartitioningModule: expected 2 arguments, got " + positional.size() + "\n" + USAGE);
+        CommandLine.Parsed given;
+        try {
+            given = COMMAND.parse(List.of(args));
+        } catch (CommandLine.UsageException e) {
+            err.println(e.getMessage() + "\n" + USAGE);
             return 2;
         }
+        if (given.help()) {
+            out.println(USAGE);
+            return 0;
+        }
+        Path output = Path.of(given.value(OUTPUT.name()).orElse(""));
+        boolean png = !given.has(NO_PNG.name());
+        ExistingModule ifExists = given.has(REPLACE.name()) ? ExistingModule.REPLACE : ExistingModule.BACKUP;
+        List<String> positional = given.arguments();
         String[] stage = {"reading the ApplicationSpacesModule at " + positional.get(0)};
         try {
             Result r = partition(Path.of(positional.get(0)), positional.get(1), output, png, ifExists, line -> {

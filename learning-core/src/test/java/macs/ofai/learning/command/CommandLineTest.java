@@ -89,7 +89,11 @@ class CommandLineTest {
         String usage = record.usage("usage: ", "  ");
         assertEquals("usage: Kurt2Record --world FILE [--start X Y DEG] [--output DIR]", usage);
         String help = CommandLine.help(List.of(record));
-        assertTrue(help.contains("-o, --output DIR") && help.contains("the world (required)"), help);
+        assertTrue(help.contains("-o, --output DIR") && help.contains("the world"), help);
+        String longHelp = CommandLine.help(List.of(CommandLine.of("x", List.of(CommandLine.Option.flag("--long",
+                "word ".repeat(60).strip())), List.of())));
+        assertTrue(longHelp.lines().allMatch(l -> l.length() <= 110), longHelp);
+        assertTrue(longHelp.lines().skip(1).allMatch(l -> l.startsWith("          word")), longHelp);
     }
 
     @Test

@@ -2,7 +2,7 @@ package macs.ofai.learning.esgm.simulator;
 
 import java.io.IOException;
 import java.nio.file.Path;
-import java.util.Objects;
+import java.util.List;
 import java.util.concurrent.CountDownLatch;
 import java.util.function.LongSupplier;
 
@@ -16,6 +16,7 @@ import org.omg.PortableServer.LifespanPolicyValue;
 import org.omg.PortableServer.POA;
 import org.omg.PortableServer.POAHelper;
 
+import macs.ofai.learning.command.CommandLine;
 import macs.ofai.learning.esgm.EsgmOrbs;
 import macs.ofai.learning.modules.management.DeploymentTls;
 import macs.ofai.learning.modules.management.TlsSettings;
@@ -176,44 +177,60 @@ public final class EsgmSimulator implements AutoCloseable {
 
     // ------------------------------------------------------------------ command
 
+    private static final CommandLine.Option HOST = CommandLine.Option.value("--host", "ADDRESS",
+            "where it serves (default 127.0.0.1; elsewhere over --tls only)");
+    private static final CommandLine.Option PORT = CommandLine.Option.value("--port", "N", "[0-9]{1,5}",
+            "its port (default " + DEFAULT_PORT + ")");
+    private static final CommandLine.Option SPEED = CommandLine.Option.value("--speed", "X", "[0-9]+(\\.[0-9]*)?",
+            "times real time (default 1.0; 0 = all at once)");
+    private static final CommandLine.Option OUTCOMES = CommandLine.Option.value("--outcomes", "BITS", "[01]+",
+            "the lifting session's applications, 1 = a liftable object (default 10110010)");
+    private static final CommandLine.Option SEED = CommandLine.Option.value("--seed", "N", "-?[0-9]{1,18}",
+            "the session's random seed (default 1)");
+    private static final CommandLine.Option SCRIPT = CommandLine.Option.value("--script", "FILE",
+            "serve this simulation script instead of a lifting session");
+    private static final CommandLine.Option WRITE_SCRIPT = CommandLine.Option.value("--write-script", "FILE",
+            "write the script served to FILE");
+    private static final CommandLine.Option NAMING = CommandLine.Option.value("--naming-service", "CORBALOC",
+            "also bind it in this naming service (corbaloc::127.0.0.1:2809/NameService)");
+    private static final CommandLine.Option NAME = CommandLine.Option.value("--name", "NAME",
+            "its name there (default " + OBJECT_KEY + ")");
+    private static final CommandLine.Option HISTORY = CommandLine.Option.value("--history", "N", "[0-9]{1,9}",
+            "samples each stream keeps (default all)");
+    private static final CommandLine.Option LOOP = CommandLine.Option.flag("--loop", "serve on after the script ends, until ENTER");
+    private static final CommandLine.Option TLS = CommandLine.Option.value("--tls", "HOST_FOLDER",
+            "serve over the deployment's TLS (this host's folder made by DeploymentCertificates)");
+    private static final CommandLine.Option PLAIN = CommandLine.Option.flag("--plain-iiop-on-network",
+            "serve plain IIOP on a --host that is not loopback (a closed lab network only)");
+    /** The command, declared once: its parsing and usage come from here. */
+    static final CommandLine COMMAND = new CommandLine("EsgmSimulator", List.of(HOST, PORT, SPEED, OUTCOMES, SEED, SCRIPT,
+            WRITE_SCRIPT, NAMING, NAME, HISTORY, LOOP, TLS, PLAIN), List.of());
+
     /** Runs the simulator as a command; see the class comment. */
     public static void main(String[] args) throws Exception {
-        String host = "127.0.0.1";
-        int port = DEFAULT_PORT;
-        double speed = 1.0;
-        String outcomes = "10110010";
-        long seed = 1;
-        Path script = null;
-        Path writeScript = null;
-        String naming = null;
-        String name = OBJECT_KEY;
-        int history = 0;
-        boolean loop = false;
-        Path tlsFolder = null;
-        boolean plainOnNetwork = false;
-        for (int i = 0; i < args.length; i++) {
-            String a = args[i];
-            switch (a) {
-                case "--host" -> host = value(args, ++i, a);
-                case "--port" -> port = Integer.parseInt(value(args, ++i, a));
-                case "--speed" -> speed = Double.parseDouble(value(args, ++i, a));
-                case "--outcomes" -> outcomes = value(args, ++i, a);
-                case "--seed" -> seed = Long.parseLong(value(args, ++i, a));
-                case "--script" -> script = Path.of(value(args, ++i, a));
-                case "--write-script" -> writeScript = Path.of(value(args, ++i, a));
-                case "--naming-service" -> naming = value(args, ++i, a);
-                case "--name" -> name = value(args, ++i, a);
-                case "--history" -> history = Integer.parseInt(value(args, ++i, a));
-                case "--loop" -> loop = true;
-                case "--tls" -> tlsFolder = Path.of(value(args, ++i, a));
-                case "--plain-iiop-on-network" -> plainOnNetwork = true;
-                case "-h", "--help" -> {
-                    System.out.println(usage());
-                    return;
-                }
-                default -> fail("unknown option '" + a + "'\n" + usage());
-            }
+        CommandLine.Parsed p = null;
+        try {
+            p = COMMAND.parse(List.of(args));
+        } catch (CommandLine.UsageException e) {
+            fail(e.getMessage().replaceFirst("^EsgmSimulator: ", "") + "\n" + usage());
         }
+        if (p.help()) {
+            System.out.println(usage());
+            return;
+        }
+        String host = p.value(HOST.name()).orElse("127.0.0.1");
+        int port = Integer.parseInt(p.value(PORT.name()).orElse(Integer.toString(DEFAULT_PORT)));
+        double speed = Double.parseDouble(p.value(SPEED.name()).orElse("1.0"));
+        String outcomes = p.value(OUTCOMES.name()).orElse("10110010");
+        long seed = Long.parseLong(p.value(SEED.name()).orElse("1"));
+        Path script = p.value(SCRIPT.name()).map(Path::of).orElse(null);
+        Path writeScript = p.value(WRITE_SCRIPT.name()).map(Path::of).orElse(null);
+        String naming = p.value(NAMING.name()).orElse(null);
+        String name = p.value(NAME.name()).orElse(OBJECT_KEY);
+        int history = Integer.parseInt(p.value(HISTORY.name()).orElse("0"));
+        boolean loop = p.has(LOOP.name());
+        Path tlsFolder = p.value(TLS.name()).map(Path::of).orElse(null);
+        boolean plainOnNetwork = p.has(PLAIN.name());
         SimulationScript s = script != null ? SimulationScript.read(script) : new LiftingSession().seed(seed)
                 .script(parseOutcomes(outcomes));
         if (writeScript != null) {
@@ -281,22 +298,12 @@ public final class EsgmSimulator implements AutoCloseable {
         }
     }
 
-    private static String value(String[] args, int i, String option) {
-        if (i >= args.length) {
-            fail(option + " needs a value\n" + usage());
-        }
-        return Objects.requireNonNull(args[i]);
-    }
-
     private static void fail(String message) {
         System.err.println("EsgmSimulator: " + message);
         System.exit(2);
     }
 
     private static String usage() {
-        return "usage: EsgmSimulator [--host 127.0.0.1] [--port " + DEFAULT_PORT + "] [--speed 1.0 (0 = all at once)]\n"
-                + "       [--outcomes 10110010 (1 = liftable object)] [--seed 1] [--script FILE] [--write-script FILE]\n"
-                + "       [--naming-service corbaloc::127.0.0.1:2809/NameService] [--name ESGM] [--history N] [--loop]\n"
-                + "       [--tls <host folder> | --plain-iiop-on-network]";
+        return COMMAND.usage("usage: ", "       ") + "\n" + CommandLine.help(List.of(COMMAND));
     }
 }

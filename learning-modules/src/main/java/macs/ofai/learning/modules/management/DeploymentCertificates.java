@@ -32,6 +32,8 @@ import java.util.Set;
 import java.util.TreeSet;
 import java.util.concurrent.TimeUnit;
 
+import macs.ofai.learning.command.CommandLine;
+
 /**
  * Makes a deployment's certificates with the JDK's keytool (DESIGN.md section 9): one CA of the
  * deployment, and for each host a folder holding a PKCS12 key store (an EC P-256 key and the
@@ -99,12 +101,42 @@ public final class DeploymentCertificates {
     private static final String CA_PASS = "MACS_CA_PASSWORD";
     private static final DateTimeFormatter STAMP = DateTimeFormatter.ofPattern("yyyyMMdd'T'HHmmss'Z'")
             .withZone(ZoneOffset.UTC);
-    private static final String USAGE = """
-            usage: DeploymentCertificates <dir> ca [--name <deployment>] [--days 3650] [--renew]
-                   DeploymentCertificates <dir> host <host> <address or DNS name>... [--days 730] [--renew] [--valid-from <date>]
-                   DeploymentCertificates <dir> revoke <host>
-                   DeploymentCertificates <dir> list
-                   DeploymentCertificates --deployment <deployment.xml> [--out <dir>]""";
+    private static final CommandLine.Option NAME = CommandLine.Option.value("--name", "<deployment>",
+            "the CA's name (default: the folder's name)");
+    private static final CommandLine.Option CA_VALIDITY = CommandLine.Option.value("--days", "N", "[0-9]{1,5}",
+            "how long it is valid (default " + CA_DAYS + " for the CA, " + HOST_DAYS + " for a host)");
+    private static final CommandLine.Option HOST_VALIDITY = CommandLine.Option.value("--days", "N", "[0-9]{1,5}",
+            "how long it is valid (default " + HOST_DAYS + ")");
+    private static final CommandLine.Option RENEW = CommandLine.Option.flag("--renew",
+            "make it again where it exists (the old one stays valid until revoked)");
+    private static final CommandLine.Option VALID_FROM = CommandLine.Option.value("--valid-from", "<date>",
+            "valid from then: keytool's -startdate form (yyyy/MM/dd HH:mm:ss, or -1d), default now");
+    private static final CommandLine.Option DEPLOYMENT = CommandLine.Option.value("--deployment", "<deployment.xml>",
+            "a CA and a host folder for every Host of the deployment, where missing").asRequired();
+    private static final CommandLine.Option OUT = CommandLine.Option.value("--out", "<dir>",
+            "where (default var/certs/<deployment>)");
+    /** The sub-commands of {@code DeploymentCertificates <dir>}, declared once: parsing and usage come from here. */
+    static final List<CommandLine> COMMANDS = List.of(
+            CommandLine.of("ca", List.of(NAME, CA_VALIDITY, RENEW), List.of()),
+            CommandLine.of("host", List.of(HOST_VALIDITY, RENEW, VALID_FROM), List.of("<host>", "<address or DNS name>...")),
+            CommandLine.of("revoke", List.of(), List.of("<host>")),
+            CommandLine.of("list", List.of(), List.of()));
+    /** {@code DeploymentCertificates --deployment}. */
+    static final CommandLine FOR_DEPLOYMENT = CommandLine.of("DeploymentCertificates", List.of(DEPLOYMENT, OUT), List.of());
+
+    private static final String USAGE = usage();
+
+    private static String usage() {
+        StringBuilder b = new StringBuilder();
+        for (CommandLine c : COMMANDS) {
+            b.append(c.usage(b.isEmpty() ? "usage: DeploymentCertificates <dir> " : "       DeploymentCertificates <dir> ",
+                    "                                    ")).append('\n');
+        }
+        List<CommandLine> all = new ArrayList<>(COMMANDS);
+        all.add(FOR_DEPLOYMENT);
+        return b.append(FOR_DEPLOYMENT.usage("       ", "                              ")).append('\n')
+                .append(CommandLine.help(all)).toString();
+    }
 
     private final Path dir;
     private final Path keytool;
@@ -136,58 +168,59 @@ public final class DeploymentCertificates {
 
     /** Runs the command; @return the exit status */
     public static int run(String[] args, PrintStream out, PrintStream err) {
-        if (args.length < 2) {
-            err.println(USAGE);
+        List<String> all = List.of(args);
+        if (all.isEmpty() || all.get(0).startsWith("-")) {
+            return forDeployment(all, out, err);
+        }
+        if (all.size() < 2) {
+            err.println("DeploymentCertificates: give a sub-command after " + all.get(0) + "\n" + USAGE);
             return 2;
         }
-        if (args[0].equals("--deployment")) {
-            return forDeployment(args, out, err);
+        CommandLine declared = COMMANDS.stream().filter(c -> c.name().equals(args[1])).findFirst().orElse(null);
+        if (declared == null) {
+            err.println("DeploymentCertificates: unknown command '" + args[1] + "'\n" + USAGE);
+            return 2;
+        }
+        CommandLine.Parsed p;
+        try {
+            p = declared.parse(all.subList(2, all.size()));
+        } catch (CommandLine.UsageException e) {
+            err.println("DeploymentCertificates: " + e.getMessage() + "\n" + USAGE);
+            return 2;
+        }
+        if (p.help()) {
+            out.println(USAGE);
+            return 0;
         }
         DeploymentCertificates certs = new DeploymentCertificates(Path.of(args[0]));
-        List<String> rest = new ArrayList<>(List.of(args).subList(2, args.length));
         try {
-            switch (args[1]) {
+            switch (declared.name()) {
                 case "ca" -> {
-                    String name = option(rest, "--name", certs.dir.getFileName().toString());
-                    int days = Integer.parseInt(option(rest, "--days", Integer.toString(CA_DAYS)));
-                    boolean renew = rest.remove("--renew");
-                    if (!rest.isEmpty()) {
-                        throw new IllegalArgumentException("unexpected " + rest);
-                    }
-                    X509Certificate ca = certs.createCa(name, days, renew);
+                    String name = p.value(NAME.name()).orElse(certs.dir.getFileName().toString());
+                    int days = Integer.parseInt(p.value(CA_VALIDITY.name()).orElse(Integer.toString(CA_DAYS)));
+                    X509Certificate ca = certs.createCa(name, days, p.has(RENEW.name()));
                     out.println("made CA " + ca.getSubjectX500Principal().getName() + " valid until "
                             + ca.getNotAfter().toInstant() + " in " + certs.dir.resolve(CA)
                             + " (keep that folder on this machine only)");
                 }
                 case "host" -> {
-                    int days = Integer.parseInt(option(rest, "--days", Integer.toString(HOST_DAYS)));
-                    String from = option(rest, "--valid-from", null);
-                    boolean renew = rest.remove("--renew");
-                    if (rest.size() < 2 || rest.stream().anyMatch(a -> a.startsWith("--"))) {
-                        throw new IllegalArgumentException("host needs a host name and at least one address or DNS name"
-                                + (rest.isEmpty() ? "" : ", not " + rest));
-                    }
-                    X509Certificate c = certs.createHost(rest.get(0), rest.subList(1, rest.size()), days, from, renew);
-                    out.println("made " + certs.hostFolder(rest.get(0)) + ": " + c.getSubjectX500Principal().getName()
-                            + " serial " + c.getSerialNumber().toString(16) + " for " + String.join(", ",
-                                    rest.subList(1, rest.size())) + ", valid until " + c.getNotAfter().toInstant()
-                            + "; copy the folder to that host");
+                    int days = Integer.parseInt(p.value(HOST_VALIDITY.name()).orElse(Integer.toString(HOST_DAYS)));
+                    String host = p.argument("<host>").orElseThrow();
+                    List<String> names = p.arguments("<address or DNS name>");
+                    X509Certificate c = certs.createHost(host, names, days, p.value(VALID_FROM.name()).orElse(null),
+                            p.has(RENEW.name()));
+                    out.println("made " + certs.hostFolder(host) + ": " + c.getSubjectX500Principal().getName()
+                            + " serial " + c.getSerialNumber().toString(16) + " for " + String.join(", ", names)
+                            + ", valid until " + c.getNotAfter().toInstant() + "; copy the folder to that host");
                 }
                 case "revoke" -> {
-                    if (rest.size() != 1) {
-                        throw new IllegalArgumentException("revoke needs one host name");
-                    }
-                    Set<BigInteger> serials = certs.revoke(rest.get(0));
-                    out.println("denied " + serials.size() + " certificate(s) of " + rest.get(0) + " in " + certs.deniedSerials()
+                    String host = p.argument("<host>").orElseThrow();
+                    Set<BigInteger> serials = certs.revoke(host);
+                    out.println("denied " + serials.size() + " certificate(s) of " + host + " in " + certs.deniedSerials()
                             + " and every host folder's copy; give the new list to every host (modules re-read it)");
                 }
-                case "list" -> {
-                    if (!rest.isEmpty()) {
-                        throw new IllegalArgumentException("unexpected " + rest);
-                    }
-                    certs.list(out);
-                }
-                default -> throw new IllegalArgumentException("unknown command '" + args[1] + "'");
+                case "list" -> certs.list(out);
+                default -> throw new IllegalStateException("a declared command without its case: " + declared.name());
             }
             return 0;
         } catch (IllegalArgumentException e) {
@@ -200,22 +233,26 @@ public final class DeploymentCertificates {
         }
     }
 
-    private static int forDeployment(String[] args, PrintStream out, PrintStream err) {
-        List<String> rest = new ArrayList<>(List.of(args).subList(2, args.length));
-        String outDir = option(rest, "--out", null);
-        if (!rest.isEmpty()) {
-            err.println("DeploymentCertificates: unexpected " + rest);
-            err.println(USAGE);
+    private static int forDeployment(List<String> args, PrintStream out, PrintStream err) {
+        CommandLine.Parsed p;
+        try {
+            p = FOR_DEPLOYMENT.parse(args);
+        } catch (CommandLine.UsageException e) {
+            err.println(e.getMessage() + "\n" + USAGE);
             return 2;
+        }
+        if (p.help()) {
+            out.println(USAGE);
+            return 0;
         }
         Deployment d;
         try {
-            d = DeploymentReader.read(Path.of(args[1]));
+            d = DeploymentReader.read(Path.of(p.value(DEPLOYMENT.name()).orElseThrow()));
         } catch (ModuleConfigException e) {
             err.println(e.getMessage());
             return 1;
         }
-        Path dir = outDir != null ? Path.of(outDir) : defaultFolder(d);
+        Path dir = p.value(OUT.name()).map(Path::of).orElse(defaultFolder(d));
         try {
             ensure(d, dir, out);
             return 0;
@@ -271,20 +308,6 @@ public final class DeploymentCertificates {
                 }
             }
         }
-    }
-
-    private static String option(List<String> args, String name, String fallback) {
-        int i = args.indexOf(name);
-        if (i < 0) {
-            return fallback;
-        }
-        if (i + 1 >= args.size()) {
-            throw new IllegalArgumentException(name + " needs a value");
-        }
-        String v = args.get(i + 1);
-        args.remove(i + 1);
-        args.remove(i);
-        return v;
     }
 
     /**

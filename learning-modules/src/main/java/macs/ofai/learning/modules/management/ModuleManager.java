@@ -18,10 +18,12 @@ import java.rmi.Remote;
 import java.rmi.RemoteException;
 import java.rmi.registry.Registry;
 import java.rmi.server.UnicastRemoteObject;
+import java.util.List;
 import java.util.Optional;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.atomic.AtomicBoolean;
 
+import macs.ofai.learning.command.CommandLine;
 import macs.ofai.learning.io.OutOfMemoryReport;
 import macs.ofai.tools.AdmittedClasses;
 import macs.ofai.tools.ModuleParameters;
@@ -75,8 +77,22 @@ public final class ModuleManager {
     public static final int USAGE = 2;
     public static final int RUNTIME_ERROR = 3;
 
-    private static final String USAGE_TEXT = "usage: ModuleManager [-r|-c] <config.xml>\n"
-            + "       ModuleManager --registry <host[:port]> [--tls <host folder> | --plain-rmi-on-network]";
+    private static final CommandLine.Option READ_TEST = CommandLine.Option.flag("-r",
+            "read test: read the config file and check its parameters, then exit");
+    private static final CommandLine.Option CREATE_TEST = CommandLine.Option.flag("-c",
+            "create test: create the module as it would run, then exit");
+    private static final CommandLine.Option REGISTRY = CommandLine.Option.value("--registry", "<host[:port]>",
+            "run an RMI registry only, there").asRequired();
+    private static final CommandLine.Option TLS = CommandLine.Option.value("--tls", "<host folder>",
+            "the registry over the deployment's TLS (this host's folder made by DeploymentCertificates)");
+    private static final CommandLine.Option PLAIN = CommandLine.Option.flag("--plain-rmi-on-network",
+            "plain RMI on an address that is not loopback (a closed lab network only)");
+    /** The command's two forms, declared once: their parsing and usage come from here. */
+    static final CommandLine MODULE = CommandLine.of("ModuleManager", List.of(READ_TEST, CREATE_TEST),
+            List.of("<config.xml>"));
+    static final CommandLine REGISTRY_ONLY = CommandLine.of("ModuleManager", List.of(REGISTRY, TLS, PLAIN), List.of());
+    private static final String USAGE_TEXT = MODULE.usage("usage: ", "       ") + "\n"
+            + REGISTRY_ONLY.usage("       ", "       ") + "\n" + CommandLine.help(List.of(MODULE, REGISTRY_ONLY));
 
     private ModuleManager() {
     }
@@ -119,20 +135,29 @@ public final class ModuleManager {
      * been stopped).
      */
     public static int run(String[] args, InputStream in, PrintStream out, PrintStream err) {
-        if (args.length >= 2 && args[0].equals("--registry")) {
-            return runRegistry(args, in, out, err);
-        }
-        String mode = null;
-        String file;
-        if (args.length == 1 && !args[0].startsWith("-")) {
-            file = args[0];
-        } else if (args.length == 2 && (args[0].equals("-r") || args[0].equals("-c"))) {
-            mode = args[0];
-            file = args[1];
-        } else {
-            err.println(USAGE_TEXT);
+        boolean registry = List.of(args).contains(REGISTRY.name());
+        CommandLine.Parsed given;
+        try {
+            given = (registry ? REGISTRY_ONLY : MODULE).parse(List.of(args));
+            if (given.has(READ_TEST.name()) && given.has(CREATE_TEST.name())) {
+                throw new CommandLine.UsageException("ModuleManager: -r or -c, not both");
+            }
+            if (given.has(TLS.name()) && given.has(PLAIN.name())) {
+                throw new CommandLine.UsageException("ModuleManager: --tls or --plain-rmi-on-network, not both");
+            }
+        } catch (CommandLine.UsageException e) {
+            err.println(e.getMessage() + "\n" + USAGE_TEXT);
             return USAGE;
         }
+        if (given.help()) {
+            out.println(USAGE_TEXT);
+            return OK;
+        }
+        if (registry) {
+            return runRegistry(given, in, out, err);
+        }
+        String mode = given.has(READ_TEST.name()) ? "-r" : given.has(CREATE_TEST.name()) ? "-c" : null;
+        String file = given.argument("<config.xml>").orElseThrow();
         Path path = Path.of(file);
         ModuleConfig config;
         Class<? extends Remote> type;
@@ -474,22 +499,18 @@ public final class ModuleManager {
         }
     }
 
-    private static int runRegistry(String[] args, InputStream in, PrintStream out, PrintStream err) {
-        String hostPort = args[1];
+    private static int runRegistry(CommandLine.Parsed given, InputStream in, PrintStream out, PrintStream err) {
+        String hostPort = given.value(REGISTRY.name()).orElseThrow();
         Optional<DeploymentTls> tls = Optional.empty();
-        boolean plainOnNetwork = false;
-        if (args.length == 4 && args[2].equals("--tls")) {
+        boolean plainOnNetwork = given.has(PLAIN.name());
+        if (given.has(TLS.name())) {
+            String folder = given.value(TLS.name()).orElseThrow();
             try {
-                tls = Optional.of(DeploymentTls.load(TlsSettings.fromFolder(Path.of(args[3]))));
+                tls = Optional.of(DeploymentTls.load(TlsSettings.fromFolder(Path.of(folder))));
             } catch (TlsSetupException e) {
-                err.println("--tls " + args[3] + ": " + e.getMessage());
+                err.println("--tls " + folder + ": " + e.getMessage());
                 return CONFIG_ERROR;
             }
-        } else if (args.length == 3 && args[2].equals("--plain-rmi-on-network")) {
-            plainOnNetwork = true;
-        } else if (args.length != 2) {
-            err.println(USAGE_TEXT);
-            return USAGE;
         }
         RmiEndpoints.RegistryAddress address;
         try {
