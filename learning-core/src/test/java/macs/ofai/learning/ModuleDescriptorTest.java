@@ -31,7 +31,7 @@ class ModuleDescriptorTest {
 
     private static final Set<String> API = Set.of(
             "macs.ofai.learning.channelExtraction", "macs.ofai.learning.characterisation",
-            "macs.ofai.learning.clustering", "macs.ofai.learning.comparison", "macs.ofai.learning.data",
+            "macs.ofai.learning.clustering", "macs.ofai.learning.command", "macs.ofai.learning.comparison", "macs.ofai.learning.data",
             "macs.ofai.learning.data.types", "macs.ofai.learning.io", "macs.ofai.learning.io.applicationSpace",
             "macs.ofai.learning.io.applicationSpacesModule", "macs.ofai.learning.io.channelExtractor",
             "macs.ofai.learning.io.eventCharacteriser", "macs.ofai.learning.io.partitioner",

@@ -6,7 +6,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.concurrent.TimeUnit;
 
 import org.junit.jupiter.api.Test;
@@ -90,6 +92,49 @@ class CommandHelpTest {
             {"bin/architecture", "status", "--help"}}) {
             Ran r = run(c);
             assertFalse(r.out().contains("incubator"), String.join(" ", c) + ": " + r.out());
+        }
+    }
+
+    /**
+     * Every Java command (issue 29 item 5, issue 26 item 5): {@code --help} exits 0 with a usage naming
+     * every option it takes (the usage comes from the same declaration as the parsing), and an
+     * unknown option exits 2 naming it.
+     */
+    @Test
+    void everyJavaCommandsHelpNamesItsOptionsAndAnUnknownOneIsNamed() throws Exception {
+        Map<String, List<String>> commands = new LinkedHashMap<>();
+        commands.put("macs.ofai.learning.modules.management.ModuleManager",
+                List.of("-r", "-c", "--registry", "--tls", "--plain-rmi-on-network"));
+        commands.put("macs.ofai.learning.modules.management.DeploymentCertificates",
+                List.of("--name", "--days", "--renew", "--valid-from", "--deployment", "--out"));
+        commands.put("macs.ofai.learning.partitioning.PartitioningJob", List.of("--output", "--no-png", "--replace"));
+        commands.put("macs.ofai.learning.modules.repository.AffordanceQuery",
+                List.of("--tls", "--store", "--jdbc", "--user", "--password-file", "--config", "--url", "--behaviour",
+                        "--cues"));
+        commands.put("macs.ofai.learning.modules.evaluation.AffordanceEvaluation",
+                List.of("--store", "--train", "--test", "--behaviour", "--deployment", "--train-labels", "--test-labels",
+                        "--json"));
+        commands.put("macs.ofai.learning.esgm.simulator.EsgmSimulator",
+                List.of("--host", "--port", "--speed", "--outcomes", "--seed", "--script", "--write-script",
+                        "--naming-service", "--name", "--history", "--loop", "--tls", "--plain-iiop-on-network"));
+        commands.put("macs.ofai.robot.esgm.Kurt2Robot", List.of("--world", "--interface", "--base", "--speed", "--seed",
+                "--drives", "--host", "--port", "--history", "--log-applications", "--tls", "--plain-iiop-on-network"));
+        commands.put("macs.ofai.robot.esgm.Kurt2Record", List.of("--world", "--out", "--seed", "--drives", "--start"));
+        commands.put("macs.ofai.robot.kurt2.Kurt2Drive",
+                List.of("--interface", "--geometry", "--speed", "--turn-rate", "--square", "--straight", "--turn", "--watch"));
+        commands.put("macs.ofai.robot.kurt2.Kurt2Simulator", List.of("--interface", "--geometry", "--world", "--seconds"));
+        for (Map.Entry<String, List<String>> c : commands.entrySet()) {
+            Ran help = run("bin/ModuleManager", "--class", c.getKey(), "--help");
+            assertEquals(0, help.status(), c.getKey() + " --help: " + help.out());
+            assertTrue(help.out().contains("usage: "), c.getKey() + " --help: " + help.out());
+            assertFalse(help.out().contains("incubator"), c.getKey() + " --help: " + help.out());
+            for (String o : c.getValue()) {
+                assertTrue(help.out().contains(o + " ") || help.out().contains(o + "]") || help.out().contains(o + "\n"),
+                        c.getKey() + ": " + o + " is missing from its usage:\n" + help.out());
+            }
+            Ran bogus = run("bin/ModuleManager", "--class", c.getKey(), "--bogus");
+            assertEquals(2, bogus.status(), c.getKey() + " --bogus: " + bogus.out());
+            assertTrue(bogus.out().contains("unknown option '--bogus'"), c.getKey() + " --bogus: " + bogus.out());
         }
     }
 

@@ -38,7 +38,7 @@ import macs.ofai.tools.SerialFilter;
  * evaluate} trains on or tests on.
  *
  * <pre>
- * Kurt2Record --world FILE --out DIR [--seed 1] [--drives 300] [--start X Y HEADING-DEGREES]
+ * Kurt2Record --world FILE --out DIR [--seed 1] [--drives 300] [--start X Y DEG]
  * </pre>
  * DIR must not exist (or be an empty folder); it appears whole when the recording is done:
  * {@code DIR/kurt2} the ApplicationSpacesModule (module ID {@code kurt2}, a space per behaviour),

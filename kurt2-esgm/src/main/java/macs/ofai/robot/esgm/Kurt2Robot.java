@@ -79,11 +79,12 @@ public final class Kurt2Robot {
     /** The command, declared once: its parsing and usage come from here. */
     static final List<CommandLine> COMMANDS = List.of(
             new CommandLine("Kurt2Robot", List.of(WORLD.asRequired(), INTERFACE, SPEED, SEED, DRIVES, HOST, PORT, HISTORY,
-                    LOG_APPLICATIONS, TLS, PLAIN), List.of()),
+                    LOG_APPLICATIONS, TLS, PLAIN), List.of()).exclusive(TLS.name(), PLAIN.name()),
             new CommandLine("Kurt2Robot", List.of(BASE.asRequired(), SEED, DRIVES, HOST, PORT, LOG_APPLICATIONS, TLS,
-                    PLAIN), List.of()));
+                    PLAIN), List.of()).exclusive(TLS.name(), PLAIN.name()));
     private static final CommandLine ANY = new CommandLine("Kurt2Robot", List.of(WORLD, INTERFACE, BASE, SPEED, SEED,
-            DRIVES, HOST, PORT, HISTORY, LOG_APPLICATIONS, TLS, PLAIN), List.of());
+            DRIVES, HOST, PORT, HISTORY, LOG_APPLICATIONS, TLS, PLAIN), List.of()).exclusive(TLS.name(), PLAIN.name())
+            .exclusive(WORLD.name(), BASE.name());
 
     /** Runs the robot; see the class comment. */
     public static void main(String[] args) throws Exception {

@@ -24,11 +24,24 @@ import java.util.regex.Pattern;
  * @param options   its options, in the order the usage lists them
  * @param arguments its positional arguments, in order
  */
-public record CommandLine(String name, List<Option> options, List<Argument> arguments) {
+public record CommandLine(String name, List<Option> options, List<Argument> arguments, List<List<String>> exclusive) {
+
+    /** A command without options that exclude each other. */
+    public CommandLine(String name, List<Option> options, List<Argument> arguments) {
+        this(name, options, arguments, List.of());
+    }
 
     public CommandLine {
         options = List.copyOf(options);
         arguments = List.copyOf(arguments);
+        exclusive = exclusive.stream().map(List::copyOf).toList();
+        for (List<String> group : exclusive) {
+            for (String o : group) {
+                if (options.stream().noneMatch(d -> d.name().equals(o))) {
+                    throw new IllegalArgumentException(name + ": " + o + " of an exclusive group is not an option");
+                }
+            }
+        }
         int repeated = 0;
         for (Argument a : arguments) {
             repeated += a.repeated() ? 1 : 0;
@@ -44,6 +57,16 @@ public record CommandLine(String name, List<Option> options, List<Argument> argu
      */
     public static CommandLine of(String name, List<Option> options, List<String> arguments) {
         return new CommandLine(name, options, arguments.stream().map(Argument::parse).toList());
+    }
+
+    /**
+     * This command, where at most one of the options {@code names} may be given (the usage shows
+     * them as {@code [-r|-c]}; parsing names the two given).
+     */
+    public CommandLine exclusive(String... names) {
+        List<List<String>> groups = new ArrayList<>(exclusive);
+        groups.add(List.of(names));
+        return new CommandLine(name, options, arguments, groups);
     }
 
     /**
@@ -256,6 +279,12 @@ public record CommandLine(String name, List<Option> options, List<Argument> argu
                 positional.add(a);
             }
         }
+        for (List<String> group : exclusive) {
+            List<String> both = group.stream().filter(given::containsKey).toList();
+            if (both.size() > 1) {
+                throw new UsageException(name + ": " + String.join(" or ", both) + ", not both");
+            }
+        }
         for (Option o : options) {
             if (o.required() && !given.containsKey(o.name())) {
                 throw new UsageException(name + ": " + o.name() + (o.values().isEmpty() ? "" : " " + o.value()) + " is missing");
@@ -318,7 +347,25 @@ public record CommandLine(String name, List<Option> options, List<Argument> argu
         int column = b.length();
         List<String> parts = new ArrayList<>();
         arguments.stream().filter(Argument::leading).forEach(a -> parts.add(a.usage()));
-        options.forEach(o -> parts.add(o.usage()));
+        List<String> shown = new ArrayList<>();
+        for (Option o : options) {
+            if (shown.contains(o.name())) {
+                continue;
+            }
+            List<String> group = exclusive.stream().filter(g -> g.contains(o.name())).findFirst().orElse(List.of());
+            if (group.isEmpty()) {
+                parts.add(o.usage());
+                shown.add(o.name());
+            } else {
+                List<String> alternatives = new ArrayList<>();
+                for (String n : group) {
+                    Option a = option(n).orElseThrow();
+                    alternatives.add(a.name() + (a.values().isEmpty() ? "" : " " + a.value()));
+                    shown.add(n);
+                }
+                parts.add("[" + String.join("|", alternatives) + "]");
+            }
+        }
         arguments.stream().filter(a -> !a.leading()).forEach(a -> parts.add(a.usage()));
         for (String p : parts) {
             if (column + 1 + p.length() > 110) {

@@ -97,6 +97,15 @@ class CommandLineTest {
     }
 
     @Test
+    void optionsThatExcludeEachOther() throws Exception {
+        CommandLine mm = CommandLine.of("ModuleManager", List.of(CommandLine.Option.flag("-r", "read test"),
+                CommandLine.Option.flag("-c", "create test")), List.of("<config.xml>")).exclusive("-r", "-c");
+        assertEquals("usage: ModuleManager [-r|-c] <config.xml>", mm.usage("usage: ", "  "));
+        assertTrue(mm.parse(List.of("-c", "a.xml")).has("-c"));
+        assertTrue(message(mm, "-r", "-c", "a.xml").contains("-r or -c, not both"));
+    }
+
+    @Test
     void theUsageListsEveryOptionOfTheDeclaration() {
         String usage = add.usage("usage: x ", "  ");
         for (CommandLine.Option o : add.options()) {

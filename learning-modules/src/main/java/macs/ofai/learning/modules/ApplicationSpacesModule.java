@@ -464,8 +464,8 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
                 writer.writeTrajectorySet(spaceID, set, writerLocation);
                 written = true;
             } catch (IOException e) {
-                throw new RemoteException("ApplicationSpacesModule " + data.getID() + ": TrajectorySet '"
-                        + set.getID() + "' of '" + spaceID + "' could not be stored (not added): "
+                throw new macs.ofai.learning.modules.rmi.NotStoredException("ApplicationSpacesModule " + data.getID()
+                        + ": TrajectorySet '" + set.getID() + "' of '" + spaceID + "' could not be stored (not added): "
                         + e.getMessage(), e);
             }
         }

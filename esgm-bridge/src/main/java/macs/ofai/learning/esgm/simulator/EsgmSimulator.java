@@ -204,7 +204,7 @@ public final class EsgmSimulator implements AutoCloseable {
             "serve plain IIOP on a --host that is not loopback (a closed lab network only)");
     /** The command, declared once: its parsing and usage come from here. */
     static final CommandLine COMMAND = new CommandLine("EsgmSimulator", List.of(HOST, PORT, SPEED, OUTCOMES, SEED, SCRIPT,
-            WRITE_SCRIPT, NAMING, NAME, HISTORY, LOOP, TLS, PLAIN), List.of());
+            WRITE_SCRIPT, NAMING, NAME, HISTORY, LOOP, TLS, PLAIN), List.of()).exclusive(TLS.name(), PLAIN.name());
 
     /** Runs the simulator as a command; see the class comment. */
     public static void main(String[] args) throws Exception {

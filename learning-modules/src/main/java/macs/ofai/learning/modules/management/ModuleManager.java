@@ -89,8 +89,9 @@ public final class ModuleManager {
             "plain RMI on an address that is not loopback (a closed lab network only)");
     /** The command's two forms, declared once: their parsing and usage come from here. */
     static final CommandLine MODULE = CommandLine.of("ModuleManager", List.of(READ_TEST, CREATE_TEST),
-            List.of("<config.xml>"));
-    static final CommandLine REGISTRY_ONLY = CommandLine.of("ModuleManager", List.of(REGISTRY, TLS, PLAIN), List.of());
+            List.of("<config.xml>")).exclusive(READ_TEST.name(), CREATE_TEST.name());
+    static final CommandLine REGISTRY_ONLY = CommandLine.of("ModuleManager", List.of(REGISTRY, TLS, PLAIN), List.of())
+            .exclusive(TLS.name(), PLAIN.name());
     private static final String USAGE_TEXT = MODULE.usage("usage: ", "       ") + "\n"
             + REGISTRY_ONLY.usage("       ", "       ") + "\n" + CommandLine.help(List.of(MODULE, REGISTRY_ONLY));
 
@@ -139,12 +140,6 @@ public final class ModuleManager {
         CommandLine.Parsed given;
         try {
             given = (registry ? REGISTRY_ONLY : MODULE).parse(List.of(args));
-            if (given.has(READ_TEST.name()) && given.has(CREATE_TEST.name())) {
-                throw new CommandLine.UsageException("ModuleManager: -r or -c, not both");
-            }
-            if (given.has(TLS.name()) && given.has(PLAIN.name())) {
-                throw new CommandLine.UsageException("ModuleManager: --tls or --plain-rmi-on-network, not both");
-            }
         } catch (CommandLine.UsageException e) {
             err.println(e.getMessage() + "\n" + USAGE_TEXT);
             return USAGE;

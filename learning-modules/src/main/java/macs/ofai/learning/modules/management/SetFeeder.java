@@ -16,6 +16,7 @@ import macs.ofai.learning.data.TrajectorySet;
 import macs.ofai.learning.io.StorageException;
 import macs.ofai.learning.io.applicationSpace.ApplicationSpaceFileReader;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
+import macs.ofai.learning.modules.rmi.NotStoredException;
 
 /**
  * The RMI client that feeds a running ApplicationSpacesModule ({@code bin/architecture add}, the
@@ -240,8 +241,7 @@ final class SetFeeder {
                         failed++;
                     } catch (RemoteException e) {
                         Throwable c = e.getCause();
-                        if (c instanceof IllegalArgumentException || e.getMessage() != null
-                                && e.getMessage().contains("could not be stored")) {
+                        if (c instanceof IllegalArgumentException || NotStoredException.in(e) != null) {
                             err.println(problem(f + ": " + target + " refused TrajectorySet '" + id + "': " + e.getMessage()));
                             failed++;
                         } else {

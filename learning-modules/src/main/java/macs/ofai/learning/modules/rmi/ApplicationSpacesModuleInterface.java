@@ -30,8 +30,9 @@ public interface ApplicationSpacesModuleInterface extends Remote {
      *
      * @throws IllegalArgumentException if the ID is blank or the set is null (RMI hands a module's
      *         unchecked exceptions to the caller as themselves)
-     * @throws RemoteException if the call failed or the set could not be persisted (then it is not
-     *         added either)
+     * @throws RemoteException if the call failed; a {@link NotStoredException} (over RMI inside a
+     *         {@link java.rmi.ServerException}: {@link NotStoredException#in}) where the set could not
+     *         be persisted (then it is not added either, and the module serves on)
      */
     void addTrajectorySet(String applicationSpaceID, TrajectorySet set) throws RemoteException;
 

@@ -209,6 +209,8 @@ class RefusedAddsIT {
                 acknowledged.add(s);
             } catch (RemoteException e) {
                 assertTrue(e.getMessage().contains("could not be stored"), e.toString());
+                // told from a lost connection by its type (SetFeeder does so), not by its words
+                assertTrue(macs.ofai.learning.modules.rmi.NotStoredException.in(e) != null, e.toString());
                 refusedSet = s;
             }
         }
