@@ -338,9 +338,7 @@ public class BehaviourMonitoringModuleESGM implements BehaviourMonitoringModule,
             } catch (EsgmUnavailableException e) {
                 long wait = pollBackoff;
                 record(e.getMessage() + "; retrying in " + wait + " ms");
-                String prefix = "ESGM " + esgm.location() + ": ";
-                esgmOutage.failed(e.getMessage().startsWith(prefix) ? e.getMessage().substring(prefix.length())
-                        : e.getMessage());
+                esgmOutage.failed(e.reason());
                 disconnected = true;
                 pollBackoff = Math.min(pollBackoff * 2, maxReconnectDelay);
                 return wait;

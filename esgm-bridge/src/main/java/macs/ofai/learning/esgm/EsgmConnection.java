@@ -81,17 +81,17 @@ public final class EsgmConnection {
                 o = nc.resolve_str(name);
             }
             if (o == null) {
-                throw new EsgmUnavailableException("ESGM " + location() + ": the location names no object", null);
+                throw new EsgmUnavailableException(location(), "the location names no object", null);
             }
             return EntityStructureGenerationModuleHelper.narrow(o);
         } catch (NotFound | CannotProceed | InvalidName e) {
-            throw new EsgmUnavailableException("ESGM " + location() + ": not bound in the naming service ("
+            throw new EsgmUnavailableException(location(), "not bound in the naming service ("
                     + e.getClass().getSimpleName() + ")", e);
         }
     }
 
     private EsgmUnavailableException unavailable(String doing, SystemException e) {
-        return new EsgmUnavailableException("ESGM " + location() + ": " + doing + " failed: " + describe(e), e);
+        return new EsgmUnavailableException(location(), doing + " failed: " + describe(e), e);
     }
 
     /** A CORBA system exception in words: its kind, minor code and completion status. */

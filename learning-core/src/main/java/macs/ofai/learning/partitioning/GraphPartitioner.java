@@ -181,6 +181,25 @@ public final class GraphPartitioner implements Partitioner {
     }
 
     /**
+     * A stored DSG that breaks a rule of the graph algorithm (see {@link #restore}): which DSG of
+     * the list given, for a reader to name the line it came from.
+     */
+    public static final class DsgFault extends IllegalArgumentException {
+        private static final long serialVersionUID = 1L;
+        private final int index;
+
+        DsgFault(int index, String message) {
+            super(message);
+            this.index = index;
+        }
+
+        /** The DSG's position in the list given to {@link #restore}. */
+        public int index() {
+            return index;
+        }
+    }
+
+    /**
      * Checks what every DSG this partitioner makes satisfies (DESIGN 6): numbered in order, nodes
      * of stored Clusterers and existing clusters, one node per Clusterer, at least two trajectory
      * IDs, one extension shared by all nodes and holding at least MinimumSupport sets, and a node
@@ -189,16 +208,16 @@ public final class GraphPartitioner implements Partitioner {
     private void checkDsg(DependencySubGraph d, int index, Map<String, Clusterer> byKey) {
         String what = "DSG " + d.number();
         if (d.number() != index) {
-            throw new IllegalArgumentException(what + " is numbered " + d.number() + " where " + index + " was expected");
+            throw new DsgFault(index, what + " is numbered " + d.number() + " where " + index + " was expected");
         }
         java.util.Set<String> clusterersSeen = new java.util.HashSet<>();
         for (DependencyNode n : d.nodes()) {
             Clusterer c = byKey.get(key(n.trajectoryID(), n.comparatorName()));
             if (c == null || n.clusters().first() < 0 || n.clusters().last() >= c.getNumberOfClusters()) {
-                throw new IllegalArgumentException(what + " names " + n + " but there is no such Clusterer cluster");
+                throw new DsgFault(index, what + " names " + n + " but there is no such Clusterer cluster");
             }
             if (!clusterersSeen.add(key(n.trajectoryID(), n.comparatorName()))) {
-                throw new IllegalArgumentException(what + " holds two nodes of Clusterer " + n.clustererLabel()
+                throw new DsgFault(index, what + " holds two nodes of Clusterer " + n.clustererLabel()
                         + " (a DSG has one node per Clusterer)");
             }
             java.util.SortedSet<String> ext = new TreeSet<>();
@@ -208,20 +227,20 @@ public final class GraphPartitioner implements Partitioner {
                 }
             });
             if (!ext.equals(d.extension())) {
-                throw new IllegalArgumentException(what + ": node " + n + " describes other TrajectorySets than the DSG");
+                throw new DsgFault(index, what + ": node " + n + " describes other TrajectorySets than the DSG");
             }
         }
         if (d.trajectoryIDs().size() < 2) {
-            throw new IllegalArgumentException(what + " has nodes of " + d.trajectoryIDs().size()
+            throw new DsgFault(index, what + " has nodes of " + d.trajectoryIDs().size()
                     + " trajectory ID only " + d.trajectoryIDs() + " (a DSG links at least two channels)");
         }
         if (d.extension().size() < minimumSupport) {
-            throw new IllegalArgumentException(what + " describes " + d.extension().size()
+            throw new DsgFault(index, what + " describes " + d.extension().size()
                     + " TrajectorySets, fewer than MinimumSupport " + minimumSupport);
         }
         if (!actionRelatedChannels.isEmpty()
                 && d.trajectoryIDs().stream().noneMatch(actionRelatedChannels::contains)) {
-            throw new IllegalArgumentException(what + " has no node of the ActionRelatedChannels "
+            throw new DsgFault(index, what + " has no node of the ActionRelatedChannels "
                     + actionRelatedChannels);
         }
     }

@@ -70,15 +70,12 @@ public final class GraphPartitionerReader implements PartitionerReader {
         in.requireEnd();
         try {
             g.restore(clusterers, dsgs, provenance);
-        } catch (IllegalArgumentException e) {
-            // name the line of the DSG at fault where the message names one
-            int line = in.line();
-            for (int i = 0; i < dsgLines.size(); i++) {
-                if (e.getMessage() != null && e.getMessage().startsWith("DSG " + i + " ")) {
-                    line = dsgLines.get(i);
-                }
-            }
+        } catch (GraphPartitioner.DsgFault e) {
+            // the line of the DSG at fault
+            int line = e.index() < dsgLines.size() ? dsgLines.get(e.index()) : in.line();
             throw new StorageException(in.file(), line, e.getMessage(), e);
+        } catch (IllegalArgumentException e) {
+            throw new StorageException(in.file(), in.line(), e.getMessage(), e);
         }
         return g;
     }

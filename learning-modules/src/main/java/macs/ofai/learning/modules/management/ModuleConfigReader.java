@@ -54,6 +54,7 @@ public final class ModuleConfigReader {
         private String currentParameter;
         private int parameterLine;
         private String lastParameterName;
+        private boolean inParameters;
 
         Handler(Path file) {
             super(file, "config file", "LAModule", DTD_RESOURCE);
@@ -69,6 +70,7 @@ public final class ModuleConfigReader {
             }
             if (qName.equals("Parameters")) {
                 parametersLine = elementLine;
+                inParameters = true;
             }
             if (qName.equals("Parameter")) {
                 currentParameter = name;
@@ -84,6 +86,9 @@ public final class ModuleConfigReader {
         @Override
         public void endElement(String uri, String localName, String qName) {
             String value = text.toString().strip();
+            if (qName.equals("Parameters")) {
+                inParameters = false;
+            }
             switch (qName) {
                 case "Type" -> {
                     type = value.replaceAll("\\s+", ""); // the spec breaks long names over lines
@@ -118,9 +123,8 @@ public final class ModuleConfigReader {
         @Override
         protected String describe(SAXParseException e) {
             String msg = super.describe(e);
-            if (lastParameterName != null && e.getMessage() != null
-                    && (e.getMessage().contains("Partameter") || e.getMessage().contains("Parameter")
-                            || e.getMessage().contains("must be declared") || e.getMessage().contains("end-tag"))) {
+            // where the parser is, not what its message says: inside <Parameters>, name the parameter
+            if (inParameters && lastParameterName != null) {
                 msg += " (parameter " + lastParameterName + ")";
             }
             return msg;

@@ -125,4 +125,29 @@ class HostileConfigTest {
                 .get(ParameterProvider.of(Map.of("L", "+9000000000"), "M")));
         assertThrows(ParameterException.class, () -> INT.get(ParameterProvider.of(Map.of("X", "9000000000"), "M")));
     }
+
+    /**
+     * A parser error inside {@code <Parameters>} names the parameter it is in or after, one outside
+     * does not (issue 26: told by where the parser is, not by matching its message).
+     */
+    @Test
+    void aParserErrorAmongTheParametersNamesTheParameter() throws IOException {
+        Path f = dir.resolve("misspelt.xml");
+        Files.writeString(f, "<?xml version=\"1.0\"?>\n<!DOCTYPE LAModule SYSTEM \"moduleConfig.dtd\">\n<LAModule>\n"
+                + "  <Type>macs.ofai.learning.modules.learningcontrol.PartitioningControlModuleCounterBased</Type>\n"
+                + "  <RegistryHost>127.0.0.1</RegistryHost>\n  <ID>P</ID>\n  <Parameters>\n"
+                + "    <Parameter name=\"Threshold\">5</Parameter>\n"
+                + "    <Partameter name=\"UpdateInterval\">2</Partameter>\n  </Parameters>\n</LAModule>\n");
+        ModuleManagerCheckTest.Run r = ModuleManagerCheckTest.run("-r", f.toString());
+        assertEquals(ModuleManager.CONFIG_ERROR, r.status(), r.out() + r.err());
+        assertTrue(r.err().contains("line 9") && r.err().contains("Partameter") && r.err().contains("(parameter "), r.err());
+        Path g = dir.resolve("outside.xml");
+        Files.writeString(g, "<?xml version=\"1.0\"?>\n<!DOCTYPE LAModule SYSTEM \"moduleConfig.dtd\">\n<LAModule>\n"
+                + "  <Type>macs.ofai.learning.modules.learningcontrol.PartitioningControlModuleCounterBased</Type>\n"
+                + "  <RegistryHst>127.0.0.1</RegistryHst>\n  <ID>P</ID>\n  <Parameters>\n"
+                + "    <Parameter name=\"Threshold\">5</Parameter>\n  </Parameters>\n</LAModule>\n");
+        ModuleManagerCheckTest.Run o = ModuleManagerCheckTest.run("-r", g.toString());
+        assertEquals(ModuleManager.CONFIG_ERROR, o.status(), o.out() + o.err());
+        assertTrue(o.err().contains("RegistryHst") && !o.err().contains("(parameter "), o.err());
+    }
 }
