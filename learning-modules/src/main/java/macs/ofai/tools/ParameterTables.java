@@ -6,7 +6,6 @@ import java.lang.reflect.Modifier;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.regex.Matcher;
@@ -137,9 +136,7 @@ public final class ParameterTables {
         }
         m.appendTail(b);
         if (changed > 0) {
-            Path tmp = readme.resolveSibling("." + readme.getFileName() + ".tmp");
-            Files.writeString(tmp, b.toString(), StandardCharsets.UTF_8);
-            Files.move(tmp, readme, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+            macs.ofai.learning.io.AtomicFile.writeString(readme, b.toString());
         }
         return changed;
     }

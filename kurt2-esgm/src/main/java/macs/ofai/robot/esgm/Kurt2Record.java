@@ -2,11 +2,9 @@ package macs.ofai.robot.esgm;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.DirectoryNotEmptyException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.rmi.registry.Registry;
 import java.rmi.server.UnicastRemoteObject;
 import java.util.ArrayList;
@@ -175,11 +173,7 @@ public final class Kurt2Record {
             } catch (DirectoryNotEmptyException e) {
                 throw new IOException(out + " was filled while recording: the recording stays in " + staging);
             }
-            try {
-                Files.move(staging, out, StandardCopyOption.ATOMIC_MOVE);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(staging, out);
-            }
+            macs.ofai.learning.io.AtomicFile.move(staging, out);
             return r;
         } catch (Exception | Error e) {
             deleteTree(staging);

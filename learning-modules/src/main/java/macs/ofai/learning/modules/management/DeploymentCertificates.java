@@ -7,11 +7,8 @@ import java.io.PrintStream;
 import java.math.BigInteger;
 import java.net.InetAddress;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.AtomicMoveNotSupportedException;
-import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
 import java.nio.file.attribute.PosixFileAttributeView;
 import java.nio.file.attribute.PosixFilePermissions;
@@ -33,6 +30,7 @@ import java.util.TreeSet;
 import java.util.concurrent.TimeUnit;
 
 import macs.ofai.learning.command.CommandLine;
+import macs.ofai.learning.io.AtomicFile;
 
 /**
  * Makes a deployment's certificates with the JDK's keytool (DESIGN.md section 9): one CA of the
@@ -574,12 +572,15 @@ public final class DeploymentCertificates {
                 throw new CertificatesException(target + " exists");
             }
             Path aside = target.resolveSibling(target.getFileName() + ".replaced-" + STAMP.format(Instant.now()));
-            Files.move(target, aside, StandardCopyOption.ATOMIC_MOVE);
+            AtomicFile.move(target, aside);
         }
         try {
-            Files.move(staging, target, StandardCopyOption.ATOMIC_MOVE);
-        } catch (FileAlreadyExistsException e) {
-            throw new CertificatesException(target + " appeared meanwhile (another run?)", e);
+            AtomicFile.move(staging, target);
+        } catch (IOException e) {
+            if (Files.exists(target)) {
+                throw new CertificatesException(target + " appeared meanwhile (another run?)", e);
+            }
+            throw e;
         }
     }
 
@@ -683,18 +684,7 @@ public final class DeploymentCertificates {
 
     /** Writes {@code file} whole or not at all (temporary file beside, then rename). */
     private static void writeAtomically(Path file, String text) throws IOException {
-        Path tmp = Files.createTempFile(file.getParent(), "." + file.getFileName(), ".tmp");
-        try {
-            setMode(tmp, "rw-r--r--");
-            Files.writeString(tmp, text, StandardCharsets.UTF_8);
-            try {
-                Files.move(tmp, file, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(tmp, file, StandardCopyOption.REPLACE_EXISTING);
-            }
-        } finally {
-            Files.deleteIfExists(tmp);
-        }
+        AtomicFile.writeString(file, text, "rw-r--r--");
     }
 
     /** The host folders present now (replaced ones left out), by host name. */

@@ -9,7 +9,6 @@ import java.net.Socket;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.rmi.RemoteException;
 import java.time.Instant;
 import java.util.ArrayList;
@@ -178,8 +177,7 @@ final class Supervisor implements AutoCloseable {
                 Files.delete(tmp); // something the user made: left alone
                 return;
             }
-            Files.move(tmp, latest, java.nio.file.StandardCopyOption.ATOMIC_MOVE,
-                    java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+            macs.ofai.learning.io.AtomicFile.replace(tmp, latest);
         } catch (IOException | UnsupportedOperationException e) {
             out.println("note: cannot link " + latest + " to this run's logs (" + e.getMessage() + "); they are in "
                     + runLogs);
@@ -543,9 +541,7 @@ final class Supervisor implements AutoCloseable {
         s.put("registry", deployment.registry().toString());
         s.put("started", started.toString());
         s.put("processes", processes());
-        Path tmp = stateFile.resolveSibling("." + stateFile.getFileName() + ".tmp");
-        Files.writeString(tmp, Json.write(s), StandardCharsets.UTF_8);
-        Files.move(tmp, stateFile, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+        macs.ofai.learning.io.AtomicFile.writeString(stateFile, Json.write(s));
     }
 
     /**
