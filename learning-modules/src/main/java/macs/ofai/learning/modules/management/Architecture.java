@@ -236,8 +236,8 @@ public final class Architecture {
     }
 
     private static int down(Deployment d, String hostOption, PrintStream out, PrintStream err) {
-        Map<String, Object> state = Supervisor.readState(d, hostOption);
-        Long pid = state == null ? null : (Long) state.get("pid");
+        SupervisorState state = Supervisor.readState(d, hostOption);
+        Long pid = state == null ? null : state.pid();
         ProcessHandle up = pid == null ? null : ProcessHandle.of(pid).orElse(null);
         if (up == null || !up.isAlive()) {
             out.println("deployment " + d.name() + " is not up");

@@ -44,7 +44,7 @@ final class StatusReport {
     }
 
     /** Asks every module of {@code d} (and reads {@code state}, the supervisor's, if it runs) into the JSON form. */
-    static Map<String, Object> collect(Deployment d, Map<String, Object> state) {
+    static Map<String, Object> collect(Deployment d, SupervisorState state) {
         Map<String, Object> out = new LinkedHashMap<>();
         out.put("format", (long) FORMAT);
         out.put("time", Instant.now().toString());
@@ -52,19 +52,12 @@ final class StatusReport {
         dep.put("name", d.name());
         dep.put("file", d.file().toAbsolutePath().toString());
         dep.put("registry", d.registry().toString());
-        Long supervisor = state == null ? null : (Long) state.get("pid");
-        boolean running = supervisor != null && ProcessHandle.of(supervisor).map(ProcessHandle::isAlive).orElse(false);
-        dep.put("supervisor", running ? supervisor : null);
+        boolean running = state != null && state.alive();
+        dep.put("supervisor", running ? state.pid() : null);
         out.put("deployment", dep);
-        Map<String, Map<String, Object>> processes = new LinkedHashMap<>();
-        if (running && state.get("processes") instanceof List<?> l) {
-            for (Object o : l) {
-                if (o instanceof Map<?, ?> m && m.get("id") instanceof String id) {
-                    @SuppressWarnings("unchecked")
-                    Map<String, Object> pm = (Map<String, Object>) m;
-                    processes.put(id, pm);
-                }
-            }
+        Map<String, SupervisorState.Child> processes = new LinkedHashMap<>();
+        if (running) {
+            state.children().forEach(c -> processes.put(c.id(), c));
         }
         Map<RmiEndpoints.RegistryAddress, Set<String>> bound = new java.util.HashMap<>();
         List<Object> modules = new ArrayList<>();
@@ -73,7 +66,7 @@ final class StatusReport {
         for (Deployment.Process p : d.processes()) {
             Map<String, Object> m = new LinkedHashMap<>();
             m.put("id", p.id());
-            Map<String, Object> proc = processes.get(p.id());
+            SupervisorState.Child proc = processes.get(p.id());
             if (p instanceof Deployment.Module mod) {
                 m.put("type", mod.config().type());
                 m.put("endpoint", d.urlOf(p.id()).toString());
@@ -88,24 +81,23 @@ final class StatusReport {
                 m.put("type", "program " + pr.main());
                 m.put("endpoint", pr.ready() != null && pr.ready().startsWith("port:") ? pr.ready() : null);
                 m.put("host", p.host());
-                boolean alive = proc != null && proc.get("pid") instanceof Long pid
-                        && ProcessHandle.of(pid).map(ProcessHandle::isAlive).orElse(false);
+                boolean alive = proc != null && proc.alive();
                 if (proc == null && pr.ready() != null && pr.ready().startsWith("port:")) {
                     // not supervised here (another host's program, or up of another shell): its port tells
                     String address = p.host() == null ? "127.0.0.1" : d.hosts().getOrDefault(p.host(), "127.0.0.1");
                     alive = listens(address, Integer.parseInt(pr.ready().substring(5)));
                     m.put("endpoint", address + ":" + pr.ready().substring(5));
                 }
-                m.put("state", alive ? "up" : proc != null && "finished".equals(proc.get("state")) ? "finished" : "down");
+                m.put("state", alive ? "up" : proc != null && "finished".equals(proc.state()) ? "finished" : "down");
                 int at = pr.args().indexOf("--log-applications");
                 if (at >= 0 && at + 1 < pr.args().size()) {
                     Path base = d.file().toAbsolutePath().getParent();
                     m.put("applicationLog", applicationLog(base.resolve(pr.args().get(at + 1)).normalize()));
                 }
             }
-            m.put("pid", proc == null ? null : proc.get("pid"));
-            m.put("restarts", proc == null ? 0L : proc.get("restarts"));
-            m.put("supervised", proc == null ? null : proc.get("state"));
+            m.put("pid", proc == null ? null : proc.pid());
+            m.put("restarts", proc == null ? 0L : proc.restarts());
+            m.put("supervised", proc == null ? null : proc.state());
             modules.add(m);
         }
         out.put("modules", modules);

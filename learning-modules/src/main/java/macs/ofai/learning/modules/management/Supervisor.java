@@ -13,16 +13,13 @@ import java.rmi.RemoteException;
 import java.time.Instant;
 import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Map;
 import java.util.Objects;
 import java.util.concurrent.TimeUnit;
 
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
-import macs.ofai.tools.Json;
 
 /**
  * Starts, watches and stops the processes of a {@link Deployment} (DESIGN 9, {@code bin/architecture
@@ -261,9 +258,9 @@ final class Supervisor implements AutoCloseable {
     }
 
     private void refuseSecondSupervisor() throws StartException {
-        Map<String, Object> state = readState(deployment, host);
-        if (state != null && state.get("pid") instanceof Long pid && pid != ProcessHandle.current().pid()
-                && ProcessHandle.of(pid).map(ProcessHandle::isAlive).orElse(false)) {
+        SupervisorState state = readState(deployment, host);
+        if (state != null && state.pid() != ProcessHandle.current().pid() && state.alive()) {
+            long pid = state.pid();
             throw new StartException("deployment '" + deployment.name() + "' is already up (process " + pid
                     + ", state " + stateFile + "); stop it with bin/architecture down " + deployment.file());
         }
@@ -503,19 +500,12 @@ final class Supervisor implements AutoCloseable {
     }
 
     /** The processes: ID, kind, process ID, state, restarts, last exit status, log. */
-    List<Map<String, Object>> processes() {
-        List<Map<String, Object>> out = new ArrayList<>();
+    List<SupervisorState.Child> processes() {
+        List<SupervisorState.Child> out = new ArrayList<>();
         for (Child c : children) {
-            Map<String, Object> m = new LinkedHashMap<>();
-            m.put("id", c.id);
-            m.put("kind", c.kind());
             java.lang.Process p = c.process;
-            m.put("pid", p == null ? null : p.pid());
-            m.put("state", c.state.name().toLowerCase(java.util.Locale.ROOT));
-            m.put("restarts", c.restarts);
-            m.put("lastExit", c.lastExit);
-            m.put("log", c.log.toString());
-            out.add(m);
+            out.add(new SupervisorState.Child(c.id, c.kind(), p == null ? null : p.pid(),
+                    c.state.name().toLowerCase(java.util.Locale.ROOT), c.restarts, c.lastExit, c.log.toString()));
         }
         return out;
     }
@@ -533,29 +523,17 @@ final class Supervisor implements AutoCloseable {
         if (stopping) {
             return;
         }
-        Map<String, Object> s = new LinkedHashMap<>();
-        s.put("deployment", deployment.file().toAbsolutePath().toString());
-        s.put("name", deployment.name());
-        s.put("pid", ProcessHandle.current().pid());
-        s.put("host", host);
-        s.put("registry", deployment.registry().toString());
-        s.put("started", started.toString());
-        s.put("processes", processes());
-        macs.ofai.learning.io.AtomicFile.writeString(stateFile, Json.write(s));
+        SupervisorState s = new SupervisorState(deployment.file().toAbsolutePath().toString(), deployment.name(),
+                ProcessHandle.current().pid(), host, deployment.registry().toString(), started.toString(), processes());
+        macs.ofai.learning.io.AtomicFile.writeString(stateFile, s.json());
     }
 
     /**
      * The state of the supervisor of {@code d}'s part on {@code host} (null: this machine), or null
      * where there is none (or it does not read).
      */
-    @SuppressWarnings("unchecked")
-    static Map<String, Object> readState(Deployment d, String host) {
-        Path f = stateFile(d, host);
-        try {
-            return (Map<String, Object>) Json.parse(Files.readString(f, StandardCharsets.UTF_8));
-        } catch (IOException | IllegalArgumentException | ClassCastException e) {
-            return null;
-        }
+    static SupervisorState readState(Deployment d, String host) {
+        return SupervisorState.read(stateFile(d, host)).orElse(null);
     }
 
     /** The last lines of {@code log}. */
