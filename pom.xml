@@ -180,6 +180,11 @@
           <artifactId>maven-failsafe-plugin</artifactId>
           <version>3.5.4</version>
           <configuration>
+            <systemPropertyVariables>
+              <macs.root>${macs.root}</macs.root>
+              <java.rmi.server.hostname>127.0.0.1</java.rmi.server.hostname>
+            </systemPropertyVariables>
+            <trimStackTrace>false</trimStackTrace>
             <argLine>--add-modules jdk.incubator.vector</argLine>
           </configuration>
         </plugin>

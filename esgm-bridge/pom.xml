@@ -120,6 +120,19 @@
           </execution>
         </executions>
       </plugin>
+      <!-- the slow whole-system tests across network namespaces (MultiHostTlsIT, ReadmeAcrossHostsIT) -->
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-failsafe-plugin</artifactId>
+        <executions>
+          <execution>
+            <goals>
+              <goal>integration-test</goal>
+              <goal>verify</goal>
+            </goals>
+          </execution>
+        </executions>
+      </plugin>
     </plugins>
   </build>
 </project>

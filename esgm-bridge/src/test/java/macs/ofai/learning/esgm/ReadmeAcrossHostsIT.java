@@ -31,7 +31,7 @@ import macs.ofai.learning.modules.it.Workspace;
  * one succeeds with no file edited: RegistryHost, TLS parameters and the other hosts' URLs come
  * from the deployment.
  */
-class ReadmeAcrossHostsTest {
+class ReadmeAcrossHostsIT {
 
     /** One command of the block and the host it runs on. */
     record Step(String command, String host, boolean background) {
@@ -139,7 +139,7 @@ class ReadmeAcrossHostsTest {
                     r.awaitOutput(" is up; ENTER", 400);
                     assertTrue(r.output().contains("lab.xml --host " + s.host() + "` stops it"),
                             "the banner names the down that finds this host's part:\n" + r.output());
-                    System.out.println("ReadmeAcrossHostsTest: " + s.host() + "$ " + s.command() + "\n"
+                    System.out.println("ReadmeAcrossHostsIT: " + s.host() + "$ " + s.command() + "\n"
                             + r.output().lines().filter(l -> l.startsWith("  up ")).reduce("", (x, y) -> x + y + "\n"));
                     continue;
                 }
@@ -147,7 +147,7 @@ class ReadmeAcrossHostsTest {
                 String out = r.output();
                 assertEquals(0, r.process.exitValue(), s.host() + "$ " + s.command() + "\n" + out
                         + ups.stream().map(u -> "\n----- up\n" + u.output()).reduce("", String::concat));
-                System.out.println("ReadmeAcrossHostsTest: " + s.host() + "$ " + s.command() + "\n" + out.strip());
+                System.out.println("ReadmeAcrossHostsIT: " + s.host() + "$ " + s.command() + "\n" + out.strip());
                 if (s.command().contains("bin/affordances")) {
                     assertTrue(out.contains("lift"), "the planner sees the behaviour learned on the learner:\n" + out);
                 }

@@ -59,7 +59,7 @@ import org.junit.jupiter.api.io.TempDir;
  * {@link HeldOutEvaluation}), and the planner's command ({@code AffordanceQuery --store DIR predict
  * BEHAVIOUR --cues FOLDER...}) gives the same answers from the pre-application trajectories alone.
  */
-class RobotLearnsTraversabilityTest {
+class RobotLearnsTraversabilityIT {
     static final Path WORLD = Path.of(System.getProperty("macs.root", "..")).resolve("kurt2-jni/worlds/traversability.world");
     static final int TRAINING = 300;
     /** The held-out recording: another seed, another start pose, this many drive-forward applications. */

@@ -50,7 +50,7 @@ import macs.ofai.learning.modules.repository.AffordanceQuery;
  */
 @TestInstance(TestInstance.Lifecycle.PER_CLASS)
 @TestMethodOrder(MethodOrderer.OrderAnnotation.class)
-class MultiHostTlsTest {
+class MultiHostTlsIT {
 
     private static final String OUTCOMES = "10110010";
     private static final String[] PIPELINE = {
@@ -198,7 +198,7 @@ class MultiHostTlsTest {
 
     /** What a run showed, for the test's output (the evidence a reader of the log looks for). */
     private static void show(String what, String text) {
-        System.out.println("MultiHostTlsTest: " + what + ":\n  " + String.join("\n  ", text.lines().toList()));
+        System.out.println("MultiHostTlsIT: " + what + ":\n  " + String.join("\n  ", text.lines().toList()));
     }
 
     private static void assertAllRefused(String output) {
