@@ -407,6 +407,7 @@ public final class ThresholdClusterer implements Clusterer {
      * itself; otherwise {@link #cluster(GenericTrajectory)}.
      */
     public int cluster(String setID, GenericTrajectory<?> trajectory) {
+        requireAttached();
         int i = Arrays.binarySearch(setIDs, setID);
         if (i >= 0 && (members[i] == trajectory || members[i].equals(trajectory))) {
             return labels[i];
@@ -417,6 +418,7 @@ public final class ThresholdClusterer implements Clusterer {
     @Override
     @SuppressWarnings("unchecked")
     public int cluster(GenericTrajectory<?> trajectory) {
+        requireAttached();
         if (trajectory == null || trajectory.getType() != comparator.getType()) {
             return UNKNOWN;
         }
@@ -471,13 +473,61 @@ public final class ThresholdClusterer implements Clusterer {
     }
 
     /**
+     * This Clusterer without its members' trajectories (its set IDs and labels kept): what travels
+     * where the receiver holds the trajectories itself (the narrow calls of the learning modules,
+     * DESIGN 9). A detached Clusterer answers {@link #clusterOf} and {@link #getAssignments}; it
+     * compares nothing until {@link #attach}ed.
+     */
+    public ThresholdClusterer detached() {
+        return members == null ? this : new ThresholdClusterer(trajectoryID, comparator, part, threshold, setIDs, null,
+                labels);
+    }
+
+    /** Whether this Clusterer lacks its members' trajectories ({@link #detached}). */
+    public boolean isDetached() {
+        return members == null;
+    }
+
+    /**
+     * This Clusterer with its members' trajectories taken from {@code space} (its sets by ID, each
+     * one's trajectory of this Clusterer's ID); itself where it is not detached.
+     *
+     * @throws IllegalArgumentException where the space lacks a member set or its trajectory
+     */
+    public ThresholdClusterer attach(macs.ofai.learning.data.ApplicationSpace space) {
+        if (members != null) {
+            return this;
+        }
+        GenericTrajectory<?>[] ms = new GenericTrajectory<?>[setIDs.length];
+        for (int i = 0; i < setIDs.length; i++) {
+            macs.ofai.learning.data.TrajectorySet set = space.getTrajectorySet(setIDs[i]);
+            GenericTrajectory<?> t = set == null ? null : set.getTrajectory(trajectoryID);
+            if (t == null) {
+                throw new IllegalArgumentException("clusterer '" + trajectoryID + "': ApplicationSpace '" + space.getID()
+                        + "' has no " + (set == null ? "TrajectorySet '" + setIDs[i] + "'"
+                        : "trajectory '" + trajectoryID + "' in TrajectorySet '" + setIDs[i] + "'") + " to attach");
+            }
+            ms[i] = t;
+        }
+        return new ThresholdClusterer(trajectoryID, comparator, part, threshold, setIDs, ms, labels);
+    }
+
+    private void requireAttached() {
+        if (members == null) {
+            throw new IllegalStateException("clusterer '" + trajectoryID + "' was sent without its trajectories"
+                    + " (detached): attach it to its ApplicationSpace before comparing with it");
+        }
+    }
+
+    /**
      * The serial form: a proxy whose arrays travel in chunks ({@link ChunkedArray}) and which is
      * restored through {@link #restore}, so a stream is checked as a stored file is.
      */
     @Serial
     private Object writeReplace() {
         return new SerialForm(trajectoryID, comparator, part, threshold, ChunkedArray.of(setIDs),
-                ChunkedArray.of(members), ChunkedArray.of(labels));
+                ChunkedArray.of(members == null ? new GenericTrajectory<?>[0] : members), ChunkedArray.of(labels),
+                members == null);
     }
 
     /**
@@ -497,7 +547,8 @@ public final class ThresholdClusterer implements Clusterer {
     }
 
     private record SerialForm(String trajectoryID, Comparator<?> comparator, Part part, double threshold,
-                              ChunkedArray setIDs, ChunkedArray members, ChunkedArray labels) implements java.io.Serializable {
+                              ChunkedArray setIDs, ChunkedArray members, ChunkedArray labels, boolean detached)
+            implements java.io.Serializable {
         @Serial
         private static final long serialVersionUID = 1L;
 
@@ -507,6 +558,19 @@ public final class ThresholdClusterer implements Clusterer {
                 Object[] ids = setIDs.get(Object[].class, Integer.MAX_VALUE);
                 Object[] ms = members.get(Object[].class, ids.length);
                 int[] ls = labels.get(int[].class, ids.length);
+                if (detached) {
+                    if (ms.length != 0) {
+                        throw new IllegalArgumentException("a detached clusterer with members");
+                    }
+                    List<String> idList = new java.util.ArrayList<>(ids.length);
+                    for (Object o : ids) {
+                        idList.add((String) java.util.Objects.requireNonNull(o, "set ID"));
+                    }
+                    List<GenericTrajectory<?>> none = java.util.Collections.nCopies(ids.length, null);
+                    return restore(java.util.Objects.requireNonNull(trajectoryID, "trajectory ID"),
+                            java.util.Objects.requireNonNull(comparator, "comparator"),
+                            java.util.Objects.requireNonNull(part, "part"), threshold, idList, none, ls).detached();
+                }
                 List<String> idList = new java.util.ArrayList<>(ids.length);
                 List<GenericTrajectory<?>> memberList = new java.util.ArrayList<>(ms.length);
                 for (Object o : ids) {

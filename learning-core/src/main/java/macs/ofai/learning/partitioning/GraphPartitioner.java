@@ -152,6 +152,32 @@ public final class GraphPartitioner implements Partitioner {
         this.provenance = new Provenance(space.getID(), space.size(), Instant.now());
     }
 
+    /** This partitioner with its Clusterers {@link ThresholdClusterer#detached}: no trajectory travels with it. */
+    @Override
+    public GraphPartitioner detached() {
+        return withClusterers(clusterers.stream().map(ThresholdClusterer::detached).toList());
+    }
+
+    /**
+     * This partitioner with its Clusterers' trajectories taken from {@code space}.
+     *
+     * @throws IllegalArgumentException where the space lacks a member's trajectory
+     */
+    @Override
+    public GraphPartitioner attach(ApplicationSpace space) {
+        if (clusterers.stream().noneMatch(ThresholdClusterer::isDetached)) {
+            return this;
+        }
+        return withClusterers(clusterers.stream().map(c -> c.attach(space)).toList());
+    }
+
+    private GraphPartitioner withClusterers(List<ThresholdClusterer> cs) {
+        GraphPartitioner g = new GraphPartitioner(part, thresholds, actionRelatedChannels, minimumSupport,
+                comparatorPackages);
+        g.restore(cs, dsgs, provenance);
+        return g;
+    }
+
     /**
      * Sets the learned state directly (for readers): Clusterers and DSGs as stored.
      *

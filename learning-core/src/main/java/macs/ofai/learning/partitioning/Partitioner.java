@@ -69,4 +69,17 @@ public interface Partitioner extends Serializable {
 
     /** The trajectory IDs that define partition {@code partition} (its relevant channels). */
     Set<String> getRelevantChannels(int partition);
+
+    /**
+     * This partitioner without the trajectories it keeps of its space (to send where the receiver
+     * holds them: DESIGN 9); one that keeps none returns itself.
+     */
+    default Partitioner detached() {
+        return this;
+    }
+
+    /** This partitioner with what {@link #detached} left out taken from {@code space} again. */
+    default Partitioner attach(ApplicationSpace space) {
+        return this;
+    }
 }

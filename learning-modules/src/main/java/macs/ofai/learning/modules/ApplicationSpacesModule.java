@@ -164,6 +164,14 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
     /** The lock on {@code <ModuleLocationWriter>.lock}, held until {@link #close()}; null without a writer. */
     private final macs.ofai.tools.ProcessLock writerLock;
     private final Map<String, Map<String, Long>> partitionerRevisions = new HashMap<>();
+    /** Each space's revision (under {@link #lock}): one more for every set and derived object stored. */
+    private final Map<String, Long> spaceRevisions = new HashMap<>();
+    /** Each space's sets by the revision they were last stored at (under {@link #lock}); those read at start: 0. */
+    private final Map<String, Map<String, Long>> setRevisions = new HashMap<>();
+    /** This run of the module: revisions count from 0 again in the next one. */
+    private final long epoch = new java.security.SecureRandom().nextLong();
+    /** How many whole copies of a space {@link #getApplicationSpace} handed out. */
+    private final java.util.concurrent.atomic.AtomicLong wholeCopies = new java.util.concurrent.atomic.AtomicLong();
     private final Map<String, Map<String, Long>> extractorRevisions = new HashMap<>();
     private final Map<String, Map<String, Long>> characteriserRevisions = new HashMap<>();
     /** When each derived object ("kind/space/name") was stored by this process. */
@@ -474,6 +482,8 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         try {
             data.getOrCreateApplicationSpace(spaceID).addTrajectorySet(set);
             adds.merge(spaceID, 1L, Long::sum);
+            long r = spaceRevisions.merge(spaceID, 1L, Long::sum);
+            setRevisions.computeIfAbsent(spaceID, k -> new HashMap<>()).put(set.getID(), r);
         } catch (RuntimeException e) {
             refused = e;
         } finally {
@@ -511,7 +521,64 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
         lock.readLock().lock();
         try {
             ApplicationSpace s = data.getApplicationSpace(applicationSpaceID);
+            if (s != null) {
+                wholeCopies.incrementAndGet();
+            }
             return s == null ? null : copy(s);
+        } finally {
+            lock.readLock().unlock();
+        }
+    }
+
+    /**
+     * How many whole copies of a space this module has handed out ({@link #getApplicationSpace}):
+     * the learning modules ask for what changed instead (DESIGN 9), so that a learning round ships
+     * no whole space.
+     */
+    public long wholeCopies() {
+        return wholeCopies.get();
+    }
+
+    @Override
+    public long getRevision(String applicationSpaceID) {
+        lock.readLock().lock();
+        try {
+            return data.getApplicationSpace(applicationSpaceID) == null ? -1
+                    : spaceRevisions.getOrDefault(applicationSpaceID, 0L);
+        } finally {
+            lock.readLock().unlock();
+        }
+    }
+
+    @Override
+    public macs.ofai.learning.modules.rmi.SetsSince getTrajectorySetsSince(String applicationSpaceID, long revision) {
+        lock.readLock().lock();
+        try {
+            ApplicationSpace s = data.getApplicationSpace(applicationSpaceID);
+            if (s == null) {
+                return null;
+            }
+            Map<String, Long> at = setRevisions.getOrDefault(applicationSpaceID, Map.of());
+            List<TrajectorySet> sets = new ArrayList<>();
+            for (String id : new TreeSet<>(s.getTrajectorySetIDs())) {
+                if (revision < 0 || at.getOrDefault(id, 0L) > revision) {
+                    sets.add(s.getTrajectorySet(id));
+                }
+            }
+            return new macs.ofai.learning.modules.rmi.SetsSince(applicationSpaceID, epoch,
+                    spaceRevisions.getOrDefault(applicationSpaceID, 0L), sets, new TreeSet<>(s.getTrajectorySetIDs()));
+        } finally {
+            lock.readLock().unlock();
+        }
+    }
+
+    @Override
+    public macs.ofai.learning.modules.rmi.DerivedObjects getDerivedObjects(String applicationSpaceID) {
+        lock.readLock().lock();
+        try {
+            ApplicationSpace s = data.getApplicationSpace(applicationSpaceID);
+            return s == null ? null : macs.ofai.learning.modules.rmi.DerivedObjects.of(s,
+                    spaceRevisions.getOrDefault(applicationSpaceID, 0L));
         } finally {
             lock.readLock().unlock();
         }
@@ -599,6 +666,7 @@ public class ApplicationSpacesModule implements ApplicationSpacesModuleInterface
             try {
                 store.into(s);
                 revisions(revisions, spaceID).merge(name, 1L, Long::sum);
+                spaceRevisions.merge(spaceID, 1L, Long::sum);
                 storedAt.put(kind + "/" + spaceID + "/" + name, Instant.now());
             } finally {
                 lock.writeLock().unlock();

@@ -61,6 +61,8 @@ public class EventCharacterisationModule implements EventCharacterisationModuleI
     }
 
     private final String id;
+    /** The copies of the spaces learned on, brought up to date each round (DESIGN 9). */
+    private final ModuleSupport.Replicas replicas = new ModuleSupport.Replicas();
     private final Class<? extends EventCharacteriser> characteriserClass;
     private final ParameterProvider parameters;
 
@@ -96,7 +98,7 @@ public class EventCharacterisationModule implements EventCharacterisationModuleI
     @Override
     public EventCharacteriser characteriseEvents(ApplicationSpacesModuleInterface appModule,
             String applicationSpaceID, String partitionerName, String channelExtractorName) throws RemoteException {
-        ApplicationSpace space = ModuleSupport.space(appModule, applicationSpaceID);
+        ApplicationSpace space = replicas.space(appModule, applicationSpaceID);
         String pName = ModuleSupport.partitionerName(space, partitionerName);
         ChannelExtractor channels = space.getChannelExtractor(channelExtractorName);
         if (channels == null) {

@@ -19,20 +19,27 @@ final class ModuleSupport {
     }
 
     /**
-     * The space {@code spaceID} from {@code appModule}.
-     *
-     * @throws IllegalArgumentException if there is none
+     * A module's copies of the spaces it learns on ({@link SpaceReplica}), one per serving module
+     * and space: each learning round fetches the sets added since the last one and the derived
+     * objects, not the whole space.
      */
-    static ApplicationSpace space(ApplicationSpacesModuleInterface appModule, String spaceID) throws RemoteException {
-        if (appModule == null) {
-            throw new IllegalArgumentException("no ApplicationSpacesModuleInterface given");
+    static final class Replicas {
+        private final java.util.Map<String, SpaceReplica> copies = new java.util.concurrent.ConcurrentHashMap<>();
+
+        /**
+         * The space {@code spaceID} from {@code appModule}, as it is now.
+         *
+         * @throws IllegalArgumentException if there is none
+         */
+        ApplicationSpace space(ApplicationSpacesModuleInterface appModule, String spaceID) throws RemoteException {
+            if (appModule == null) {
+                throw new IllegalArgumentException("no ApplicationSpacesModuleInterface given");
+            }
+            SpaceReplica r = copies.computeIfAbsent(appModule.getID() + '\u0000' + spaceID, k -> new SpaceReplica(spaceID));
+            synchronized (r) {
+                return r.refresh(appModule);
+            }
         }
-        ApplicationSpace s = appModule.getApplicationSpace(spaceID);
-        if (s == null) {
-            throw new IllegalArgumentException("ApplicationSpacesModule '" + appModule.getID()
-                    + "' has no ApplicationSpace '" + spaceID + "'");
-        }
-        return s;
     }
 
     /**

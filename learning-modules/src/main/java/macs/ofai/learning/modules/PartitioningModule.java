@@ -44,6 +44,8 @@ public class PartitioningModule implements PartitioningModuleInterface {
             .with(GraphAlgorithmOptions.PARTITIONER);
 
     private final String id;
+    /** The copies of the spaces learned on, brought up to date each round (DESIGN 9). */
+    private final ModuleSupport.Replicas replicas = new ModuleSupport.Replicas();
     private final Part part;
     private final Class<? extends Partitioner> partitionerClass;
     private final ParameterProvider parameters;
@@ -99,7 +101,7 @@ public class PartitioningModule implements PartitioningModuleInterface {
             throws RemoteException {
         Partitioner p;
         try {
-            ApplicationSpace space = ModuleSupport.space(appModule, applicationSpaceID);
+            ApplicationSpace space = replicas.space(appModule, applicationSpaceID);
             p = newPartitioner();
             p.partition(space);
         } catch (OutOfMemoryError e) {

@@ -71,6 +71,8 @@ public class RelevantSensorChannelExtractionModule implements RelevantSensorChan
             });
 
     private final String id;
+    /** The copies of the spaces learned on, brought up to date each round (DESIGN 9). */
+    private final ModuleSupport.Replicas replicas = new ModuleSupport.Replicas();
     private final ChannelExtractor.Type type;
     private final Class<? extends ChannelExtractor> extractorClass;
     private final String partitionerName;
@@ -132,7 +134,7 @@ public class RelevantSensorChannelExtractionModule implements RelevantSensorChan
     @Override
     public ChannelExtractor extractRelevantSensorChannels(ApplicationSpacesModuleInterface appModule,
             String applicationSpaceID, String partitionerName) throws RemoteException {
-        ApplicationSpace space = ModuleSupport.space(appModule, applicationSpaceID);
+        ApplicationSpace space = replicas.space(appModule, applicationSpaceID);
         String name = ModuleSupport.partitionerName(space, partitionerName);
         Partitioner partitioner = space.getPartitioner(name);
         ChannelExtractor e = newExtractor();

@@ -24,6 +24,7 @@ import macs.ofai.learning.modules.rmi.AffordanceRepresentationRepositoryInterfac
 import macs.ofai.learning.modules.rmi.ApplicationSpaceStatus;
 import macs.ofai.learning.modules.rmi.ApplicationSpacesModuleInterface;
 import macs.ofai.learning.modules.rmi.DataSupplyControlModule;
+import macs.ofai.learning.modules.rmi.DerivedObjects;
 import macs.ofai.learning.parameters.Parameter;
 import macs.ofai.learning.partitioning.GraphPartitioner;
 import macs.ofai.learning.partitioning.Partitioner;
@@ -91,8 +92,9 @@ public final class DataSupplyControl extends PollingControlModule implements Dat
             }
             String task = "transferring '" + spaceID + "'";
             if (runFor(spaceID, task, () -> {
-                ApplicationSpace space = asm.getApplicationSpace(spaceID);
-                if (space == null || space.getPartitioner(name) == null) {
+                // the derived objects only: the affordances need no trajectory (DESIGN 9)
+                DerivedObjects space = asm.getDerivedObjects(spaceID);
+                if (space == null || space.partitioner(name) == null) {
                     return false;
                 }
                 BehaviourAffordances a = affordancesOf(space, name, asm.getID());
@@ -120,12 +122,17 @@ public final class DataSupplyControl extends PollingControlModule implements Dat
     /** The affordances of {@code space} as learned by its Partitioner {@code partitionerName}. */
     public static BehaviourAffordances affordancesOf(ApplicationSpace space, String partitionerName,
             String appModuleID) {
-        String b = space.getID();
-        Partitioner p = space.getPartitioner(partitionerName);
+        return affordancesOf(DerivedObjects.of(space, 0), partitionerName, appModuleID);
+    }
+
+    /** The affordances of a space's derived objects as learned by its Partitioner {@code partitionerName}. */
+    public static BehaviourAffordances affordancesOf(DerivedObjects space, String partitionerName, String appModuleID) {
+        String b = space.applicationSpaceID();
+        Partitioner p = space.partitioner(partitionerName);
         Map<String, ChannelExtractor> outcome = new TreeMap<>();
         Map<String, ChannelExtractor> cue = new TreeMap<>();
-        space.getChannelExtractors().forEach((n, e) -> (e.getType() == ChannelExtractor.Type.CUE ? cue : outcome).put(n, e));
-        Map<String, EventCharacteriser> characterisers = new TreeMap<>(space.getEventCharacterisers());
+        space.channelExtractors().forEach((n, e) -> (e.getType() == ChannelExtractor.Type.CUE ? cue : outcome).put(n, e));
+        Map<String, EventCharacteriser> characterisers = new TreeMap<>(space.eventCharacterisers());
         List<String> outcomeChars = characterisersOf(characterisers, outcome.keySet());
         List<String> cueChars = characterisersOf(characterisers, cue.keySet());
         List<AffordanceEvent> events = new ArrayList<>();
@@ -180,7 +187,7 @@ public final class DataSupplyControl extends PollingControlModule implements Dat
         }
         return new BehaviourAffordances(b, appModuleID, partitionerName, System.currentTimeMillis(), space.size(),
                 events, relations, characterisers, p.getClass().getName(), String.valueOf(p.getPart()),
-                new TreeSet<>(space.getTrajectorySetIDs()), partitions);
+                space.trajectorySetIDs(), partitions);
     }
 
     /** The cue events learned by the first of {@code names} that learned any (a PrototypeEventCharacteriser on CUE channels). */

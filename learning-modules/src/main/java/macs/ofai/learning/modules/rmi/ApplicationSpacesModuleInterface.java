@@ -42,6 +42,26 @@ public interface ApplicationSpacesModuleInterface extends Remote {
     /** A copy of the ApplicationSpace {@code applicationSpaceID}, or null where there is none. */
     ApplicationSpace getApplicationSpace(String applicationSpaceID) throws RemoteException;
 
+    /**
+     * The space's revision: a number that grows with every TrajectorySet and every derived object
+     * stored into it (beside the spec's interface: the narrow calls of DESIGN 9); -1 where there is
+     * no such space.
+     */
+    long getRevision(String applicationSpaceID) throws RemoteException;
+
+    /**
+     * The TrajectorySets added or replaced after {@code revision} (every one for a revision below 0),
+     * the space's revision now and the IDs of all its sets: what a copy of the space needs to catch
+     * up, without the sets it has (beside the spec's interface); null where there is no such space.
+     */
+    SetsSince getTrajectorySetsSince(String applicationSpaceID, long revision) throws RemoteException;
+
+    /**
+     * The space's Partitioners, ChannelExtractors and EventCharacterisers and its set IDs, without a
+     * trajectory (beside the spec's interface); null where there is no such space.
+     */
+    DerivedObjects getDerivedObjects(String applicationSpaceID) throws RemoteException;
+
     /** The number of TrajectorySets in the space (0 where there is no such space). */
     int getNumberOfTrajectorySets(String applicationSpaceID) throws RemoteException;
 
