@@ -88,16 +88,7 @@ public final class Kurt2Robot {
 
     /** Runs the robot; see the class comment. */
     public static void main(String[] args) throws Exception {
-        CommandLine.Parsed p = null;
-        try {
-            p = ANY.parse(List.of(args));
-        } catch (CommandLine.UsageException e) {
-            fail(e.getMessage().replaceFirst("^Kurt2Robot: ", ""));
-        }
-        if (p.help()) {
-            System.out.println(usage());
-            return;
-        }
+        CommandLine.Parsed p = ANY.parseOrExit(args, usage());
         Path world = p.value(WORLD.name()).map(Path::of).orElse(null);
         String iface = p.value(INTERFACE.name()).orElse(null);
         String base = p.value(BASE.name()).orElse(null);

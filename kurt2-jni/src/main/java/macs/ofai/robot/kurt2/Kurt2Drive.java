@@ -35,18 +35,7 @@ public final class Kurt2Drive {
 
     public static void main(String[] args) throws Exception {
         String usage = COMMAND.usage("usage: ", "                  ") + "  (one move)\n" + CommandLine.help(List.of(COMMAND));
-        CommandLine.Parsed p;
-        try {
-            p = COMMAND.parse(List.of(args));
-        } catch (CommandLine.UsageException e) {
-            System.err.println(e.getMessage() + "\n" + usage);
-            System.exit(2);
-            return;
-        }
-        if (p.help()) {
-            System.out.println(usage);
-            return;
-        }
+        CommandLine.Parsed p = COMMAND.parseOrExit(args, usage);
         List<CommandLine.Option> given = MOVES.stream().filter(m -> p.has(m.name())).toList();
         if (given.size() != 1) {
             System.err.println("Kurt2Drive: give one move of --square, --straight, --turn, --watch"

@@ -395,18 +395,7 @@ public final class Kurt2Simulator implements AutoCloseable {
                         "print the pose after N seconds and exit (default: answer pose/quit on standard input)")),
                 List.of());
         String usage = command.usage("usage: ", "       ") + "\n" + CommandLine.help(List.of(command));
-        CommandLine.Parsed p;
-        try {
-            p = command.parse(List.of(args));
-        } catch (CommandLine.UsageException e) {
-            System.err.println(e.getMessage() + "\n" + usage);
-            System.exit(2);
-            return;
-        }
-        if (p.help()) {
-            System.out.println(usage);
-            return;
-        }
+        CommandLine.Parsed p = command.parseOrExit(args, usage);
         String iface = p.value("--interface").orElse("vcan0");
         String geometry = p.value("--geometry").orElse("indoor");
         World world = p.has("--world") ? World.read(Path.of(p.value("--world").orElseThrow())) : World.emptyRoom(ROOM_HALF_SIZE);

@@ -293,6 +293,27 @@ public record CommandLine(String name, List<Option> options, List<Argument> argu
         return new Parsed(given, positional, assign(positional), false);
     }
 
+    /**
+     * For a command's {@code main}: the parsed command line; where it asks for help, {@code usage}
+     * on standard output and exit 0; where it does not fit, the error and {@code usage} on standard
+     * error and exit 2 (the project's status for wrong usage).
+     */
+    public Parsed parseOrExit(String[] args, String usage) {
+        Parsed p;
+        try {
+            p = parse(List.of(args));
+        } catch (UsageException e) {
+            System.err.println(e.getMessage() + "\n" + usage);
+            System.exit(2);
+            throw new IllegalStateException("not reached");
+        }
+        if (p.help()) {
+            System.out.println(usage);
+            System.exit(0);
+        }
+        return p;
+    }
+
     /** The words of each argument (see the class comment). */
     private Map<String, List<String>> assign(List<String> words) throws UsageException {
         Map<String, List<String>> out = new LinkedHashMap<>();

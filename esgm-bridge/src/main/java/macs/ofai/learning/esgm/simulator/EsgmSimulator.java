@@ -208,16 +208,7 @@ public final class EsgmSimulator implements AutoCloseable {
 
     /** Runs the simulator as a command; see the class comment. */
     public static void main(String[] args) throws Exception {
-        CommandLine.Parsed p = null;
-        try {
-            p = COMMAND.parse(List.of(args));
-        } catch (CommandLine.UsageException e) {
-            fail(e.getMessage().replaceFirst("^EsgmSimulator: ", "") + "\n" + usage());
-        }
-        if (p.help()) {
-            System.out.println(usage());
-            return;
-        }
+        CommandLine.Parsed p = COMMAND.parseOrExit(args, usage());
         String host = p.value(HOST.name()).orElse("127.0.0.1");
         int port = Integer.parseInt(p.value(PORT.name()).orElse(Integer.toString(DEFAULT_PORT)));
         double speed = Double.parseDouble(p.value(SPEED.name()).orElse("1.0"));
