@@ -24,21 +24,32 @@ final class ModuleSupport {
      * objects, not the whole space.
      */
     static final class Replicas {
-        private final java.util.Map<String, SpaceReplica> copies = new java.util.concurrent.ConcurrentHashMap<>();
+        /** A copy's key: the serving module (stubs of one remote object are equal) and the space. */
+        private record Key(ApplicationSpacesModuleInterface module, String spaceID) {
+        }
+
+        private final java.util.Map<Key, SpaceReplica> copies = new java.util.concurrent.ConcurrentHashMap<>();
 
         /**
-         * The space {@code spaceID} from {@code appModule}, as it is now.
+         * The space {@code spaceID} from {@code appModule}, as it is now, with its derived objects
+         * where {@code derived} (the partitioning needs the sets only).
          *
          * @throws IllegalArgumentException if there is none
          */
-        ApplicationSpace space(ApplicationSpacesModuleInterface appModule, String spaceID) throws RemoteException {
+        ApplicationSpace space(ApplicationSpacesModuleInterface appModule, String spaceID, boolean derived)
+                throws RemoteException {
             if (appModule == null) {
                 throw new IllegalArgumentException("no ApplicationSpacesModuleInterface given");
             }
-            SpaceReplica r = copies.computeIfAbsent(appModule.getID() + '\u0000' + spaceID, k -> new SpaceReplica(spaceID));
+            SpaceReplica r = copies.computeIfAbsent(new Key(appModule, spaceID), k -> new SpaceReplica(spaceID));
             synchronized (r) {
-                return r.refresh(appModule);
+                return r.refresh(appModule, derived);
             }
+        }
+
+        /** The space with its derived objects. */
+        ApplicationSpace space(ApplicationSpacesModuleInterface appModule, String spaceID) throws RemoteException {
+            return space(appModule, spaceID, true);
         }
     }
 

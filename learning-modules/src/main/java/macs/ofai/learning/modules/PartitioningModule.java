@@ -101,7 +101,7 @@ public class PartitioningModule implements PartitioningModuleInterface {
             throws RemoteException {
         Partitioner p;
         try {
-            ApplicationSpace space = replicas.space(appModule, applicationSpaceID);
+            ApplicationSpace space = replicas.space(appModule, applicationSpaceID, false); // the sets suffice
             p = newPartitioner();
             p.partition(space);
         } catch (OutOfMemoryError e) {

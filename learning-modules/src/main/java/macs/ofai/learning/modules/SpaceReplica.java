@@ -35,6 +35,16 @@ public final class SpaceReplica {
      * @throws IllegalArgumentException where the module holds no such space
      */
     public ApplicationSpace refresh(ApplicationSpacesModuleInterface asm) throws RemoteException {
+        return refresh(asm, true);
+    }
+
+    /**
+     * The space as {@code asm} holds it now, with its derived objects only where {@code derived}
+     * (a partitioning needs the sets alone).
+     *
+     * @throws IllegalArgumentException where the module holds no such space
+     */
+    public ApplicationSpace refresh(ApplicationSpacesModuleInterface asm, boolean derived) throws RemoteException {
         SetsSince since = asm.getTrajectorySetsSince(spaceID, revision);
         if (since == null) {
             throw new IllegalArgumentException("ApplicationSpacesModule '" + asm.getID() + "' has no ApplicationSpace '"
@@ -49,15 +59,15 @@ public final class SpaceReplica {
             sets = null;
             apply(asm.getTrajectorySetsSince(spaceID, -1));
         }
-        DerivedObjects derived = asm.getDerivedObjects(spaceID);
+        DerivedObjects learned = derived ? asm.getDerivedObjects(spaceID) : null;
         ApplicationSpace out = new ApplicationSpace(spaceID);
         for (TrajectorySet s : sets.getTrajectorySets()) {
-            if (derived == null || derived.trajectorySetIDs().contains(s.getID())) {
+            if (learned == null || learned.trajectorySetIDs().contains(s.getID())) {
                 out.addTrajectorySet(s);
             }
         }
-        if (derived != null) {
-            derived.into(out);
+        if (learned != null) {
+            learned.into(out);
         }
         return out;
     }
